@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(Lintel VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default; the user's choice wins.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
+
+option(LINTEL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LINTEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(LINTEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(LINTEL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every dependency is a Debian 12 package installed by scripts/setup; docs/dependencies.md says why.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs rgbd)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(TBB REQUIRED)
+find_package(embree 3 REQUIRED)
+
+# Warnings for our own targets only.
+function(lintel_warnings target)
+  # -Wrestrict is off: GCC 12 reports false positives inside std::string's operator+ (GCC PR 105329).
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
+endfunction()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(LINTEL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(LINTEL_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# find_package(Lintel) support for other CMake projects.
+include(CMakePackageConfigHelpers)
+install(TARGETS lintel EXPORT LintelTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/lintel DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT LintelTargets NAMESPACE lintel:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Lintel)
+configure_package_config_file(cmake/LintelConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/LintelConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Lintel)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/LintelConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/LintelConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/LintelConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Lintel)

@@ -1,0 +1,12 @@
+add_executable(lintel_cli
+  lintel/main.cpp
+  lintel/cli_common.cpp
+  lintel/progress.cpp
+  lintel/cmd_config.cpp
+  lintel/cmd_demo.cpp
+  lintel/cmd_info.cpp
+)
+set_target_properties(lintel_cli PROPERTIES OUTPUT_NAME lintel RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(lintel_cli PRIVATE lintel CLI11::CLI11 spdlog::spdlog)
+lintel_warnings(lintel_cli)
+install(TARGETS lintel_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,11 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace lintel::cli {
+
+// Each adds its subcommand to the app; the callback runs it and may throw lintel::Error.
+void addInfoCommand(CLI::App& app);
+void addConfigCommand(CLI::App& app);
+void addDemoCommand(CLI::App& app);
+
+}  // namespace lintel::cli

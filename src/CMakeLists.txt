@@ -1,0 +1,30 @@
+# The lintel library: one target, sources grouped by layer (core, io, stages); see
+# docs/architecture.md.
+add_library(lintel
+  lintel/core/camera.cpp
+  lintel/core/frame.cpp
+  lintel/core/plane.cpp
+  lintel/core/semantic.cpp
+  lintel/io/atomic_write.cpp
+  lintel/io/camera_yaml.cpp
+  lintel/io/class_map.cpp
+  lintel/io/config.cpp
+  lintel/io/dataset.cpp
+  lintel/io/dataset_info.cpp
+  lintel/io/frame_stream.cpp
+  lintel/io/image_io.cpp
+  lintel/io/json_io.cpp
+  lintel/io/ply.cpp
+  lintel/io/text_file.cpp
+  lintel/io/trajectory.cpp
+  lintel/io/yaml_util.cpp
+  lintel/sim/box_room.cpp
+)
+add_library(lintel::lintel ALIAS lintel)
+target_include_directories(lintel PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(lintel
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json
+  PRIVATE spdlog::spdlog yaml-cpp TBB::tbb)
+lintel_warnings(lintel)

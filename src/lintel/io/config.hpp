@@ -1,0 +1,32 @@
+#pragma once
+// Lintel's one configuration: an options struct per stage, gathered here. YAML is parsed only in
+// this layer. Every field has its default in its struct and a line of documentation in its
+// visit() function, from which `lintel config --dump` and docs/config.md are generated.
+#include <filesystem>
+#include <string>
+
+#include "lintel/io/dataset_options.hpp"
+
+namespace lintel::io {
+
+struct Config {
+  DatasetOptions dataset;
+
+  /// Calls v(section_key, section_title, options) for every section.
+  template <typename Visitor>
+  void visitSections(Visitor&& v) {
+    v("dataset", "Reading datasets", dataset);
+  }
+};
+
+/// Reads a config YAML over the defaults. Unknown sections or keys, wrong types and invalid
+/// values are ConfigErrors naming file, line and the full key (e.g. `dataset.tum_depth_scale`).
+Config loadConfig(const std::filesystem::path& file);
+
+/// The configuration as commented YAML that loadConfig reads back.
+std::string dumpConfigYaml(const Config& config);
+
+/// The reference of every key (Markdown), the body of docs/config.md.
+std::string configMarkdown();
+
+}  // namespace lintel::io

@@ -1,0 +1,99 @@
+#include "lintel/io/image_io.hpp"
+
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "lintel/core/error.hpp"
+#include "lintel/io/atomic_write.hpp"
+
+namespace lintel::io {
+namespace fs = std::filesystem;
+
+namespace {
+// Decoding from memory lets us tell "missing" from "corrupt" and keeps OpenCV's own messages out.
+cv::Mat decodeFile(const fs::path& file, int flags) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw IoError(where(file) + ": image file not found");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw IoError(where(file) + ": cannot open image");
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
+  cv::Mat image;
+  try {
+    if (!bytes.empty()) image = cv::imdecode(bytes, flags);
+  } catch (const cv::Exception&) {
+    image.release();
+  }
+  if (image.empty()) throw ParseError(where(file) + ": not a readable image (corrupt or truncated)");
+  return image;
+}
+
+std::string describe(const cv::Mat& m) {
+  return std::to_string(m.channels()) + "-channel " + (m.depth() == CV_16U ? "16-bit" : "8-bit");
+}
+}  // namespace
+
+cv::Mat readColorImage(const fs::path& file) {
+  cv::Mat image = decodeFile(file, cv::IMREAD_COLOR);
+  if (image.type() != CV_8UC3) throw ParseError(where(file) + ": expected an 8-bit colour image");
+  return image;
+}
+
+cv::Mat readDepthImage(const fs::path& file, double depth_scale) {
+  cv::Mat raw = decodeFile(file, cv::IMREAD_UNCHANGED);
+  if (raw.type() != CV_16UC1) {
+    throw ParseError(where(file) + ": expected a 16-bit single-channel depth image, found " +
+                     describe(raw));
+  }
+  cv::Mat depth(raw.size(), CV_32FC1);
+  const float inv_scale = static_cast<float>(1.0 / depth_scale);
+  for (int r = 0; r < raw.rows; ++r) {
+    const auto* in = raw.ptr<std::uint16_t>(r);
+    float* out = depth.ptr<float>(r);
+    for (int c = 0; c < raw.cols; ++c) {
+      out[c] = (in[c] == 0 || in[c] == 0xFFFF) ? 0.0f : static_cast<float>(in[c]) * inv_scale;
+    }
+  }
+  return depth;
+}
+
+cv::Mat readIndexImage(const fs::path& file) {
+  cv::Mat raw = decodeFile(file, cv::IMREAD_UNCHANGED);
+  if (raw.channels() != 1 || (raw.depth() != CV_8U && raw.depth() != CV_16U)) {
+    throw ParseError(where(file) + ": expected an 8- or 16-bit single-channel label image, found " +
+                     describe(raw));
+  }
+  if (raw.depth() == CV_16U) return raw;
+  cv::Mat wide;
+  raw.convertTo(wide, CV_16U);
+  return wide;
+}
+
+cv::Mat depthToRaw16(const cv::Mat& depth_m, double depth_scale) {
+  CV_Assert(depth_m.type() == CV_32FC1);
+  cv::Mat raw(depth_m.size(), CV_16UC1);
+  for (int r = 0; r < depth_m.rows; ++r) {
+    const float* in = depth_m.ptr<float>(r);
+    auto* out = raw.ptr<std::uint16_t>(r);
+    for (int c = 0; c < depth_m.cols; ++c) {
+      const double v = static_cast<double>(in[c]) * depth_scale + 0.5;
+      out[c] = (in[c] > 0.0f && v < 65535.0) ? static_cast<std::uint16_t>(v) : 0;
+    }
+  }
+  return raw;
+}
+
+void writePng(const fs::path& file, const cv::Mat& image, int compression) {
+  std::vector<unsigned char> bytes;
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, compression};
+  if (!cv::imencode(".png", image, bytes, params)) {
+    throw IoError(where(file) + ": PNG encoding failed");
+  }
+  writeBytesAtomically(file, bytes);
+}
+
+}  // namespace lintel::io
