@@ -1,7 +1,21 @@
 include(GoogleTest)
 add_executable(lintel_tests
+  core/test_camera.cpp
   core/test_plane.cpp
+  io/test_bad_input.cpp
+  io/test_config.cpp
+  io/test_frame_folder_reader.cpp
+  io/test_tum_reader.cpp
+  io/test_writers.cpp
 )
-target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main)
+target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main opencv_imgcodecs)
+target_compile_definitions(lintel_tests PRIVATE
+  LINTEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  LINTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 lintel_warnings(lintel_tests)
 gtest_discover_tests(lintel_tests DISCOVERY_TIMEOUT 60)
+
+# The CLI as a user meets it: exit codes and one-line errors.
+add_test(NAME cli.end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:lintel_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data)

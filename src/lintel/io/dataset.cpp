@@ -25,6 +25,14 @@ bool isDir(const fs::path& p) {
   return fs::is_directory(p, ec);
 }
 
+// Kinect v1 focal lengths and centre; the size is left open, to be read from the images.
+CameraIntrinsics defaultIntrinsics(double depth_scale) {
+  CameraIntrinsics cam = CameraIntrinsics::kinectDefault();
+  cam.width = cam.height = 0;
+  cam.depth_scale = depth_scale;
+  return cam;
+}
+
 // ---------------------------------------------------------------------------------------------
 // TUM RGB-D: rgb.txt, depth.txt (or associations.txt), optional groundtruth.txt.
 
@@ -107,8 +115,7 @@ SequenceIndex indexTum(const fs::path& root, const DatasetOptions& options) {
   SequenceIndex index;
   index.format = "tum";
   index.root = root;
-  index.intrinsics = CameraIntrinsics::kinectDefault();
-  index.intrinsics.depth_scale = options.tum_depth_scale;
+  index.intrinsics = defaultIntrinsics(options.tum_depth_scale);
 
   std::vector<std::pair<StampedFile, StampedFile>> pairs;
   const fs::path assoc = root / "associations.txt";
@@ -221,7 +228,7 @@ SequenceIndex indexFrameFolder(const fs::path& root, const fs::path& frames_dir,
   }
   if (with_pose > 0) index.notes.push_back("poses from frame-*.pose.txt");
 
-  index.intrinsics = CameraIntrinsics::kinectDefault();
+  index.intrinsics = defaultIntrinsics(options.frame_folder_depth_scale);
   bool found_intrinsics = false;
   for (const fs::path& dir : {frames_dir, root, frames_dir.parent_path()}) {
     const fs::path k = dir / "camera-intrinsics.txt";

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# End-to-end checks of the lintel CLI: results on stdout, one-line errors on stderr, exit codes.
+# Usage: cli_test.sh LINTEL_BINARY FIXTURE_DIR
+set -u
+lintel=$1
+data=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_error NAME EXPECTED_TEXT -- ARGS...: exit 1, nothing on stdout, exactly one stderr line.
+expect_error() {
+  local name=$1 text=$2; shift 3
+  "$lintel" "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  [ "$rc" -eq 1 ] || fail "$name: exit code $rc, expected 1"
+  [ ! -s "$tmp/out" ] || fail "$name: wrote to stdout: $(cat "$tmp/out")"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "$name: stderr is not one line: $(cat "$tmp/err")"
+  grep -qF -- "$text" "$tmp/err" || fail "$name: stderr lacks '$text': $(cat "$tmp/err")"
+}
+
+# expect_output NAME EXPECTED_TEXT -- ARGS...: exit 0 and stdout contains the text.
+expect_output() {
+  local name=$1 text=$2; shift 3
+  "$lintel" "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  [ "$rc" -eq 0 ] || fail "$name: exit code $rc: $(cat "$tmp/err")"
+  grep -qF -- "$text" "$tmp/out" || fail "$name: stdout lacks '$text': $(cat "$tmp/out")"
+}
+
+expect_output version "lintel 0.1.0" -- --version
+expect_output info-tum "frames       5 (4.00 s)" -- info "$data/slambook2" -q
+expect_output info-intrinsics "fx 518.000  fy 519.000  cx 325.500  cy 253.500  depth scale 1000" -- info "$data/slambook2" -q
+expect_output info-override "fx 600.000  fy 601.000  cx 320.000  cy 240.000  depth scale 1000" -- info "$data/slambook2" -q --intrinsics 600,601,320,240
+expect_output info-json '"format": "tum"' -- info "$data/tum_single" --json
+expect_error missing-dataset "$tmp/none: dataset folder not found" -- info "$tmp/none"
+expect_error bad-intrinsics "--intrinsics: expected fx,fy,cx,cy[,depth_scale], got 2 values" -- info "$data/slambook2" --intrinsics 1,2
+
+"$lintel" config --dump >"$tmp/c.yaml" || fail "config --dump"
+"$lintel" config --check "$tmp/c.yaml" >"$tmp/c2.yaml" || fail "config --check"
+cmp -s "$tmp/c.yaml" "$tmp/c2.yaml" || fail "config --dump does not read back unchanged"
+printf 'dataset:\n  fps: 3\n' >"$tmp/bad.yaml"
+expect_error bad-config-key "$tmp/bad.yaml:2: unknown key 'dataset.fps'" -- info "$data/slambook2" --config "$tmp/bad.yaml"
+
+expect_output demo "read back 20 frames" -- demo --out "$tmp/demo" -q
+[ -f "$tmp/demo/groundtruth.txt" ] || fail "demo wrote no groundtruth.txt"
+[ -z "$(find "$tmp/demo" -name '*.tmp.*')" ] || fail "demo left temporary files"
+
+if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
+[ "$failures" -eq 0 ]

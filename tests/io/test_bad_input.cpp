@@ -1,0 +1,225 @@
+// Every kind of bad input gets one clear error naming the file (and line) or key.
+#include <gtest/gtest.h>
+
+#include "lintel/core/error.hpp"
+#include "lintel/io/camera_yaml.hpp"
+#include "lintel/io/class_map.hpp"
+#include "lintel/io/config.hpp"
+#include "lintel/io/frame_source.hpp"
+#include "lintel/io/frame_stream.hpp"
+#include "lintel/io/trajectory.hpp"
+#include "tiny_sequences.hpp"
+
+namespace lintel::io {
+namespace {
+using test::expectErrorMentions;
+using test::TempDir;
+using test::writeText;
+
+auto opener(const std::filesystem::path& dir) {
+  return [dir] { openDataset(dir, DatasetOptions{}); };
+}
+
+TEST(BadInput, MissingDatasetFolder) {
+  TempDir dir;
+  expectErrorMentions<IoError>(opener(dir / "nope"), {(dir / "nope").string(), "not found"});
+}
+
+TEST(BadInput, FolderWithNoDataset) {
+  TempDir dir;
+  writeText(dir / "readme.txt", "nothing here\n");
+  expectErrorMentions<DataError>(opener(dir.path()), {dir.path().string(), "no dataset found"});
+}
+
+TEST(BadInput, MissingDepthList) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  std::filesystem::remove(dir / "depth.txt");
+  expectErrorMentions<IoError>(opener(dir.path()), {(dir / "depth.txt").string(), "not found"});
+}
+
+TEST(BadInput, ListedImageMissing) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  std::filesystem::remove(dir / "rgb" / "1.100000.png");
+  // Line 3 of rgb.txt (after the comment) lists the missing file.
+  expectErrorMentions<IoError>(opener(dir.path()),
+                               {(dir / "rgb.txt").string() + ":3", "1.100000.png", "not found"});
+}
+
+TEST(BadInput, CorruptPng) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  writeText(dir / "depth" / "1.105000.png", "\x89PNG\r\n\x1a\n this is not really a png");
+  const auto seq = openDataset(dir.path(), DatasetOptions{});
+  expectErrorMentions<ParseError>([&] { seq->read(1); }, {"1.105000.png", "not a readable image"});
+}
+
+TEST(BadInput, ColourAndDepthOfDifferentSizes) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  writePng(dir / "rgb" / "1.100000.png", cv::Mat(12, 16, CV_8UC3, cv::Scalar(1, 2, 3)));
+  const auto seq = openDataset(dir.path(), DatasetOptions{});
+  expectErrorMentions<DataError>([&] { seq->read(1); }, {"rgb/1.100000.png", "16x12", "8x6"});
+}
+
+TEST(BadInput, DepthThatIsNotSixteenBit) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 1);
+  writePng(dir / "depth" / "1.005000.png", cv::Mat(6, 8, CV_8UC1, cv::Scalar(9)));
+  expectErrorMentions<ParseError>(opener(dir.path()), {"1.005000.png", "16-bit"});
+}
+
+TEST(BadInput, MalformedLineInRgbList) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  writeText(dir / "rgb.txt", "# rgb\n1.000000 rgb/1.000000.png\n1.100000\n");
+  expectErrorMentions<ParseError>(opener(dir.path()), {(dir / "rgb.txt").string() + ":3", "timestamp filename"});
+}
+
+TEST(BadInput, MalformedTimestampInDepthList) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  writeText(dir / "depth.txt", "1.005000 depth/1.005000.png\n1.1o5 depth/1.105000.png\n");
+  expectErrorMentions<ParseError>(opener(dir.path()), {(dir / "depth.txt").string() + ":2", "'1.1o5'"});
+}
+
+TEST(BadInput, MalformedGroundTruthLine) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  writeText(dir / "groundtruth.txt", "# gt\n1.0 0 0 0 0 0 0 1\n1.1 0 0 0 0 0 1\n");
+  expectErrorMentions<ParseError>(opener(dir.path()), {(dir / "groundtruth.txt").string() + ":3", "8 fields"});
+}
+
+TEST(BadInput, NonFiniteNumberInGroundTruth) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  writeText(dir / "groundtruth.txt", "1.0 0 0 0 0 0 0 1\n1.1 nan 0 0 0 0 0 1\n");
+  expectErrorMentions<ParseError>(opener(dir.path()), {(dir / "groundtruth.txt").string() + ":2", "finite"});
+}
+
+TEST(BadInput, NonUnitQuaternion) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  writeText(dir / "groundtruth.txt", "1.0 0 0 0 0 0 0 1\n1.1 0 0 0 0.5 0 0 0.5\n");
+  expectErrorMentions<ParseError>(opener(dir.path()),
+                                  {(dir / "groundtruth.txt").string() + ":2", "quaternion is not unit"});
+}
+
+TEST(BadInput, MalformedPoseMatrix) {
+  TempDir dir;
+  test::writeTinyFrameFolder(dir.path(), 2);
+  writeText(dir / "frame-000101.pose.txt", "1 0 0 0\n0 1 0 0\n0 0 1\n0 0 0 1\n");
+  expectErrorMentions<ParseError>(opener(dir.path()), {"frame-000101.pose.txt:3", "4 fields"});
+}
+
+TEST(BadInput, NonFinitePoseMatrix) {
+  TempDir dir;
+  test::writeTinyFrameFolder(dir.path(), 2);
+  writeText(dir / "frame-000100.pose.txt", "1 0 0 -inf\n0 1 0 0\n0 0 1 0\n0 0 0 1\n");
+  expectErrorMentions<ParseError>(opener(dir.path()), {"frame-000100.pose.txt:1", "finite"});
+}
+
+TEST(BadInput, NonRigidPoseMatrix) {
+  TempDir dir;
+  test::writeTinyFrameFolder(dir.path(), 1);
+  writeText(dir / "frame-000100.pose.txt", "2 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n");
+  expectErrorMentions<ParseError>(opener(dir.path()), {"frame-000100.pose.txt", "not a rigid transform"});
+}
+
+TEST(BadInput, EmptySequence) {
+  TempDir dir;
+  writeText(dir / "rgb.txt", "# nothing\n");
+  writeText(dir / "depth.txt", "# nothing\n");
+  expectErrorMentions<DataError>(opener(dir.path()), {dir.path().string(), "no frames"});
+}
+
+TEST(BadInput, UnknownConfigKeyIsNamed) {
+  TempDir dir;
+  writeText(dir / "c.yaml", "dataset:\n  max_time_difference: 0.03\n  tum_depht_scale: 5000\n");
+  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c.yaml"); },
+                                   {(dir / "c.yaml").string() + ":3", "dataset.tum_depht_scale"});
+}
+
+TEST(BadInput, UnknownConfigSectionIsNamed) {
+  TempDir dir;
+  writeText(dir / "c.yaml", "mapping_typo:\n  x: 1\n");
+  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c.yaml"); }, {"c.yaml:1", "mapping_typo"});
+}
+
+TEST(BadInput, WrongConfigTypeIsNamed) {
+  TempDir dir;
+  writeText(dir / "c.yaml", "dataset:\n  info_sample_frames: many\n");
+  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c.yaml"); },
+                                   {"c.yaml:2", "dataset.info_sample_frames", "an integer", "many"});
+}
+
+TEST(BadInput, OutOfRangeConfigValueIsNamed) {
+  TempDir dir;
+  writeText(dir / "c.yaml", "dataset:\n  tum_depth_scale: -1\n");
+  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c.yaml"); },
+                                   {"c.yaml", "dataset.tum_depth_scale", "positive"});
+}
+
+TEST(BadInput, MalformedYaml) {
+  TempDir dir;
+  writeText(dir / "c.yaml", "dataset:\n  a: [1, 2\n");
+  expectErrorMentions<ParseError>([&] { loadConfig(dir / "c.yaml"); }, {"c.yaml:", "malformed YAML"});
+}
+
+TEST(BadInput, ClassMapWithUnknownClass) {
+  TempDir dir;
+  writeText(dir / "map.yaml", "0: other\n1: wal\n");
+  expectErrorMentions<ConfigError>([&] { readClassMap(dir / "map.yaml"); },
+                                   {"map.yaml:2", "unknown class 'wal'"});
+  writeText(dir / "map2.yaml", "x: wall\n");
+  expectErrorMentions<ConfigError>([&] { readClassMap(dir / "map2.yaml"); }, {"map2.yaml:1", "'x'"});
+}
+
+TEST(BadInput, LabelImagesMissing) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  writeText(dir / "labels" / "class_map.yaml", "1: wall\n");
+  writePng(dir / "labels" / "1.000000.png", cv::Mat(6, 8, CV_8UC1, cv::Scalar(1)));
+  DatasetOverrides overrides;
+  overrides.labels_dir = dir / "labels";
+  expectErrorMentions<IoError>([&] { openDataset(dir.path(), DatasetOptions{}, overrides); },
+                               {"labels", "no label image for frame 1.100000"});
+  overrides.labels_dir = dir / "no-such-labels";
+  expectErrorMentions<IoError>([&] { openDataset(dir.path(), DatasetOptions{}, overrides); },
+                               {"no-such-labels", "not found"});
+}
+
+TEST(BadInput, LabelsWithoutClassMap) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 1);
+  writePng(dir / "labels" / "1.000000.png", cv::Mat(6, 8, CV_8UC1, cv::Scalar(1)));
+  DatasetOverrides overrides;
+  overrides.labels_dir = dir / "labels";
+  expectErrorMentions<IoError>([&] { openDataset(dir.path(), DatasetOptions{}, overrides); },
+                               {"labels", "class map"});
+}
+
+TEST(BadInput, CameraYamlUnknownKeyAndBadOption) {
+  TempDir dir;
+  writeText(dir / "camera.yaml", "fx: 500\nfy: 500\ncx: 320\ncy: 240\nfocal: 3\n");
+  expectErrorMentions<ConfigError>([&] { readCameraYaml(dir / "camera.yaml"); }, {"camera.yaml:5", "'focal'"});
+  expectErrorMentions<ConfigError>([] { parseIntrinsicsOption("500,500,320"); }, {"--intrinsics", "3 values"});
+  expectErrorMentions<ConfigError>([] { parseIntrinsicsOption("500,x,320,240"); }, {"--intrinsics", "'x'"});
+}
+
+TEST(BadInput, FrameWithNoValidDepthIsSkippedAndCounted) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 3);
+  writePng(dir / "depth" / "1.105000.png", cv::Mat(6, 8, CV_16UC1, cv::Scalar(0)));
+  const auto seq = openDataset(dir.path(), DatasetOptions{});
+  std::vector<std::size_t> used;
+  const SkippedFrames skipped =
+      forEachFrame(*seq, {0, 1, 2}, [&](const Frame& f) { used.push_back(f.index); });
+  EXPECT_EQ(used, (std::vector<std::size_t>{0, 2}));
+  ASSERT_EQ(skipped.count(), 1u);
+  EXPECT_EQ(skipped.no_valid_depth[0], "1.100000");
+}
+
+}  // namespace
+}  // namespace lintel::io

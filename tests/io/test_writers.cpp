@@ -1,0 +1,86 @@
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "lintel/core/error.hpp"
+#include "lintel/io/atomic_write.hpp"
+#include "lintel/io/json_io.hpp"
+#include "lintel/io/ply.hpp"
+#include "lintel/io/trajectory.hpp"
+#include "../test_util.hpp"
+
+namespace lintel::io {
+namespace {
+namespace fs = std::filesystem;
+
+std::size_t filesIn(const fs::path& dir) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  return n;
+}
+
+TEST(AtomicWrite, FailureKeepsTheOldFileAndLeavesNoTemporary) {
+  test::TempDir dir;
+  writeTextAtomically(dir / "out.txt", "old");
+  EXPECT_THROW(writeFileAtomically(dir / "out.txt",
+                                   [](std::ostream& out) {
+                                     out << "half of the new";
+                                     throw DataError("writer failed midway");
+                                   }),
+               DataError);
+  std::ifstream in(dir / "out.txt");
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(content, "old");
+  EXPECT_EQ(filesIn(dir.path()), 1u);
+}
+
+TEST(AtomicWrite, UnwritableDestinationNamesTheFile) {
+  test::TempDir dir;
+  test::writeText(dir / "blocker", "a file where a folder should be");
+  test::expectErrorMentions<IoError>([&] { writeTextAtomically(dir / "blocker" / "x.txt", "x"); },
+                                     {"blocker"});
+}
+
+TEST(Ply, RoundTripsPointsColoursAndLabels) {
+  test::TempDir dir;
+  PointCloud cloud;
+  cloud.points = {{0.f, 1.f, 2.f}, {-1.5f, 2.25f, 1e-3f}};
+  cloud.colors = {{{255, 0, 10}}, {{1, 2, 3}}};
+  cloud.labels = {4, 65535};
+  writePly(dir / "c.ply", cloud);
+  const PointCloud back = readPly(dir / "c.ply");
+  ASSERT_EQ(back.points.size(), 2u);
+  EXPECT_EQ(back.points[1], cloud.points[1]);
+  EXPECT_EQ(back.colors[0], cloud.colors[0]);
+  EXPECT_EQ(back.labels[1], 65535);
+  // Header size + 2 records of 12 + 3 + 2 bytes.
+  std::ifstream in(dir / "c.ply", std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(all.size() - (all.find("end_header\n") + 11), 2u * 17u);
+}
+
+TEST(Trajectory, TumRoundTrip) {
+  test::TempDir dir;
+  const Pose T = poseFromTranslationQuaternion(
+      {1.0, -2.0, 0.5}, Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized())));
+  writeTumTrajectory(dir / "t.txt", {{12.5, T}, {12.6, Pose::Identity()}});
+  const auto back = readTumTrajectory(dir / "t.txt");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_NEAR(back[0].timestamp, 12.5, 1e-9);
+  EXPECT_TRUE(back[0].T_world_cam.isApprox(T, 1e-6));
+  EXPECT_EQ(nearestPoseIndex(back, 12.58, 0.02), 1);
+  EXPECT_EQ(nearestPoseIndex(back, 12.53, 0.02), -1);
+}
+
+TEST(Json, RoundTripAndMalformedNamesLine) {
+  test::TempDir dir;
+  writeJson(dir / "a.json", nlohmann::json{{"format", "x"}, {"version", 1}});
+  EXPECT_EQ(readJson(dir / "a.json")["version"], 1);
+  test::writeText(dir / "b.json", "{\n  \"a\": 1,\n  \"b\": ]\n}\n");
+  test::expectErrorMentions<ParseError>([&] { readJson(dir / "b.json"); }, {"b.json:3", "malformed JSON"});
+}
+
+}  // namespace
+}  // namespace lintel::io
