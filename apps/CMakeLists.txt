@@ -5,6 +5,7 @@ add_executable(lintel_cli
   lintel/cmd_config.cpp
   lintel/cmd_demo.cpp
   lintel/cmd_info.cpp
+  lintel/cmd_simulate.cpp
 )
 set_target_properties(lintel_cli PROPERTIES OUTPUT_NAME lintel RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(lintel_cli PRIVATE lintel CLI11::CLI11 spdlog::spdlog)

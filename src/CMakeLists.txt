@@ -11,6 +11,9 @@ add_library(lintel
   lintel/io/config.cpp
   lintel/io/dataset.cpp
   lintel/io/dataset_info.cpp
+  lintel/io/floorplan_json.cpp
+  lintel/io/ground_truth_json.cpp
+  lintel/io/json_fields.cpp
   lintel/io/frame_stream.cpp
   lintel/io/image_io.cpp
   lintel/io/json_io.cpp
@@ -19,6 +22,12 @@ add_library(lintel
   lintel/io/trajectory.cpp
   lintel/io/yaml_util.cpp
   lintel/sim/box_room.cpp
+  lintel/sim/floorplan.cpp
+  lintel/sim/presets.cpp
+  lintel/sim/renderer.cpp
+  lintel/sim/scene.cpp
+  lintel/sim/simulate.cpp
+  lintel/sim/walk.cpp
 )
 add_library(lintel::lintel ALIAS lintel)
 target_include_directories(lintel PUBLIC
@@ -26,5 +35,5 @@ target_include_directories(lintel PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lintel
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json
-  PRIVATE spdlog::spdlog yaml-cpp TBB::tbb)
+  PRIVATE spdlog::spdlog yaml-cpp TBB::tbb embree)
 lintel_warnings(lintel)

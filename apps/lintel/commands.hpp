@@ -7,5 +7,6 @@ namespace lintel::cli {
 void addInfoCommand(CLI::App& app);
 void addConfigCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addSimulateCommand(CLI::App& app);
 
 }  // namespace lintel::cli

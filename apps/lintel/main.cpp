@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   lintel::cli::addInfoCommand(app);
   lintel::cli::addConfigCommand(app);
   lintel::cli::addDemoCommand(app);
+  lintel::cli::addSimulateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

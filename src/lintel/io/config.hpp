@@ -6,16 +6,25 @@
 #include <string>
 
 #include "lintel/io/dataset_options.hpp"
+#include "lintel/sim/sim_options.hpp"
 
 namespace lintel::io {
 
 struct Config {
   DatasetOptions dataset;
+  sim::CameraOptions camera;
+  sim::WalkOptions walk;
+  sim::SensorOptions sensor;
+  sim::SegmentationOptions segmentation;
 
   /// Calls v(section_key, section_title, options) for every section.
   template <typename Visitor>
   void visitSections(Visitor&& v) {
     v("dataset", "Reading datasets", dataset);
+    v("camera", "Simulated camera", camera);
+    v("walk", "Simulated camera walks", walk);
+    v("sensor", "Simulated depth and colour noise (Kinect v1-like)", sensor);
+    v("segmentation", "Simulated segmentation imperfection (off by default)", segmentation);
   }
 };
 

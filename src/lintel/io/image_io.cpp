@@ -89,7 +89,10 @@ cv::Mat depthToRaw16(const cv::Mat& depth_m, double depth_scale) {
 
 void writePng(const fs::path& file, const cv::Mat& image, int compression) {
   std::vector<unsigned char> bytes;
-  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, compression};
+  // zlib's RLE strategy: on these images it is both the fastest and the smallest at level 1
+  // (bench/sim: 28 ms and 0.71 MB for a frame's four PNGs, against 38 ms and 0.78 MB).
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY,
+                                   cv::IMWRITE_PNG_STRATEGY_RLE};
   if (!cv::imencode(".png", image, bytes, params)) {
     throw IoError(where(file) + ": PNG encoding failed");
   }

@@ -1,0 +1,70 @@
+// lintel simulate: a procedural (or given) building, a walk through it, rendered RGB-D with
+// labels and the exact ground truth, in the TUM layout that `lintel info` and `lintel map` read.
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "lintel/io/floorplan_json.hpp"
+#include "lintel/sim/presets.hpp"
+#include "lintel/sim/simulate.hpp"
+#include "progress.hpp"
+
+namespace lintel::cli {
+
+namespace {
+struct SimulateArgs {
+  CommonArgs common;
+  std::string preset = "office";
+  std::string floorplan;
+  std::uint64_t seed = 1;
+  std::string out;
+  double duration = -1;
+  bool no_noise = false;
+  bool imperfect_labels = false;
+};
+}  // namespace
+
+sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& config, std::uint64_t seed,
+                                const std::string& out, bool quiet) {
+  sim::SimulateOptions options;
+  options.camera = config.camera;
+  options.walk = config.walk;
+  options.sensor = config.sensor;
+  options.segmentation = config.segmentation;
+  options.seed = seed;
+  ProgressReporter progress("simulate", quiet);
+  return sim::simulateSequence(plan, options, out, std::ref(progress));
+}
+
+void addSimulateCommand(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Render a walk through a building, with exact ground truth");
+  cmd->add_option("--preset", args->preset, "office, apartment or single-room")->capture_default_str();
+  cmd->add_option("--floorplan", args->floorplan, "A floor-plan JSON (docs/floorplan.md) instead of a preset");
+  cmd->add_option("--seed", args->seed, "Seed of the building, the walk and the noise")->capture_default_str();
+  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_option("--duration", args->duration, "Seconds of walk (0 = the whole tour; default walk.duration)");
+  cmd->add_flag("--no-noise", args->no_noise, "Exact depth and colour (sensor.enabled = false)");
+  cmd->add_flag("--imperfect-labels", args->imperfect_labels, "Segmentation imperfection on (segmentation.enabled)");
+  args->common.add(*cmd);
+  cmd->callback([args] {
+    io::Config config = args->common.loadConfig();
+    if (args->no_noise) config.sensor.enabled = false;
+    if (args->imperfect_labels) config.segmentation.enabled = true;
+    if (args->duration >= 0) config.walk.duration = args->duration;
+    const sim::FloorPlan plan = args->floorplan.empty() ? sim::makePreset(args->preset, args->seed)
+                                                        : io::readFloorPlan(args->floorplan);
+    const auto r = runSimulate(plan, config, args->seed, args->out, args->common.quiet);
+    const auto& gt = r.ground_truth;
+    int crossed = 0;
+    for (const auto& p : gt.passages) crossed += p.crossed ? 1 : 0;
+    std::printf("simulate: %s: %zu frames (%.1f s of walk) in %.1f s (%.1f frames/s) -> %s\n", plan.name.c_str(),
+                r.frames, r.walk_seconds, r.wall_seconds, r.frames / std::max(r.wall_seconds, 1e-9),
+                args->out.c_str());
+    std::printf("simulate: %zu walls, %zu doors, %zu passages (%d crossed), %zu windows, %zu objects, %zu rooms\n",
+                gt.walls.size(), gt.doors.size(), gt.passages.size(), crossed, gt.windows.size(),
+                gt.objects.size(), gt.rooms.size());
+  });
+}
+
+}  // namespace lintel::cli

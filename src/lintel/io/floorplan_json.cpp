@@ -1,0 +1,256 @@
+#include "lintel/io/floorplan_json.hpp"
+
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "lintel/io/json_fields.hpp"
+#include "lintel/io/json_io.hpp"
+
+namespace lintel::io {
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace lintel::sim;
+
+namespace {
+
+constexpr const char* kFormat = "lintel-floorplan";
+constexpr int kVersion = 1;
+
+std::string item(const char* array, std::size_t i) {
+  return std::string(array) + "[" + std::to_string(i) + "]";
+}
+
+// Resolves "id" references to indices, naming the JSON path of a dangling one.
+struct IdIndex {
+  std::map<std::string, std::size_t> index;
+  void add(const JsonFields& f, const std::string& id, std::size_t i) {
+    if (!index.emplace(id, i).second) f.fail("id", "duplicate id '" + id + "'");
+  }
+  std::size_t find(const JsonFields& f, const std::string& key, const std::string& id) const {
+    auto it = index.find(id);
+    if (it == index.end()) f.fail(key, "no element with id '" + id + "'");
+    return it->second;
+  }
+};
+
+int sideFrom(const JsonFields& f, const std::string& key, const std::string& fallback) {
+  const std::string s = f.text(key, fallback);
+  if (s == "left") return +1;
+  if (s == "right") return -1;
+  f.fail(key, "must be \"left\" or \"right\" (of the wall's start -> end direction)");
+}
+
+OpeningKind kindFrom(const JsonFields& f) {
+  const std::string k = f.text("kind");
+  for (auto kind : {OpeningKind::kDoor, OpeningKind::kDoorway, OpeningKind::kArchway, OpeningKind::kWindow}) {
+    if (openingKindName(kind) == k) return kind;
+  }
+  f.fail("kind", "unknown opening kind '" + k + "' (door, doorway, archway, window)");
+}
+
+DoorLeaf leafFrom(const json& j, const std::string& path, const fs::path& file) {
+  JsonFields f(j, path, file);
+  DoorLeaf leaf;
+  const std::string state = f.text("state");
+  if (state != "open" && state != "closed") f.fail("state", "must be \"open\" or \"closed\"");
+  leaf.state = state == "open" ? DoorState::kOpen : DoorState::kClosed;
+  leaf.angle_deg = f.number("angle_deg", leaf.state == DoorState::kOpen ? 90.0 : 0.0);
+  const std::string hinge = f.text("hinge", "start");
+  if (hinge != "start" && hinge != "end") f.fail("hinge", "must be \"start\" or \"end\"");
+  leaf.hinge_at_end = hinge == "end";
+  leaf.swing_side = sideFrom(f, "swing", "left");
+  f.rejectUnknownKeys();
+  return leaf;
+}
+
+std::vector<Eigen::Vector2d> ringFrom(const JsonFields& f) {
+  const json& pts = f.array("polygon", true);
+  std::vector<Eigen::Vector2d> ring;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const json& p = pts[k];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+      f.fail("polygon[" + std::to_string(k) + "]", "must be [x, y]");
+    }
+    ring.emplace_back(p[0].get<double>(), p[1].get<double>());
+  }
+  if (ring.size() < 4 || !ring.front().isApprox(ring.back(), 1e-9)) {
+    f.fail("polygon", "not closed: the last point must repeat the first (at least 3 corners)");
+  }
+  ring.pop_back();
+  return ring;
+}
+
+}  // namespace
+
+FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
+  JsonFields top(j, "", file);
+  if (top.text("format") != kFormat) top.fail("format", std::string("must be \"") + kFormat + "\"");
+  if (top.integer("version", 0) != kVersion) top.fail("version", "must be 1");
+  FloorPlan plan;
+  plan.name = top.text("name", "");
+
+  IdIndex storeys, walls;
+  const json& js = top.array("storeys");
+  if (!js.empty()) plan.storeys.clear();
+  for (std::size_t i = 0; i < js.size(); ++i) {
+    JsonFields f(js[i], item("storeys", i), file);
+    Storey s;
+    s.id = f.text("id");
+    s.elevation = f.number("elevation", 0.0);
+    s.ceiling_height = f.number("ceiling_height", 2.7);
+    storeys.add(f, s.id, plan.storeys.size());
+    plan.storeys.push_back(s);
+    f.rejectUnknownKeys();
+  }
+  if (storeys.index.empty()) storeys.index[plan.storeys[0].id] = 0;
+  auto storeyOf = [&](const JsonFields& f) {
+    return f.has("storey") ? storeys.find(f, "storey", f.text("storey")) : std::size_t{0};
+  };
+
+  const json& jw = top.array("walls", true);
+  for (std::size_t i = 0; i < jw.size(); ++i) {
+    JsonFields f(jw[i], item("walls", i), file);
+    Wall w;
+    w.id = f.text("id");
+    w.start = {f.number("x0"), f.number("y0")};
+    w.end = {f.number("x1"), f.number("y1")};
+    w.thickness = f.number("thickness", 0.12);
+    w.storey = storeyOf(f);
+    w.height = f.number("height", plan.storeys[w.storey].ceiling_height);
+    walls.add(f, w.id, plan.walls.size());
+    plan.walls.push_back(w);
+    f.rejectUnknownKeys();
+  }
+
+  const json& jo = top.array("openings");
+  for (std::size_t i = 0; i < jo.size(); ++i) {
+    JsonFields f(jo[i], item("openings", i), file);
+    Opening o;
+    o.id = f.text("id");
+    o.wall = walls.find(f, "wall", f.text("wall"));
+    o.kind = kindFrom(f);
+    o.offset = f.number("offset");
+    o.width = f.number("width");
+    o.height = f.number("height");
+    if (o.kind == OpeningKind::kWindow) o.sill = f.number("sill");
+    if (o.kind == OpeningKind::kArchway) o.spring_height = f.number("spring_height", 0.0);
+    if (o.kind == OpeningKind::kDoor) o.leaf = leafFrom(f.object("leaf"), f.pathOf("leaf"), file);
+    plan.openings.push_back(o);
+    f.rejectUnknownKeys();
+  }
+
+  const json& jr = top.array("rooms");
+  for (std::size_t i = 0; i < jr.size(); ++i) {
+    JsonFields f(jr[i], item("rooms", i), file);
+    Room r;
+    r.id = f.text("id");
+    r.name = f.text("name", r.id);
+    r.storey = storeyOf(f);
+    r.polygon = ringFrom(f);
+    plan.rooms.push_back(r);
+    f.rejectUnknownKeys();
+  }
+
+  const json& jb = top.array("objects");
+  for (std::size_t i = 0; i < jb.size(); ++i) {
+    JsonFields f(jb[i], item("objects", i), file);
+    Object b;
+    b.id = f.text("id");
+    const std::string cls = f.text("class");
+    bool known = false;
+    for (auto c : {ObjectClass::kCabinet, ObjectClass::kShelf, ObjectClass::kTable}) {
+      if (objectClassName(c) == cls) b.cls = c, known = true;
+    }
+    if (!known) f.fail("class", "unknown object class '" + cls + "' (cabinet, shelf, table)");
+    const auto c = f.numbers("center", 2);
+    b.center = {c[0], c[1]};
+    const auto s = f.numbers("size", 3);
+    b.size = {s[0], s[1], s[2]};
+    b.yaw_deg = f.number("yaw_deg", 0.0);
+    b.storey = storeyOf(f);
+    plan.objects.push_back(b);
+    f.rejectUnknownKeys();
+  }
+
+  const json& jd = top.array("decals");
+  for (std::size_t i = 0; i < jd.size(); ++i) {
+    JsonFields f(jd[i], item("decals", i), file);
+    Decal d;
+    d.id = f.text("id");
+    d.kind = f.text("kind", "poster");
+    d.wall = walls.find(f, "wall", f.text("wall"));
+    d.side = sideFrom(f, "side", "left");
+    d.offset = f.number("offset");
+    d.bottom = f.number("bottom");
+    d.width = f.number("width");
+    d.height = f.number("height");
+    plan.decals.push_back(d);
+    f.rejectUnknownKeys();
+  }
+  top.rejectUnknownKeys();
+  try {
+    validateFloorPlan(plan);
+  } catch (const DataError& e) {
+    throw DataError(where(file) + ": " + e.what());
+  }
+  return plan;
+}
+
+FloorPlan readFloorPlan(const fs::path& file) { return floorPlanFromJson(readJson(file), file); }
+
+json floorPlanToJson(const FloorPlan& plan) {
+  auto side = [](int s) { return s > 0 ? "left" : "right"; };
+  json j = {{"format", kFormat}, {"version", kVersion}, {"name", plan.name}};
+  j["storeys"] = json::array();
+  for (const auto& s : plan.storeys) {
+    j["storeys"].push_back({{"id", s.id}, {"elevation", s.elevation}, {"ceiling_height", s.ceiling_height}});
+  }
+  j["walls"] = json::array();
+  for (const auto& w : plan.walls) {
+    j["walls"].push_back({{"id", w.id}, {"storey", plan.storeys[w.storey].id}, {"x0", w.start.x()},
+                          {"y0", w.start.y()}, {"x1", w.end.x()}, {"y1", w.end.y()},
+                          {"thickness", w.thickness}, {"height", w.height}});
+  }
+  j["openings"] = json::array();
+  for (const auto& o : plan.openings) {
+    json jo = {{"id", o.id}, {"wall", plan.walls[o.wall].id}, {"kind", openingKindName(o.kind)},
+               {"offset", o.offset}, {"width", o.width}, {"height", o.height}};
+    if (o.kind == OpeningKind::kWindow) jo["sill"] = o.sill;
+    if (o.kind == OpeningKind::kArchway) jo["spring_height"] = o.springHeight();
+    if (o.kind == OpeningKind::kDoor) {
+      jo["leaf"] = {{"state", o.leaf.state == DoorState::kOpen ? "open" : "closed"},
+                    {"angle_deg", o.leaf.angle_deg},
+                    {"hinge", o.leaf.hinge_at_end ? "end" : "start"},
+                    {"swing", side(o.leaf.swing_side)}};
+    }
+    j["openings"].push_back(jo);
+  }
+  j["rooms"] = json::array();
+  for (const auto& r : plan.rooms) {
+    json ring = json::array();
+    for (const auto& p : r.polygon) ring.push_back({p.x(), p.y()});
+    ring.push_back({r.polygon.front().x(), r.polygon.front().y()});
+    j["rooms"].push_back({{"id", r.id}, {"name", r.name}, {"storey", plan.storeys[r.storey].id}, {"polygon", ring}});
+  }
+  j["objects"] = json::array();
+  for (const auto& b : plan.objects) {
+    j["objects"].push_back({{"id", b.id}, {"class", objectClassName(b.cls)},
+                            {"center", {b.center.x(), b.center.y()}},
+                            {"size", {b.size.x(), b.size.y(), b.size.z()}},
+                            {"yaw_deg", b.yaw_deg}, {"storey", plan.storeys[b.storey].id}});
+  }
+  j["decals"] = json::array();
+  for (const auto& d : plan.decals) {
+    j["decals"].push_back({{"id", d.id}, {"kind", d.kind}, {"wall", plan.walls[d.wall].id},
+                           {"side", side(d.side)}, {"offset", d.offset}, {"bottom", d.bottom},
+                           {"width", d.width}, {"height", d.height}});
+  }
+  return j;
+}
+
+void writeFloorPlan(const fs::path& file, const FloorPlan& plan) {
+  writeJson(file, floorPlanToJson(plan));
+}
+
+}  // namespace lintel::io

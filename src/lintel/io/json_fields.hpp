@@ -1,0 +1,48 @@
+#pragma once
+// Typed access to a JSON object that names the JSON path of every problem ("walls[2].height")
+// and rejects keys the format does not have.
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "lintel/core/error.hpp"
+
+namespace lintel::io {
+
+class JsonFields {
+ public:
+  JsonFields(const nlohmann::json& object, std::string path, std::filesystem::path file);
+
+  bool has(const std::string& key) const { return object_.contains(key); }
+  double number(const std::string& key) const;
+  double number(const std::string& key, double fallback) const;
+  int integer(const std::string& key, int fallback) const;
+  bool boolean(const std::string& key, bool fallback) const;
+  std::string text(const std::string& key) const;
+  std::string text(const std::string& key, const std::string& fallback) const;
+  /// A string or null (required key).
+  std::optional<std::string> optionalText(const std::string& key) const;
+  /// The array under key (empty when absent and not required).
+  const nlohmann::json& array(const std::string& key, bool required = false) const;
+  /// A fixed-size array of numbers.
+  std::vector<double> numbers(const std::string& key, std::size_t count) const;
+  const nlohmann::json& object(const std::string& key) const;
+
+  std::string pathOf(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  /// Throws ConfigError naming the first key that no accessor asked for.
+  void rejectUnknownKeys() const;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+ private:
+  const nlohmann::json& get(const std::string& key) const;
+  const nlohmann::json& object_;
+  std::string path_;
+  std::filesystem::path file_;
+  mutable std::set<std::string> used_;
+};
+
+}  // namespace lintel::io

@@ -1,0 +1,134 @@
+#pragma once
+// A building as the simulator knows it: storeys, walls as 2D segments, openings hosted by walls,
+// rooms, objects and wall decals. The JSON form is documented in docs/floorplan.md and read and
+// written by io/floorplan_json. World frame: x, y on the floor, z up, metres.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace lintel::sim {
+
+struct Storey {
+  std::string id = "s0";
+  double elevation = 0.0;       ///< floor height, metres
+  double ceiling_height = 2.7;  ///< above the floor
+};
+
+struct Wall {
+  std::string id;
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< centreline (x0, y0)
+  Eigen::Vector2d end = Eigen::Vector2d::Zero();    ///< centreline (x1, y1)
+  double thickness = 0.12;
+  double height = 2.7;
+  std::size_t storey = 0;  ///< index into FloorPlan::storeys
+
+  double length() const { return (end - start).norm(); }
+  Eigen::Vector2d direction() const { return (end - start).normalized(); }
+  /// The unit normal pointing to the left of start -> end: the "+" side of the wall.
+  Eigen::Vector2d normal() const {
+    const Eigen::Vector2d t = direction();
+    return {-t.y(), t.x()};
+  }
+  /// The point at distance `u` along the centreline from start.
+  Eigen::Vector2d at(double u) const { return start + u * direction(); }
+};
+
+enum class OpeningKind { kDoor, kDoorway, kArchway, kWindow };
+enum class DoorState { kClosed, kOpen };
+
+/// A door leaf hinged at one side of its opening.
+struct DoorLeaf {
+  DoorState state = DoorState::kClosed;
+  double angle_deg = 0.0;  ///< how far the leaf is swung from the wall (open doors)
+  bool hinge_at_end = false;  ///< hinge at the opening's edge nearer the wall's end (else start)
+  int swing_side = +1;        ///< +1: into the wall's normal side, -1: the other side
+};
+
+struct Opening {
+  std::string id;
+  std::size_t wall = 0;  ///< index into FloorPlan::walls
+  OpeningKind kind = OpeningKind::kDoorway;
+  double offset = 0.0;  ///< centre along the wall from its start, metres
+  double width = 0.9;
+  double height = 2.1;  ///< doors, doorways, archways: from the floor to the top (apex)
+  double sill = 0.0;    ///< windows: bottom above the floor
+  double spring_height = 0.0;  ///< archways: where the arch starts (0: height - width / 2)
+  DoorLeaf leaf;               ///< doors only
+
+  bool traversable() const {
+    return kind == OpeningKind::kDoorway || kind == OpeningKind::kArchway ||
+           (kind == OpeningKind::kDoor && leaf.state == DoorState::kOpen);
+  }
+  double bottom() const { return kind == OpeningKind::kWindow ? sill : 0.0; }
+  double top() const { return bottom() + height; }
+  /// Archway spring height, resolved.
+  double springHeight() const;
+};
+
+struct Room {
+  std::string id;
+  std::string name;
+  std::vector<Eigen::Vector2d> polygon;  ///< open ring (the JSON form repeats the first point)
+  std::size_t storey = 0;
+};
+
+enum class ObjectClass { kCabinet, kShelf, kTable };
+
+struct Object {
+  std::string id;
+  ObjectClass cls = ObjectClass::kCabinet;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  Eigen::Vector3d size{0.8, 0.45, 1.9};  ///< along its yaw axis, across, height
+  double yaw_deg = 0.0;
+  std::size_t storey = 0;
+};
+
+/// A thin patch on a wall face (poster, whiteboard): other colour, NOT an opening.
+struct Decal {
+  std::string id;
+  std::string kind = "poster";
+  std::size_t wall = 0;
+  int side = +1;  ///< which face of the wall (+1: the normal side)
+  double offset = 0.0;  ///< centre along the wall
+  double bottom = 1.0;
+  double width = 0.6;
+  double height = 0.8;
+};
+
+struct FloorPlan {
+  std::string name;
+  std::vector<Storey> storeys{Storey{}};
+  std::vector<Wall> walls;
+  std::vector<Opening> openings;
+  std::vector<Room> rooms;
+  std::vector<Object> objects;
+  std::vector<Decal> decals;
+};
+
+/// Where a door leaf stands: its hinge line (2D) and the direction from the hinge to the free
+/// edge. An open leaf turns about a hinge at the wall face on its swing side; a closed one sits
+/// in the middle of the wall.
+struct LeafPlacement {
+  Eigen::Vector2d hinge = Eigen::Vector2d::Zero();
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
+  double width = 0.0;
+  Eigen::Vector2d center() const;
+};
+LeafPlacement leafPlacement(const Wall& wall, const Opening& door);
+
+/// Checks geometric consistency; throws DataError naming the JSON path of the first problem
+/// (for example "openings[2]: overlaps openings[1] on wall w3").
+void validateFloorPlan(const FloorPlan& plan);
+
+/// Index of the room whose polygon contains p (on the given storey), or nullopt.
+std::optional<std::size_t> roomAt(const FloorPlan& plan, const Eigen::Vector2d& p);
+
+bool pointInPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
+double polygonArea(const std::vector<Eigen::Vector2d>& polygon);
+
+std::string_view openingKindName(OpeningKind kind);
+std::string_view objectClassName(ObjectClass cls);
+
+}  // namespace lintel::sim

@@ -1,0 +1,307 @@
+#include "lintel/sim/presets.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "lintel/core/error.hpp"
+#include "lintel/sim/random.hpp"
+
+namespace lintel::sim {
+
+namespace {
+
+constexpr double kCeiling = 2.7;
+constexpr double kInterior = 0.12;
+constexpr double kExterior = 0.2;
+
+struct Builder {
+  FloorPlan plan;
+  Rng rng;
+  explicit Builder(std::uint64_t seed) : rng(seed) { plan.storeys = {Storey{"s0", 0.0, kCeiling}}; }
+
+  std::size_t wall(Eigen::Vector2d a, Eigen::Vector2d b, double thickness) {
+    plan.walls.push_back({"w" + std::to_string(plan.walls.size()), a, b, thickness, kCeiling, 0});
+    return plan.walls.size() - 1;
+  }
+  void room(const std::string& name, double x0, double y0, double x1, double y1) {
+    plan.rooms.push_back({"r" + std::to_string(plan.rooms.size()), name,
+                          {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 0});
+  }
+  std::string nextOpeningId() const { return "o" + std::to_string(plan.openings.size()); }
+
+  // An opening of `kind` on wall `w` centred at `offset`; `room_side` is the side of the wall
+  // the room it leads into lies on (open doors swing into it).
+  void passage(std::size_t w, double offset, OpeningKind kind, bool open, int room_side) {
+    Opening o;
+    o.id = nextOpeningId();
+    o.wall = w;
+    o.kind = kind;
+    o.offset = offset;
+    switch (kind) {
+      case OpeningKind::kDoor:
+        o.width = rng.uniform(0.8, 1.0);
+        o.height = rng.uniform(2.0, 2.1);
+        o.leaf.state = open ? DoorState::kOpen : DoorState::kClosed;
+        o.leaf.angle_deg = open ? rng.uniform(80.0, 110.0) : 0.0;
+        o.leaf.hinge_at_end = rng.chance(0.5);
+        o.leaf.swing_side = room_side;
+        break;
+      case OpeningKind::kDoorway:
+        o.width = rng.uniform(0.9, 1.2);
+        o.height = rng.uniform(2.05, 2.2);
+        break;
+      case OpeningKind::kArchway:
+        o.width = rng.uniform(1.1, 1.6);
+        o.height = rng.uniform(2.3, 2.5);
+        o.spring_height = rng.uniform(1.85, 2.0);
+        break;
+      case OpeningKind::kWindow:
+        break;
+    }
+    plan.openings.push_back(o);
+  }
+  void window(std::size_t w, double offset, double max_width) {
+    Opening o;
+    o.id = nextOpeningId();
+    o.wall = w;
+    o.kind = OpeningKind::kWindow;
+    o.offset = offset;
+    o.width = std::min(max_width, rng.uniform(1.0, 1.6));
+    o.sill = rng.uniform(0.8, 1.0);
+    o.height = rng.uniform(1.1, 1.4);
+    plan.openings.push_back(o);
+  }
+  // A box standing flush against wall `w` on side `side`, centred at `offset` along it.
+  void againstWall(std::size_t w, int side, double offset, ObjectClass cls, double width, double depth,
+                   double height) {
+    const Wall& wall = plan.walls[w];
+    Object b;
+    b.id = "b" + std::to_string(plan.objects.size());
+    b.cls = cls;
+    b.center = wall.at(offset) + side * (wall.thickness / 2 + depth / 2 + 0.01) * wall.normal();
+    b.size = {width, depth, height};
+    const Eigen::Vector2d t = wall.direction();
+    b.yaw_deg = std::atan2(t.y(), t.x()) * 180.0 / M_PI;
+    plan.objects.push_back(b);
+  }
+  void decal(std::size_t w, int side, double offset, const std::string& kind, double bottom,
+             double width, double height) {
+    plan.decals.push_back({"p" + std::to_string(plan.decals.size()), kind, w, side, offset, bottom, width, height});
+  }
+  // A poster or whiteboard on a free stretch [lo, hi] of a wall face; sometimes door-sized at
+  // floor level, the hardest look-alike of an opening.
+  void distractorDecal(std::size_t w, int side, double lo, double hi) {
+    if (hi - lo < 1.2) return;
+    const double r = rng.uniform();
+    const double room = hi - lo - 0.2;  // the decal keeps 0.1 m from both ends
+    double width = 0, bottom = 0, height = 0;
+    std::string kind = "poster";
+    if (r < 0.3) {
+      width = rng.uniform(0.7, 1.0), bottom = 0.02, height = rng.uniform(1.8, 2.0);
+    } else if (r < 0.6) {
+      kind = "whiteboard", width = rng.uniform(0.9, 1.6), bottom = 0.9, height = 1.0;
+    } else {
+      width = rng.uniform(0.5, 1.0), bottom = rng.uniform(1.0, 1.3), height = rng.uniform(0.6, 0.9);
+    }
+    width = std::min(width, room);
+    const double offset = rng.uniform(lo + 0.1 + width / 2, hi - 0.1 - width / 2);
+    decal(w, side, offset, kind, bottom, width, height);
+  }
+};
+
+// The opening kinds of n rooms: every kind at least once when n >= 4, the rest random.
+std::vector<std::pair<OpeningKind, bool>> mixedKinds(Rng& rng, int n) {
+  std::vector<std::pair<OpeningKind, bool>> kinds = {{OpeningKind::kDoor, false},
+                                                     {OpeningKind::kDoor, true},
+                                                     {OpeningKind::kDoorway, false},
+                                                     {OpeningKind::kArchway, false}};
+  while (static_cast<int>(kinds.size()) < n) kinds.push_back(kinds[static_cast<std::size_t>(rng.integer(0, 3))]);
+  kinds.resize(static_cast<std::size_t>(n));
+  for (std::size_t i = kinds.size(); i > 1; --i) std::swap(kinds[i - 1], kinds[static_cast<std::size_t>(rng.integer(0, static_cast<int>(i) - 1))]);
+  return kinds;
+}
+
+// Splits `length` into n widths within [lo, hi], randomly.
+std::vector<double> splitWidths(Rng& rng, double length, int n) {
+  std::vector<double> w(static_cast<std::size_t>(n));
+  double sum = 0;
+  for (auto& x : w) sum += (x = rng.uniform(0.8, 1.2));
+  for (auto& x : w) x *= length / sum;
+  return w;
+}
+
+FloorPlan office(std::uint64_t seed) {
+  Builder b(seed);
+  b.plan.name = "office (seed " + std::to_string(seed) + ")";
+  Rng& rng = b.rng;
+  const int rooms = rng.integer(4, 8);
+  const int south = (rooms + 1) / 2, north = rooms - south;
+  const double cw = rng.uniform(1.8, 2.2), depth_s = rng.uniform(3.6, 4.5), depth_n = rng.uniform(3.6, 4.5);
+  const double length = south * rng.uniform(3.4, 4.2);
+  const std::size_t corridor_s = b.wall({0, 0}, {length, 0}, kInterior);
+  const std::size_t corridor_n = b.wall({0, cw}, {length, cw}, kInterior);
+  const std::size_t outer_s = b.wall({0, -depth_s}, {length, -depth_s}, kExterior);
+  const std::size_t outer_n = b.wall({0, cw + depth_n}, {length, cw + depth_n}, kExterior);
+  const std::size_t west = b.wall({0, -depth_s}, {0, cw + depth_n}, kExterior);
+  const std::size_t east = b.wall({length, -depth_s}, {length, cw + depth_n}, kExterior);
+  b.room("corridor", 0, 0, length, cw);
+  const auto kinds = mixedKinds(rng, rooms);
+  std::size_t kind_index = 0;
+  struct Span {
+    double x0, x1;
+  };
+  std::vector<Span> corridor_openings_s, corridor_openings_n;
+  for (int side = 0; side < 2; ++side) {
+    const bool is_south = side == 0;
+    const int n = is_south ? south : north;
+    const auto widths = splitWidths(rng, length, n);
+    const double y_in = is_south ? 0 : cw, y_out = is_south ? -depth_s : cw + depth_n;
+    const std::size_t host = is_south ? corridor_s : corridor_n;
+    const std::size_t outer = is_south ? outer_s : outer_n;
+    // The corridor walls run west to east: their normal (+ side) points north.
+    const int room_side = is_south ? -1 : +1;
+    double x = 0;
+    for (int i = 0; i < n; ++i) {
+      const double x0 = x, x1 = x + widths[static_cast<std::size_t>(i)];
+      x = x1;
+      if (i + 1 < n) b.wall({x1, y_in}, {x1, y_out}, kInterior);
+      b.room((is_south ? "south room " : "north room ") + std::to_string(i + 1), x0, std::min(y_in, y_out), x1, std::max(y_in, y_out));
+      const auto [kind, open] = kinds[kind_index++];
+      const double slack = (x1 - x0) / 2 - 1.2;
+      const double centre = (x0 + x1) / 2 + rng.uniform(-slack, slack);
+      b.passage(host, centre, kind, open, room_side);
+      const Opening o = b.plan.openings.back();  // a copy: more openings follow
+      (is_south ? corridor_openings_s : corridor_openings_n).push_back({o.offset - o.width / 2, o.offset + o.width / 2});
+      // A window in the outer wall, and a cabinet flush against the outer wall, sometimes in
+      // front of that window.
+      const double wx = (x0 + x1) / 2 + rng.uniform(-0.3, 0.3);
+      b.window(outer, wx, x1 - x0 - 1.0);
+      const double cab_w = rng.uniform(0.8, 1.2);
+      const double cab_x = rng.chance(0.35) ? wx : (rng.chance(0.5) ? x0 + 0.2 + cab_w / 2 : x1 - 0.2 - cab_w / 2);
+      b.againstWall(outer, -room_side, cab_x, ObjectClass::kCabinet, cab_w, rng.uniform(0.4, 0.55),
+                    rng.uniform(1.8, 2.0));
+      // A poster or whiteboard on the room side of the corridor wall, clear of the opening.
+      const double lo = x0, hi = o.offset - o.width / 2 - 0.2;
+      const double lo2 = o.offset + o.width / 2 + 0.2, hi2 = x1;
+      if (hi - lo > hi2 - lo2) b.distractorDecal(host, room_side, lo + 0.1, hi);
+      else b.distractorDecal(host, room_side, lo2, hi2 - 0.1);
+    }
+  }
+  // Corridor distractors: a cabinet and posters on the corridor walls between openings.
+  auto freeStretches = [&](const std::vector<Span>& spans) {
+    std::vector<Span> free;
+    double x = 0.3;
+    for (const auto& s : spans) {
+      if (s.x0 - 0.3 - x > 1.3) free.push_back({x, s.x0 - 0.3});
+      x = s.x1 + 0.3;
+    }
+    if (length - 0.3 - x > 1.3) free.push_back({x, length - 0.3});
+    return free;
+  };
+  auto free_s = freeStretches(corridor_openings_s), free_n = freeStretches(corridor_openings_n);
+  if (!free_s.empty()) {
+    const Span s = free_s[static_cast<std::size_t>(rng.integer(0, static_cast<int>(free_s.size()) - 1))];
+    const double w = std::min(1.0, s.x1 - s.x0 - 0.2);
+    b.againstWall(corridor_s, +1, (s.x0 + s.x1) / 2, ObjectClass::kCabinet, w, 0.4, rng.uniform(1.8, 2.0));
+  }
+  for (const auto& s : free_n) b.distractorDecal(corridor_n, -1, s.x0, s.x1);
+  b.window(east, depth_s + cw / 2, cw - 0.6);
+  (void)west;
+  return b.plan;
+}
+
+FloorPlan apartment(std::uint64_t seed) {
+  Builder b(seed);
+  b.plan.name = "apartment (seed " + std::to_string(seed) + ")";
+  Rng& rng = b.rng;
+  const int cols = rng.integer(2, 3), rows = 2;
+  std::vector<double> xs = {0}, ys = {0};
+  for (int i = 0; i < cols; ++i) xs.push_back(xs.back() + rng.uniform(3.4, 4.6));
+  for (int j = 0; j < rows; ++j) ys.push_back(ys.back() + rng.uniform(3.4, 4.4));
+  const double X = xs.back(), Y = ys.back();
+  const std::size_t south = b.wall({0, 0}, {X, 0}, kExterior);
+  const std::size_t north = b.wall({0, Y}, {X, Y}, kExterior);
+  b.wall({0, 0}, {0, Y}, kExterior);
+  b.wall({X, 0}, {X, Y}, kExterior);
+  const char* names[] = {"living room", "kitchen", "bedroom", "study", "bathroom", "hall"};
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) b.room(names[j * cols + i], xs[i], ys[j], xs[i + 1], ys[j + 1]);
+  // Interior walls: one per grid line segment, each with a passage between the two rooms it
+  // separates (the room graph is then the grid, a cycle when cols >= 2).
+  std::vector<std::pair<std::size_t, double>> hosts;  // wall, centre of its span
+  for (int i = 1; i < cols; ++i)
+    for (int j = 0; j < rows; ++j) hosts.emplace_back(b.wall({xs[i], ys[j]}, {xs[i], ys[j + 1]}, kInterior), 0.0);
+  for (int j = 1; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) hosts.emplace_back(b.wall({xs[i], ys[j]}, {xs[i + 1], ys[j]}, kInterior), 0.0);
+  auto kinds = mixedKinds(rng, static_cast<int>(hosts.size()));
+  // At most one closed door, so every room stays reachable.
+  bool closed_used = false;
+  for (auto& [kind, open] : kinds) {
+    if (kind == OpeningKind::kDoor && !open) {
+      if (closed_used) open = true;
+      closed_used = true;
+    }
+  }
+  for (std::size_t k = 0; k < hosts.size(); ++k) {
+    const Wall& w = b.plan.walls[hosts[k].first];
+    const double slack = w.length() / 2 - 1.2;
+    b.passage(hosts[k].first, w.length() / 2 + rng.uniform(-slack, slack), kinds[k].first, kinds[k].second,
+              rng.chance(0.5) ? 1 : -1);
+  }
+  for (int i = 0; i < cols; ++i) {
+    b.window(south, (xs[i] + xs[i + 1]) / 2, xs[i + 1] - xs[i] - 1.2);
+    b.window(north, (xs[i] + xs[i + 1]) / 2, xs[i + 1] - xs[i] - 1.2);
+    // A cabinet in a corner of each room, against the exterior wall (south's inside is its +
+    // side, north's its - side).
+    const double cab_w = rng.uniform(0.8, 1.2);
+    const bool on_south = rng.chance(0.5);
+    b.againstWall(on_south ? south : north, on_south ? +1 : -1, xs[i] + 0.3 + cab_w / 2,
+                  ObjectClass::kCabinet, cab_w, 0.45, rng.uniform(1.8, 2.0));
+  }
+  // Posters and whiteboards on the window-less west (inside: -) and east (inside: +) walls.
+  b.distractorDecal(2, -1, 0.3, ys[1] - 0.3);
+  b.distractorDecal(3, +1, ys[1] + 0.3, Y - 0.3);
+  return b.plan;
+}
+
+FloorPlan singleRoom(std::uint64_t seed) {
+  Builder b(seed);
+  b.plan.name = "single room (seed " + std::to_string(seed) + ")";
+  Rng& rng = b.rng;
+  const double X = rng.uniform(4.5, 6.5), Y = rng.uniform(3.8, 5.0);
+  const std::size_t s = b.wall({0, 0}, {X, 0}, kExterior);
+  const std::size_t n = b.wall({0, Y}, {X, Y}, kExterior);
+  const std::size_t w = b.wall({0, 0}, {0, Y}, kExterior);
+  const std::size_t e = b.wall({X, 0}, {X, Y}, kExterior);
+  b.room("room", 0, 0, X, Y);
+  b.window(s, X / 3, 1.4);
+  b.window(s, 2 * X / 3, 1.4);
+  b.window(e, Y / 2, 1.4);
+  const double cab_w = rng.uniform(0.8, 1.1);
+  b.againstWall(n, -1, 0.3 + cab_w / 2, ObjectClass::kCabinet, cab_w, 0.45, rng.uniform(1.8, 2.0));
+  b.againstWall(n, -1, X - 0.3 - 0.5, ObjectClass::kShelf, 1.0, 0.35, 1.9);
+  b.againstWall(s, +1, X / 3, ObjectClass::kCabinet, 1.0, 0.45, 0.9);  // in front of a window
+  b.decal(n, -1, X / 2, "poster", 0.02, 0.9, 1.95);  // door-sized, on the ground
+  b.decal(w, -1, Y / 2, "whiteboard", 0.9, 1.6, 1.0);
+  b.decal(e, +1, Y / 2 + 1.3, "poster", 1.1, 0.6, 0.8);  // beside the east window
+  return b.plan;
+}
+
+}  // namespace
+
+const std::vector<std::string>& presetNames() {
+  static const std::vector<std::string> kNames = {"office", "apartment", "single-room"};
+  return kNames;
+}
+
+FloorPlan makePreset(const std::string& name, std::uint64_t seed) {
+  FloorPlan plan;
+  if (name == "office") plan = office(seed);
+  else if (name == "apartment") plan = apartment(seed);
+  else if (name == "single-room") plan = singleRoom(seed);
+  else throw ConfigError("--preset: unknown preset '" + name + "' (office, apartment, single-room)");
+  validateFloorPlan(plan);
+  return plan;
+}
+
+}  // namespace lintel::sim
