@@ -7,8 +7,12 @@ add_executable(lintel_tests
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
   io/test_writers.cpp
+  sim/test_floorplan.cpp
+  sim/test_renderer.cpp
+  sim/test_simulate.cpp
+  sim/test_walk.cpp
 )
-target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main opencv_imgcodecs)
+target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main opencv_imgcodecs TBB::tbb)
 target_compile_definitions(lintel_tests PRIVATE
   LINTEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LINTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

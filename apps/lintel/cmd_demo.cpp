@@ -1,32 +1,44 @@
-// lintel demo: the whole system on data it makes itself, so a new user sees it work at once.
+// lintel demo: the whole system on data it makes itself, so a new user sees it work at once:
+// simulate the default office, read it back, and run every stage that exists on it.
 #include <cstdio>
 
 #include "commands.hpp"
 #include "lintel/io/config.hpp"
 #include "lintel/io/dataset_info.hpp"
 #include "lintel/io/frame_source.hpp"
-#include "lintel/sim/box_room.hpp"
+#include "lintel/sim/presets.hpp"
+#include "lintel/sim/simulate.hpp"
 #include "progress.hpp"
 
 namespace lintel::cli {
 
+sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& config, std::uint64_t seed,
+                                const std::string& out, bool quiet);
+
 void addDemoCommand(CLI::App& app) {
   struct Args {
     std::string out = "lintel_demo";
+    double duration = 20.0;
     bool quiet = false;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("demo", "Generate a small sequence and run the pipeline on it");
+  CLI::App* cmd = app.add_subcommand("demo", "Simulate the default office and run the pipeline on it");
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  cmd->add_option("--duration", args->duration, "Seconds of walk (0 = the whole tour)")->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] {
-    std::printf("demo: writing a synthetic box-room sequence to %s\n", args->out.c_str());
-    sim::writeBoxRoomSequence(args->out);
-    const io::Config config;
+    io::Config config;
+    config.walk.duration = args->duration;
+    const sim::FloorPlan plan = sim::makePreset("office", 1);
+    std::printf("demo: 1/2 simulating %s into %s\n", plan.name.c_str(), args->out.c_str());
+    const auto r = runSimulate(plan, config, 1, args->out, args->quiet);
+    std::printf("demo:     %zu frames, %zu walls, %zu doors, %zu passages, %zu rooms in the ground truth\n",
+                r.frames, r.ground_truth.walls.size(), r.ground_truth.doors.size(),
+                r.ground_truth.passages.size(), r.ground_truth.rooms.size());
+    std::printf("demo: 2/2 reading it back\n");
     const auto seq = io::openDataset(args->out, config.dataset);
-    ProgressReporter progress("demo", args->quiet);
-    const auto s = io::summarizeDataset(*seq, 0, std::ref(progress));
-    std::printf("demo: read back %zu frames (%s, %d x %d), %.1f %% valid depth, median %.2f m, "
+    const auto s = io::summarizeDataset(*seq, 30);
+    std::printf("demo:     read back %zu frames (%s, %d x %d), %.1f %% valid depth, median %.2f m, "
                 "labels %s, poses %zu\n",
                 s.frames, s.format.c_str(), s.intrinsics.width, s.intrinsics.height,
                 100.0 * s.valid_fraction, s.depth_median, s.labels ? "yes" : "no", s.posed_frames);

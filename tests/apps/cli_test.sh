@@ -43,7 +43,12 @@ cmp -s "$tmp/c.yaml" "$tmp/c2.yaml" || fail "config --dump does not read back un
 printf 'dataset:\n  fps: 3\n' >"$tmp/bad.yaml"
 expect_error bad-config-key "$tmp/bad.yaml:2: unknown key 'dataset.fps'" -- info "$data/slambook2" --config "$tmp/bad.yaml"
 
-expect_output demo "read back 20 frames" -- demo --out "$tmp/demo" -q
+expect_output demo "read back 31 frames" -- demo --out "$tmp/demo" -q --duration 1
+expect_output simulate "31 frames (1.0 s of walk)" -- simulate --preset single-room --seed 4 --out "$tmp/sim" -q --duration 1 --no-noise
+[ -f "$tmp/sim/ground_truth.json" ] || fail "simulate wrote no ground_truth.json"
+expect_error bad-preset "--preset: unknown preset 'castle'" -- simulate --preset castle --out "$tmp/x"
+printf '{"format": "lintel-floorplan", "version": 1, "walls": [], "doors": []}' >"$tmp/plan.json"
+expect_error bad-floorplan "$tmp/plan.json: doors: unknown key" -- simulate --floorplan "$tmp/plan.json" --out "$tmp/y"
 [ -f "$tmp/demo/groundtruth.txt" ] || fail "demo wrote no groundtruth.txt"
 [ -z "$(find "$tmp/demo" -name '*.tmp.*')" ] || fail "demo left temporary files"
 
