@@ -4,7 +4,9 @@ add_executable(lintel_cli
   lintel/progress.cpp
   lintel/cmd_config.cpp
   lintel/cmd_demo.cpp
+  lintel/cmd_eval.cpp
   lintel/cmd_info.cpp
+  lintel/cmd_map.cpp
   lintel/cmd_simulate.cpp
 )
 set_target_properties(lintel_cli PROPERTIES OUTPUT_NAME lintel RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -4,7 +4,9 @@ add_library(lintel
   lintel/core/camera.cpp
   lintel/core/frame.cpp
   lintel/core/plane.cpp
+  lintel/core/scene_graph.cpp
   lintel/core/semantic.cpp
+  lintel/eval/structure_metrics.cpp
   lintel/io/atomic_write.cpp
   lintel/io/camera_yaml.cpp
   lintel/io/class_map.cpp
@@ -18,9 +20,15 @@ add_library(lintel
   lintel/io/image_io.cpp
   lintel/io/json_io.cpp
   lintel/io/ply.cpp
+  lintel/io/scene_graph_json.cpp
   lintel/io/text_file.cpp
   lintel/io/trajectory.cpp
   lintel/io/yaml_util.cpp
+  lintel/mapping/gravity.cpp
+  lintel/mapping/mapper.cpp
+  lintel/mapping/structural_map.cpp
+  lintel/mapping/support_grid.cpp
+  lintel/perception/plane_segments.cpp
   lintel/sim/box_room.cpp
   lintel/sim/floorplan.cpp
   lintel/sim/presets.cpp

@@ -8,5 +8,7 @@ void addInfoCommand(CLI::App& app);
 void addConfigCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
+void addMapCommand(CLI::App& app);
+void addEvalCommand(CLI::App& app);
 
 }  // namespace lintel::cli

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   lintel::cli::addConfigCommand(app);
   lintel::cli::addDemoCommand(app);
   lintel::cli::addSimulateCommand(app);
+  lintel::cli::addMapCommand(app);
+  lintel::cli::addEvalCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,12 +6,16 @@
 #include <string>
 
 #include "lintel/io/dataset_options.hpp"
+#include "lintel/mapping/mapping_options.hpp"
+#include "lintel/perception/perception_options.hpp"
 #include "lintel/sim/sim_options.hpp"
 
 namespace lintel::io {
 
 struct Config {
   DatasetOptions dataset;
+  perception::PerceptionOptions perception;
+  mapping::MappingOptions mapping;
   sim::CameraOptions camera;
   sim::WalkOptions walk;
   sim::SensorOptions sensor;
@@ -21,6 +25,8 @@ struct Config {
   template <typename Visitor>
   void visitSections(Visitor&& v) {
     v("dataset", "Reading datasets", dataset);
+    v("perception", "Per-keyframe points and planes", perception);
+    v("mapping", "Walls, grounds and doors", mapping);
     v("camera", "Simulated camera", camera);
     v("walk", "Simulated camera walks", walk);
     v("sensor", "Simulated depth and colour noise (Kinect v1-like)", sensor);

@@ -1,0 +1,45 @@
+// lintel eval SCENE_GRAPH.json GROUND_TRUTH.json [--out metrics.json]: how well a map matches
+// the truth, as a table and as JSON (docs/evaluation.md).
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "lintel/eval/structure_metrics.hpp"
+#include "lintel/io/ground_truth_json.hpp"
+#include "lintel/io/json_io.hpp"
+#include "lintel/io/scene_graph_json.hpp"
+
+namespace lintel::cli {
+
+void addEvalCommand(CLI::App& app) {
+  struct Args {
+    std::string scene_graph, ground_truth, out;
+    eval::EvalOptions options;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("eval", "Score a scene graph against simulator ground truth");
+  cmd->add_option("SCENE_GRAPH", args->scene_graph, "scene_graph.json from lintel map")->required();
+  cmd->add_option("GROUND_TRUTH", args->ground_truth, "ground_truth.json from lintel simulate")->required();
+  cmd->add_option("--out", args->out, "Write the metrics as JSON");
+  cmd->add_option("--min-observed-frames", args->options.min_observed_frames,
+                  "Ground-truth elements seen in fewer frames do not count in recall")->capture_default_str();
+  cmd->callback([args] {
+    const SceneGraph graph = io::readSceneGraph(args->scene_graph);
+    const sim::GroundTruth truth = io::readGroundTruth(args->ground_truth);
+    const eval::StructureMetrics m = eval::evaluateStructure(graph, truth, args->options);
+    std::printf("%-8s %9s %9s %9s %5s %5s %5s\n", "", "precision", "recall", "f1", "tp", "fp", "fn");
+    auto row = [](const char* name, const eval::DetectionScore& s) {
+      std::printf("%-8s %9.3f %9.3f %9.3f %5d %5d %5d\n", name, s.precision(), s.recall(), s.f1(), s.true_positives,
+                  s.false_positives, s.false_negatives);
+    };
+    row("walls", m.walls);
+    row("doors", m.doors);
+    std::printf("doors: state accuracy %.3f, median errors: centroid %.3f m, width %.3f m, height %.3f m\n",
+                m.doors.state_accuracy, m.doors.centroid_error_median, m.doors.width_error_median,
+                m.doors.height_error_median);
+    if (!args->out.empty()) io::writeJson(args->out, eval::metricsToJson(m));
+  });
+}
+
+}  // namespace lintel::cli

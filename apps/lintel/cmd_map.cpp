@@ -1,0 +1,166 @@
+// lintel map DATASET --out DIR: posed RGB-D frames in, walls, grounds and doors out, as a scene
+// graph with its point support, a Graphviz picture, the trajectory and a report.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "lintel/core/error.hpp"
+#include "lintel/io/frame_stream.hpp"
+#include "lintel/io/json_io.hpp"
+#include "lintel/io/ply.hpp"
+#include "lintel/io/scene_graph_json.hpp"
+#include "lintel/io/trajectory.hpp"
+#include "lintel/mapping/mapper.hpp"
+#include "progress.hpp"
+
+namespace lintel::cli {
+
+namespace {
+
+struct MapArgs {
+  CommonArgs common;
+  DatasetArgs dataset;
+  std::string out;
+  std::string poses;
+};
+
+// The pose of every frame: from --poses (nearest timestamp within the association gap) or from
+// the dataset. A frame without one is an error naming the first uncovered timestamp.
+std::vector<Pose> framePoses(const io::FileSequence& seq, const std::string& poses_file, double max_dt) {
+  std::vector<Pose> poses;
+  const auto& frames = seq.index().frames;
+  if (!poses_file.empty()) {
+    const auto trajectory = io::readTumTrajectory(poses_file);
+    for (const auto& f : frames) {
+      const long k = io::nearestPoseIndex(trajectory, f.timestamp, max_dt);
+      if (k < 0) {
+        char msg[64];
+        std::snprintf(msg, sizeof msg, "%.6f", f.timestamp);
+        throw DataError(poses_file + ": no pose within " + std::to_string(max_dt) + " s of frame " + f.name +
+                        " (timestamp " + msg + "), the first frame the trajectory does not cover");
+      }
+      poses.push_back(trajectory[static_cast<std::size_t>(k)].T_world_cam);
+    }
+    return poses;
+  }
+  for (const auto& f : frames) {
+    if (!f.T_world_cam) {
+      throw DataError(seq.index().root.string() + ": frame " + f.name +
+                      " has no pose; pass --poses FILE (a TUM trajectory from any SLAM system)");
+    }
+    poses.push_back(*f.T_world_cam);
+  }
+  return poses;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+// Support cells of every entity as coloured points, one colour per entity.
+io::PointCloud supportCloud(const mapping::StructuralMap& map) {
+  io::PointCloud cloud;
+  auto colour = [](int id, int layer) {
+    const unsigned h = static_cast<unsigned>(id * 2654435761u + static_cast<unsigned>(layer) * 97u);
+    return std::array<std::uint8_t, 3>{static_cast<std::uint8_t>(60 + h % 180), static_cast<std::uint8_t>(60 + (h >> 8) % 180),
+                                       static_cast<std::uint8_t>(60 + (h >> 16) % 180)};
+  };
+  auto addVertical = [&](const mapping::VerticalEntity& e, SemanticClass cls) {
+    e.grid.forEachCell([&](double u, double v, std::uint32_t) {
+      cloud.points.push_back(e.at(u, v).cast<float>());
+      cloud.colors.push_back(colour(e.id, static_cast<int>(cls)));
+      cloud.labels.push_back(static_cast<std::uint16_t>(cls));
+    });
+  };
+  for (const auto& w : map.walls()) addVertical(w, SemanticClass::kWall);
+  for (const auto* d : map.reportedDoors()) addVertical(*d, SemanticClass::kDoor);
+  for (const auto& g : map.grounds()) {
+    const Eigen::Vector3d up = g.plane.n;
+    const Eigen::Vector3d a = (std::abs(up.z()) < 0.9 ? up.cross(Eigen::Vector3d::UnitZ()) : up.cross(Eigen::Vector3d::UnitX())).normalized();
+    const Eigen::Vector3d b = up.cross(a);
+    g.grid.forEachCell([&](double u, double v, std::uint32_t) {
+      cloud.points.push_back((u * a + v * b + g.height() * up).cast<float>());
+      cloud.colors.push_back({150, 150, 150});
+      cloud.labels.push_back(static_cast<std::uint16_t>(SemanticClass::kFloor));
+    });
+  }
+  return cloud;
+}
+
+}  // namespace
+
+void addMapCommand(CLI::App& app) {
+  auto args = std::make_shared<MapArgs>();
+  CLI::App* cmd = app.add_subcommand("map", "Map walls, grounds and doors from a posed RGB-D sequence");
+  args->dataset.add(*cmd);
+  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_option("--poses", args->poses, "Camera poses (TUM trajectory) over the dataset's own");
+  args->common.add(*cmd);
+  cmd->callback([args] {
+    const io::Config config = args->common.loadConfig();
+    const auto seq = args->dataset.open(config.dataset);
+    if (config.perception.labels == "required" && !seq->hasLabels()) {
+      throw DataError(args->dataset.path + ": perception.labels is 'required' but the dataset has no label images "
+                      "(pass --labels DIR and --class-map FILE)");
+    }
+    const std::vector<Pose> poses = framePoses(*seq, args->poses, config.dataset.max_time_difference);
+    mapping::Mapper mapper(seq->intrinsics(), config.perception, config.mapping);
+    std::vector<io::StampedPose> trajectory;
+    std::vector<std::size_t> all(seq->size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    const auto start = std::chrono::steady_clock::now();
+    ProgressReporter progress("map", args->common.quiet);
+    const io::SkippedFrames skipped = io::forEachFrame(
+        *seq, all,
+        [&](const Frame& frame) {
+          mapper.addFrame(frame, poses[frame.index]);
+          trajectory.push_back({frame.timestamp, poses[frame.index]});
+        },
+        std::ref(progress));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    const SceneGraph graph = mapper.sceneGraph();
+    const std::filesystem::path out = args->out;
+    io::writeSceneGraph(out / "scene_graph.json", graph);
+    io::writeSceneGraphDot(out / "scene_graph.dot", graph);
+    io::writePly(out / "walls.ply", supportCloud(mapper.map()));
+    io::writeTumTrajectory(out / "trajectory.txt", trajectory);
+
+    std::vector<double> total, extract, downsample, planes, integrate;
+    for (const auto& t : mapper.timings()) {
+      total.push_back(t.total), extract.push_back(t.extract), downsample.push_back(t.downsample);
+      planes.push_back(t.planes), integrate.push_back(t.integrate);
+    }
+    auto stage = [&](const std::vector<double>& v) {
+      return nlohmann::json{{"median_ms", percentile(v, 0.5)}, {"p99_ms", percentile(v, 0.99)}};
+    };
+    const Eigen::Vector3d up = mapper.gravity().up();
+    nlohmann::json report = {
+        {"format", "lintel-map-report"},
+        {"version", 1},
+        {"dataset", args->dataset.path},
+        {"frames", seq->size()},
+        {"keyframes", graph.keyframes.size()},
+        {"path", seq->hasLabels() && config.perception.labels != "off" ? "semantic" : "geometric"},
+        {"counts", {{"walls", graph.walls.size()}, {"grounds", graph.grounds.size()}, {"doors", graph.doors.size()}}},
+        {"gravity", {{"up", {up.x(), up.y(), up.z()}}, {"from_ground", mapper.gravity().fromGround()}}},
+        {"skipped_frames", {{"no_valid_depth", skipped.no_valid_depth}}},
+        {"seconds", seconds},
+        {"per_keyframe",
+         {{"total", stage(total)}, {"extract", stage(extract)}, {"downsample", stage(downsample)},
+          {"planes", stage(planes)}, {"integrate", stage(integrate)}}}};
+    io::writeJson(out / "report.json", report);
+    std::printf("map: %zu frames, %zu keyframes (%zu skipped without depth) in %.1f s; per keyframe median %.1f ms, p99 %.1f ms\n",
+                seq->size(), graph.keyframes.size(), skipped.count(), seconds, percentile(total, 0.5), percentile(total, 0.99));
+    std::printf("map: %zu walls, %zu grounds, %zu doors -> %s\n", graph.walls.size(), graph.grounds.size(),
+                graph.doors.size(), out.string().c_str());
+  });
+}
+
+}  // namespace lintel::cli

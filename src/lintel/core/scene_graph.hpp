@@ -1,0 +1,106 @@
+#pragma once
+// The 3D scene graph Lintel writes (docs/scene_graph.md), in layers as in S-Graphs / vS-Graphs:
+// keyframes; building components (walls, grounds, doors, windows); structural elements
+// (passages, rooms, floors). Node ids are a layer letter and an index (k12, w3, g0, d1, n2, q2,
+// r4, f0). Lookups follow the has / find / get pattern: has -> bool, find -> pointer or null,
+// get -> reference or throws lintel::DataError naming the id.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lintel/core/plane.hpp"
+#include "lintel/core/pose.hpp"
+
+namespace lintel {
+
+struct SgKeyframe {
+  std::string id;
+  double timestamp = 0;
+  Pose T_world_cam = Pose::Identity();
+};
+
+struct SgWall {
+  std::string id;
+  Plane plane;
+  std::array<Eigen::Vector3d, 2> segment{};  ///< the wall's bottom edge, end points (world)
+  double bottom = 0, top = 0;                 ///< heights of its extent along up
+  double length = 0;
+  int support_cells = 0;
+  int keyframes = 0;
+};
+
+struct SgGround {
+  std::string id;
+  Plane plane;
+  double height = 0;
+  double area = 0;  ///< observed area, m^2
+  int keyframes = 0;
+};
+
+struct SgDoor {
+  std::string id;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double width = 0, height = 0;
+  std::string state;  ///< "closed" or "open"
+  std::string wall;   ///< host wall id ("" when none)
+  Plane plane;
+  int closed_votes = 0, open_votes = 0, keyframes = 0;
+};
+
+struct SgPassage {
+  std::string id;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double width = 0, height = 0;
+  std::string kind;  ///< doorway, archway, unknown
+  bool traversable = false;
+  std::string wall;
+  std::optional<std::string> door;
+  double confidence = 0;
+};
+
+struct SgWindow {
+  std::string id;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double width = 0, height = 0;
+  std::string wall;
+};
+
+struct SgRoom {
+  std::string id;
+  std::vector<Eigen::Vector2d> polygon;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  double area = 0;
+  std::string kind;  ///< room or corridor
+};
+
+struct SgFloor {
+  std::string id;
+  double height = 0;
+};
+
+struct SgEdge {
+  std::string from, to, relation;  ///< relation: door_in_wall, observes, passage_in_wall, joins, ...
+};
+
+struct SceneGraph {
+  std::vector<SgKeyframe> keyframes;
+  std::vector<SgWall> walls;
+  std::vector<SgGround> grounds;
+  std::vector<SgDoor> doors;
+  std::vector<SgPassage> passages;
+  std::vector<SgWindow> windows;
+  std::vector<SgRoom> rooms;
+  std::vector<SgFloor> floors;
+  std::vector<SgEdge> edges;
+
+  bool hasNode(const std::string& id) const;
+  const SgWall* findWall(const std::string& id) const;
+  const SgWall& getWall(const std::string& id) const;
+  const SgDoor* findDoor(const std::string& id) const;
+  const SgDoor& getDoor(const std::string& id) const;
+};
+
+}  // namespace lintel

@@ -1,0 +1,200 @@
+#include "lintel/io/scene_graph_json.hpp"
+
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "lintel/io/atomic_write.hpp"
+#include "lintel/io/json_fields.hpp"
+#include "lintel/io/json_io.hpp"
+
+namespace lintel::io {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+json plane(const Plane& p) { return {p.n.x(), p.n.y(), p.n.z(), p.d}; }
+Eigen::Vector3d readVec3(const JsonFields& f, const std::string& key) {
+  const auto v = f.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+Plane readPlane(const JsonFields& f, const std::string& key) {
+  const auto v = f.numbers(key, 4);
+  return Plane::fromCoefficients(v[0], v[1], v[2], v[3]);
+}
+json nullable(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
+json nullable(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
+
+template <typename Fn>
+void eachElement(const JsonFields& top, const char* key, const fs::path& file, Fn&& read) {
+  const json& arr = top.array(key, true);
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    JsonFields f(arr[i], std::string(key) + "[" + std::to_string(i) + "]", file);
+    read(f);
+    f.rejectUnknownKeys();
+  }
+}
+
+}  // namespace
+
+json sceneGraphToJson(const SceneGraph& g) {
+  json j = {{"format", kSceneGraphFormat}, {"version", kSceneGraphVersion}};
+  j["keyframes"] = json::array();
+  for (const auto& k : g.keyframes) {
+    const Eigen::Quaterniond q(k.T_world_cam.linear());
+    j["keyframes"].push_back({{"id", k.id}, {"timestamp", k.timestamp}, {"position", vec3(k.T_world_cam.translation())},
+                              {"orientation", {q.x(), q.y(), q.z(), q.w()}}});
+  }
+  j["walls"] = json::array();
+  for (const auto& w : g.walls) {
+    j["walls"].push_back({{"id", w.id}, {"plane", plane(w.plane)}, {"segment", {vec3(w.segment[0]), vec3(w.segment[1])}},
+                          {"bottom", w.bottom}, {"top", w.top}, {"length", w.length}, {"support_cells", w.support_cells},
+                          {"keyframes", w.keyframes}});
+  }
+  j["grounds"] = json::array();
+  for (const auto& gr : g.grounds) {
+    j["grounds"].push_back({{"id", gr.id}, {"plane", plane(gr.plane)}, {"height", gr.height}, {"area", gr.area},
+                            {"keyframes", gr.keyframes}});
+  }
+  j["doors"] = json::array();
+  for (const auto& d : g.doors) {
+    j["doors"].push_back({{"id", d.id}, {"centroid", vec3(d.centroid)}, {"width", d.width}, {"height", d.height},
+                          {"state", d.state}, {"wall", nullable(d.wall)}, {"plane", plane(d.plane)},
+                          {"closed_votes", d.closed_votes}, {"open_votes", d.open_votes}, {"keyframes", d.keyframes}});
+  }
+  j["passages"] = json::array();
+  for (const auto& p : g.passages) {
+    j["passages"].push_back({{"id", p.id}, {"centroid", vec3(p.centroid)}, {"width", p.width}, {"height", p.height},
+                             {"kind", p.kind}, {"traversable", p.traversable}, {"wall", p.wall},
+                             {"door", nullable(p.door)}, {"confidence", p.confidence}});
+  }
+  j["windows"] = json::array();
+  for (const auto& w : g.windows) {
+    j["windows"].push_back({{"id", w.id}, {"centroid", vec3(w.centroid)}, {"width", w.width}, {"height", w.height}, {"wall", w.wall}});
+  }
+  j["rooms"] = json::array();
+  for (const auto& r : g.rooms) {
+    json poly = json::array();
+    for (const auto& p : r.polygon) poly.push_back({p.x(), p.y()});
+    j["rooms"].push_back({{"id", r.id}, {"polygon", poly}, {"centroid", {r.centroid.x(), r.centroid.y()}},
+                          {"area", r.area}, {"kind", r.kind}});
+  }
+  j["floors"] = json::array();
+  for (const auto& f : g.floors) j["floors"].push_back({{"id", f.id}, {"height", f.height}});
+  j["edges"] = json::array();
+  for (const auto& e : g.edges) j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"relation", e.relation}});
+  return j;
+}
+
+SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
+  JsonFields top(j, "", file);
+  if (top.text("format") != kSceneGraphFormat) top.fail("format", "must be \"lintel-scene-graph\"");
+  if (top.integer("version", 0) != kSceneGraphVersion) top.fail("version", "must be 1");
+  SceneGraph g;
+  eachElement(top, "keyframes", file, [&](const JsonFields& f) {
+    SgKeyframe k;
+    k.id = f.text("id");
+    k.timestamp = f.number("timestamp");
+    const auto q = f.numbers("orientation", 4);
+    k.T_world_cam = poseFromTranslationQuaternion(readVec3(f, "position"), Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
+    g.keyframes.push_back(k);
+  });
+  eachElement(top, "walls", file, [&](const JsonFields& f) {
+    SgWall w;
+    w.id = f.text("id");
+    w.plane = readPlane(f, "plane");
+    const json& seg = f.array("segment", true);
+    if (seg.size() != 2) f.fail("segment", "must hold two points");
+    for (std::size_t k = 0; k < 2; ++k) {
+      const json& p = seg[k];
+      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
+        f.fail("segment", "must hold two [x, y, z] points");
+      }
+      w.segment[k] = {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+    }
+    w.bottom = f.number("bottom");
+    w.top = f.number("top");
+    w.length = f.number("length");
+    w.support_cells = f.integer("support_cells", 0);
+    w.keyframes = f.integer("keyframes", 0);
+    g.walls.push_back(w);
+  });
+  eachElement(top, "grounds", file, [&](const JsonFields& f) {
+    g.grounds.push_back({f.text("id"), readPlane(f, "plane"), f.number("height"), f.number("area"), f.integer("keyframes", 0)});
+  });
+  eachElement(top, "doors", file, [&](const JsonFields& f) {
+    SgDoor d;
+    d.id = f.text("id");
+    d.centroid = readVec3(f, "centroid");
+    d.width = f.number("width");
+    d.height = f.number("height");
+    d.state = f.text("state");
+    if (d.state != "open" && d.state != "closed") f.fail("state", "must be \"open\" or \"closed\"");
+    d.wall = f.optionalText("wall").value_or("");
+    d.plane = readPlane(f, "plane");
+    d.closed_votes = f.integer("closed_votes", 0);
+    d.open_votes = f.integer("open_votes", 0);
+    d.keyframes = f.integer("keyframes", 0);
+    g.doors.push_back(d);
+  });
+  eachElement(top, "passages", file, [&](const JsonFields& f) {
+    SgPassage p;
+    p.id = f.text("id");
+    p.centroid = readVec3(f, "centroid");
+    p.width = f.number("width");
+    p.height = f.number("height");
+    p.kind = f.text("kind");
+    p.traversable = f.boolean("traversable", false);
+    p.wall = f.text("wall");
+    p.door = f.optionalText("door");
+    p.confidence = f.number("confidence", 0.0);
+    g.passages.push_back(p);
+  });
+  eachElement(top, "windows", file, [&](const JsonFields& f) {
+    g.windows.push_back({f.text("id"), readVec3(f, "centroid"), f.number("width"), f.number("height"), f.text("wall")});
+  });
+  eachElement(top, "rooms", file, [&](const JsonFields& f) {
+    SgRoom r;
+    r.id = f.text("id");
+    for (const auto& p : f.array("polygon", true)) {
+      if (!p.is_array() || p.size() != 2) f.fail("polygon", "must hold [x, y] points");
+      r.polygon.emplace_back(p[0].get<double>(), p[1].get<double>());
+    }
+    const auto c = f.numbers("centroid", 2);
+    r.centroid = {c[0], c[1]};
+    r.area = f.number("area");
+    r.kind = f.text("kind");
+    g.rooms.push_back(r);
+  });
+  eachElement(top, "floors", file, [&](const JsonFields& f) { g.floors.push_back({f.text("id"), f.number("height")}); });
+  eachElement(top, "edges", file, [&](const JsonFields& f) {
+    g.edges.push_back({f.text("from"), f.text("to"), f.text("relation")});
+  });
+  top.rejectUnknownKeys();
+  return g;
+}
+
+SceneGraph readSceneGraph(const fs::path& file) { return sceneGraphFromJson(readJson(file), file); }
+
+void writeSceneGraph(const fs::path& file, const SceneGraph& graph) { writeJson(file, sceneGraphToJson(graph)); }
+
+void writeSceneGraphDot(const fs::path& file, const SceneGraph& g) {
+  std::ostringstream out;
+  out << "// Lintel scene graph; render with: dot -Tsvg scene_graph.dot > scene_graph.svg\n"
+      << "digraph lintel {\n  rankdir=BT;\n  node [fontname=\"Helvetica\"];\n";
+  for (const auto& w : g.walls) out << "  " << w.id << " [shape=box, label=\"" << w.id << "\\nwall " << static_cast<int>(w.length * 100) / 100.0 << " m\"];\n";
+  for (const auto& gr : g.grounds) out << "  " << gr.id << " [shape=box, style=filled, fillcolor=\"#e0e0e0\", label=\"" << gr.id << "\\nground\"];\n";
+  for (const auto& d : g.doors) out << "  " << d.id << " [shape=box, style=filled, fillcolor=\"" << (d.state == "closed" ? "#f4a582" : "#92c5de") << "\", label=\"" << d.id << "\\ndoor " << d.state << "\"];\n";
+  for (const auto& p : g.passages) out << "  " << p.id << " [shape=ellipse, label=\"" << p.id << "\\n" << p.kind << "\"];\n";
+  for (const auto& r : g.rooms) out << "  " << r.id << " [shape=ellipse, style=filled, fillcolor=\"#d9f0a3\", label=\"" << r.id << "\\n" << r.kind << "\"];\n";
+  for (const auto& e : g.edges) {
+    if (e.relation == "observes") continue;  // keyframe edges would drown the picture
+    out << "  " << e.from << " -> " << e.to << " [label=\"" << e.relation << "\"];\n";
+  }
+  out << "}\n";
+  writeTextAtomically(file, out.str());
+}
+
+}  // namespace lintel::io

@@ -1,0 +1,21 @@
+#pragma once
+#include <filesystem>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "lintel/core/scene_graph.hpp"
+
+namespace lintel::io {
+
+inline constexpr const char* kSceneGraphFormat = "lintel-scene-graph";
+inline constexpr int kSceneGraphVersion = 1;
+
+nlohmann::json sceneGraphToJson(const SceneGraph& graph);
+/// Reads scene_graph.json (docs/scene_graph.md); errors name the file and JSON path.
+SceneGraph sceneGraphFromJson(const nlohmann::json& j, const std::filesystem::path& file);
+SceneGraph readSceneGraph(const std::filesystem::path& file);
+void writeSceneGraph(const std::filesystem::path& file, const SceneGraph& graph);
+/// Graphviz: one node per entity (keyframes left out), edges for the relations.
+void writeSceneGraphDot(const std::filesystem::path& file, const SceneGraph& graph);
+
+}  // namespace lintel::io

@@ -1,0 +1,52 @@
+#include "lintel/mapping/gravity.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "lintel/core/error.hpp"
+
+namespace lintel::mapping {
+
+Eigen::Vector3d axisFromName(const std::string& name) {
+  if (name.size() == 2 && (name[0] == '+' || name[0] == '-') && name[1] >= 'x' && name[1] <= 'z') {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    v[name[1] - 'x'] = name[0] == '+' ? 1.0 : -1.0;
+    return v;
+  }
+  throw ConfigError("gravity prior '" + name + "' is not one of +x -x +y -y +z -z");
+}
+
+Gravity::Gravity(const std::string& prior) : prior_(axisFromName(prior)), up_(prior_) {}
+
+void Gravity::updateFromCamera(const Pose& T_world_cam) {
+  if (from_ground_) return;
+  camera_sum_ += -T_world_cam.linear().col(1);
+  const Eigen::Vector3d camera_up = camera_sum_.normalized();
+  up_ = camera_up.dot(prior_) > std::cos(45.0 * M_PI / 180.0) ? prior_ : camera_up;
+}
+
+std::optional<std::string> Gravity::update(const std::vector<perception::PlaneSegment>& segments,
+                                           const Eigen::Vector3d& camera) {
+  const perception::PlaneSegment* largest = nullptr;
+  for (const auto& s : segments) {
+    if (s.cls == SemanticClass::kFloor && (!largest || s.points.size() > largest->points.size())) largest = &s;
+  }
+  if (!largest) return std::nullopt;
+  Eigen::Vector3d n = largest->plane.n;
+  if (n.dot(camera - largest->centroid) < 0) n = -n;  // the camera is above the ground
+  // Weighted running mean: one keyframe's floor does not swing the estimate.
+  sum_ += n * static_cast<double>(largest->points.size());
+  const bool first = !from_ground_;
+  up_ = sum_.normalized();
+  from_ground_ = true;
+  const double disagreement = std::acos(std::clamp(up_.dot(prior_), -1.0, 1.0)) * 180.0 / M_PI;
+  if (first && disagreement > 30.0) {
+    std::ostringstream msg;
+    msg << "gravity: the ground's normal (" << up_.x() << ", " << up_.y() << ", " << up_.z() << ") is "
+        << disagreement << " degrees from the prior; using the ground (set mapping.gravity_prior)";
+    return msg.str();
+  }
+  return std::nullopt;
+}
+
+}  // namespace lintel::mapping

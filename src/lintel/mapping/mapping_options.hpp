@@ -1,0 +1,63 @@
+#pragma once
+#include <string>
+
+#include "lintel/core/error.hpp"
+
+namespace lintel::mapping {
+
+/// Keyframes, walls, grounds and doors (config section `mapping`).
+struct MappingOptions {
+  double keyframe_translation = 0.10;
+  double keyframe_rotation_deg = 10.0;
+  std::string gravity_prior = "+z";
+  double vertical_tolerance_deg = 15.0;
+  double wall_angle_deg = 10.0;
+  double wall_offset = 0.15;
+  double wall_gap = 1.7;
+  double support_cell = 0.05;
+  double door_tau_theta_deg = 10.0;
+  double door_tau_d = 0.10;
+  double door_association_distance = 0.5;
+  double door_host_distance = 0.35;
+  double door_min_width = 0.4;
+  double door_min_height = 1.2;
+  int door_min_keyframes = 2;
+  int wall_min_keyframes = 3;
+
+  void validate() const {
+    if (!(keyframe_translation > 0) || !(keyframe_rotation_deg > 0)) {
+      throw ConfigError("mapping.keyframe_translation and keyframe_rotation_deg must be positive");
+    }
+    static const char* kPriors[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+    bool known = false;
+    for (const char* p : kPriors) known |= gravity_prior == p;
+    if (!known) throw ConfigError("mapping.gravity_prior must be one of +x -x +y -y +z -z, got '" + gravity_prior + "'");
+    if (!(support_cell > 0) || !(wall_offset > 0) || !(wall_gap >= 0) || !(door_tau_d > 0)) {
+      throw ConfigError("mapping distances must be positive");
+    }
+    if (door_min_keyframes < 1 || wall_min_keyframes < 1) {
+      throw ConfigError("mapping.door_min_keyframes and wall_min_keyframes must be >= 1");
+    }
+  }
+  template <typename V>
+  void visit(V&& v) {
+    v("keyframe_translation", keyframe_translation, "m; a frame becomes a keyframe after this much motion");
+    v("keyframe_rotation_deg", keyframe_rotation_deg, "deg; ... or after this much rotation");
+    v("gravity_prior", gravity_prior, "world up assumed until the ground is seen (+z; SUN3D / 7-Scenes: -y)");
+    v("vertical_tolerance_deg", vertical_tolerance_deg, "deg; walls and doors are planes within this of vertical, grounds within this of horizontal");
+    v("wall_angle_deg", wall_angle_deg, "deg; an observed plane joins a map wall within this angle ...");
+    v("wall_offset", wall_offset, "m; ... and this distance (at the observation's centroid) ...");
+    v("wall_gap", wall_gap, "m; ... when its extent along the wall overlaps the wall's or leaves a gap narrower than this (a doorway or archway: up to 1.6 m); farther apart, collinear walls stay separate");
+    v("support_cell", support_cell, "m; cell of the bounded-memory support grid of each wall, ground and door");
+    v("door_tau_theta_deg", door_tau_theta_deg, "deg; a door is closed when its normal is within this of its wall's ...");
+    v("door_tau_d", door_tau_d, "m; ... and its offset within this of the wall's (eq. 1)");
+    v("door_association_distance", door_association_distance, "m; an observed door joins a map door on the same wall within this distance");
+    v("door_host_distance", door_host_distance, "m; a door edge must lie this close to a wall plane for it to host the door");
+    v("door_min_width", door_min_width, "m; narrower doors are not reported");
+    v("door_min_height", door_min_height, "m; lower doors are not reported");
+    v("door_min_keyframes", door_min_keyframes, "keyframes that must observe a door before it is reported");
+    v("wall_min_keyframes", wall_min_keyframes, "keyframes that must observe a wall before it is reported");
+  }
+};
+
+}  // namespace lintel::mapping

@@ -1,0 +1,315 @@
+#include "lintel/mapping/structural_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lintel::mapping {
+
+constexpr double kDeg = M_PI / 180.0;
+
+namespace {
+
+// The plane made vertical (normal projected onto the horizontal) and oriented towards `towards`.
+Plane verticalPlane(const Plane& p, const Eigen::Vector3d& centroid, const Eigen::Vector3d& up,
+                    const Eigen::Vector3d& towards) {
+  Eigen::Vector3d n = p.n - p.n.dot(up) * up;
+  n.normalize();
+  if (n.dot(towards - centroid) < 0) n = -n;
+  return Plane{n, -n.dot(centroid)};
+}
+
+VerticalEntity observationOf(const perception::PlaneSegment& s, const Eigen::Vector3d& camera,
+                             const Eigen::Vector3d& up, double cell) {
+  VerticalEntity e;
+  e.plane = verticalPlane(s.plane, s.centroid, up, camera);
+  e.up = up;
+  e.axis_u = up.cross(e.plane.n).normalized();
+  e.grid = SupportGrid(cell);
+  e.addPoints(s.points);
+  return e;
+}
+
+// Range of the points' coordinate along `axis`.
+std::pair<double, double> rangeAlong(const perception::Points& points, const Eigen::Vector3d& axis) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : points) {
+    const double s = axis.dot(p.cast<double>());
+    lo = std::min(lo, s), hi = std::max(hi, s);
+  }
+  return {lo, hi};
+}
+
+}  // namespace
+
+Eigen::Vector3d VerticalEntity::at(double u_grid, double v_grid) const {
+  // p = -d n + s a + v up with a = up x n lies on the plane; its grid u is axis_u . p.
+  const Eigen::Vector3d a = up.cross(plane.n).normalized();
+  const Eigen::Vector3d origin = -plane.d * plane.n;
+  const double s = (u_grid - axis_u.dot(origin)) / axis_u.dot(a);
+  return origin + s * a + v_grid * up;
+}
+
+Eigen::Vector3d VerticalEntity::extentCentre() const {
+  const Extent2d e = extent();
+  return at((e.u_min + e.u_max) / 2, (e.v_min + e.v_max) / 2);
+}
+
+void VerticalEntity::addPoints(const perception::Points& points, bool back) {
+  PlaneAccumulator& face = back ? back_sums : sums;
+  for (const auto& pf : points) {
+    const Eigen::Vector3d p = pf.cast<double>();
+    grid.add(u(p), v(p));
+    face.add(p);
+  }
+}
+
+void VerticalEntity::refit() {
+  constexpr double kMinFacePoints = 30;
+  const bool front = sums.count >= kMinFacePoints, back = back_sums.count >= kMinFacePoints;
+  if (!front && !back) return;
+  auto faceNormal = [&](const PlaneAccumulator& a) {
+    Eigen::Vector3d n = a.normal();
+    n -= n.dot(up) * up;
+    n.normalize();
+    return n.dot(plane.n) < 0 ? Eigen::Vector3d(-n) : n;
+  };
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  if (front) n += sums.count * faceNormal(sums);
+  if (back) n += back_sums.count * faceNormal(back_sums);
+  n.normalize();
+  const double d_front = front ? -n.dot(sums.mean()) : 0.0, d_back = back ? -n.dot(back_sums.mean()) : 0.0;
+  plane.n = n;
+  plane.d = front && back ? (d_front + d_back) / 2 : (front ? d_front : d_back);
+  thickness = front && back ? std::abs(d_front - d_back) : 0.0;
+  // Keep the grid axis in the plane: when the fit has turned it by more than a degree, move
+  // every cell into a fresh grid along the new axis.
+  const Eigen::Vector3d a = up.cross(plane.n).normalized();
+  if (a.dot(axis_u) < std::cos(1.0 * kDeg)) {
+    SupportGrid rebased(grid.cell());
+    grid.forEachCell([&](double u, double v, std::uint32_t count) { rebased.add(a.dot(at(u, v)), v, count); });
+    grid = std::move(rebased);
+    axis_u = a;
+  }
+}
+
+void VerticalEntity::noteKeyframe(std::size_t kf) {
+  if (keyframes.empty() || keyframes.back() != kf) keyframes.push_back(kf);
+}
+
+const MapWall* StructuralMap::findWall(int id) const {
+  for (const auto& w : walls_) {
+    if (w.id == id) return &w;
+  }
+  return nullptr;
+}
+
+IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSegment>& segments, std::size_t kf,
+                                          const Eigen::Vector3d& camera, const Eigen::Vector3d& up) {
+  IntegrationStats stats;
+  const double sin_vertical = std::sin(options_.vertical_tolerance_deg * kDeg);
+  const double cos_horizontal = std::cos(options_.vertical_tolerance_deg * kDeg);
+  // Walls first: doors look for their host among them.
+  for (const auto& s : segments) {
+    const double tilt = std::abs(s.plane.n.dot(up));
+    if (s.cls == SemanticClass::kWall && tilt < sin_vertical) {
+      (integrateWall(s, kf, camera, up) ? stats.walls_new : stats.walls_updated)++;
+    } else if (s.cls == SemanticClass::kFloor && tilt > cos_horizontal) {
+      integrateGround(s, kf, up);
+      ++stats.grounds;
+    } else if (s.cls != SemanticClass::kDoor) {
+      ++stats.rejected;
+    }
+  }
+  stats.merged = mergeWalls();
+  for (const auto& s : segments) {
+    if (s.cls != SemanticClass::kDoor) continue;
+    if (std::abs(s.plane.n.dot(up)) < sin_vertical) {
+      integrateDoor(s, kf, camera, up);
+      ++stats.doors;
+    } else {
+      ++stats.rejected;
+    }
+  }
+  return stats;
+}
+
+bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
+                                  const Eigen::Vector3d& up) {
+  const Plane observed = verticalPlane(s.plane, s.centroid, up, camera);
+  MapWall* best = nullptr;
+  double best_distance = options_.wall_offset;
+  for (auto& w : walls_) {
+    if (angleBetween(w.plane, observed) >= options_.wall_angle_deg * kDeg) continue;
+    const double distance = std::abs(w.plane.signedDistance(s.centroid));
+    if (distance >= best_distance) continue;
+    const auto [lo, hi] = rangeAlong(s.points, w.axis_u);
+    const Extent2d e = w.extent();
+    if (lo > e.u_max + options_.wall_gap || hi < e.u_min - options_.wall_gap) continue;
+    best = &w;
+    best_distance = distance;
+  }
+  const bool created = best == nullptr;
+  if (created) {
+    MapWall w;
+    w.id = next_wall_id_++;
+    w.plane = observed;
+    w.up = up;
+    w.axis_u = up.cross(observed.n).normalized();
+    w.grid = SupportGrid(options_.support_cell);
+    walls_.push_back(std::move(w));
+    best = &walls_.back();
+  }
+  best->addPoints(s.points, observed.n.dot(best->plane.n) < 0);
+  best->refit();
+  best->noteKeyframe(kf);
+  return created;
+}
+
+void StructuralMap::integrateGround(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& up) {
+  const double height = up.dot(s.centroid);
+  MapGround* ground = nullptr;
+  for (auto& g : grounds_) {
+    if (std::abs(g.height() - height) < options_.wall_offset) ground = &g;
+  }
+  if (!ground) {
+    grounds_.push_back(MapGround{next_ground_id_++, Plane{up, -height}, SupportGrid(2 * options_.support_cell), {}, {}});
+    ground = &grounds_.back();
+  }
+  const Eigen::Vector3d a = (std::abs(up.z()) < 0.9 ? up.cross(Eigen::Vector3d::UnitZ()) : up.cross(Eigen::Vector3d::UnitX())).normalized();
+  const Eigen::Vector3d b = up.cross(a);
+  for (const auto& pf : s.points) {
+    const Eigen::Vector3d p = pf.cast<double>();
+    ground->grid.add(a.dot(p), b.dot(p));
+    ground->sums.add(p);
+  }
+  ground->plane = Plane{up, -up.dot(ground->sums.mean())};
+  if (ground->keyframes.empty() || ground->keyframes.back() != kf) ground->keyframes.push_back(kf);
+}
+
+bool StructuralMap::doorCoplanarWithWall(const Plane& door, const MapWall& wall) const {
+  return areCoplanar(wall.plane, door, options_.door_tau_theta_deg * kDeg, options_.door_tau_d);
+}
+
+int StructuralMap::hostWallOf(const VerticalEntity& door) const {
+  // An open leaf still touches its wall along the hinge: the host is the wall nearest to one of
+  // the door's two vertical edges, where that edge lies within the wall's extent.
+  const Extent2d de = door.extent();
+  const double v_mid = (de.v_min + de.v_max) / 2;
+  int host = -1;
+  double best = options_.door_host_distance;
+  for (const auto& w : walls_) {
+    const Extent2d we = w.extent();
+    for (double u : {de.u_min, de.u_max}) {
+      const Eigen::Vector3d edge = door.at(u, v_mid);
+      const double distance = std::abs(w.plane.signedDistance(edge));
+      const double along = w.u(edge);
+      if (distance < best && along > we.u_min - 0.3 && along < we.u_max + 0.3) {
+        best = distance;
+        host = w.id;
+      }
+    }
+  }
+  return host;
+}
+
+void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
+                                  const Eigen::Vector3d& up) {
+  const VerticalEntity observed = observationOf(s, camera, up, options_.support_cell);
+  const Eigen::Vector3d centre = observed.extentCentre();
+  // The same leaf: a similar plane, and centres close along the floor (a partial view of a door
+  // has its centre off the door's, by up to half the door's width).
+  MapDoor* door = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  for (auto& d : doors_) {
+    if (angleBetween(d.plane, observed.plane) > 25 * kDeg) continue;
+    if (std::abs(d.plane.signedDistance(centre)) > options_.door_tau_d) continue;
+    Eigen::Vector3d gap = d.extentCentre() - centre;
+    gap -= gap.dot(up) * up;
+    const double distance = gap.norm();
+    if (distance < options_.door_association_distance + d.extent().width() / 2 && distance < best) {
+      best = distance;
+      door = &d;
+    }
+  }
+  if (!door) {
+    MapDoor d;
+    d.id = next_door_id_++;
+    d.plane = observed.plane;
+    d.up = up;
+    d.axis_u = observed.axis_u;
+    d.grid = SupportGrid(options_.support_cell);
+    doors_.push_back(std::move(d));
+    door = &doors_.back();
+  }
+  door->addPoints(s.points, observed.plane.n.dot(door->plane.n) < 0);
+  door->refit();
+  door->noteKeyframe(kf);
+  // The host is judged on everything seen of the door so far, the state on this view.
+  door->wall = hostWallOf(*door);
+  if (const MapWall* wall = findWall(door->wall)) {
+    (doorCoplanarWithWall(observed.plane, *wall) ? door->closed_votes : door->open_votes)++;
+  }
+}
+
+int StructuralMap::mergeWalls() {
+  int merged = 0;
+  for (std::size_t i = 0; i < walls_.size(); ++i) {
+    for (std::size_t j = i + 1; j < walls_.size();) {
+      MapWall& a = walls_[i];
+      const MapWall& b = walls_[j];
+      const Extent2d ea = a.extent(), eb = b.extent();
+      const Eigen::Vector3d cb = b.extentCentre();
+      // (Not std::minmax: it returns references, here to temporaries.)
+      const double u0 = a.u(b.at(eb.u_min, 0)), u1 = a.u(b.at(eb.u_max, 0));
+      const double lo = std::min(u0, u1), hi = std::max(u0, u1);
+      const bool same = angleBetween(a.plane, b.plane) < options_.wall_angle_deg * kDeg &&
+                        std::abs(a.plane.signedDistance(cb)) < options_.wall_offset &&
+                        lo < ea.u_max + options_.wall_gap && hi > ea.u_min - options_.wall_gap;
+      if (!same) {
+        ++j;
+        continue;
+      }
+      // Move b's support into a's grid frame, cell by cell, and its sums.
+      b.grid.forEachCell([&](double u, double v, std::uint32_t count) {
+        const Eigen::Vector3d p = b.at(u, v);
+        a.grid.add(a.u(p), a.v(p), count);
+      });
+      const bool flipped = a.plane.n.dot(b.plane.n) < 0;
+      (flipped ? a.back_sums : a.sums).merge(b.sums);
+      (flipped ? a.sums : a.back_sums).merge(b.back_sums);
+      a.refit();
+      for (std::size_t kf : b.keyframes) a.keyframes.push_back(kf);
+      std::sort(a.keyframes.begin(), a.keyframes.end());
+      a.keyframes.erase(std::unique(a.keyframes.begin(), a.keyframes.end()), a.keyframes.end());
+      for (auto& d : doors_) {
+        if (d.wall == b.id) d.wall = a.id;
+      }
+      walls_.erase(walls_.begin() + static_cast<long>(j));
+      ++merged;
+    }
+  }
+  return merged;
+}
+
+std::vector<const MapWall*> StructuralMap::reportedWalls() const {
+  std::vector<const MapWall*> out;
+  for (const auto& w : walls_) {
+    if (static_cast<int>(w.keyframes.size()) >= options_.wall_min_keyframes) out.push_back(&w);
+  }
+  return out;
+}
+
+std::vector<const MapDoor*> StructuralMap::reportedDoors() const {
+  std::vector<const MapDoor*> out;
+  for (const auto& d : doors_) {
+    const Extent2d e = d.extent();
+    if (static_cast<int>(d.keyframes.size()) >= options_.door_min_keyframes && e.width() >= options_.door_min_width &&
+        e.height() >= options_.door_min_height) {
+      out.push_back(&d);
+    }
+  }
+  return out;
+}
+
+}  // namespace lintel::mapping

@@ -1,0 +1,106 @@
+#pragma once
+// The global structural map: walls, grounds and doors accumulated over keyframes. Observed planes
+// join map entities by normal angle, offset and overlap of spatial extent; each entity keeps a
+// bounded support grid and constant-memory sums for its least-squares plane.
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lintel/core/plane.hpp"
+#include "lintel/mapping/mapping_options.hpp"
+#include "lintel/mapping/support_grid.hpp"
+#include "lintel/perception/plane_segments.hpp"
+
+namespace lintel::mapping {
+
+/// A vertical planar entity (wall or door): its plane, a fixed in-plane axis u (horizontal,
+/// up x n) and v = up . p, its support grid and plane sums.
+struct VerticalEntity {
+  int id = 0;
+  Plane plane;  ///< horizontal normal, oriented towards the first camera that saw it
+  Eigen::Vector3d axis_u = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  SupportGrid grid;
+  PlaneAccumulator sums;       ///< points seen on the side `plane.n` points to (the front face)
+  PlaneAccumulator back_sums;  ///< points seen from the other side (the back face of a wall)
+  std::vector<std::size_t> keyframes;
+
+  double u(const Eigen::Vector3d& p) const { return axis_u.dot(p); }
+  double v(const Eigen::Vector3d& p) const { return up.dot(p); }
+  /// Where the entity has support: columns and rows with at least 10 % of the peak count.
+  Extent2d extent() const { return grid.robustExtent(0.1); }
+  /// The world point on the plane whose grid coordinates are (u, v). The grid axis is fixed
+  /// while the plane is refitted, so u is measured along axis_u, which may be slightly off
+  /// the plane; the point is found on the plane itself.
+  Eigen::Vector3d at(double u, double v) const;
+  Eigen::Vector3d extentCentre() const;
+  /// Adds points seen from the front (the side plane.n points to) or from the back.
+  void addPoints(const perception::Points& points, bool back = false);
+  /// The least-squares plane of each face seen; with both faces, the plane midway between them
+  /// (a wall's centreline) and their distance as its thickness. Fitting both faces as one sheet
+  /// would tilt the plane wherever the faces were seen over different stretches.
+  void refit();
+  double thickness = 0;  ///< distance between the two faces, 0 until both are seen
+  void noteKeyframe(std::size_t kf);
+};
+
+struct MapWall : VerticalEntity {};
+
+struct MapGround {
+  int id = 0;
+  Plane plane;  ///< normal = up
+  SupportGrid grid;  ///< over two horizontal axes
+  PlaneAccumulator sums;
+  std::vector<std::size_t> keyframes;
+  double height() const { return -plane.d; }
+};
+
+struct MapDoor : VerticalEntity {
+  int wall = -1;  ///< host wall id, -1 when none
+  int closed_votes = 0;
+  int open_votes = 0;
+  bool closed() const { return closed_votes > open_votes; }
+};
+
+/// What one keyframe added, for the report.
+struct IntegrationStats {
+  int walls_new = 0, walls_updated = 0, grounds = 0, doors = 0, merged = 0, rejected = 0;
+};
+
+class StructuralMap {
+ public:
+  explicit StructuralMap(const MappingOptions& options) : options_(options) {}
+
+  /// Adds the planes of keyframe `kf` seen from `camera` (world position) under world `up`.
+  IntegrationStats integrate(const std::vector<perception::PlaneSegment>& segments, std::size_t kf,
+                             const Eigen::Vector3d& camera, const Eigen::Vector3d& up);
+
+  const std::vector<MapWall>& walls() const { return walls_; }
+  const std::vector<MapGround>& grounds() const { return grounds_; }
+  const std::vector<MapDoor>& doors() const { return doors_; }
+  /// Doors seen often enough and large enough to report.
+  std::vector<const MapDoor*> reportedDoors() const;
+  /// Walls seen in enough keyframes to report.
+  std::vector<const MapWall*> reportedWalls() const;
+  /// True when the door's plane agrees with its host wall's (the paper's equation 1).
+  bool doorCoplanarWithWall(const Plane& door, const MapWall& wall) const;
+  const MapWall* findWall(int id) const;
+
+ private:
+  bool integrateWall(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
+                     const Eigen::Vector3d& up);
+  void integrateGround(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& up);
+  void integrateDoor(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
+                     const Eigen::Vector3d& up);
+  int hostWallOf(const VerticalEntity& door_observation) const;
+  int mergeWalls();
+
+  MappingOptions options_;
+  std::vector<MapWall> walls_;
+  std::vector<MapGround> grounds_;
+  std::vector<MapDoor> doors_;
+  int next_wall_id_ = 0, next_ground_id_ = 0, next_door_id_ = 0;
+};
+
+}  // namespace lintel::mapping

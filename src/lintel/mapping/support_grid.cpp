@@ -1,0 +1,73 @@
+#include "lintel/mapping/support_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
+
+namespace lintel::mapping {
+
+void SupportGrid::add(double u, double v, std::uint32_t count) {
+  const auto iu = static_cast<std::int32_t>(std::floor(u / cell_));
+  const auto iv = static_cast<std::int32_t>(std::floor(v / cell_));
+  cells_[key(iu, iv)] += count;
+  robust_valid_ = false;
+}
+
+std::uint32_t SupportGrid::countAt(double u, double v) const {
+  const auto it = cells_.find(key(static_cast<std::int32_t>(std::floor(u / cell_)), static_cast<std::int32_t>(std::floor(v / cell_))));
+  return it == cells_.end() ? 0 : it->second;
+}
+
+Extent2d SupportGrid::extent(std::uint32_t min_count) const {
+  Extent2d e;
+  forEachCell([&](double u, double v, std::uint32_t count) {
+    if (count < min_count) return;
+    const double h = cell_ / 2;
+    if (e.empty) {
+      e = {u - h, u + h, v - h, v + h, false};
+      return;
+    }
+    e.u_min = std::min(e.u_min, u - h), e.u_max = std::max(e.u_max, u + h);
+    e.v_min = std::min(e.v_min, v - h), e.v_max = std::max(e.v_max, v + h);
+  });
+  return e;
+}
+
+Extent2d SupportGrid::robustExtent(double fraction) const {
+  if (robust_valid_ && robust_fraction_ == fraction) return robust_;
+  std::unordered_map<std::int32_t, std::uint64_t> columns, rows;
+  for (const auto& [k, count] : cells_) {
+    columns[static_cast<std::int32_t>(k >> 32)] += count;
+    rows[static_cast<std::int32_t>(k & 0xFFFFFFFFu)] += count;
+  }
+  Extent2d e;
+  if (cells_.empty()) return e;
+  auto range = [&](const std::unordered_map<std::int32_t, std::uint64_t>& sums, double& lo, double& hi) {
+    std::uint64_t peak = 0;
+    for (const auto& [i, c] : sums) peak = std::max(peak, c);
+    std::int32_t first = std::numeric_limits<std::int32_t>::max(), last = std::numeric_limits<std::int32_t>::min();
+    for (const auto& [i, c] : sums) {
+      if (static_cast<double>(c) >= fraction * static_cast<double>(peak)) first = std::min(first, i), last = std::max(last, i);
+    }
+    lo = first * cell_;
+    hi = (last + 1) * cell_;
+  };
+  range(columns, e.u_min, e.u_max);
+  range(rows, e.v_min, e.v_max);
+  e.empty = false;
+  robust_ = e;
+  robust_fraction_ = fraction;
+  robust_valid_ = true;
+  return e;
+}
+
+Eigen::Vector3d PlaneAccumulator::normal() const {
+  const Eigen::Vector3d m = mean();
+  const Eigen::Matrix3d cov = outer / count - m * m.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  return eig.eigenvectors().col(0);
+}
+
+}  // namespace lintel::mapping
