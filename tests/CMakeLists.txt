@@ -6,7 +6,10 @@ add_executable(lintel_tests
   io/test_config.cpp
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
+  eval/test_structure_metrics.cpp
   io/test_writers.cpp
+  mapping/test_structural_map.cpp
+  perception/test_plane_segments.cpp
   sim/test_floorplan.cpp
   sim/test_renderer.cpp
   sim/test_simulate.cpp

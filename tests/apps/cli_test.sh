@@ -52,5 +52,21 @@ expect_error bad-floorplan "$tmp/plan.json: doors: unknown key" -- simulate --fl
 [ -f "$tmp/demo/groundtruth.txt" ] || fail "demo wrote no groundtruth.txt"
 [ -z "$(find "$tmp/demo" -name '*.tmp.*')" ] || fail "demo left temporary files"
 
+# Mapping and evaluation on a short, small simulated walk.
+printf 'camera:\n  width: 160\n  height: 120\n  fx: 131.25\n  fy: 131.25\n  cx: 79.5\n  cy: 59.5\n' >"$tmp/small.yaml"
+"$lintel" simulate --preset office --seed 2 --out "$tmp/office" -q --duration 6 --config "$tmp/small.yaml" >/dev/null || fail "simulate small office"
+expect_output map "keyframes" -- map "$tmp/office" --out "$tmp/map" -q
+for f in scene_graph.json scene_graph.dot walls.ply trajectory.txt report.json; do
+  [ -s "$tmp/map/$f" ] || fail "map wrote no $f"
+done
+expect_output eval "walls" -- eval "$tmp/map/scene_graph.json" "$tmp/office/ground_truth.json" --out "$tmp/metrics.json"
+grep -q '"centroid_error_median_m"' "$tmp/metrics.json" || fail "metrics.json lacks doors.centroid_error_median_m"
+printf '# timestamp tx ty tz qx qy qz qw\n1000.0 0 0 0 0 0 0 1\n' >"$tmp/short.txt"
+expect_error poses-uncovered "$tmp/short.txt: no pose within 0.020000 s of frame 1000.033333" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
+printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"
+expect_error labels-required "perception.labels is 'required' but the dataset has no label images" -- map "$data/slambook2" --out "$tmp/m3" --config "$tmp/labels.yaml" -q
+expect_error no-poses "frame 1.000000 has no pose; pass --poses FILE" -- map "$data/tum_single" --out "$tmp/m4" -q
+expect_error eval-missing "$tmp/none.json: file not found" -- eval "$tmp/none.json" "$tmp/office/ground_truth.json"
+
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]

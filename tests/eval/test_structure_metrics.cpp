@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "lintel/core/error.hpp"
+#include "lintel/eval/structure_metrics.hpp"
+#include "lintel/io/scene_graph_json.hpp"
+#include "../test_util.hpp"
+
+namespace lintel::eval {
+namespace {
+
+sim::GroundTruth truth() {
+  sim::GroundTruth gt;
+  gt.walls.push_back({"w0", 1, {0, 0, 6, 0}, {0, 1, 0, 0}, 2.7, 0.12, 100});
+  gt.walls.push_back({"w1", 2, {6, 0, 6, 4}, {-1, 0, 0, 6}, 2.7, 0.12, 100});
+  gt.walls.push_back({"w2", 3, {0, 4, 6, 4}, {0, -1, 0, 4}, 2.7, 0.12, 3});  // barely seen
+  sim::GtDoor d;
+  d.id = "o0";
+  d.wall = "w0";
+  d.centroid = {2.0, 0.0, 1.0};
+  d.width = 0.9;
+  d.height = 2.0;
+  d.state = "closed";
+  d.leaf_plane = {0, 1, 0, 0};
+  d.observed_frames = 50;
+  gt.doors.push_back(d);
+  return gt;
+}
+
+SgWall wall(const std::string& id, Eigen::Vector3d a, Eigen::Vector3d b, Eigen::Vector3d n) {
+  SgWall w;
+  w.id = id;
+  w.segment = {a, b};
+  w.plane = Plane::fromPointNormal(a, n);
+  w.length = (b - a).norm();
+  return w;
+}
+
+SceneGraph perfectGraph() {
+  SceneGraph g;
+  g.walls.push_back(wall("w0", {0.2, 0.06, 0}, {5.8, 0.06, 0}, {0, 1, 0}));  // its face
+  g.walls.push_back(wall("w1", {5.94, 0.2, 0}, {5.94, 3.8, 0}, {-1, 0, 0}));
+  SgDoor d;
+  d.id = "d0";
+  d.centroid = {2.05, 0.02, 1.0};
+  d.width = 0.95;
+  d.height = 2.02;
+  d.state = "closed";
+  d.wall = "w0";
+  d.plane = Plane::fromPointNormal(d.centroid, {0, -1, 0});
+  g.doors.push_back(d);
+  return g;
+}
+
+TEST(StructureMetrics, PerfectMapScoresOne) {
+  const StructureMetrics m = evaluateStructure(perfectGraph(), truth());
+  EXPECT_EQ(m.gt_walls_observed, 2);
+  EXPECT_DOUBLE_EQ(m.walls.precision(), 1.0);
+  EXPECT_DOUBLE_EQ(m.walls.recall(), 1.0);
+  EXPECT_DOUBLE_EQ(m.doors.f1(), 1.0);
+  EXPECT_DOUBLE_EQ(m.doors.state_accuracy, 1.0);
+  EXPECT_NEAR(m.doors.centroid_error_median, std::hypot(0.05, 0.02), 1e-12);
+  EXPECT_NEAR(m.doors.width_error_median, 0.05, 1e-12);
+  EXPECT_NEAR(m.doors.height_error_median, 0.02, 1e-12);
+}
+
+TEST(StructureMetrics, PiecesDuplicatesAndMisses) {
+  SceneGraph g = perfectGraph();
+  g.walls[0] = wall("w0", {0.2, 0.06, 0}, {2.5, 0.06, 0}, {0, 1, 0});
+  g.walls.push_back(wall("w5", {3.5, -0.06, 0}, {5.8, -0.06, 0}, {0, -1, 0}));  // a second piece: fine
+  g.walls.push_back(wall("w6", {0.5, 0.05, 0}, {2.0, 0.05, 0}, {0, 1, 0}));     // duplicate of w0
+  g.walls.push_back(wall("w7", {1, 2, 0}, {1, 3, 0}, {1, 0, 0}));               // nothing there
+  g.walls.erase(g.walls.begin() + 1);                                          // w1 missed
+  g.doors[0].state = "open";
+  const StructureMetrics m = evaluateStructure(g, truth());
+  EXPECT_EQ(m.walls.true_positives, 2);
+  EXPECT_EQ(m.walls.false_positives, 2);
+  EXPECT_EQ(m.walls.false_negatives, 1);
+  EXPECT_DOUBLE_EQ(m.walls.recall(), 0.5);
+  EXPECT_DOUBLE_EQ(m.doors.state_accuracy, 0.0);
+  EXPECT_EQ(m.doors.true_positives, 1);
+}
+
+TEST(StructureMetrics, DoorOnTheWrongWallOrTooFarIsNotAMatch) {
+  SceneGraph g = perfectGraph();
+  g.doors[0].centroid.x() += 0.7;
+  StructureMetrics m = evaluateStructure(g, truth());
+  EXPECT_EQ(m.doors.true_positives, 0);
+  EXPECT_EQ(m.doors.false_positives, 1);
+  EXPECT_EQ(m.doors.false_negatives, 1);
+  g = perfectGraph();
+  g.doors[0].wall = "w1";
+  m = evaluateStructure(g, truth());
+  EXPECT_EQ(m.doors.true_positives, 0);
+  const nlohmann::json j = metricsToJson(m);
+  EXPECT_EQ(j["doors"]["recall"], 0.0);
+  EXPECT_TRUE(j["walls"].contains("f1"));
+}
+
+TEST(SceneGraph, JsonRoundTripAndLookups) {
+  SceneGraph g = perfectGraph();
+  g.keyframes.push_back({"k0", 12.5, Pose::Identity()});
+  g.edges.push_back({"d0", "w0", "door_in_wall"});
+  test::TempDir dir;
+  io::writeSceneGraph(dir / "sg.json", g);
+  const SceneGraph back = io::readSceneGraph(dir / "sg.json");
+  EXPECT_EQ(io::sceneGraphToJson(back), io::sceneGraphToJson(g));
+  EXPECT_TRUE(back.hasNode("k0"));
+  EXPECT_TRUE(back.hasNode("w1"));
+  EXPECT_FALSE(back.hasNode("w9"));
+  EXPECT_EQ(back.findWall("w9"), nullptr);
+  EXPECT_EQ(back.getDoor("d0").state, "closed");
+  test::expectErrorMentions<DataError>([&] { back.getWall("w9"); }, {"w9"});
+  nlohmann::json bad = io::sceneGraphToJson(g);
+  bad["doors"][0]["state"] = "ajar";
+  test::expectErrorMentions<ConfigError>([&] { io::sceneGraphFromJson(bad, "sg.json"); }, {"sg.json", "doors[0].state"});
+}
+
+}  // namespace
+}  // namespace lintel::eval

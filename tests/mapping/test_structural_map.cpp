@@ -1,0 +1,132 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "lintel/mapping/gravity.hpp"
+#include "lintel/mapping/structural_map.hpp"
+#include "lintel/mapping/support_grid.hpp"
+
+namespace lintel::mapping {
+namespace {
+using perception::PlaneSegment;
+using perception::Points;
+
+// A vertical rectangle of points on the plane through p0 along horizontal direction t.
+PlaneSegment verticalPatch(SemanticClass cls, const Eigen::Vector3d& p0, const Eigen::Vector3d& t, double length,
+                           double bottom, double top) {
+  PlaneSegment s;
+  s.cls = cls;
+  for (double a = 0; a <= length + 1e-9; a += 0.04)
+    for (double z = bottom; z <= top + 1e-9; z += 0.04) s.points.push_back((p0 + a * t + z * Eigen::Vector3d::UnitZ()).cast<float>());
+  s.plane = perception::fitPlane(s.points);
+  s.centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : s.points) s.centroid += p.cast<double>();
+  s.centroid /= static_cast<double>(s.points.size());
+  return s;
+}
+
+const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
+const Eigen::Vector3d kX = Eigen::Vector3d::UnitX(), kY = Eigen::Vector3d::UnitY();
+
+TEST(SupportGrid, RobustExtentIgnoresStrayCells) {
+  SupportGrid g(0.05);
+  for (double u = 0; u < 1.0; u += 0.05)
+    for (double v = 0; v < 2.0; v += 0.05) g.add(u + 0.01, v + 0.01);
+  g.add(1.8, 1.0);  // one stray point
+  const Extent2d all = g.extent(), robust = g.robustExtent(0.1);
+  EXPECT_NEAR(all.u_max, 1.85, 1e-9);
+  EXPECT_NEAR(robust.u_min, 0.0, 1e-9);
+  EXPECT_NEAR(robust.u_max, 1.0, 1e-9);
+  EXPECT_NEAR(robust.height(), 2.0, 1e-9);
+}
+
+TEST(StructuralMap, OverlappingObservationsBuildOneWall) {
+  StructuralMap map(MappingOptions{});
+  map.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {1.5, 2, 0}, kX, 2.0, 0, 2.5)}, 1, {2, 0, 1.4}, kUp);
+  ASSERT_EQ(map.walls().size(), 1u);
+  const MapWall& w = map.walls()[0];
+  EXPECT_NEAR(w.extent().width(), 3.5, 0.06);
+  EXPECT_NEAR(std::abs(w.plane.n.y()), 1.0, 1e-9);
+  EXPECT_GT(w.plane.n.dot(Eigen::Vector3d(1, 0, 1.4) - w.extentCentre()), 0.0);  // faces the camera
+  EXPECT_EQ(w.keyframes.size(), 2u);
+}
+
+TEST(StructuralMap, CollinearWallsFarApartStaySeparate) {
+  StructuralMap map(MappingOptions{});
+  map.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {4.5, 2, 0}, kX, 2.0, 0, 2.5)}, 1, {5, 0, 1.4}, kUp);
+  EXPECT_EQ(map.walls().size(), 2u);  // a 2.5 m gap is wider than any doorway
+  // A gap of a doorway's width (1 m) joins them.
+  StructuralMap joined(MappingOptions{});
+  joined.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4}, kUp);
+  joined.integrate({verticalPatch(SemanticClass::kWall, {3.0, 2, 0}, kX, 2.0, 0, 2.5)}, 1, {4, 0, 1.4}, kUp);
+  EXPECT_EQ(joined.walls().size(), 1u);
+}
+
+TEST(StructuralMap, BothFacesGiveTheCentrelineAndThickness) {
+  StructuralMap map(MappingOptions{});
+  // Faces of a 12 cm wall on y = 2, seen from both sides over different stretches.
+  map.integrate({verticalPatch(SemanticClass::kWall, {0, 1.94, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {1.0, 2.06, 0}, kX, 3.0, 0, 2.5)}, 1, {2, 4, 1.4}, kUp);
+  ASSERT_EQ(map.walls().size(), 1u);
+  const MapWall& w = map.walls()[0];
+  EXPECT_NEAR(std::abs(w.plane.d), 2.0, 1e-6);
+  EXPECT_NEAR(w.thickness, 0.12, 1e-6);
+  EXPECT_NEAR(std::abs(w.plane.n.y()), 1.0, 1e-9);  // not tilted by the unequal stretches
+}
+
+TEST(StructuralMap, DoorStateFromCoplanarity) {
+  MappingOptions o;
+  StructuralMap map(o);
+  const Eigen::Vector3d cam(2, 0, 1.4);
+  auto wall = [&] {
+    return std::vector<PlaneSegment>{verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
+                                     verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5)};
+  };
+  // Closed: the leaf in the wall's gap, 2 cm behind its face.
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    auto segs = wall();
+    segs.push_back(verticalPatch(SemanticClass::kDoor, {1.05, 2.02, 0}, kX, 0.9, 0, 2.0));
+    map.integrate(segs, kf, cam, kUp);
+  }
+  // Open: a leaf hinged at x = 4.0 on the same wall, swung 90 degrees into the room.
+  for (std::size_t kf = 3; kf < 6; ++kf) {
+    auto segs = wall();
+    segs.push_back(verticalPatch(SemanticClass::kDoor, {3.98, 1.95, 0}, -kY, 0.9, 0, 2.0));
+    map.integrate(segs, kf, cam, kUp);
+  }
+  const auto doors = map.reportedDoors();
+  ASSERT_EQ(doors.size(), 2u);
+  ASSERT_EQ(map.walls().size(), 1u);
+  const int wall_id = map.walls()[0].id;
+  int closed = 0, open = 0;
+  for (const MapDoor* d : doors) {
+    EXPECT_EQ(d->wall, wall_id);
+    EXPECT_NEAR(d->extent().width(), 0.9, 0.06);
+    EXPECT_NEAR(d->extent().height(), 2.0, 0.06);
+    (d->closed() ? closed : open)++;
+  }
+  EXPECT_EQ(closed, 1);
+  EXPECT_EQ(open, 1);
+}
+
+TEST(Gravity, GroundOverridesAWrongPriorAndSaysSo) {
+  Gravity g("+z");
+  EXPECT_EQ(g.up(), Eigen::Vector3d::UnitZ());
+  // A floor 1.4 m below a camera whose world has up = -y.
+  PlaneSegment floor;
+  floor.cls = SemanticClass::kFloor;
+  floor.plane = Plane{Eigen::Vector3d(0, 1, 0), -1.4};  // y = 1.4
+  floor.centroid = {0, 1.4, 2};
+  floor.points.assign(100, Eigen::Vector3f(0, 1.4f, 2));
+  const auto warning = g.update({floor}, Eigen::Vector3d::Zero());
+  ASSERT_TRUE(warning.has_value());
+  EXPECT_NE(warning->find("prior"), std::string::npos);
+  EXPECT_NEAR(g.up().y(), -1.0, 1e-12);
+  EXPECT_TRUE(g.fromGround());
+  EXPECT_THROW(Gravity("up"), ConfigError);
+}
+
+}  // namespace
+}  // namespace lintel::mapping
