@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "lintel/core/scene_graph.hpp"
 #include "lintel/io/config.hpp"
 #include "lintel/io/frame_source.hpp"
 
@@ -31,5 +32,10 @@ struct DatasetArgs {
   void add(CLI::App& cmd);
   std::unique_ptr<io::FileSequence> open(const io::DatasetOptions& options) const;
 };
+
+/// `lintel map` as a function, for the demo: maps the dataset, writes every output into out_dir,
+/// prints the summary lines, returns the scene graph.
+SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const io::Config& config,
+                  const std::string& poses_file, bool quiet);
 
 }  // namespace lintel::cli

@@ -2,7 +2,9 @@
 // simulate the default office, read it back, and run every stage that exists on it.
 #include <cstdio>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
+#include "lintel/eval/structure_metrics.hpp"
 #include "lintel/io/config.hpp"
 #include "lintel/io/dataset_info.hpp"
 #include "lintel/io/frame_source.hpp"
@@ -30,18 +32,26 @@ void addDemoCommand(CLI::App& app) {
     io::Config config;
     config.walk.duration = args->duration;
     const sim::FloorPlan plan = sim::makePreset("office", 1);
-    std::printf("demo: 1/2 simulating %s into %s\n", plan.name.c_str(), args->out.c_str());
+    std::printf("demo: 1/4 simulating %s into %s\n", plan.name.c_str(), args->out.c_str());
     const auto r = runSimulate(plan, config, 1, args->out, args->quiet);
     std::printf("demo:     %zu frames, %zu walls, %zu doors, %zu passages, %zu rooms in the ground truth\n",
                 r.frames, r.ground_truth.walls.size(), r.ground_truth.doors.size(),
                 r.ground_truth.passages.size(), r.ground_truth.rooms.size());
-    std::printf("demo: 2/2 reading it back\n");
+    std::printf("demo: 2/4 reading it back\n");
     const auto seq = io::openDataset(args->out, config.dataset);
     const auto s = io::summarizeDataset(*seq, 30);
     std::printf("demo:     read back %zu frames (%s, %d x %d), %.1f %% valid depth, median %.2f m, "
                 "labels %s, poses %zu\n",
                 s.frames, s.format.c_str(), s.intrinsics.width, s.intrinsics.height,
                 100.0 * s.valid_fraction, s.depth_median, s.labels ? "yes" : "no", s.posed_frames);
+    std::printf("demo: 3/4 mapping walls, grounds and doors into %s/map\n", args->out.c_str());
+    DatasetArgs dataset;
+    dataset.path = args->out;
+    const SceneGraph graph = runMap(dataset, args->out + "/map", config, "", args->quiet);
+    std::printf("demo: 4/4 scoring the map against the ground truth\n");
+    const auto m = eval::evaluateStructure(graph, r.ground_truth);
+    std::printf("demo:     walls precision %.2f recall %.2f; doors precision %.2f recall %.2f, state accuracy %.2f\n",
+                m.walls.precision(), m.walls.recall(), m.doors.precision(), m.doors.recall(), m.doors.state_accuracy);
   });
 }
 

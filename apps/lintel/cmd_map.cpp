@@ -95,27 +95,20 @@ io::PointCloud supportCloud(const mapping::StructuralMap& map) {
 
 }  // namespace
 
-void addMapCommand(CLI::App& app) {
-  auto args = std::make_shared<MapArgs>();
-  CLI::App* cmd = app.add_subcommand("map", "Map walls, grounds and doors from a posed RGB-D sequence");
-  args->dataset.add(*cmd);
-  cmd->add_option("--out", args->out, "Output folder")->required();
-  cmd->add_option("--poses", args->poses, "Camera poses (TUM trajectory) over the dataset's own");
-  args->common.add(*cmd);
-  cmd->callback([args] {
-    const io::Config config = args->common.loadConfig();
-    const auto seq = args->dataset.open(config.dataset);
+SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const io::Config& config,
+                  const std::string& poses_file, bool quiet) {
+    const auto seq = dataset.open(config.dataset);
     if (config.perception.labels == "required" && !seq->hasLabels()) {
-      throw DataError(args->dataset.path + ": perception.labels is 'required' but the dataset has no label images "
+      throw DataError(dataset.path + ": perception.labels is 'required' but the dataset has no label images "
                       "(pass --labels DIR and --class-map FILE)");
     }
-    const std::vector<Pose> poses = framePoses(*seq, args->poses, config.dataset.max_time_difference);
+    const std::vector<Pose> poses = framePoses(*seq, poses_file, config.dataset.max_time_difference);
     mapping::Mapper mapper(seq->intrinsics(), config.perception, config.mapping);
     std::vector<io::StampedPose> trajectory;
     std::vector<std::size_t> all(seq->size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
     const auto start = std::chrono::steady_clock::now();
-    ProgressReporter progress("map", args->common.quiet);
+    ProgressReporter progress("map", quiet);
     const io::SkippedFrames skipped = io::forEachFrame(
         *seq, all,
         [&](const Frame& frame) {
@@ -126,7 +119,7 @@ void addMapCommand(CLI::App& app) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     const SceneGraph graph = mapper.sceneGraph();
-    const std::filesystem::path out = args->out;
+    const std::filesystem::path out = out_dir;
     io::writeSceneGraph(out / "scene_graph.json", graph);
     io::writeSceneGraphDot(out / "scene_graph.dot", graph);
     io::writePly(out / "walls.ply", supportCloud(mapper.map()));
@@ -144,7 +137,7 @@ void addMapCommand(CLI::App& app) {
     nlohmann::json report = {
         {"format", "lintel-map-report"},
         {"version", 1},
-        {"dataset", args->dataset.path},
+        {"dataset", dataset.path},
         {"frames", seq->size()},
         {"keyframes", graph.keyframes.size()},
         {"path", seq->hasLabels() && config.perception.labels != "off" ? "semantic" : "geometric"},
@@ -160,7 +153,18 @@ void addMapCommand(CLI::App& app) {
                 seq->size(), graph.keyframes.size(), skipped.count(), seconds, percentile(total, 0.5), percentile(total, 0.99));
     std::printf("map: %zu walls, %zu grounds, %zu doors -> %s\n", graph.walls.size(), graph.grounds.size(),
                 graph.doors.size(), out.string().c_str());
-  });
+    return graph;
+}
+
+
+void addMapCommand(CLI::App& app) {
+  auto args = std::make_shared<MapArgs>();
+  CLI::App* cmd = app.add_subcommand("map", "Map walls, grounds and doors from a posed RGB-D sequence");
+  args->dataset.add(*cmd);
+  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_option("--poses", args->poses, "Camera poses (TUM trajectory) over the dataset's own");
+  args->common.add(*cmd);
+  cmd->callback([args] { runMap(args->dataset, args->out, args->common.loadConfig(), args->poses, args->common.quiet); });
 }
 
 }  // namespace lintel::cli

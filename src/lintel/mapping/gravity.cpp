@@ -25,6 +25,30 @@ void Gravity::updateFromCamera(const Pose& T_world_cam) {
   up_ = camera_up.dot(prior_) > std::cos(45.0 * M_PI / 180.0) ? prior_ : camera_up;
 }
 
+void Gravity::updateFromPlanes(const std::vector<perception::PlaneSegment>& segments) {
+  if (from_ground_ || segments.empty()) return;
+  const Eigen::Vector3d guess = plane_sum_.norm() > 0 ? plane_sum_.normalized() : up_;
+  const double cos_parallel = std::cos(10.0 * M_PI / 180.0), sin_perpendicular = std::sin(10.0 * M_PI / 180.0);
+  auto score = [&](const Eigen::Vector3d& c) {
+    double total = 0;
+    for (const auto& s : segments) {
+      const double a = std::abs(s.plane.n.dot(c));
+      if (a > cos_parallel || a < sin_perpendicular) total += static_cast<double>(s.points.size());
+    }
+    return total;
+  };
+  Eigen::Vector3d best = guess;
+  double best_score = score(guess);
+  for (const auto& s : segments) {
+    Eigen::Vector3d n = s.plane.n.dot(guess) < 0 ? Eigen::Vector3d(-s.plane.n) : s.plane.n;
+    if (n.dot(up_) < std::cos(40.0 * M_PI / 180.0)) continue;
+    const double sc = score(n);
+    if (sc > best_score) best = n, best_score = sc;
+  }
+  plane_sum_ += best * best_score;
+  up_ = plane_sum_.normalized();
+}
+
 std::optional<std::string> Gravity::update(const std::vector<perception::PlaneSegment>& segments,
                                            const Eigen::Vector3d& camera) {
   const perception::PlaneSegment* largest = nullptr;

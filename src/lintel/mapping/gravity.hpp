@@ -28,6 +28,10 @@ class Gravity {
   /// the mean of its up axes (-y of the optical frame) says where up is. When the prior is more
   /// than 45 degrees from it, the camera's estimate replaces the prior.
   void updateFromCamera(const Pose& T_world_cam);
+  /// Without labels: the up direction that makes most plane points either horizontal or
+  /// vertical (indoor planes are), among the plane normals within 40 degrees of the camera's
+  /// estimate. Refines updateFromCamera until a ground is seen.
+  void updateFromPlanes(const std::vector<perception::PlaneSegment>& segments);
 
   const Eigen::Vector3d& up() const { return up_; }
   bool fromGround() const { return from_ground_; }
@@ -39,6 +43,7 @@ class Gravity {
   bool from_ground_ = false;
   Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d camera_sum_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d plane_sum_ = Eigen::Vector3d::Zero();
 };
 
 /// The unit vector of an axis name ("+z" -> (0, 0, 1)); throws ConfigError for other text.

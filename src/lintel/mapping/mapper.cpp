@@ -84,6 +84,7 @@ bool Mapper::addFrame(const Frame& frame, const Pose& T_world_cam) {
   const Eigen::Vector3d camera = T_world_cam.translation();
   if (!semantic) {
     gravity_.updateFromCamera(T_world_cam);
+    gravity_.updateFromPlanes(segments);
     classifyGeometricPlanes(segments, camera, gravity_.up(), options_.vertical_tolerance_deg);
   }
   if (auto warning = gravity_.update(segments, camera)) spdlog::warn("{}", *warning);
