@@ -3,3 +3,10 @@
 add_executable(lintel_bench_sim sim/bench_renderer.cpp)
 target_link_libraries(lintel_bench_sim PRIVATE lintel benchmark::benchmark TBB::tbb opencv_imgcodecs)
 lintel_warnings(lintel_bench_sim)
+
+# Plane extraction against OpenCV RgbdPlane and Open3D SegmentPlane on the real frames of
+# ../shared/data (skipped when absent): build/bench/lintel_bench_planes ../shared/data
+find_package(Open3D REQUIRED)
+add_executable(lintel_bench_planes mapping/plane_extraction_bench.cpp)
+target_link_libraries(lintel_bench_planes PRIVATE lintel opencv_rgbd Open3D::Open3D)
+lintel_warnings(lintel_bench_planes)
