@@ -1,0 +1,152 @@
+// Mapping speed on simulated 640 x 480 keyframes with labels (office preset, noise on): each
+// stage on its own, the whole keyframe step, and how the per-keyframe time grows from the first
+// 100 keyframes to keyframes 900-1000 of one long walk (with the process's peak memory).
+//   build/bench/lintel_bench_mapping --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "lintel/mapping/mapper.hpp"
+#include "lintel/mapping/structural_map.hpp"
+#include "lintel/perception/plane_segments.hpp"
+#include "lintel/sim/presets.hpp"
+#include "lintel/sim/renderer.hpp"
+#include "lintel/sim/simulate.hpp"
+#include "lintel/sim/walk.hpp"
+
+namespace {
+using namespace lintel;
+
+struct World {
+  sim::FloorPlan plan;
+  sim::Scene scene;
+  sim::Walk walk;
+  CameraIntrinsics cam = sim::intrinsicsOf(sim::CameraOptions{});
+  sim::Renderer renderer;
+  explicit World(std::uint64_t seed)
+      : plan(sim::makePreset("office", seed)),
+        scene(plan),
+        walk(sim::planWalk(plan, sim::WalkOptions{}, 30.0, seed)),
+        renderer(scene, cam, sim::SensorOptions{}, sim::SegmentationOptions{}, seed) {}
+  Frame frame(std::size_t i) const {
+    const sim::RenderedFrame r = renderer.render(walk.poses[i], i);
+    Frame f;
+    f.index = i;
+    f.timestamp = walk.timestamps[i];
+    f.rgb = r.rgb;
+    f.depth = r.depth;
+    f.labels = r.labels;
+    f.T_world_cam = walk.poses[i];
+    return f;
+  }
+};
+
+World& world() {
+  static World w(12);
+  return w;
+}
+
+// Frames spread over the walk, every one of them a keyframe.
+const std::vector<Frame>& sampleFrames() {
+  static const std::vector<Frame> frames = [] {
+    std::vector<Frame> out;
+    for (std::size_t i = 0; i < 40; ++i) out.push_back(world().frame(i * world().walk.poses.size() / 40));
+    return out;
+  }();
+  return frames;
+}
+
+void BM_ExtractPoints(benchmark::State& state) {
+  const auto& frames = sampleFrames();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Frame& f = frames[i++ % frames.size()];
+    benchmark::DoNotOptimize(perception::extractSemanticPoints(f, world().cam, *f.T_world_cam, {}).by_class[1].size());
+  }
+}
+
+void BM_DownsampleAndPlanes(benchmark::State& state) {
+  const auto& frames = sampleFrames();
+  std::vector<perception::SemanticPoints> points;
+  for (const auto& f : frames) points.push_back(perception::extractSemanticPoints(f, world().cam, *f.T_world_cam, {}));
+  const perception::PerceptionOptions o;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % frames.size();
+    std::size_t planes = 0;
+    for (SemanticClass c : {SemanticClass::kWall, SemanticClass::kFloor, SemanticClass::kDoor}) {
+      const auto reduced = perception::voxelDownsample(points[k].of(c), o.voxel_size);
+      planes += perception::extractPlanes(reduced, c, o.min_plane_points, o, k, frames[k].T_world_cam->translation().cast<float>()).size();
+    }
+    benchmark::DoNotOptimize(planes);
+  }
+}
+
+// The whole keyframe step, on a map that already holds the office.
+void BM_KeyframeStep(benchmark::State& state) {
+  const auto& frames = sampleFrames();
+  mapping::MappingOptions m;
+  m.keyframe_translation = 1e-9;  // every frame a keyframe
+  mapping::Mapper mapper(world().cam, {}, m);
+  for (const auto& f : frames) mapper.addFrame(f, *f.T_world_cam);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Frame& f = frames[i++ % frames.size()];
+    benchmark::DoNotOptimize(mapper.addFrame(f, *f.T_world_cam));
+  }
+}
+
+double peakRssMb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// 1000 keyframes: the office walk twice (the second pass revisits every wall), keyframes every
+// 5 cm so that one walk holds enough of them.
+void BM_ScalingTo1000Keyframes(benchmark::State& state) {
+  for (auto _ : state) {
+    mapping::MappingOptions m;
+    m.keyframe_translation = 0.05;
+    m.keyframe_rotation_deg = 5.0;
+    mapping::Mapper mapper(world().cam, {}, m);
+    const std::size_t n = world().walk.poses.size();
+    for (std::size_t k = 0; mapper.keyframes().size() < 1000 && k < 4 * n; ++k) {
+      const std::size_t i = (k / n) % 2 == 0 ? k % n : n - 1 - k % n;  // there and back
+      state.PauseTiming();
+      const Frame f = world().frame(i);
+      state.ResumeTiming();
+      mapper.addFrame(f, *f.T_world_cam);
+    }
+    std::vector<double> first, last;
+    const auto& t = mapper.timings();
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (k < 100) first.push_back(t[k].total);
+      if (k >= 900 && k < 1000) last.push_back(t[k].total);
+    }
+    state.counters["keyframes"] = static_cast<double>(t.size());
+    state.counters["median_ms_kf_0_100"] = median(first);
+    state.counters["median_ms_kf_900_1000"] = median(last);
+    state.counters["ratio"] = median(first) > 0 ? median(last) / median(first) : 0;
+    state.counters["walls"] = static_cast<double>(mapper.map().walls().size());
+    state.counters["peak_rss_MB"] = peakRssMb();
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_ExtractPoints)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DownsampleAndPlanes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KeyframeStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScalingTo1000Keyframes)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_MAIN();
