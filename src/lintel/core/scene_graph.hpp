@@ -47,7 +47,8 @@ struct SgDoor {
   std::string state;  ///< "closed" or "open"
   std::string wall;   ///< host wall id ("" when none)
   Plane plane;
-  int closed_votes = 0, open_votes = 0, keyframes = 0;
+  int closed_votes = 0, open_votes = 0;  ///< votes weighted by the points of each view
+  int keyframes = 0;
 };
 
 struct SgPassage {

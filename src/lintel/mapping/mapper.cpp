@@ -131,8 +131,8 @@ SceneGraph Mapper::sceneGraph() const {
     const bool host_reported = host && static_cast<int>(host->keyframes.size()) >= options_.wall_min_keyframes;
     s.wall = host_reported ? nodeId('w', d->wall) : "";
     s.plane = d->plane;
-    s.closed_votes = d->closed_votes;
-    s.open_votes = d->open_votes;
+    s.closed_votes = d->closedVotes();
+    s.open_votes = d->openVotes();
     s.keyframes = static_cast<int>(d->keyframes.size());
     g.doors.push_back(s);
     if (!s.wall.empty()) g.edges.push_back({s.id, s.wall, "door_in_wall"});

@@ -97,6 +97,16 @@ void VerticalEntity::noteKeyframe(std::size_t kf) {
   if (keyframes.empty() || keyframes.back() != kf) keyframes.push_back(kf);
 }
 
+int MapDoor::closedVotes() const {
+  const auto it = votes.find(wall);
+  return it == votes.end() ? 0 : it->second.first;
+}
+
+int MapDoor::openVotes() const {
+  const auto it = votes.find(wall);
+  return it == votes.end() ? 0 : it->second.second;
+}
+
 const MapWall* StructuralMap::findWall(int id) const {
   for (const auto& w : walls_) {
     if (w.id == id) return &w;
@@ -193,12 +203,19 @@ bool StructuralMap::doorCoplanarWithWall(const Plane& door, const MapWall& wall)
 
 int StructuralMap::hostWallOf(const VerticalEntity& door) const {
   // An open leaf still touches its wall along the hinge: the host is the wall nearest to one of
-  // the door's two vertical edges, where that edge lies within the wall's extent.
+  // the door's two vertical edges, where that edge lies within the wall's extent. A wall
+  // parallel to the leaf but not coplanar with it cannot host it (that leaf would be swung
+  // flat against the wall, or belong to another wall).
   const Extent2d de = door.extent();
   const double v_mid = (de.v_min + de.v_max) / 2;
   int host = -1;
   double best = options_.door_host_distance;
   for (const auto& w : walls_) {
+    // A host is longer than its door: this keeps out the jambs of the opening, narrow wall
+    // pieces that an open leaf is coplanar with.
+    if (w.extent().width() < std::max(1.0, door.extent().width() + 0.3)) continue;
+    const bool parallel = angleBetween(w.plane, door.plane) < 2 * options_.door_tau_theta_deg * kDeg;
+    if (parallel && !doorCoplanarWithWall(door.plane, w)) continue;
     const Extent2d we = w.extent();
     for (double u : {de.u_min, de.u_max}) {
       const Eigen::Vector3d edge = door.at(u, v_mid);
@@ -247,8 +264,12 @@ void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t
   door->noteKeyframe(kf);
   // The host is judged on everything seen of the door so far, the state on this view.
   door->wall = hostWallOf(*door);
-  if (const MapWall* wall = findWall(door->wall)) {
-    (doorCoplanarWithWall(observed.plane, *wall) ? door->closed_votes : door->open_votes)++;
+  // Each view votes with the number of its points: a large, clear view of the leaf outweighs
+  // glimpses of its edge, whose planes are poorly constrained.
+  const Extent2d seen = observed.extent();
+  if (const MapWall* wall = findWall(door->wall); wall && seen.width() >= 0.3 && seen.height() >= 0.6) {
+    auto& [closed, open] = door->votes[door->wall];
+    (doorCoplanarWithWall(observed.plane, *wall) ? closed : open) += static_cast<int>(s.points.size());
   }
 }
 
@@ -284,6 +305,11 @@ int StructuralMap::mergeWalls() {
       a.keyframes.erase(std::unique(a.keyframes.begin(), a.keyframes.end()), a.keyframes.end());
       for (auto& d : doors_) {
         if (d.wall == b.id) d.wall = a.id;
+        if (auto it = d.votes.find(b.id); it != d.votes.end()) {
+          d.votes[a.id].first += it->second.first;
+          d.votes[a.id].second += it->second.second;
+          d.votes.erase(b.id);
+        }
       }
       walls_.erase(walls_.begin() + static_cast<long>(j));
       ++merged;

@@ -3,6 +3,7 @@
 // join map entities by normal angle, offset and overlap of spatial extent; each entity keeps a
 // bounded support grid and constant-memory sums for its least-squares plane.
 #include <cstddef>
+#include <map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -58,9 +59,12 @@ struct MapGround {
 
 struct MapDoor : VerticalEntity {
   int wall = -1;  ///< host wall id, -1 when none
-  int closed_votes = 0;
-  int open_votes = 0;
-  bool closed() const { return closed_votes > open_votes; }
+  /// Closed / open votes per candidate host wall: when the host is revised, the state is read
+  /// from the votes cast against the final host only.
+  std::map<int, std::pair<int, int>> votes;
+  int closedVotes() const;
+  int openVotes() const;
+  bool closed() const { return closedVotes() > openVotes(); }
 };
 
 /// What one keyframe added, for the report.
