@@ -19,10 +19,6 @@ json arr(const std::array<double, N>& a) {
 }
 json optional(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
 
-Eigen::Vector3d readVec(const JsonFields& f, const std::string& key) {
-  const auto v = f.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
 template <std::size_t N>
 std::array<double, N> readArr(const JsonFields& f, const std::string& key) {
   const auto v = f.numbers(key, N);
@@ -31,16 +27,6 @@ std::array<double, N> readArr(const JsonFields& f, const std::string& key) {
   return a;
 }
 // Iterates array `key` of `top`, calling read(fields, element_json) per element.
-template <typename Fn>
-void eachElement(const JsonFields& top, const json& j, const char* key, const fs::path& file, Fn&& read) {
-  const json& arr = top.array(key, true);
-  (void)j;
-  for (std::size_t i = 0; i < arr.size(); ++i) {
-    JsonFields f(arr[i], std::string(key) + "[" + std::to_string(i) + "]", file);
-    read(f, arr[i]);
-    f.rejectUnknownKeys();
-  }
-}
 
 }  // namespace
 
@@ -99,17 +85,17 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
   GroundTruth gt;
   gt.sequence = top.text("sequence", "");
   gt.frames = top.integer("frames", 0);
-  eachElement(top, j, "walls", file, [&](const JsonFields& f, const json&) {
+  forEachObject(top, "walls", file, [&](const JsonFields& f) {
     gt.walls.push_back({f.text("id"), f.integer("instance", 0), readArr<4>(f, "segment"), readArr<4>(f, "plane"),
                         f.number("height"), f.number("thickness"), f.integer("observed_frames", 0)});
   });
-  eachElement(top, j, "doors", file, [&](const JsonFields& f, const json&) {
+  forEachObject(top, "doors", file, [&](const JsonFields& f) {
     GtDoor d;
     d.id = f.text("id");
     d.instance = f.integer("instance", 0);
     d.wall = f.text("wall");
-    d.centroid = readVec(f, "centroid");
-    d.opening_centroid = readVec(f, "opening_centroid");
+    d.centroid = f.vector3("centroid");
+    d.opening_centroid = f.vector3("opening_centroid");
     d.width = f.number("width");
     d.height = f.number("height");
     d.state = f.text("state");
@@ -118,11 +104,11 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
     d.observed_frames = f.integer("observed_frames", 0);
     gt.doors.push_back(d);
   });
-  eachElement(top, j, "passages", file, [&](const JsonFields& f, const json&) {
+  forEachObject(top, "passages", file, [&](const JsonFields& f) {
     GtPassage p;
     p.id = f.text("id");
     p.kind = f.text("kind");
-    p.centroid = readVec(f, "centroid");
+    p.centroid = f.vector3("centroid");
     p.width = f.number("width");
     p.height = f.number("height");
     p.wall = f.text("wall");
@@ -137,23 +123,23 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
     p.visible_frames = f.integer("visible_frames", 0);
     gt.passages.push_back(p);
   });
-  eachElement(top, j, "windows", file, [&](const JsonFields& f, const json&) {
-    gt.windows.push_back({f.text("id"), f.integer("instance", 0), f.text("wall"), readVec(f, "centroid"),
+  forEachObject(top, "windows", file, [&](const JsonFields& f) {
+    gt.windows.push_back({f.text("id"), f.integer("instance", 0), f.text("wall"), f.vector3("centroid"),
                           f.number("width"), f.number("height"), f.number("sill"), f.integer("visible_frames", 0)});
   });
-  eachElement(top, j, "objects", file, [&](const JsonFields& f, const json&) {
+  forEachObject(top, "objects", file, [&](const JsonFields& f) {
     GtObject o;
     o.id = f.text("id");
     o.instance = f.integer("instance", 0);
     o.cls = f.text("class");
     o.decal = f.boolean("decal", false);
     o.wall = f.optionalText("wall");
-    o.centroid = readVec(f, "centroid");
-    o.size = readVec(f, "size");
+    o.centroid = f.vector3("centroid");
+    o.size = f.vector3("size");
     o.observed_frames = f.integer("observed_frames", 0);
     gt.objects.push_back(o);
   });
-  eachElement(top, j, "rooms", file, [&](const JsonFields& f, const json&) {
+  forEachObject(top, "rooms", file, [&](const JsonFields& f) {
     GtRoom r;
     r.id = f.text("id");
     r.name = f.text("name");
@@ -166,7 +152,7 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
     r.observed_frames = f.integer("observed_frames", 0);
     gt.rooms.push_back(r);
   });
-  eachElement(top, j, "connectivity", file, [&](const JsonFields& f, const json&) {
+  forEachObject(top, "connectivity", file, [&](const JsonFields& f) {
     gt.connectivity.push_back({f.text("passage"), f.text("from"), f.text("to"), f.boolean("traversable", false)});
   });
   top.rejectUnknownKeys();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "lintel/core/error.hpp"
@@ -31,6 +32,11 @@ class JsonFields {
   /// A fixed-size array of numbers.
   std::vector<double> numbers(const std::string& key, std::size_t count) const;
   const nlohmann::json& object(const std::string& key) const;
+  /// A required [x, y, z] array.
+  Eigen::Vector3d vector3(const std::string& key) const {
+    const auto v = numbers(key, 3);
+    return {v[0], v[1], v[2]};
+  }
 
   std::string pathOf(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   /// Throws ConfigError naming the first key that no accessor asked for.
@@ -44,5 +50,17 @@ class JsonFields {
   std::filesystem::path file_;
   mutable std::set<std::string> used_;
 };
+
+/// Calls read(fields) for every object of the required array `key` of `parent`, each with its
+/// JSON path ("walls[3]"), then rejects the keys read did not ask for.
+template <typename Fn>
+void forEachObject(const JsonFields& parent, const char* key, const std::filesystem::path& file, Fn&& read) {
+  const nlohmann::json& items = parent.array(key, true);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    JsonFields fields(items[i], parent.pathOf(key) + "[" + std::to_string(i) + "]", file);
+    read(fields);
+    fields.rejectUnknownKeys();
+  }
+}
 
 }  // namespace lintel::io

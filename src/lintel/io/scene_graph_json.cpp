@@ -16,10 +16,6 @@ namespace {
 
 json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 json plane(const Plane& p) { return {p.n.x(), p.n.y(), p.n.z(), p.d}; }
-Eigen::Vector3d readVec3(const JsonFields& f, const std::string& key) {
-  const auto v = f.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
 Plane readPlane(const JsonFields& f, const std::string& key) {
   const auto v = f.numbers(key, 4);
   return Plane::fromCoefficients(v[0], v[1], v[2], v[3]);
@@ -27,15 +23,6 @@ Plane readPlane(const JsonFields& f, const std::string& key) {
 json nullable(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 json nullable(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
 
-template <typename Fn>
-void eachElement(const JsonFields& top, const char* key, const fs::path& file, Fn&& read) {
-  const json& arr = top.array(key, true);
-  for (std::size_t i = 0; i < arr.size(); ++i) {
-    JsonFields f(arr[i], std::string(key) + "[" + std::to_string(i) + "]", file);
-    read(f);
-    f.rejectUnknownKeys();
-  }
-}
 
 }  // namespace
 
@@ -93,15 +80,15 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
   if (top.text("format") != kSceneGraphFormat) top.fail("format", "must be \"lintel-scene-graph\"");
   if (top.integer("version", 0) != kSceneGraphVersion) top.fail("version", "must be 1");
   SceneGraph g;
-  eachElement(top, "keyframes", file, [&](const JsonFields& f) {
+  forEachObject(top, "keyframes", file, [&](const JsonFields& f) {
     SgKeyframe k;
     k.id = f.text("id");
     k.timestamp = f.number("timestamp");
     const auto q = f.numbers("orientation", 4);
-    k.T_world_cam = poseFromTranslationQuaternion(readVec3(f, "position"), Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
+    k.T_world_cam = poseFromTranslationQuaternion(f.vector3("position"), Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
     g.keyframes.push_back(k);
   });
-  eachElement(top, "walls", file, [&](const JsonFields& f) {
+  forEachObject(top, "walls", file, [&](const JsonFields& f) {
     SgWall w;
     w.id = f.text("id");
     w.plane = readPlane(f, "plane");
@@ -121,13 +108,13 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     w.keyframes = f.integer("keyframes", 0);
     g.walls.push_back(w);
   });
-  eachElement(top, "grounds", file, [&](const JsonFields& f) {
+  forEachObject(top, "grounds", file, [&](const JsonFields& f) {
     g.grounds.push_back({f.text("id"), readPlane(f, "plane"), f.number("height"), f.number("area"), f.integer("keyframes", 0)});
   });
-  eachElement(top, "doors", file, [&](const JsonFields& f) {
+  forEachObject(top, "doors", file, [&](const JsonFields& f) {
     SgDoor d;
     d.id = f.text("id");
-    d.centroid = readVec3(f, "centroid");
+    d.centroid = f.vector3("centroid");
     d.width = f.number("width");
     d.height = f.number("height");
     d.state = f.text("state");
@@ -139,10 +126,10 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     d.keyframes = f.integer("keyframes", 0);
     g.doors.push_back(d);
   });
-  eachElement(top, "passages", file, [&](const JsonFields& f) {
+  forEachObject(top, "passages", file, [&](const JsonFields& f) {
     SgPassage p;
     p.id = f.text("id");
-    p.centroid = readVec3(f, "centroid");
+    p.centroid = f.vector3("centroid");
     p.width = f.number("width");
     p.height = f.number("height");
     p.kind = f.text("kind");
@@ -152,10 +139,10 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     p.confidence = f.number("confidence", 0.0);
     g.passages.push_back(p);
   });
-  eachElement(top, "windows", file, [&](const JsonFields& f) {
-    g.windows.push_back({f.text("id"), readVec3(f, "centroid"), f.number("width"), f.number("height"), f.text("wall")});
+  forEachObject(top, "windows", file, [&](const JsonFields& f) {
+    g.windows.push_back({f.text("id"), f.vector3("centroid"), f.number("width"), f.number("height"), f.text("wall")});
   });
-  eachElement(top, "rooms", file, [&](const JsonFields& f) {
+  forEachObject(top, "rooms", file, [&](const JsonFields& f) {
     SgRoom r;
     r.id = f.text("id");
     for (const auto& p : f.array("polygon", true)) {
@@ -168,8 +155,8 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     r.kind = f.text("kind");
     g.rooms.push_back(r);
   });
-  eachElement(top, "floors", file, [&](const JsonFields& f) { g.floors.push_back({f.text("id"), f.number("height")}); });
-  eachElement(top, "edges", file, [&](const JsonFields& f) {
+  forEachObject(top, "floors", file, [&](const JsonFields& f) { g.floors.push_back({f.text("id"), f.number("height")}); });
+  forEachObject(top, "edges", file, [&](const JsonFields& f) {
     g.edges.push_back({f.text("from"), f.text("to"), f.text("relation")});
   });
   top.rejectUnknownKeys();
