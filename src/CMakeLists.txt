@@ -28,6 +28,7 @@ add_library(lintel
   lintel/mapping/mapper.cpp
   lintel/mapping/structural_map.cpp
   lintel/mapping/support_grid.cpp
+  lintel/perception/organized_planes.cpp
   lintel/perception/plane_segments.cpp
   lintel/sim/box_room.cpp
   lintel/sim/floorplan.cpp

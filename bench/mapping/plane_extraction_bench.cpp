@@ -1,4 +1,5 @@
-// Plane extraction on real frames: Lintel's geometric path (voxels + RANSAC peeling) against
+// Plane extraction on real frames: Lintel's organised cell-growing extractor (the geometric
+// path) and its voxel + RANSAC peeling (the semantic path's fitter, here on all points), against
 // OpenCV's RgbdPlane (no normals, threshold 0.02, block 40) and Open3D's SegmentPlane peeling.
 // Prints milliseconds per frame (median) and the large planes each finds (support >= 5 % of the
 // pixels), and how many of RgbdPlane's large planes each also finds.
@@ -14,6 +15,7 @@
 #include <opencv2/rgbd/depth.hpp>
 
 #include "lintel/io/frame_source.hpp"
+#include "lintel/perception/organized_planes.hpp"
 #include "lintel/perception/plane_segments.hpp"
 
 namespace {
@@ -68,6 +70,12 @@ std::vector<Plane> lintelPlanes(const Frame& f, const CameraIntrinsics& cam) {
   const auto reduced = perception::voxelDownsample(pts.of(SemanticClass::kOther), o.voxel_size);
   std::vector<Plane> planes;
   for (const auto& s : perception::extractPlanes(reduced, SemanticClass::kOther, o.min_plane_points, o, f.index)) planes.push_back(s.plane);
+  return planes;
+}
+
+std::vector<Plane> organizedPlanes(const Frame& f, const CameraIntrinsics& cam) {
+  std::vector<Plane> planes;
+  for (const auto& s : perception::extractOrganizedPlanes(f.depth, cam, Pose::Identity())) planes.push_back(s.plane);
   return planes;
 }
 
@@ -131,18 +139,20 @@ int main(int argc, char** argv) {
     }
     const auto seq = io::openDataset(data / name, io::DatasetOptions{});
     const CameraIntrinsics cam = seq->intrinsics();
-    Result lintel, rgbd, o3d;
+    Result lintel, organized, rgbd, o3d;
     for (int k = 0; k < frames && k < static_cast<int>(seq->size()); ++k) {
       const Frame f = seq->read(static_cast<std::size_t>(k * static_cast<int>(seq->size()) / frames));
       const auto reference = largePlanes(timed([&] { return rgbdPlanes(f, cam); }, rgbd.ms), f.depth, cam);
       const auto mine = largePlanes(timed([&] { return lintelPlanes(f, cam); }, lintel.ms), f.depth, cam);
       const auto theirs = largePlanes(timed([&] { return open3dPlanes(f, cam); }, o3d.ms), f.depth, cam);
+      const auto cells = largePlanes(timed([&] { return organizedPlanes(f, cam); }, organized.ms), f.depth, cam);
+      organized.large += static_cast<int>(cells.size()), organized.agreed += agreement(reference, cells);
       rgbd.large += static_cast<int>(reference.size()), rgbd.agreed += static_cast<int>(reference.size());
       lintel.large += static_cast<int>(mine.size()), lintel.agreed += agreement(reference, mine);
       o3d.large += static_cast<int>(theirs.size()), o3d.agreed += agreement(reference, theirs);
-      lintel.reference = rgbd.reference = o3d.reference = rgbd.large;
+      lintel.reference = organized.reference = rgbd.reference = o3d.reference = rgbd.large;
     }
-    for (auto [method, r] : {std::pair{"lintel", &lintel}, {"RgbdPlane", &rgbd}, {"Open3D", &o3d}}) {
+    for (auto [method, r] : {std::pair{"lintel-cells", &organized}, {"lintel-ransac", &lintel}, {"RgbdPlane", &rgbd}, {"Open3D", &o3d}}) {
       std::printf("%-48s %-12s %9.2f %12d %10d of %d\n", name.c_str(), method, median(r->ms), r->large, r->agreed, r->reference);
     }
   }

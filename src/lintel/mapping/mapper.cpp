@@ -5,6 +5,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "lintel/perception/organized_planes.hpp"
+
 namespace lintel::mapping {
 
 namespace {
@@ -66,17 +68,27 @@ bool Mapper::addFrame(const Frame& frame, const Pose& T_world_cam) {
   t = Clock::now();
   std::vector<perception::PlaneSegment> segments;
   std::array<perception::Points, kSemanticClassCount> reduced;
-  for (SemanticClass c : classes) {
+  for (SemanticClass c : semantic ? classes : std::vector<SemanticClass>{}) {
     reduced[static_cast<std::size_t>(c)] = perception::voxelDownsample(points.of(c), perception_.voxel_size);
   }
   timing.downsample = msSince(t);
 
   t = Clock::now();
-  for (SemanticClass c : classes) {
-    const int min_points = c == SemanticClass::kDoor ? perception_.min_door_points : perception_.min_plane_points;
-    auto found = perception::extractPlanes(reduced[static_cast<std::size_t>(c)], c, min_points, perception_, kf,
-                                           T_world_cam.translation().cast<float>());
-    for (auto& s : found) segments.push_back(std::move(s));
+  if (semantic) {
+    for (SemanticClass c : classes) {
+      const int min_points = c == SemanticClass::kDoor ? perception_.min_door_points : perception_.min_plane_points;
+      auto found = perception::extractPlanes(reduced[static_cast<std::size_t>(c)], c, min_points, perception_, kf,
+                                             T_world_cam.translation().cast<float>());
+      for (auto& s : found) segments.push_back(std::move(s));
+    }
+  } else {
+    // Without labels, planes come from the organised depth image (cells grown into regions),
+    // within the same range limits; their samples are thinned by the voxel grid for the map.
+    perception::OrganizedPlaneOptions cells;
+    cells.min_range = perception_.min_range;
+    cells.max_range = perception_.max_range;
+    segments = perception::extractOrganizedPlanes(frame.depth, camera_, T_world_cam, cells);
+    for (auto& s : segments) s.points = perception::voxelDownsample(s.points, perception_.voxel_size);
   }
   timing.planes = msSince(t);
 
