@@ -9,6 +9,7 @@
 #include "lintel/core/scene_graph.hpp"
 #include "lintel/io/config.hpp"
 #include "lintel/io/frame_source.hpp"
+#include "lintel/sim/simulate.hpp"
 
 namespace lintel::cli {
 
@@ -32,6 +33,11 @@ struct DatasetArgs {
   void add(CLI::App& cmd);
   std::unique_ptr<io::FileSequence> open(const io::DatasetOptions& options) const;
 };
+
+/// `lintel simulate` as a function: renders `plan` with the config's camera, walk, sensor and
+/// segmentation sections into `out`, with a progress bar unless quiet.
+sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& config, std::uint64_t seed,
+                                const std::string& out, bool quiet);
 
 /// `lintel map` as a function, for the demo: maps the dataset, writes every output into out_dir,
 /// prints the summary lines, returns the scene graph.

@@ -14,9 +14,6 @@
 
 namespace lintel::cli {
 
-sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& config, std::uint64_t seed,
-                                const std::string& out, bool quiet);
-
 void addDemoCommand(CLI::App& app) {
   struct Args {
     std::string out = "lintel_demo";
