@@ -163,6 +163,8 @@ bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t
   if (created) {
     MapWall w;
     w.id = next_wall_id_++;
+    w.extent_fraction = 0.0;
+    w.extent_min_sum = 10;
     w.plane = observed;
     w.up = up;
     w.axis_u = up.cross(observed.n).normalized();

@@ -29,8 +29,13 @@ struct VerticalEntity {
 
   double u(const Eigen::Vector3d& p) const { return axis_u.dot(p); }
   double v(const Eigen::Vector3d& p) const { return up.dot(p); }
-  /// Where the entity has support: columns and rows with at least 10 % of the peak count.
-  Extent2d extent() const { return grid.robustExtent(0.1); }
+  /// Where the entity has support: the columns and rows with at least `extent_fraction` of the
+  /// peak count and `extent_min_sum` points. Doors use 10 % of the peak, which trims noise
+  /// tails from their edges; walls, seen very unevenly along their length, use an absolute
+  /// count so that rarely seen stretches still count.
+  Extent2d extent() const { return grid.robustExtent(extent_fraction, extent_min_sum); }
+  double extent_fraction = 0.1;
+  double extent_min_sum = 0;
   /// The world point on the plane whose grid coordinates are (u, v). The grid axis is fixed
   /// while the plane is refitted, so u is measured along axis_u, which may be slightly off
   /// the plane; the point is found on the plane itself.

@@ -35,8 +35,8 @@ Extent2d SupportGrid::extent(std::uint32_t min_count) const {
   return e;
 }
 
-Extent2d SupportGrid::robustExtent(double fraction) const {
-  if (robust_valid_ && robust_fraction_ == fraction) return robust_;
+Extent2d SupportGrid::robustExtent(double fraction, double min_sum) const {
+  if (robust_valid_ && robust_fraction_ == fraction && robust_min_sum_ == min_sum) return robust_;
   std::unordered_map<std::int32_t, std::uint64_t> columns, rows;
   for (const auto& [k, count] : cells_) {
     columns[static_cast<std::int32_t>(k >> 32)] += count;
@@ -49,7 +49,9 @@ Extent2d SupportGrid::robustExtent(double fraction) const {
     for (const auto& [i, c] : sums) peak = std::max(peak, c);
     std::int32_t first = std::numeric_limits<std::int32_t>::max(), last = std::numeric_limits<std::int32_t>::min();
     for (const auto& [i, c] : sums) {
-      if (static_cast<double>(c) >= fraction * static_cast<double>(peak)) first = std::min(first, i), last = std::max(last, i);
+      if (static_cast<double>(c) >= std::max(min_sum, fraction * static_cast<double>(peak))) {
+        first = std::min(first, i), last = std::max(last, i);
+      }
     }
     lo = first * cell_;
     hi = (last + 1) * cell_;
@@ -59,6 +61,7 @@ Extent2d SupportGrid::robustExtent(double fraction) const {
   e.empty = false;
   robust_ = e;
   robust_fraction_ = fraction;
+  robust_min_sum_ = min_sum;
   robust_valid_ = true;
   return e;
 }

@@ -24,8 +24,9 @@ class SupportGrid {
   /// Bounding box of the cells observed at least `min_count` times (cell edges).
   Extent2d extent(std::uint32_t min_count = 1) const;
   /// Bounding box of the columns (u) and rows (v) whose summed counts reach `fraction` of the
-  /// fullest column's (row's): robust to the stray points of depth-noise tails.
-  Extent2d robustExtent(double fraction) const;
+  /// fullest column's (row's), and at least `min_sum`: robust to the stray points of
+  /// depth-noise tails.
+  Extent2d robustExtent(double fraction, double min_sum = 0) const;
   std::uint32_t countAt(double u, double v) const;
   std::size_t cellCount() const { return cells_.size(); }
   double cell() const { return cell_; }
@@ -47,7 +48,7 @@ class SupportGrid {
   std::unordered_map<std::uint64_t, std::uint32_t> cells_;
   // robustExtent is asked for far more often than cells change: it is cached.
   mutable bool robust_valid_ = false;
-  mutable double robust_fraction_ = 0;
+  mutable double robust_fraction_ = 0, robust_min_sum_ = 0;
   mutable Extent2d robust_;
 };
 
