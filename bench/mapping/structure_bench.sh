@@ -41,8 +41,8 @@ run() {  # preset seed label-mode
 
 runs=()
 for s in $seeds; do runs+=("$(run office "$s" perfect)"); done
-if [ "$imperfect" = 1 ]; then for s in $seeds; do runs+=("$(run office "$s" imperfect)"); done; fi
 for s in $single_seeds; do runs+=("$(run single-room "$s" perfect)"); done
+if [ "$imperfect" = 1 ]; then for s in $seeds; do runs+=("$(run office "$s" imperfect)"); done; fi
 
 python3 - "$work" "${runs[@]}" <<'PY'
 import json, statistics, sys
