@@ -114,6 +114,10 @@ TEST(SceneGraph, JsonRoundTripAndLookups) {
   nlohmann::json bad = io::sceneGraphToJson(g);
   bad["doors"][0]["state"] = "ajar";
   test::expectErrorMentions<ConfigError>([&] { io::sceneGraphFromJson(bad, "sg.json"); }, {"sg.json", "doors[0].state"});
+  nlohmann::json bad_room = io::sceneGraphToJson(g);
+  bad_room["rooms"] = {{{"id", "r0"}, {"polygon", {{0, 0}, {"x", 1}}}, {"centroid", {0, 0}}, {"area", 1.0}, {"kind", "room"}}};
+  test::expectErrorMentions<ConfigError>([&] { io::sceneGraphFromJson(bad_room, "sg.json"); },
+                                         {"sg.json", "rooms[0].polygon[1]", "[x, y]"});
 }
 
 }  // namespace

@@ -65,15 +65,7 @@ DoorLeaf leafFrom(const json& j, const std::string& path, const fs::path& file) 
 }
 
 std::vector<Eigen::Vector2d> ringFrom(const JsonFields& f) {
-  const json& pts = f.array("polygon", true);
-  std::vector<Eigen::Vector2d> ring;
-  for (std::size_t k = 0; k < pts.size(); ++k) {
-    const json& p = pts[k];
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
-      f.fail("polygon[" + std::to_string(k) + "]", "must be [x, y]");
-    }
-    ring.emplace_back(p[0].get<double>(), p[1].get<double>());
-  }
+  std::vector<Eigen::Vector2d> ring = f.points2d("polygon");
   if (ring.size() < 4 || !ring.front().isApprox(ring.back(), 1e-9)) {
     f.fail("polygon", "not closed: the last point must repeat the first (at least 3 corners)");
   }

@@ -144,10 +144,7 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
     r.id = f.text("id");
     r.name = f.text("name");
     r.kind = f.text("kind");
-    for (const auto& p : f.array("polygon", true)) {
-      if (!p.is_array() || p.size() != 2) f.fail("polygon", "must hold [x, y] points");
-      r.polygon.emplace_back(p[0].get<double>(), p[1].get<double>());
-    }
+    r.polygon = f.points2d("polygon");
     r.area = f.number("area");
     r.observed_frames = f.integer("observed_frames", 0);
     gt.rooms.push_back(r);

@@ -90,6 +90,19 @@ std::vector<double> JsonFields::numbers(const std::string& key, std::size_t coun
   return out;
 }
 
+std::vector<Eigen::Vector2d> JsonFields::points2d(const std::string& key) const {
+  std::vector<Eigen::Vector2d> out;
+  const nlohmann::json& points = array(key, true);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const nlohmann::json& p = points[k];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+      fail(key + "[" + std::to_string(k) + "]", "must be [x, y]");
+    }
+    out.emplace_back(p[0].get<double>(), p[1].get<double>());
+  }
+  return out;
+}
+
 const nlohmann::json& JsonFields::object(const std::string& key) const {
   const auto& v = get(key);
   if (!v.is_object()) fail(key, "must be an object");

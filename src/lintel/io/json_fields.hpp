@@ -32,6 +32,8 @@ class JsonFields {
   /// A fixed-size array of numbers.
   std::vector<double> numbers(const std::string& key, std::size_t count) const;
   const nlohmann::json& object(const std::string& key) const;
+  /// A required array of [x, y] points; a point that is not two numbers is an error naming it.
+  std::vector<Eigen::Vector2d> points2d(const std::string& key) const;
   /// A required [x, y, z] array.
   Eigen::Vector3d vector3(const std::string& key) const {
     const auto v = numbers(key, 3);

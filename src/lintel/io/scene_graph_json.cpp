@@ -145,10 +145,7 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
   forEachObject(top, "rooms", file, [&](const JsonFields& f) {
     SgRoom r;
     r.id = f.text("id");
-    for (const auto& p : f.array("polygon", true)) {
-      if (!p.is_array() || p.size() != 2) f.fail("polygon", "must hold [x, y] points");
-      r.polygon.emplace_back(p[0].get<double>(), p[1].get<double>());
-    }
+    r.polygon = f.points2d("polygon");
     const auto c = f.numbers("centroid", 2);
     r.centroid = {c[0], c[1]};
     r.area = f.number("area");

@@ -22,13 +22,6 @@ inline double uniform01(std::uint64_t key) {
   return static_cast<double>(mix64(key) >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/// Standard normal (Box-Muller on two hashed uniforms).
-inline double gaussian(std::uint64_t key) {
-  const double u1 = 1.0 - uniform01(key);
-  const double u2 = uniform01(key ^ 0xD1B54A32D192ED03ull);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
-}
-
 /// A seeded sequence of draws for procedural generation (presets, walks).
 class Rng {
  public:
