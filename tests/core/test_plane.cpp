@@ -64,6 +64,19 @@ TEST(Plane, NotCoplanarWhenOffsetOrAngleDiffers) {
   EXPECT_FALSE(areCoplanar(wall, Plane::fromPointNormal({0, -3, 0}, {0, -1, 0}), 10 * kDeg, 0.10));
 }
 
+TEST(Plane, CoplanarityNearAPointIgnoresTheLeverArmOfATilt) {
+  // A closed door 13 m from the origin, 2 cm proud of its wall y = 2 and turned 0.5 degrees:
+  // at the origin the planes are 0.13 m apart, at the door 0.02 m.
+  const Plane wall = Plane::fromPointNormal({0.0, 2.0, 0.0}, {0, -1, 0});
+  const Eigen::Vector3d door_centre(13.0, 1.98, 1.0);
+  const Plane door = Plane::fromPointNormal(door_centre, {std::sin(0.5 * kDeg), std::cos(0.5 * kDeg), 0.0});
+  EXPECT_FALSE(areCoplanar(wall, door, 10 * kDeg, 0.10));
+  EXPECT_TRUE(areCoplanar(wall, door, 10 * kDeg, 0.10, door_centre));
+  // A leaf standing 0.3 m off the wall stays apart wherever it is compared.
+  const Plane off = Plane::fromPointNormal({13.0, 1.7, 1.0}, {0, 1, 0});
+  EXPECT_FALSE(areCoplanar(wall, off, 10 * kDeg, 0.10, Eigen::Vector3d(13.0, 1.7, 1.0)));
+}
+
 TEST(Plane, TransformKeepsPointsOnThePlane) {
   const Plane p_B = Plane::fromPointNormal({0.3, -0.2, 1.5}, {0.2, -0.4, 1.0});
   Eigen::Isometry3d T_A_B = Eigen::Isometry3d::Identity();

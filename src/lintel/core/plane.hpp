@@ -37,4 +37,9 @@ double angleBetween(const Plane& a, const Plane& b);
 /// is oriented like a, the offsets differ by less than `max_offset` (metres).
 bool areCoplanar(const Plane& a, const Plane& b, double max_angle, double max_offset);
 
+/// The same test with the offsets compared at `at` (the planes' distances from that point)
+/// rather than at the origin: near the point that matters, a small tilt of a normal is not
+/// amplified by the point's distance from the world origin (0.5 degrees 13 m away is 0.11 m).
+bool areCoplanar(const Plane& a, const Plane& b, double max_angle, double max_offset, const Eigen::Vector3d& at);
+
 }  // namespace lintel

@@ -20,7 +20,7 @@ struct MappingOptions {
   double door_association_distance = 0.5;
   double door_host_distance = 0.35;
   double door_min_width = 0.4;
-  double door_min_height = 1.2;
+  double door_min_height = 1.0;
   int door_min_keyframes = 2;
   int wall_min_keyframes = 3;
 

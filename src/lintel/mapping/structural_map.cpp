@@ -199,8 +199,10 @@ void StructuralMap::integrateGround(const perception::PlaneSegment& s, std::size
   if (ground->keyframes.empty() || ground->keyframes.back() != kf) ground->keyframes.push_back(kf);
 }
 
-bool StructuralMap::doorCoplanarWithWall(const Plane& door, const MapWall& wall) const {
-  return areCoplanar(wall.plane, door, options_.door_tau_theta_deg * kDeg, options_.door_tau_d);
+bool StructuralMap::doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at, const MapWall& wall) const {
+  // Offsets are compared at the door: compared at the world origin, a fraction of a degree of
+  // normal error on a door 13 m away already exceeds tau_d.
+  return areCoplanar(wall.plane, door, options_.door_tau_theta_deg * kDeg, options_.door_tau_d, at);
 }
 
 int StructuralMap::hostWallOf(const VerticalEntity& door) const {
@@ -217,7 +219,7 @@ int StructuralMap::hostWallOf(const VerticalEntity& door) const {
     // pieces that an open leaf is coplanar with.
     if (w.extent().width() < std::max(1.0, door.extent().width() + 0.3)) continue;
     const bool parallel = angleBetween(w.plane, door.plane) < 2 * options_.door_tau_theta_deg * kDeg;
-    if (parallel && !doorCoplanarWithWall(door.plane, w)) continue;
+    if (parallel && !doorCoplanarWithWall(door.plane, door.extentCentre(), w)) continue;
     const Extent2d we = w.extent();
     for (double u : {de.u_min, de.u_max}) {
       const Eigen::Vector3d edge = door.at(u, v_mid);
@@ -271,7 +273,7 @@ void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t
   const Extent2d seen = observed.extent();
   if (const MapWall* wall = findWall(door->wall); wall && seen.width() >= 0.3 && seen.height() >= 0.6) {
     auto& [closed, open] = door->votes[door->wall];
-    (doorCoplanarWithWall(observed.plane, *wall) ? closed : open) += static_cast<int>(s.points.size());
+    (doorCoplanarWithWall(observed.plane, centre, *wall) ? closed : open) += static_cast<int>(s.points.size());
   }
 }
 

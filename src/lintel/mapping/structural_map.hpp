@@ -92,8 +92,9 @@ class StructuralMap {
   std::vector<const MapDoor*> reportedDoors() const;
   /// Walls seen in enough keyframes to report.
   std::vector<const MapWall*> reportedWalls() const;
-  /// True when the door's plane agrees with its host wall's (the paper's equation 1).
-  bool doorCoplanarWithWall(const Plane& door, const MapWall& wall) const;
+  /// True when the door's plane agrees with its host wall's (the paper's equation 1), offsets
+  /// compared at the door's centre `at`.
+  bool doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at, const MapWall& wall) const;
   const MapWall* findWall(int id) const;
 
  private:
