@@ -6,6 +6,7 @@ add_library(lintel
   lintel/core/plane.cpp
   lintel/core/scene_graph.cpp
   lintel/core/semantic.cpp
+  lintel/eval/passage_metrics.cpp
   lintel/eval/structure_metrics.cpp
   lintel/io/atomic_write.cpp
   lintel/io/camera_yaml.cpp

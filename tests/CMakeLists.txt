@@ -6,6 +6,7 @@ add_executable(lintel_tests
   io/test_config.cpp
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
+  eval/test_passage_metrics.cpp
   eval/test_structure_metrics.cpp
   io/test_writers.cpp
   mapping/test_structural_map.cpp

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "lintel/eval/passage_metrics.hpp"
 #include "lintel/eval/structure_metrics.hpp"
 #include "lintel/io/ground_truth_json.hpp"
 #include "lintel/io/json_io.hpp"
@@ -28,6 +29,7 @@ void addEvalCommand(CLI::App& app) {
     const SceneGraph graph = io::readSceneGraph(args->scene_graph);
     const sim::GroundTruth truth = io::readGroundTruth(args->ground_truth);
     const eval::StructureMetrics m = eval::evaluateStructure(graph, truth, args->options);
+    const eval::PassageMetrics pm = eval::evaluatePassages(graph, truth, args->options);
     std::printf("%-8s %9s %9s %9s %5s %5s %5s\n", "", "precision", "recall", "f1", "tp", "fp", "fn");
     auto row = [](const char* name, const eval::DetectionScore& s) {
       std::printf("%-8s %9.3f %9.3f %9.3f %5d %5d %5d\n", name, s.precision(), s.recall(), s.f1(), s.true_positives,
@@ -35,10 +37,21 @@ void addEvalCommand(CLI::App& app) {
     };
     row("walls", m.walls);
     row("doors", m.doors);
+    row("passages", pm.passages);
     std::printf("doors: state accuracy %.3f, median errors: centroid %.3f m, width %.3f m, height %.3f m\n",
                 m.doors.state_accuracy, m.doors.centroid_error_median, m.doors.width_error_median,
                 m.doors.height_error_median);
-    if (!args->out.empty()) io::writeJson(args->out, eval::metricsToJson(m));
+    const eval::PassageScore& p = pm.passages;
+    std::printf("passages: recall traversed %.3f (%d/%d), observed untraversed %.3f (%d/%d), traversable accuracy %.3f\n",
+                p.recallTraversed(), p.found_crossed, p.gt_crossed, p.recallObservedUntraversed(), p.found_uncrossed,
+                p.gt_uncrossed, p.traversable_accuracy);
+    std::printf("passages: median errors: centroid %.3f m, width %.3f m (openings %.3f m); matched with traversals %d, "
+                "as openings %d\n",
+                p.centroid_error_median, p.width_error_median, p.width_error_median_opening, p.matched_with_traversals,
+                p.matched_with_opening);
+    std::printf("distractors: %d observed, %d with a false passage (rate %.3f)\n", pm.distractors.count,
+                pm.distractors.false_passages, pm.distractors.falsePassageRate());
+    if (!args->out.empty()) io::writeJson(args->out, eval::metricsToJson(m, pm));
   });
 }
 

@@ -60,6 +60,8 @@ struct SgPassage {
   std::string wall;
   std::optional<std::string> door;
   double confidence = 0;
+  int traversals = 0;    ///< wall crossings by the camera that support it (strategy I)
+  bool opening = false;  ///< found as a geometric opening in its wall (strategy II)
 };
 
 struct SgWindow {

@@ -17,6 +17,8 @@ struct EvalOptions {
   double wall_min_overlap = 0.5;     ///< ... and with this fraction of its length along it
   double door_distance = 0.5;        ///< a detected door matches a GT door within this distance ...
   double door_angle_deg = 15.0;      ///< ... with leaf normals within this angle, on the same wall
+  double passage_distance = 0.6;     ///< passage centroids match within this, horizontally
+  double distractor_distance = 0.5;  ///< an unmatched passage this near a distractor is false
 };
 
 struct DetectionScore {

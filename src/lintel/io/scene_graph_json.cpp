@@ -55,7 +55,9 @@ json sceneGraphToJson(const SceneGraph& g) {
   for (const auto& p : g.passages) {
     j["passages"].push_back({{"id", p.id}, {"centroid", vec3(p.centroid)}, {"width", p.width}, {"height", p.height},
                              {"kind", p.kind}, {"traversable", p.traversable}, {"wall", p.wall},
-                             {"door", nullable(p.door)}, {"confidence", p.confidence}});
+                             {"door", nullable(p.door)}, {"confidence", p.confidence},
+                             {"evidence", {{"traversals", p.traversals}, {"opening", p.opening},
+                                           {"door", p.door.has_value()}}}});
   }
   j["windows"] = json::array();
   for (const auto& w : g.windows) {
@@ -137,6 +139,18 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     p.wall = f.text("wall");
     p.door = f.optionalText("door");
     p.confidence = f.number("confidence", 0.0);
+    if (f.has("evidence")) {
+      // "door" repeats whether `door` is set, for readers of the evidence alone; it must agree.
+      const JsonFields ev(f.object("evidence"), f.pathOf("evidence"), file);
+      p.traversals = ev.integer("traversals", 0);
+      if (p.traversals < 0) ev.fail("traversals", "must be >= 0");
+      p.opening = ev.boolean("opening", false);
+      if (ev.has("door") && ev.boolean("door", false) != p.door.has_value()) {
+        ev.fail("door", p.door ? "must be true: the passage has a door"
+                               : "must be false: the passage has no door");
+      }
+      ev.rejectUnknownKeys();
+    }
     g.passages.push_back(p);
   });
   forEachObject(top, "windows", file, [&](const JsonFields& f) {

@@ -1,0 +1,217 @@
+#include "lintel/eval/passage_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "lintel/core/error.hpp"
+
+namespace lintel::eval {
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double ratio(int num, int den, double if_empty) {
+  return den ? static_cast<double>(num) / den : if_empty;
+}
+
+// Distance in the horizontal plane (world up is +z in the ground truth).
+double horizontalDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return (a - b).head<2>().norm();
+}
+
+struct Candidate {
+  double distance;
+  std::size_t detected, truth;
+};
+
+// Greedy one-to-one assignment by increasing distance; ties go to the lower indices so the
+// result does not depend on the sort.
+std::vector<std::pair<std::size_t, std::size_t>> assign(std::vector<Candidate> candidates,
+                                                        std::size_t n_detected,
+                                                        std::size_t n_truth) {
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return std::tie(a.distance, a.detected, a.truth) < std::tie(b.distance, b.detected, b.truth);
+  });
+  std::vector<bool> used_detected(n_detected, false), used_truth(n_truth, false);
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (const Candidate& c : candidates) {
+    if (used_detected[c.detected] || used_truth[c.truth]) continue;
+    used_detected[c.detected] = used_truth[c.truth] = true;
+    out.emplace_back(c.detected, c.truth);
+  }
+  return out;
+}
+
+// A distractor's footprint on the floor: a rectangle centred at p_world with half extents
+// along the unit axis u_world and across it (a segment when half_across is 0).
+struct Footprint {
+  Eigen::Vector2d p_world;
+  Eigen::Vector2d u_world;
+  double half_along, half_across;
+
+  double distanceTo(const Eigen::Vector2d& q_world) const {
+    const Eigen::Vector2d r = q_world - p_world;
+    const Eigen::Vector2d v_world(-u_world.y(), u_world.x());
+    const double along = std::max(0.0, std::abs(u_world.dot(r)) - half_along);
+    const double across = std::max(0.0, std::abs(v_world.dot(r)) - half_across);
+    return std::hypot(along, across);
+  }
+};
+
+class WallDirections {
+ public:
+  explicit WallDirections(const std::vector<sim::GtWall>& walls) {
+    for (const auto& w : walls) {
+      const Eigen::Vector2d t(w.segment[2] - w.segment[0], w.segment[3] - w.segment[1]);
+      directions_[w.id] = t.norm() > 0 ? Eigen::Vector2d(t.normalized()) : Eigen::Vector2d::UnitX();
+    }
+  }
+  // The unit direction of the GT wall's segment; `who` names the element for the error.
+  Eigen::Vector2d of(const std::string& wall, const std::string& who) const {
+    const auto it = directions_.find(wall);
+    if (it == directions_.end()) {
+      throw DataError("ground truth: " + who + " names wall '" + wall + "', which it lacks");
+    }
+    return it->second;
+  }
+
+ private:
+  std::map<std::string, Eigen::Vector2d> directions_;
+};
+
+bool isDistractorClass(const std::string& cls) {
+  return cls == "cabinet" || cls == "shelf" || cls == "poster" || cls == "whiteboard";
+}
+
+// Observed distractors. The simulator writes an object's size in its own axes (along, across,
+// height); objects against a wall and decals on one are aligned with it, so their footprint
+// follows the wall. Free-standing objects (no wall) are taken as axis-aligned.
+std::vector<Footprint> distractorFootprints(const sim::GroundTruth& truth, int min_frames) {
+  const WallDirections walls(truth.walls);
+  std::vector<Footprint> out;
+  for (const auto& o : truth.objects) {
+    if (!isDistractorClass(o.cls) || o.observed_frames < min_frames) continue;
+    const Eigen::Vector2d u =
+        o.wall ? walls.of(*o.wall, "object " + o.id) : Eigen::Vector2d::UnitX();
+    out.push_back({o.centroid.head<2>(), u, o.size.x() / 2, o.size.y() / 2});
+  }
+  for (const auto& w : truth.windows) {
+    if (w.visible_frames < min_frames) continue;
+    out.push_back({w.centroid.head<2>(), walls.of(w.wall, "window " + w.id), w.width / 2, 0.0});
+  }
+  return out;
+}
+
+}  // namespace
+
+double PassageScore::recallTraversed() const { return ratio(found_crossed, gt_crossed, 1.0); }
+
+double PassageScore::recallObservedUntraversed() const {
+  return ratio(found_uncrossed, gt_uncrossed, 1.0);
+}
+
+double DistractorScore::falsePassageRate() const { return ratio(false_passages, count, 0.0); }
+
+PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth& truth,
+                                const EvalOptions& o) {
+  PassageMetrics m;
+  PassageScore& s = m.passages;
+  std::vector<bool> observed(truth.passages.size());
+  for (std::size_t j = 0; j < truth.passages.size(); ++j) {
+    const sim::GtPassage& g = truth.passages[j];
+    observed[j] = g.visible_frames >= o.min_observed_frames || g.crossed;
+    if (!observed[j]) continue;
+    ++s.gt_observed;
+    ++(g.crossed ? s.gt_crossed : s.gt_uncrossed);
+  }
+
+  std::vector<Candidate> candidates;
+  for (std::size_t i = 0; i < graph.passages.size(); ++i) {
+    for (std::size_t j = 0; j < truth.passages.size(); ++j) {
+      const double d = horizontalDistance(graph.passages[i].centroid, truth.passages[j].centroid);
+      if (d < o.passage_distance) candidates.push_back({d, i, j});
+    }
+  }
+  std::vector<bool> detection_matched(graph.passages.size(), false);
+  std::vector<double> centroid_errors, width_errors, width_errors_opening;
+  int traversable_correct = 0, matched_unobserved = 0;
+  for (auto [i, j] : assign(std::move(candidates), graph.passages.size(), truth.passages.size())) {
+    const SgPassage& d = graph.passages[i];
+    const sim::GtPassage& g = truth.passages[j];
+    detection_matched[i] = true;
+    m.passage_matches.emplace_back(d.id, g.id);
+    if (!observed[j]) {
+      ++matched_unobserved;  // barely seen: neither rewarded nor punished
+      continue;
+    }
+    ++s.true_positives;
+    ++(g.crossed ? s.found_crossed : s.found_uncrossed);
+    traversable_correct += d.traversable == g.traversable;
+    centroid_errors.push_back((d.centroid - g.centroid).norm());
+    width_errors.push_back(std::abs(d.width - g.width));
+    if (d.opening) width_errors_opening.push_back(width_errors.back());
+    s.matched_with_traversals += d.traversals > 0;
+    s.matched_with_opening += d.opening;
+  }
+  s.false_positives =
+      static_cast<int>(graph.passages.size()) - s.true_positives - matched_unobserved;
+  s.false_negatives = s.gt_observed - s.true_positives;
+  s.traversable_accuracy = ratio(traversable_correct, s.true_positives, 0.0);
+  s.centroid_error_median = median(centroid_errors);
+  s.width_error_median = median(width_errors);
+  s.width_error_median_opening = median(width_errors_opening);
+
+  // A distractor counts once however many unmatched detections sit near it.
+  for (const Footprint& f : distractorFootprints(truth, o.min_observed_frames)) {
+    ++m.distractors.count;
+    for (std::size_t i = 0; i < graph.passages.size(); ++i) {
+      if (detection_matched[i]) continue;
+      if (f.distanceTo(graph.passages[i].centroid.head<2>()) < o.distractor_distance) {
+        ++m.distractors.false_passages;
+        break;
+      }
+    }
+  }
+  return m;
+}
+
+nlohmann::json metricsToJson(const StructureMetrics& structure, const PassageMetrics& pm) {
+  nlohmann::json j = metricsToJson(structure);
+  const PassageScore& s = pm.passages;
+  j["passages"] = {{"precision", s.precision()},
+                   {"recall", s.recall()},
+                   {"f1", s.f1()},
+                   {"true_positives", s.true_positives},
+                   {"false_positives", s.false_positives},
+                   {"false_negatives", s.false_negatives},
+                   {"ground_truth_observed", s.gt_observed},
+                   {"ground_truth_crossed", s.gt_crossed},
+                   {"ground_truth_uncrossed", s.gt_uncrossed},
+                   {"found_crossed", s.found_crossed},
+                   {"found_uncrossed", s.found_uncrossed},
+                   {"recall_traversed", s.recallTraversed()},
+                   {"recall_observed_untraversed", s.recallObservedUntraversed()},
+                   {"traversable_accuracy", s.traversable_accuracy},
+                   {"centroid_error_median_m", s.centroid_error_median},
+                   {"width_error_median_m", s.width_error_median},
+                   {"width_error_median_opening_m", s.width_error_median_opening},
+                   {"matched_with_traversals", s.matched_with_traversals},
+                   {"matched_with_opening", s.matched_with_opening}};
+  j["distractors"] = {{"count", pm.distractors.count},
+                      {"false_passages", pm.distractors.false_passages},
+                      {"false_passage_rate", pm.distractors.falsePassageRate()}};
+  j["matches"]["passages"] = pm.passage_matches;
+  return j;
+}
+
+}  // namespace lintel::eval

@@ -1,0 +1,63 @@
+#pragma once
+// Scores the passages of a scene graph against the simulator's ground truth, and counts the
+// distractors (cabinets, shelves, posters, whiteboards, windows) mistaken for passages
+// (docs/evaluation.md, "Passages" and "Distractors").
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "lintel/core/scene_graph.hpp"
+#include "lintel/eval/structure_metrics.hpp"
+#include "lintel/sim/ground_truth.hpp"
+
+namespace lintel::eval {
+
+/// Passage detection: true positives are detections matched to observed GT passages. Every
+/// ratio below whose denominator is zero is 1.0 for recalls (as DetectionScore) and 0.0 for
+/// accuracies and medians (as DoorScore).
+struct PassageScore : DetectionScore {
+  int gt_observed = 0;                    ///< observed GT passages (visible or crossed)
+  int gt_crossed = 0;                     ///< ... of them crossed by the walk
+  int found_crossed = 0;                  ///< ... of those matched
+  int gt_uncrossed = 0;                   ///< observed GT passages the walk did not cross
+  int found_uncrossed = 0;                ///< ... of those matched
+  double traversable_accuracy = 0;        ///< true positives whose traversable flag is right
+  double centroid_error_median = 0;       ///< 3D, over true positives
+  double width_error_median = 0;          ///< over true positives
+  double width_error_median_opening = 0;  ///< over true positives found as openings (strategy II)
+  int matched_with_traversals = 0;  ///< true positives supported by wall crossings (strategy I)
+  int matched_with_opening = 0;     ///< true positives found as geometric openings (strategy II)
+
+  /// Matched crossed GT passages / observed crossed GT passages (1.0 when there are none).
+  double recallTraversed() const;
+  /// Matched uncrossed GT passages / observed uncrossed GT passages (1.0 when there are none).
+  double recallObservedUntraversed() const;
+};
+
+/// Observed distractors with an unmatched detected passage close to their footprint.
+struct DistractorScore {
+  int count = 0;           ///< observed cabinets, shelves, posters, whiteboards and windows
+  int false_passages = 0;  ///< of them, how many have an unmatched detection within reach
+  /// false_passages / count (0.0 when there are no distractors).
+  double falsePassageRate() const;
+};
+
+struct PassageMetrics {
+  PassageScore passages;
+  DistractorScore distractors;
+  std::vector<std::pair<std::string, std::string>> passage_matches;  ///< detected id, GT id
+};
+
+/// Matches detected passages to GT passages one-to-one, greedily by horizontal centroid
+/// distance (below options.passage_distance), and counts false passages at distractors.
+/// Throws DataError when a GT window or object names a wall the ground truth lacks.
+PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth& truth,
+                                const EvalOptions& options = {});
+
+/// The whole metrics.json: metricsToJson(structure) plus `passages`, `distractors` and
+/// `matches.passages` (docs/evaluation.md).
+nlohmann::json metricsToJson(const StructureMetrics& structure, const PassageMetrics& passages);
+
+}  // namespace lintel::eval
