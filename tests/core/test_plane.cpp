@@ -65,11 +65,11 @@ TEST(Plane, NotCoplanarWhenOffsetOrAngleDiffers) {
 }
 
 TEST(Plane, CoplanarityNearAPointIgnoresTheLeverArmOfATilt) {
-  // A closed door 13 m from the origin, 2 cm proud of its wall y = 2 and turned 0.5 degrees:
-  // at the origin the planes are 0.13 m apart, at the door 0.02 m.
+  // A closed door 15 m from the origin, 2 cm proud of its wall y = 2 and turned 0.6 degrees:
+  // at the origin the planes are 0.14 m apart, at the door 0.02 m.
   const Plane wall = Plane::fromPointNormal({0.0, 2.0, 0.0}, {0, -1, 0});
-  const Eigen::Vector3d door_centre(13.0, 1.98, 1.0);
-  const Plane door = Plane::fromPointNormal(door_centre, {std::sin(0.5 * kDeg), std::cos(0.5 * kDeg), 0.0});
+  const Eigen::Vector3d door_centre(15.0, 1.98, 1.0);
+  const Plane door = Plane::fromPointNormal(door_centre, {std::sin(0.6 * kDeg), std::cos(0.6 * kDeg), 0.0});
   EXPECT_FALSE(areCoplanar(wall, door, 10 * kDeg, 0.10));
   EXPECT_TRUE(areCoplanar(wall, door, 10 * kDeg, 0.10, door_centre));
   // A leaf standing 0.3 m off the wall stays apart wherever it is compared.
