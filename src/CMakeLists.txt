@@ -29,8 +29,13 @@ add_library(lintel
   lintel/mapping/mapper.cpp
   lintel/mapping/structural_map.cpp
   lintel/mapping/support_grid.cpp
+  lintel/passages/openings.cpp
+  lintel/passages/passage_detector.cpp
+  lintel/passages/traversal.cpp
+  lintel/passages/wall_evidence.cpp
   lintel/perception/organized_planes.cpp
   lintel/perception/plane_segments.cpp
+  lintel/pipeline/structural_pipeline.cpp
   lintel/sim/box_room.cpp
   lintel/sim/floorplan.cpp
   lintel/sim/presets.cpp

@@ -14,7 +14,7 @@
 #include "lintel/io/ply.hpp"
 #include "lintel/io/scene_graph_json.hpp"
 #include "lintel/io/trajectory.hpp"
-#include "lintel/mapping/mapper.hpp"
+#include "lintel/pipeline/structural_pipeline.hpp"
 #include "progress.hpp"
 
 namespace lintel::cli {
@@ -103,7 +103,8 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
                       "(pass --labels DIR and --class-map FILE)");
     }
     const std::vector<Pose> poses = framePoses(*seq, poses_file, config.dataset.max_time_difference);
-    mapping::Mapper mapper(seq->intrinsics(), config.perception, config.mapping);
+    pipeline::StructuralPipeline pipeline(seq->intrinsics(),
+                                          {config.perception, config.mapping, config.passages, {}});
     std::vector<io::StampedPose> trajectory;
     std::vector<std::size_t> all(seq->size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
@@ -112,24 +113,28 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
     const io::SkippedFrames skipped = io::forEachFrame(
         *seq, all,
         [&](const Frame& frame) {
-          mapper.addFrame(frame, poses[frame.index]);
+          pipeline.addFrame(frame, poses[frame.index]);
           trajectory.push_back({frame.timestamp, poses[frame.index]});
         },
         std::ref(progress));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    const SceneGraph graph = mapper.sceneGraph();
+    const mapping::Mapper& mapper = pipeline.mapper();
+    const SceneGraph graph = pipeline.sceneGraph();
     const std::filesystem::path out = out_dir;
     io::writeSceneGraph(out / "scene_graph.json", graph);
     io::writeSceneGraphDot(out / "scene_graph.dot", graph);
     io::writePly(out / "walls.ply", supportCloud(mapper.map()));
     io::writeTumTrajectory(out / "trajectory.txt", trajectory);
 
-    std::vector<double> total, extract, downsample, planes, integrate;
-    for (const auto& t : mapper.timings()) {
-      total.push_back(t.total), extract.push_back(t.extract), downsample.push_back(t.downsample);
-      planes.push_back(t.planes), integrate.push_back(t.integrate);
+    std::vector<double> total, extract, downsample, planes, integrate, passages, rays;
+    for (const auto& p : pipeline.timings()) {
+      const auto& t = p.mapping;
+      total.push_back(p.total), extract.push_back(t.extract), downsample.push_back(t.downsample);
+      planes.push_back(t.planes), integrate.push_back(t.integrate), passages.push_back(p.passages.total);
+      rays.push_back(p.passages.rays);
     }
+    const passages::PassageStats pstats = pipeline.passages().stats();
     auto stage = [&](const std::vector<double>& v) {
       return nlohmann::json{{"median_ms", percentile(v, 0.5)}, {"p99_ms", percentile(v, 0.99)}};
     };
@@ -141,18 +146,25 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
         {"frames", seq->size()},
         {"keyframes", graph.keyframes.size()},
         {"path", seq->hasLabels() && config.perception.labels != "off" ? "semantic" : "geometric"},
-        {"counts", {{"walls", graph.walls.size()}, {"grounds", graph.grounds.size()}, {"doors", graph.doors.size()}}},
+        {"counts",
+         {{"walls", graph.walls.size()}, {"grounds", graph.grounds.size()}, {"doors", graph.doors.size()},
+          {"passages", graph.passages.size()}, {"windows", graph.windows.size()}}},
+        {"passage_evidence",
+         {{"crossings", pstats.crossings}, {"openings", pstats.openings}, {"windows", pstats.windows},
+          {"deferred_openings", pstats.deferred}, {"rejected_openings", pstats.rejected}}},
         {"gravity", {{"up", {up.x(), up.y(), up.z()}}, {"from_ground", mapper.gravity().fromGround()}}},
         {"skipped_frames", {{"no_valid_depth", skipped.no_valid_depth}}},
         {"seconds", seconds},
         {"per_keyframe",
          {{"total", stage(total)}, {"extract", stage(extract)}, {"downsample", stage(downsample)},
-          {"planes", stage(planes)}, {"integrate", stage(integrate)}}}};
+          {"planes", stage(planes)}, {"integrate", stage(integrate)}, {"passages", stage(passages)},
+          {"passage_rays", stage(rays)}}}};
     io::writeJson(out / "report.json", report);
     std::printf("map: %zu frames, %zu keyframes (%zu skipped without depth) in %.1f s; per keyframe median %.1f ms, p99 %.1f ms\n",
                 seq->size(), graph.keyframes.size(), skipped.count(), seconds, percentile(total, 0.5), percentile(total, 0.99));
-    std::printf("map: %zu walls, %zu grounds, %zu doors -> %s\n", graph.walls.size(), graph.grounds.size(),
-                graph.doors.size(), out.string().c_str());
+    std::printf("map: %zu walls, %zu grounds, %zu doors, %zu passages, %zu windows -> %s\n", graph.walls.size(),
+                graph.grounds.size(), graph.doors.size(), graph.passages.size(), graph.windows.size(),
+                out.string().c_str());
     return graph;
 }
 

@@ -29,7 +29,10 @@ run() {  # preset seed label-mode
   local preset=$1 seed=$2 mode=$3 name="$1-$2-$3" flags=""
   [ "$mode" = imperfect ] && flags="--imperfect-labels"
   if [ ! -f "$work/$name/metrics.json" ]; then
-    "$lintel" simulate --preset "$preset" --seed "$seed" --out "$work/$name/seq" -q $flags > "$work/$name.simulate.txt"
+    # A sequence already simulated (and kept) is mapped again rather than rendered again.
+    if [ ! -f "$work/$name/seq/ground_truth.json" ]; then
+      "$lintel" simulate --preset "$preset" --seed "$seed" --out "$work/$name/seq" -q $flags > "$work/$name.simulate.txt"
+    fi
     "$lintel" map "$work/$name/seq" --out "$work/$name/map" -q > "$work/$name.map.txt"
     "$lintel" eval "$work/$name/map/scene_graph.json" "$work/$name/seq/ground_truth.json" --out "$work/$name/metrics.json" > /dev/null
     cp "$work/$name/seq/ground_truth.json" "$work/$name/ground_truth.json"

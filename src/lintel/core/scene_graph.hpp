@@ -84,6 +84,9 @@ struct SgFloor {
   double height = 0;
 };
 
+/// A node id in the layer-letter scheme: nodeId('w', 3) is "w3".
+inline std::string nodeId(char layer, int index) { return std::string(1, layer) + std::to_string(index); }
+
 struct SgEdge {
   std::string from, to, relation;  ///< relation: door_in_wall, observes, passage_in_wall, joins, ...
 };

@@ -7,6 +7,7 @@
 
 #include "lintel/io/dataset_options.hpp"
 #include "lintel/mapping/mapping_options.hpp"
+#include "lintel/passages/passage_options.hpp"
 #include "lintel/perception/perception_options.hpp"
 #include "lintel/sim/sim_options.hpp"
 
@@ -16,6 +17,7 @@ struct Config {
   DatasetOptions dataset;
   perception::PerceptionOptions perception;
   mapping::MappingOptions mapping;
+  passages::PassageOptions passages;
   sim::CameraOptions camera;
   sim::WalkOptions walk;
   sim::SensorOptions sensor;
@@ -27,6 +29,7 @@ struct Config {
     v("dataset", "Reading datasets", dataset);
     v("perception", "Per-keyframe points and planes", perception);
     v("mapping", "Walls, grounds and doors", mapping);
+    v("passages", "Passages: traversals, openings and their fusion (docs/passages.md)", passages);
     v("camera", "Simulated camera", camera);
     v("walk", "Simulated camera walks", walk);
     v("sensor", "Simulated depth and colour noise (Kinect v1-like)", sensor);

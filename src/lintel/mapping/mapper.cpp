@@ -13,7 +13,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-std::string nodeId(char layer, int index) { return std::string(1, layer) + std::to_string(index); }
 }  // namespace
 
 void classifyGeometricPlanes(std::vector<perception::PlaneSegment>& segments, const Eigen::Vector3d& camera,

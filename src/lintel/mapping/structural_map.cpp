@@ -315,6 +315,7 @@ int StructuralMap::mergeWalls() {
           d.votes.erase(b.id);
         }
       }
+      wall_merges_.emplace_back(b.id, a.id);
       walls_.erase(walls_.begin() + static_cast<long>(j));
       ++merged;
     }

@@ -96,6 +96,9 @@ class StructuralMap {
   /// compared at the door's centre `at`.
   bool doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at, const MapWall& wall) const;
   const MapWall* findWall(int id) const;
+  /// Every wall merge so far, in order: (merged wall id, id of the wall it went into). Layers
+  /// that key state by wall id replay it.
+  const std::vector<std::pair<int, int>>& wallMerges() const { return wall_merges_; }
 
  private:
   bool integrateWall(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
@@ -110,6 +113,7 @@ class StructuralMap {
   std::vector<MapWall> walls_;
   std::vector<MapGround> grounds_;
   std::vector<MapDoor> doors_;
+  std::vector<std::pair<int, int>> wall_merges_;
   int next_wall_id_ = 0, next_ground_id_ = 0, next_door_id_ = 0;
 };
 

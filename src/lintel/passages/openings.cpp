@@ -1,0 +1,202 @@
+#include "lintel/passages/openings.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+
+namespace lintel::passages {
+
+namespace {
+
+constexpr double kWindowLintel = 0.1;  // m of wall a window needs above it
+
+enum class Cell : std::uint8_t { kUnknown, kSolid, kOccluded, kSeeThrough, kDark };
+
+Cell classify(const CellEvidence* e, const PassageOptions& o) {
+  if (!e) return Cell::kUnknown;
+  const double solid = e->solid, through = e->see_through, dark = e->dark;
+  // Something in front of the wall hid this cell more often than the cell was seen.
+  if (e->occluded > solid + through + dark) return Cell::kOccluded;
+  if (through >= o.min_see_through_rays && solid < o.tau_rho * (solid + through)) return Cell::kSeeThrough;
+  // No return where the wall should be: glass (a window), or a view past the sensor's range.
+  // Only windows may be made of such cells: a dark doorway is unobserved, not open.
+  if (dark > through && through + dark >= o.min_see_through_rays && solid < o.tau_rho * (solid + through + dark)) {
+    return Cell::kDark;
+  }
+  if (solid > 0) return Cell::kSolid;
+  return Cell::kUnknown;
+}
+
+// The wall's cells as a dense raster over its extent.
+struct Raster {
+  int u0 = 0, v0 = 0, cols = 0, rows = 0;
+  double cell = 0.05;
+  std::vector<Cell> cells;
+  Cell at(int c, int r) const {
+    return c < 0 || r < 0 || c >= cols || r >= rows ? Cell::kSolid : cells[static_cast<std::size_t>(r * cols + c)];
+  }
+};
+
+Raster rasterise(const WallEvidence& evidence, const mapping::Extent2d& extent, const PassageOptions& o) {
+  Raster r;
+  r.cell = evidence.cell();
+  r.u0 = evidence.index(extent.u_min + 1e-9);
+  r.v0 = evidence.index(extent.v_min + 1e-9);
+  r.cols = std::max(0, evidence.index(extent.u_max - 1e-9) - r.u0 + 1);
+  r.rows = std::max(0, evidence.index(extent.v_max - 1e-9) - r.v0 + 1);
+  r.cells.assign(static_cast<std::size_t>(r.cols) * static_cast<std::size_t>(r.rows), Cell::kUnknown);
+  for (int row = 0; row < r.rows; ++row) {
+    for (int col = 0; col < r.cols; ++col) {
+      r.cells[static_cast<std::size_t>(row * r.cols + col)] = classify(evidence.find(r.u0 + col, r.v0 + row), o);
+    }
+  }
+  return r;
+}
+
+bool isOpen(Cell c) { return c == Cell::kSeeThrough || c == Cell::kDark; }
+
+// 8-connected regions of open cells, as lists of (col, row).
+std::vector<std::vector<std::pair<int, int>>> regions(const Raster& r) {
+  std::vector<int> label(r.cells.size(), -1);
+  std::vector<std::vector<std::pair<int, int>>> out;
+  for (int row = 0; row < r.rows; ++row) {
+    for (int col = 0; col < r.cols; ++col) {
+      const auto idx = static_cast<std::size_t>(row * r.cols + col);
+      if (label[idx] >= 0 || !isOpen(r.cells[idx])) continue;
+      std::vector<std::pair<int, int>> region, stack{{col, row}};
+      label[idx] = static_cast<int>(out.size());
+      while (!stack.empty()) {
+        const auto [c, rr] = stack.back();
+        stack.pop_back();
+        region.push_back({c, rr});
+        for (int dr = -1; dr <= 1; ++dr) {
+          for (int dc = -1; dc <= 1; ++dc) {
+            const int nc = c + dc, nr = rr + dr;
+            if (nc < 0 || nr < 0 || nc >= r.cols || nr >= r.rows) continue;
+            const auto n = static_cast<std::size_t>(nr * r.cols + nc);
+            if (label[n] >= 0 || !isOpen(r.cells[n])) continue;
+            label[n] = label[idx];
+            stack.push_back({nc, nr});
+          }
+        }
+      }
+      out.push_back(std::move(region));
+    }
+  }
+  return out;
+}
+
+// The index range whose counts reach a quarter of the fullest: trims stray cells that a region
+// picks up along its edges (mixed cells at jambs, depth-noise tails).
+std::pair<int, int> trimmedRange(const std::vector<int>& counts) {
+  const int peak = counts.empty() ? 0 : *std::max_element(counts.begin(), counts.end());
+  int lo = 0, hi = static_cast<int>(counts.size()) - 1;
+  while (lo < hi && counts[static_cast<std::size_t>(lo)] * 4 < peak) ++lo;
+  while (hi > lo && counts[static_cast<std::size_t>(hi)] * 4 < peak) --hi;
+  return {lo, hi};
+}
+
+struct Box {
+  int c0, c1, r0, r1;  // inclusive
+};
+
+Box trimmedBox(const std::vector<std::pair<int, int>>& region, const Raster& r, bool see_through_only) {
+  int c_min = r.cols, c_max = -1, r_min = r.rows, r_max = -1;
+  for (const auto& [c, row] : region) {
+    c_min = std::min(c_min, c), c_max = std::max(c_max, c), r_min = std::min(r_min, row), r_max = std::max(r_max, row);
+  }
+  std::vector<int> per_col(static_cast<std::size_t>(c_max - c_min + 1), 0), per_row(static_cast<std::size_t>(r_max - r_min + 1), 0);
+  for (const auto& [c, row] : region) {
+    if (see_through_only && r.at(c, row) != Cell::kSeeThrough) continue;
+    ++per_col[static_cast<std::size_t>(c - c_min)];
+    ++per_row[static_cast<std::size_t>(row - r_min)];
+  }
+  const auto [a, b] = trimmedRange(per_col);
+  const auto [e, f] = trimmedRange(per_row);
+  return {c_min + a, c_min + b, r_min + e, r_min + f};
+}
+
+// The top of an archway rises from its sides to its middle; a doorway's top is flat.
+bool isArched(const Box& box, const Raster& r, double rise) {
+  const int width = box.c1 - box.c0 + 1;
+  if (width < 5) return false;
+  auto topOf = [&](int c) {
+    for (int row = box.r1; row >= box.r0; --row) {
+      if (isOpen(r.at(c, row))) return row;
+    }
+    return box.r0;
+  };
+  auto meanTop = [&](int from, int to) {
+    double sum = 0;
+    for (int c = from; c <= to; ++c) sum += topOf(c);
+    return sum / (to - from + 1);
+  };
+  const int side = std::max(1, width / 7), mid = box.c0 + width / 2, half_mid = std::max(0, width / 10);
+  const double sides = (meanTop(box.c0, box.c0 + side - 1) + meanTop(box.c1 - side + 1, box.c1)) / 2;
+  return (meanTop(mid - half_mid, mid + half_mid) - sides) * r.cell >= rise;
+}
+
+// Fraction of the cells just outside the box (within the wall) that nobody saw or that an
+// occluder hid: a region bordered by such cells may be larger than it looks.
+double unknownBorder(const Box& box, const Raster& r) {
+  int total = 0, unknown = 0;
+  auto visit = [&](int c, int row) {
+    if (c < 0 || row < 0 || c >= r.cols || row >= r.rows) return;
+    ++total;
+    const Cell cell = r.at(c, row);
+    unknown += cell == Cell::kUnknown || cell == Cell::kOccluded;
+  };
+  for (int c = box.c0 - 1; c <= box.c1 + 1; ++c) visit(c, box.r0 - 1), visit(c, box.r1 + 1);
+  for (int row = box.r0; row <= box.r1; ++row) visit(box.c0 - 1, row), visit(box.c1 + 1, row);
+  return total == 0 ? 0.0 : static_cast<double>(unknown) / total;
+}
+
+OpeningVerdict judge(const Opening& o, double bottom, double below_top, const PassageOptions& opt) {
+  const bool deferrable = o.unknown_border >= opt.deferred_unknown_fraction;
+  if (bottom <= opt.floor_contact) {
+    if (o.width() > opt.opening_max_width) return OpeningVerdict::kRejected;
+    if (o.width() >= opt.opening_min_width && o.height() >= opt.opening_min_height) return OpeningVerdict::kPassage;
+    return deferrable ? OpeningVerdict::kDeferred : OpeningVerdict::kRejected;
+  }
+  if (bottom >= opt.window_min_sill) {
+    // A window has wall above it as well as below: a dark band under the ceiling is not one.
+    if (o.width() >= opt.window_min_size && o.height() >= opt.window_min_size && below_top >= kWindowLintel) {
+      return OpeningVerdict::kWindow;
+    }
+    return deferrable ? OpeningVerdict::kDeferred : OpeningVerdict::kRejected;
+  }
+  return deferrable ? OpeningVerdict::kDeferred : OpeningVerdict::kRejected;
+}
+
+}  // namespace
+
+std::vector<Opening> findOpenings(const WallEvidence& evidence, const mapping::Extent2d& wall_extent, double ground,
+                                  const PassageOptions& options) {
+  std::vector<Opening> out;
+  if (wall_extent.empty) return out;
+  const Raster r = rasterise(evidence, wall_extent, options);
+  for (const auto& region : regions(r)) {
+    if (region.size() < 4) continue;
+    const std::size_t see_through = static_cast<std::size_t>(std::count_if(
+        region.begin(), region.end(), [&](const auto& cr) { return r.at(cr.first, cr.second) == Cell::kSeeThrough; }));
+    // A region at the floor can only be a passage, and only its see-through cells show it.
+    Box box = trimmedBox(region, r, false);
+    const double bottom = (r.v0 + box.r0) * r.cell - ground;
+    const bool at_floor = bottom <= options.floor_contact;
+    if (at_floor) {
+      if (see_through < 4) continue;
+      box = trimmedBox(region, r, true);
+    }
+    Opening o;
+    o.extent = {(r.u0 + box.c0) * r.cell, (r.u0 + box.c1 + 1) * r.cell, (r.v0 + box.r0) * r.cell,
+                (r.v0 + box.r1 + 1) * r.cell, false};
+    o.cells = static_cast<int>(region.size());
+    o.arched = isArched(box, r, options.arch_rise);
+    o.unknown_border = unknownBorder(box, r);
+    o.verdict = judge(o, o.extent.v_min - ground, wall_extent.v_max - o.extent.v_max, options);
+    out.push_back(o);
+  }
+  return out;
+}
+
+}  // namespace lintel::passages

@@ -1,0 +1,31 @@
+#pragma once
+// Strategy II: openings in a wall from its ray evidence. Cells with enough see-through rays and
+// little solid support are grouped into connected regions; each region is measured and judged
+// by size, shape and floor contact: a passage (doorway or archway), a window, deferred (too
+// small so far, but bordered by cells nobody has seen, so it may grow) or rejected.
+#include <vector>
+
+#include "lintel/mapping/support_grid.hpp"
+#include "lintel/passages/passage_options.hpp"
+#include "lintel/passages/wall_evidence.hpp"
+
+namespace lintel::passages {
+
+enum class OpeningVerdict { kPassage, kWindow, kDeferred, kRejected };
+
+struct Opening {
+  mapping::Extent2d extent;  ///< in the wall's evidence-grid coordinates (u, v), cell edges
+  int cells = 0;
+  bool arched = false;
+  double unknown_border = 0;  ///< fraction of the border cells unobserved or occluded
+  OpeningVerdict verdict = OpeningVerdict::kRejected;
+  double width() const { return extent.width(); }
+  double height() const { return extent.height(); }
+};
+
+/// The openings of one wall within `wall_extent` (grid coordinates), judged against the ground
+/// at height `ground` (along up).
+std::vector<Opening> findOpenings(const WallEvidence& evidence, const mapping::Extent2d& wall_extent, double ground,
+                                  const PassageOptions& options);
+
+}  // namespace lintel::passages

@@ -1,0 +1,333 @@
+#include "lintel/passages/passage_detector.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace lintel::passages {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// A passage under construction: an interval along its wall (evidence-grid u) and heights.
+struct Candidate {
+  double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;
+  std::string kind = "unknown";
+  int door = -1;
+  bool door_closed = false;
+  bool opening = false;
+  int traversals = 0;
+  double u_mid() const { return (u_lo + u_hi) / 2; }
+  double width() const { return u_hi - u_lo; }
+};
+
+double overlap(double a0, double a1, double b0, double b1) { return std::min(a1, b1) - std::max(a0, b0); }
+
+// Confidence grows with every independent kind of evidence: a door, a validated opening, each
+// crossing (the first counts most).
+double confidenceOf(const Candidate& c) {
+  double doubt = 1.0;
+  if (c.door >= 0) doubt *= 0.3;
+  if (c.opening) doubt *= 0.4;
+  for (int i = 0; i < std::min(c.traversals, 3); ++i) doubt *= i == 0 ? 0.5 : 0.8;
+  return 1.0 - doubt;
+}
+
+// See-through cells of `e` in a u / v window: which side of a hinge an open door's opening lies.
+int seeThroughCells(const WallEvidence& e, double u0, double u1, double v0, double v1) {
+  int n = 0;
+  for (int iu = e.index(std::min(u0, u1)); iu <= e.index(std::max(u0, u1)); ++iu) {
+    for (int iv = e.index(v0); iv <= e.index(v1); ++iv) {
+      const CellEvidence* c = e.find(iu, iv);
+      if (c && c->see_through > c->solid) ++n;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+PassageDetector::PassageDetector(const CameraIntrinsics& camera, const PassageOptions& options,
+                                 PassageStrategies strategies)
+    : camera_(camera), options_(options), strategies_(strategies), traversals_(options) {
+  options_.validate();
+}
+
+void PassageDetector::replayMerges(const mapping::StructuralMap& map) {
+  const auto& merges = map.wallMerges();
+  for (; merges_seen_ < merges.size(); ++merges_seen_) {
+    const auto [from, into] = merges[merges_seen_];
+    traversals_.mergeWall(from, into);
+    const auto it = evidence_.find(from);
+    if (it == evidence_.end()) continue;
+    if (auto target = evidence_.find(into); target != evidence_.end()) target->second.absorb(it->second);
+    evidence_.erase(it);
+    openings_.erase(from);
+  }
+}
+
+mapping::Extent2d PassageDetector::evidenceExtent(const mapping::MapWall& wall) const {
+  // The wall's extent is in its own grid's u; the evidence grid keeps the axis it started with.
+  const mapping::Extent2d e = wall.extent();
+  if (e.empty) return e;
+  const WallEvidence& ev = evidence_.at(wall.id);
+  const double u0 = ev.u(wall.at(e.u_min, e.v_min)), u1 = ev.u(wall.at(e.u_max, e.v_min));
+  return {std::min(u0, u1), std::max(u0, u1), e.v_min, e.v_max, false};
+}
+
+double PassageDetector::groundHeight(const mapping::StructuralMap& map, const mapping::MapWall& wall) const {
+  // The best-supported ground below the wall's middle; the wall's own bottom when none is known.
+  const mapping::Extent2d e = wall.extent();
+  const double mid = (e.v_min + e.v_max) / 2;
+  const mapping::MapGround* best = nullptr;
+  for (const auto& g : map.grounds()) {
+    if (g.height() < mid && (!best || g.grid.cellCount() > best->grid.cellCount())) best = &g;
+  }
+  return best ? best->height() : e.v_min;
+}
+
+PassageTiming PassageDetector::addKeyframe(std::size_t kf, const Frame& frame, const Pose& T_world_cam,
+                                           const mapping::StructuralMap& map) {
+  PassageTiming timing;
+  const auto start = Clock::now();
+  replayMerges(map);
+  const Eigen::Vector3d camera = T_world_cam.translation();
+
+  auto t = Clock::now();
+  for (const auto& w : map.walls()) {
+    auto [it, created] = evidence_.try_emplace(w.id, w.plane, w.axis_u, w.up, options_.evidence_cell);
+    if (!created) it->second.setPlane(w.plane);
+    traversals_.observe(w.id, w.plane, camera, kf);
+  }
+  timing.traversal = msSince(t);
+
+  if (!strategies_.openings) {
+    timing.total = msSince(start);
+    return timing;
+  }
+  t = Clock::now();
+  std::vector<RayTarget> targets;
+  std::vector<int> target_walls;
+  for (const auto& w : map.walls()) {
+    // Walls seen once may be clutter; they earn evidence from their second keyframe on.
+    if (w.keyframes.size() < 2) continue;
+    mapping::Extent2d window = evidenceExtent(w);
+    if (window.empty) continue;
+    window.u_min -= 0.1, window.u_max += 0.1;
+    const double ground = groundHeight(map, w);
+    window.v_min = std::min(window.v_min, ground) - 0.05;
+    window.v_max += 0.05;
+    targets.push_back({&evidence_.at(w.id), w.thickness / 2, window, ground});
+    target_walls.push_back(w.id);
+  }
+  castRays(frame.depth, camera_, T_world_cam, targets, options_);
+  timing.rays = msSince(t);
+
+  // Openings of the walls this keyframe looked at, judged on everything seen so far.
+  t = Clock::now();
+  for (const int id : target_walls) {
+    const mapping::MapWall& w = *map.findWall(id);
+    if (w.plane.signedDistance(camera) == 0 || std::abs(w.plane.signedDistance(camera)) > options_.ray_max_range) continue;
+    openings_[id] = findOpenings(evidence_.at(id), evidenceExtent(w), groundHeight(map, w), options_);
+  }
+  timing.openings = msSince(t);
+  timing.total = msSince(start);
+  return timing;
+}
+
+std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map) const {
+  std::vector<Passage> out;
+  const auto doors = map.reportedDoors();
+  for (const mapping::MapWall* wall : map.reportedWalls()) {
+    const auto ev_it = evidence_.find(wall->id);
+    if (ev_it == evidence_.end()) continue;
+    const WallEvidence& ev = ev_it->second;
+    const mapping::Extent2d extent = evidenceExtent(*wall);
+    const double ground = groundHeight(map, *wall);
+    std::vector<Candidate> found;
+
+    // Doors hosted by this wall: a closed one blocks its doorway, an open one leaves it free.
+    if (strategies_.doors) {
+      for (const mapping::MapDoor* d : doors) {
+        if (d->wall != wall->id) continue;
+        const mapping::Extent2d de = d->extent();
+        const double v_mid = (de.v_min + de.v_max) / 2;
+        const Eigen::Vector3d a = d->at(de.u_min, v_mid), b = d->at(de.u_max, v_mid);
+        Candidate c;
+        c.door = d->id;
+        c.door_closed = d->closed();
+        c.kind = "doorway";
+        c.v_lo = ground;
+        c.v_hi = ground + de.height();
+        if (c.door_closed) {
+          c.u_lo = std::min(ev.u(a), ev.u(b));
+          c.u_hi = c.u_lo + de.width();
+        } else {
+          // An open leaf turns about its hinge, the edge nearest the wall; the opening runs the
+          // leaf's width from the hinge to the side the rays see through. Without such evidence,
+          // towards where the free edge projects (right for leaves opened less than 90 degrees).
+          const bool a_hinge = std::abs(wall->plane.signedDistance(a)) < std::abs(wall->plane.signedDistance(b));
+          const double hinge = ev.u(a_hinge ? a : b), free_edge = ev.u(a_hinge ? b : a);
+          const double w = de.width();
+          const double v0 = ground + 0.3, v1 = ground + 1.8;
+          const int plus = seeThroughCells(ev, hinge, hinge + w, v0, v1), minus = seeThroughCells(ev, hinge - w, hinge, v0, v1);
+          double dir = free_edge >= hinge ? 1.0 : -1.0;
+          if (std::max(plus, minus) >= 2 * std::min(plus, minus) + 5) dir = plus > minus ? 1.0 : -1.0;
+          c.u_lo = std::min(hinge, hinge + dir * w);
+          c.u_hi = std::max(hinge, hinge + dir * w);
+        }
+        found.push_back(c);
+      }
+    }
+
+    // Validated openings: they confirm a door's doorway or stand on their own.
+    if (strategies_.openings) {
+      if (const auto op = openings_.find(wall->id); op != openings_.end()) {
+        for (const Opening& o : op->second) {
+          if (o.verdict != OpeningVerdict::kPassage) continue;
+          const double u_mid = (o.extent.u_min + o.extent.u_max) / 2;
+          Candidate* door = nullptr;
+          for (auto& c : found) {
+            if (c.door >= 0 && (overlap(c.u_lo, c.u_hi, o.extent.u_min, o.extent.u_max) > 0 ||
+                                std::abs(c.u_mid() - u_mid) < options_.door_distance)) {
+              door = &c;
+            }
+          }
+          if (door) {
+            door->opening = true;
+            // The see-through region places the doorway better than a swung leaf's hinge does,
+            // when it spans about the door's width.
+            if (std::abs(o.width() - door->width()) < 0.2) {
+              const double w = door->width();
+              door->u_lo = u_mid - w / 2, door->u_hi = u_mid + w / 2;
+            }
+            continue;
+          }
+          Candidate c;
+          c.u_lo = o.extent.u_min, c.u_hi = o.extent.u_max;
+          c.v_lo = ground, c.v_hi = o.extent.v_max;
+          c.kind = o.arched ? "archway" : "doorway";
+          c.opening = true;
+          found.push_back(c);
+        }
+      }
+    }
+
+    // Crossings of this wall within its extent and at a plausible height, grouped along it.
+    if (strategies_.traversals) {
+      std::vector<double> us;
+      for (const Crossing& x : traversals_.crossings()) {
+        if (x.wall != wall->id) continue;
+        const double u = ev.u(x.point), v = ev.v(x.point) - ground;
+        const double m = options_.traversal_extent_margin;
+        if (u < extent.u_min - m || u > extent.u_max + m) continue;
+        if (v < options_.traversal_min_height || ev.v(x.point) > extent.v_max) continue;
+        us.push_back(u);
+      }
+      std::sort(us.begin(), us.end());
+      for (std::size_t i = 0; i < us.size();) {
+        std::size_t j = i + 1;
+        while (j < us.size() && us[j] - us[j - 1] < options_.traversal_merge_distance) ++j;
+        double u = 0;
+        for (std::size_t k = i; k < j; ++k) u += us[k];
+        u /= static_cast<double>(j - i);
+        Candidate* near = nullptr;
+        double best = std::numeric_limits<double>::infinity();
+        for (auto& c : found) {
+          const double gap = std::max(0.0, std::max(c.u_lo - u, u - c.u_hi));
+          if (gap < options_.door_distance / 2 && gap < best) best = gap, near = &c;
+        }
+        if (near) {
+          near->traversals += static_cast<int>(j - i);
+        } else {
+          Candidate c;
+          c.u_lo = u - options_.default_width / 2, c.u_hi = u + options_.default_width / 2;
+          c.v_lo = ground, c.v_hi = ground + options_.default_height;
+          c.traversals = static_cast<int>(j - i);
+          found.push_back(c);
+        }
+        i = j;
+      }
+    }
+
+    for (const Candidate& c : found) {
+      Passage p;
+      p.wall = wall->id;
+      p.centroid = ev.at(c.u_mid(), (c.v_lo + c.v_hi) / 2);
+      p.width = c.width();
+      p.height = c.v_hi - c.v_lo;
+      p.kind = c.kind;
+      p.door = c.door;
+      p.traversable = c.door < 0 || !c.door_closed || c.traversals > 0;
+      p.traversals = c.traversals;
+      p.opening = c.opening;
+      p.confidence = confidenceOf(c);
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+std::vector<Window> PassageDetector::windows(const mapping::StructuralMap& map) const {
+  std::vector<Window> out;
+  if (!strategies_.openings) return out;
+  for (const mapping::MapWall* wall : map.reportedWalls()) {
+    const auto op = openings_.find(wall->id);
+    if (op == openings_.end()) continue;
+    const WallEvidence& ev = evidence_.at(wall->id);
+    for (const Opening& o : op->second) {
+      if (o.verdict != OpeningVerdict::kWindow) continue;
+      const double u = (o.extent.u_min + o.extent.u_max) / 2, v = (o.extent.v_min + o.extent.v_max) / 2;
+      out.push_back({wall->id, ev.at(u, v), o.width(), o.height()});
+    }
+  }
+  return out;
+}
+
+PassageStats PassageDetector::stats() const {
+  PassageStats s;
+  s.crossings = static_cast<int>(traversals_.crossings().size());
+  for (const auto& [id, list] : openings_) {
+    for (const Opening& o : list) {
+      switch (o.verdict) {
+        case OpeningVerdict::kPassage: ++s.openings; break;
+        case OpeningVerdict::kWindow: ++s.windows; break;
+        case OpeningVerdict::kDeferred: ++s.deferred; break;
+        case OpeningVerdict::kRejected: ++s.rejected; break;
+      }
+    }
+  }
+  return s;
+}
+
+void PassageDetector::addTo(SceneGraph& graph, const mapping::StructuralMap& map) const {
+  int next = 0;
+  for (const Passage& p : passages(map)) {
+    SgPassage s;
+    s.id = nodeId('q', next++);
+    s.centroid = p.centroid;
+    s.width = p.width;
+    s.height = p.height;
+    s.kind = p.kind;
+    s.traversable = p.traversable;
+    s.wall = nodeId('w', p.wall);
+    if (p.door >= 0 && graph.findDoor(nodeId('d', p.door))) s.door = nodeId('d', p.door);
+    s.confidence = p.confidence;
+    s.traversals = p.traversals;
+    s.opening = p.opening;
+    graph.passages.push_back(s);
+    graph.edges.push_back({s.id, s.wall, "passage_in_wall"});
+    if (s.door) graph.edges.push_back({s.id, *s.door, "passage_door"});
+  }
+  next = 0;
+  for (const Window& w : windows(map)) {
+    SgWindow s{nodeId('n', next++), w.centroid, w.width, w.height, nodeId('w', w.wall)};
+    graph.windows.push_back(s);
+    graph.edges.push_back({s.id, s.wall, "window_in_wall"});
+  }
+}
+
+}  // namespace lintel::passages

@@ -1,0 +1,89 @@
+#pragma once
+// Passages, keyframe by keyframe, on top of the structural map: traversal evidence (strategy I),
+// ray evidence and opening validation on each wall (strategy II), and doors, fused into one
+// passage per physical opening; windows as a by-product of strategy II (docs/passages.md).
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lintel/core/camera.hpp"
+#include "lintel/core/frame.hpp"
+#include "lintel/core/scene_graph.hpp"
+#include "lintel/mapping/structural_map.hpp"
+#include "lintel/passages/openings.hpp"
+#include "lintel/passages/passage_options.hpp"
+#include "lintel/passages/traversal.hpp"
+#include "lintel/passages/wall_evidence.hpp"
+
+namespace lintel::passages {
+
+/// Milliseconds spent on one keyframe's passage update, by step.
+struct PassageTiming {
+  double traversal = 0, rays = 0, openings = 0, total = 0;
+};
+
+/// Which strategies may contribute (all by default; the ablation bench turns them off).
+struct PassageStrategies {
+  bool traversals = true, openings = true, doors = true;
+};
+
+struct Passage {
+  int wall = -1;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< world
+  double width = 0, height = 0;
+  std::string kind;  ///< doorway, archway or unknown
+  bool traversable = true;
+  int door = -1;        ///< map door id, -1 when none
+  int traversals = 0;   ///< confirmed camera crossings (strategy I)
+  bool opening = false; ///< validated as a geometric opening (strategy II)
+  double confidence = 0;
+};
+
+struct Window {
+  int wall = -1;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double width = 0, height = 0;
+};
+
+/// Counts for the report.
+struct PassageStats {
+  int crossings = 0, openings = 0, deferred = 0, rejected = 0, windows = 0;
+};
+
+class PassageDetector {
+ public:
+  PassageDetector(const CameraIntrinsics& camera, const PassageOptions& options, PassageStrategies strategies = {});
+
+  /// Updates the evidence with keyframe `kf` (its depth image at `T_world_cam`), after the
+  /// structural map has integrated it.
+  PassageTiming addKeyframe(std::size_t kf, const Frame& frame, const Pose& T_world_cam,
+                            const mapping::StructuralMap& map);
+
+  /// One passage per physical opening on the map's reported walls.
+  std::vector<Passage> passages(const mapping::StructuralMap& map) const;
+  std::vector<Window> windows(const mapping::StructuralMap& map) const;
+  PassageStats stats() const;
+  /// Adds passages, windows and their relations (passage_in_wall, passage_door,
+  /// window_in_wall) to `graph`, whose walls and doors came from the same map.
+  void addTo(SceneGraph& graph, const mapping::StructuralMap& map) const;
+
+  const std::map<int, WallEvidence>& evidence() const { return evidence_; }
+
+ private:
+  void replayMerges(const mapping::StructuralMap& map);
+  mapping::Extent2d evidenceExtent(const mapping::MapWall& wall) const;
+  double groundHeight(const mapping::StructuralMap& map, const mapping::MapWall& wall) const;
+
+  CameraIntrinsics camera_;
+  PassageOptions options_;
+  PassageStrategies strategies_;
+  TraversalTracker traversals_;
+  std::map<int, WallEvidence> evidence_;
+  std::map<int, std::vector<Opening>> openings_;
+  std::size_t merges_seen_ = 0;
+};
+
+}  // namespace lintel::passages
