@@ -10,6 +10,7 @@ add_executable(lintel_tests
   eval/test_structure_metrics.cpp
   io/test_writers.cpp
   mapping/test_structural_map.cpp
+  passages/test_passages.cpp
   perception/test_organized_planes.cpp
   perception/test_plane_segments.cpp
   sim/test_floorplan.cpp

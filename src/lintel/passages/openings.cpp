@@ -55,7 +55,9 @@ Raster rasterise(const WallEvidence& evidence, const mapping::Extent2d& extent, 
 
 bool isOpen(Cell c) { return c == Cell::kSeeThrough || c == Cell::kDark; }
 
-// 8-connected regions of open cells, as lists of (col, row).
+// Regions of open cells, as lists of (col, row): 8-connected, and bridged across a single cell
+// nobody observed (rays sample the wall more sparsely than its grid far from the camera), but
+// never across a solid or occluded one.
 std::vector<std::vector<std::pair<int, int>>> regions(const Raster& r) {
   std::vector<int> label(r.cells.size(), -1);
   std::vector<std::vector<std::pair<int, int>>> out;
@@ -69,12 +71,14 @@ std::vector<std::vector<std::pair<int, int>>> regions(const Raster& r) {
         const auto [c, rr] = stack.back();
         stack.pop_back();
         region.push_back({c, rr});
-        for (int dr = -1; dr <= 1; ++dr) {
-          for (int dc = -1; dc <= 1; ++dc) {
+        for (int dr = -2; dr <= 2; ++dr) {
+          for (int dc = -2; dc <= 2; ++dc) {
             const int nc = c + dc, nr = rr + dr;
             if (nc < 0 || nr < 0 || nc >= r.cols || nr >= r.rows) continue;
             const auto n = static_cast<std::size_t>(nr * r.cols + nc);
             if (label[n] >= 0 || !isOpen(r.cells[n])) continue;
+            const bool far = std::abs(dr) == 2 || std::abs(dc) == 2;
+            if (far && r.at(c + dc / 2, rr + dr / 2) != Cell::kUnknown) continue;
             label[n] = label[idx];
             stack.push_back({nc, nr});
           }

@@ -1,0 +1,265 @@
+#include <cmath>
+#include <optional>
+
+#include <gtest/gtest.h>
+
+#include "lintel/mapping/structural_map.hpp"
+#include "lintel/passages/openings.hpp"
+#include "lintel/passages/passage_detector.hpp"
+#include "lintel/passages/traversal.hpp"
+#include "lintel/passages/wall_evidence.hpp"
+
+namespace lintel::passages {
+namespace {
+
+const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
+// The wall y = 2, its normal towards the camera side (y < 2).
+const Plane kWallPlane{Eigen::Vector3d(0, -1, 0), 2.0};
+
+// ---- Strategy I ----------------------------------------------------------------------------
+
+std::vector<Crossing> crossingsAlong(const std::vector<double>& ys, const PassageOptions& options = {}) {
+  TraversalTracker tracker(options);
+  for (std::size_t k = 0; k < ys.size(); ++k) tracker.observe(0, kWallPlane, {0.5, ys[k], 1.4}, k);
+  return tracker.crossings();
+}
+
+TEST(Traversal, ACrossingIsInterpolatedAndConfirmedOnTheFarSide) {
+  // The camera walks from y = 1.5 to 2.5 in 0.1 m steps, from y = 1.95 to 2.05 across the wall.
+  std::vector<double> ys;
+  for (double y = 1.55; y < 2.5; y += 0.1) ys.push_back(y);
+  const auto crossings = crossingsAlong(ys);
+  ASSERT_EQ(crossings.size(), 1u);
+  EXPECT_NEAR(crossings[0].point.y(), 2.0, 1e-9);
+  EXPECT_NEAR(crossings[0].point.x(), 0.5, 1e-9);
+  EXPECT_EQ(crossings[0].keyframe, 5u);  // y = 2.05, the first keyframe beyond the wall
+}
+
+TEST(Traversal, ANoisyPoseAcrossAndBackIsNoCrossing) {
+  EXPECT_TRUE(crossingsAlong({1.6, 1.7, 1.8, 2.1, 1.8, 1.7, 1.6}).empty());
+  // Two keyframes across are still within the window of three.
+  EXPECT_TRUE(crossingsAlong({1.6, 1.7, 1.8, 2.1, 2.1, 1.8, 1.7}).empty());
+}
+
+TEST(Traversal, TooFewKeyframesOnTheFarSideIsNoCrossingYet) {
+  EXPECT_TRUE(crossingsAlong({1.7, 1.8, 1.9, 2.1, 2.2}).empty());
+  EXPECT_EQ(crossingsAlong({1.7, 1.8, 1.9, 2.1, 2.2, 2.3}).size(), 1u);
+}
+
+TEST(Traversal, ASignChangeFarFromThePlaneIsNoCrossing) {
+  // |s| beyond d_max (1 m) on one side: the camera went round the wall, not through it.
+  EXPECT_TRUE(crossingsAlong({0.2, 0.5, 0.8, 3.2, 3.3, 3.4}).empty());
+}
+
+TEST(Traversal, MergedWallsKeepTheirCrossings) {
+  TraversalTracker tracker(PassageOptions{});
+  for (std::size_t k = 0; k < 8; ++k) tracker.observe(7, kWallPlane, {0, 1.65 + 0.1 * static_cast<double>(k), 1.4}, k);
+  ASSERT_EQ(tracker.crossings().size(), 1u);
+  tracker.mergeWall(7, 3);
+  EXPECT_EQ(tracker.crossings()[0].wall, 3);
+}
+
+// ---- Strategy II: an analytic scene --------------------------------------------------------
+// The wall y = 2 (zero thickness, 2.7 m high, x in [-2.5, 2.5]) with a doorway x in [0.2, 1.1],
+// z in [0, 2.0] and a glass window x in [-1.8, -1.2], z in [1.0, 1.8] (no depth return); a
+// cabinet x in [-1.0, -0.3], y in [1.5, 1.95], z in [0, 1.9] stands in front of it; the floor is
+// z = 0 and a back wall stands at y = 4.
+
+struct Box3 {
+  Eigen::Vector3d lo, hi;
+};
+
+std::optional<double> hitBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Box3& b) {
+  double t0 = 0, t1 = 1e9;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(d[i]) < 1e-12) {
+      if (o[i] < b.lo[i] || o[i] > b.hi[i]) return std::nullopt;
+      continue;
+    }
+    double a = (b.lo[i] - o[i]) / d[i], c = (b.hi[i] - o[i]) / d[i];
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a), t1 = std::min(t1, c);
+  }
+  if (t0 > t1) return std::nullopt;
+  return t0;
+}
+
+// Depth (camera z) of the first surface along the ray o + t d, 0 for glass or nothing.
+double traceDepth(const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  double best = 1e9;
+  bool glass = false;
+  auto consider = [&](std::optional<double> t, bool is_glass = false) {
+    if (t && *t > 1e-6 && *t < best) best = *t, glass = is_glass;
+  };
+  consider(hitBox(o, d, {{-1.0, 1.5, 0.0}, {-0.3, 1.95, 1.9}}));  // cabinet
+  if (std::abs(d.y()) > 1e-12) {
+    const double t = (2.0 - o.y()) / d.y();
+    const Eigen::Vector3d p = o + t * d;
+    const bool in_wall = p.x() >= -2.5 && p.x() <= 2.5 && p.z() >= 0 && p.z() <= 2.7;
+    const bool doorway = p.x() > 0.2 && p.x() < 1.1 && p.z() < 2.0;
+    const bool window = p.x() > -1.8 && p.x() < -1.2 && p.z() > 1.0 && p.z() < 1.8;
+    if (in_wall && !doorway) consider(t, window);
+    consider((4.0 - o.y()) / d.y());  // back wall
+  }
+  if (d.z() < 0) consider(-o.z() / d.z());  // floor
+  return best < 1e8 && !glass ? best : 0.0;
+}
+
+const CameraIntrinsics kCamera{320, 240, 262.5, 262.5, 159.5, 119.5, 1000.0};
+
+// A camera at `position` looking along +y (camera x = world x, camera y = world -z).
+Pose lookingNorth(const Eigen::Vector3d& position) {
+  Pose T = Pose::Identity();
+  T.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  T.translation() = position;
+  return T;
+}
+
+cv::Mat renderDepth(const Pose& T_world_cam) {
+  cv::Mat depth(kCamera.height, kCamera.width, CV_32F);
+  for (int y = 0; y < depth.rows; ++y) {
+    for (int x = 0; x < depth.cols; ++x) {
+      const Eigen::Vector3d ray = T_world_cam.linear() * Eigen::Vector3d((x - kCamera.cx) / kCamera.fx, (y - kCamera.cy) / kCamera.fy, 1.0);
+      depth.at<float>(y, x) = static_cast<float>(traceDepth(T_world_cam.translation(), ray));
+    }
+  }
+  return depth;
+}
+
+TEST(WallEvidence, RaysSortSolidSeeThroughOccludedAndDark) {
+  WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
+  std::vector<RayTarget> targets{{&ev, 0.0, {-2.6, 2.6, -0.05, 2.75, false}, 0.0}};
+  const Pose T = lookingNorth({0.0, -1.5, 1.4});
+  ASSERT_GT(castRays(renderDepth(T), kCamera, T, targets, PassageOptions{}), 3000u);
+  auto cell = [&](double x, double z) {
+    const CellEvidence* c = ev.find(ev.index(x), ev.index(z));
+    return c ? *c : CellEvidence{};
+  };
+  EXPECT_GT(cell(1.5, 1.0).solid, 0);  // plain wall
+  EXPECT_EQ(cell(1.5, 1.0).see_through, 0);
+  EXPECT_GT(cell(0.65, 1.0).see_through, 0);  // the doorway
+  EXPECT_EQ(cell(0.65, 1.0).solid, 0);
+  EXPECT_GT(cell(0.65, 0.05).see_through, 0);  // its bottom: the floor just behind the wall
+  EXPECT_GT(cell(-0.6, 1.0).occluded, 0);      // behind the cabinet
+  EXPECT_EQ(cell(-0.6, 1.0).solid, 0);
+  EXPECT_GT(cell(-1.5, 1.4).dark, 0);  // the glass
+}
+
+TEST(Openings, DoorwayIsAPassageCabinetIsNotWindowIsAWindow) {
+  WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
+  std::vector<RayTarget> targets{{&ev, 0.0, {-2.6, 2.6, -0.05, 2.75, false}, 0.0}};
+  for (double x : {-0.5, 0.0, 0.5}) {
+    const Pose T = lookingNorth({x, -1.5, 1.4});
+    castRays(renderDepth(T), kCamera, T, targets, PassageOptions{});
+  }
+  const auto openings = findOpenings(ev, {-2.5, 2.5, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  const Opening* passage = nullptr;
+  const Opening* window = nullptr;
+  for (const auto& o : openings) {
+    if (o.verdict == OpeningVerdict::kPassage) {
+      EXPECT_EQ(passage, nullptr) << "one passage only";
+      passage = &o;
+    }
+    if (o.verdict == OpeningVerdict::kWindow) window = &o;
+  }
+  ASSERT_NE(passage, nullptr);
+  EXPECT_NEAR(passage->extent.u_min, 0.2, 0.06);
+  EXPECT_NEAR(passage->extent.u_max, 1.1, 0.06);
+  EXPECT_NEAR(passage->extent.v_min, 0.0, 0.06);
+  EXPECT_NEAR(passage->extent.v_max, 2.0, 0.06);
+  EXPECT_FALSE(passage->arched);
+  ASSERT_NE(window, nullptr);
+  EXPECT_NEAR((window->extent.u_min + window->extent.u_max) / 2, -1.5, 0.06);
+  EXPECT_NEAR(window->extent.v_min, 1.0, 0.06);
+  EXPECT_NEAR(window->extent.v_max, 1.8, 0.06);
+}
+
+TEST(Openings, AnOpeningTooLowButBorderedByTheUnknownIsDeferred) {
+  // See-through cells 0.9 m wide and 1.0 m tall at the floor, above them nothing observed.
+  WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
+  for (double u = -2.0; u < 2.0; u += 0.05) {
+    for (double v = 0.0; v < 1.0; v += 0.05) {
+      const bool inside = u > 0.2 && u < 1.1;
+      for (int k = 0; k < 4; ++k) ev.add(u + 0.025, v + 0.025, inside ? RayOutcome::kSeeThrough : RayOutcome::kSolid);
+    }
+  }
+  const auto openings = findOpenings(ev, {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  ASSERT_EQ(openings.size(), 1u);
+  EXPECT_EQ(openings[0].verdict, OpeningVerdict::kDeferred);
+  EXPECT_GT(openings[0].unknown_border, 0.3);
+}
+
+// ---- Fusion --------------------------------------------------------------------------------
+
+perception::PlaneSegment wallSegment() {
+  perception::PlaneSegment s;
+  s.cls = SemanticClass::kWall;
+  for (double x = -2.5; x <= 2.5; x += 0.04) {
+    for (double z = 0.0; z <= 2.7; z += 0.04) {
+      if (x > 0.2 && x < 1.1 && z < 2.0) continue;
+      s.points.push_back(Eigen::Vector3f(static_cast<float>(x), 2.0f, static_cast<float>(z)));
+    }
+  }
+  s.plane = Plane{Eigen::Vector3d(0, -1, 0), 2.0};
+  s.centroid = Eigen::Vector3d(0, 2, 1.35);
+  return s;
+}
+
+TEST(PassageDetector, AWalkThroughTheDoorwayFusesTraversalAndOpening) {
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  PassageDetector detector(kCamera, PassageOptions{});
+  // The camera looks at the wall from three places in front of the window, then walks north
+  // through the doorway's middle (x = 0.65), 0.2 m per keyframe.
+  std::vector<Eigen::Vector3d> path{{-1.0, -1.5, 1.4}, {-0.6, -1.5, 1.4}, {-0.2, -1.5, 1.4}};
+  for (double y = -1.5; y <= 3.5; y += 0.2) path.emplace_back(0.65, y, 1.4);
+  for (std::size_t kf = 0; kf < path.size(); ++kf) {
+    const Pose T = lookingNorth(path[kf]);
+    const double y = path[kf].y();
+    if (y < 1.8) map.integrate({wallSegment()}, kf, T.translation(), kUp);
+    Frame frame;
+    frame.depth = renderDepth(T);
+    detector.addKeyframe(kf, frame, T, map);
+  }
+  const auto passages = detector.passages(map);
+  ASSERT_EQ(passages.size(), 1u);
+  const Passage& p = passages[0];
+  EXPECT_EQ(p.traversals, 1);
+  EXPECT_TRUE(p.opening);
+  EXPECT_TRUE(p.traversable);
+  EXPECT_EQ(p.kind, "doorway");
+  EXPECT_EQ(p.door, -1);
+  EXPECT_NEAR(p.centroid.x(), 0.65, 0.05);
+  EXPECT_NEAR(p.centroid.y(), 2.0, 0.02);
+  EXPECT_NEAR(p.width, 0.9, 0.1);
+  EXPECT_GT(p.confidence, 0.7);
+  const auto windows = detector.windows(map);
+  ASSERT_EQ(windows.size(), 1u);
+  EXPECT_NEAR(windows[0].centroid.x(), -1.5, 0.06);
+  EXPECT_NEAR(windows[0].centroid.z(), 1.4, 0.06);
+}
+
+TEST(PassageDetector, TraversalsAloneGiveAnUnknownPassageOfDefaultSize) {
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  PassageStrategies only_traversals;
+  only_traversals.openings = false;
+  PassageDetector detector(kCamera, PassageOptions{}, only_traversals);
+  std::size_t kf = 0;
+  for (double y = -1.5; y <= 3.5; y += 0.2, ++kf) {
+    const Pose T = lookingNorth({0.65, y, 1.4});
+    if (y < 1.8) map.integrate({wallSegment()}, kf, T.translation(), kUp);
+    Frame frame;
+    frame.depth = renderDepth(T);
+    detector.addKeyframe(kf, frame, T, map);
+  }
+  const auto passages = detector.passages(map);
+  ASSERT_EQ(passages.size(), 1u);
+  EXPECT_EQ(passages[0].kind, "unknown");
+  EXPECT_FALSE(passages[0].opening);
+  EXPECT_NEAR(passages[0].width, 1.5, 1e-9);
+  EXPECT_NEAR(passages[0].height, 2.0, 1e-9);
+  EXPECT_NEAR(passages[0].centroid.x(), 0.65, 0.01);
+  EXPECT_TRUE(detector.windows(map).empty());
+}
+
+}  // namespace
+}  // namespace lintel::passages
