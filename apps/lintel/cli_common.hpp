@@ -42,6 +42,6 @@ sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& co
 /// `lintel map` as a function, for the demo: maps the dataset, writes every output into out_dir,
 /// prints the summary lines, returns the scene graph.
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const io::Config& config,
-                  const std::string& poses_file, bool quiet);
+                  const std::string& poses_file, bool quiet, bool ablation = false);
 
 }  // namespace lintel::cli

@@ -26,6 +26,7 @@ struct MapArgs {
   DatasetArgs dataset;
   std::string out;
   std::string poses;
+  bool ablation = false;
 };
 
 // The pose of every frame: from --poses (nearest timestamp within the association gap) or from
@@ -93,10 +94,20 @@ io::PointCloud supportCloud(const mapping::StructuralMap& map) {
   return cloud;
 }
 
+// The scene graph once per subset of the passage strategies, for the ablation bench.
+void writeAblation(const pipeline::StructuralPipeline& pipeline, const std::filesystem::path& out) {
+  const std::pair<const char*, passages::PassageStrategies> variants[] = {
+      {"doors_only", {false, false, true}},   {"traversals_only", {true, false, false}},
+      {"openings_only", {false, true, false}}, {"traversals_openings", {true, true, false}}};
+  for (const auto& [name, strategies] : variants) {
+    io::writeSceneGraph(out / "ablation" / (std::string("scene_graph.") + name + ".json"), pipeline.sceneGraph(strategies));
+  }
+}
+
 }  // namespace
 
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const io::Config& config,
-                  const std::string& poses_file, bool quiet) {
+                  const std::string& poses_file, bool quiet, bool ablation) {
     const auto seq = dataset.open(config.dataset);
     if (config.perception.labels == "required" && !seq->hasLabels()) {
       throw DataError(dataset.path + ": perception.labels is 'required' but the dataset has no label images "
@@ -126,6 +137,7 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
     io::writeSceneGraphDot(out / "scene_graph.dot", graph);
     io::writePly(out / "walls.ply", supportCloud(mapper.map()));
     io::writeTumTrajectory(out / "trajectory.txt", trajectory);
+    if (ablation) writeAblation(pipeline, out);
 
     std::vector<double> total, extract, downsample, planes, integrate, passages, rays;
     for (const auto& p : pipeline.timings()) {
@@ -175,8 +187,12 @@ void addMapCommand(CLI::App& app) {
   args->dataset.add(*cmd);
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--poses", args->poses, "Camera poses (TUM trajectory) over the dataset's own");
+  cmd->add_flag("--ablation", args->ablation,
+                "Also write ablation/scene_graph.<strategies>.json: passages from subsets of the strategies");
   args->common.add(*cmd);
-  cmd->callback([args] { runMap(args->dataset, args->out, args->common.loadConfig(), args->poses, args->common.quiet); });
+  cmd->callback([args] { runMap(args->dataset, args->out, args->common.loadConfig(), args->poses, args->common.quiet,
+                                   args->ablation);
+  });
 }
 
 }  // namespace lintel::cli

@@ -8,17 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "lintel/core/error.hpp"
+#include "lintel/eval/matching.hpp"
 
 namespace lintel::eval {
 
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double ratio(int num, int den, double if_empty) {
   return den ? static_cast<double>(num) / den : if_empty;
@@ -27,29 +21,6 @@ double ratio(int num, int den, double if_empty) {
 // Distance in the horizontal plane (world up is +z in the ground truth).
 double horizontalDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a - b).head<2>().norm();
-}
-
-struct Candidate {
-  double distance;
-  std::size_t detected, truth;
-};
-
-// Greedy one-to-one assignment by increasing distance; ties go to the lower indices so the
-// result does not depend on the sort.
-std::vector<std::pair<std::size_t, std::size_t>> assign(std::vector<Candidate> candidates,
-                                                        std::size_t n_detected,
-                                                        std::size_t n_truth) {
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    return std::tie(a.distance, a.detected, a.truth) < std::tie(b.distance, b.detected, b.truth);
-  });
-  std::vector<bool> used_detected(n_detected, false), used_truth(n_truth, false);
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  for (const Candidate& c : candidates) {
-    if (used_detected[c.detected] || used_truth[c.truth]) continue;
-    used_detected[c.detected] = used_truth[c.truth] = true;
-    out.emplace_back(c.detected, c.truth);
-  }
-  return out;
 }
 
 // A distractor's footprint on the floor: a rectangle centred at p_world with half extents
@@ -135,7 +106,7 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
     ++(g.crossed ? s.gt_crossed : s.gt_uncrossed);
   }
 
-  std::vector<Candidate> candidates;
+  std::vector<MatchCandidate> candidates;
   for (std::size_t i = 0; i < graph.passages.size(); ++i) {
     for (std::size_t j = 0; j < truth.passages.size(); ++j) {
       const double d = horizontalDistance(graph.passages[i].centroid, truth.passages[j].centroid);
@@ -145,7 +116,7 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
   std::vector<bool> detection_matched(graph.passages.size(), false);
   std::vector<double> centroid_errors, width_errors, width_errors_opening;
   int traversable_correct = 0, matched_unobserved = 0;
-  for (auto [i, j] : assign(std::move(candidates), graph.passages.size(), truth.passages.size())) {
+  for (auto [i, j] : greedyAssign(std::move(candidates))) {
     const SgPassage& d = graph.passages[i];
     const sim::GtPassage& g = truth.passages[j];
     detection_matched[i] = true;

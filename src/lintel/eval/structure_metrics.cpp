@@ -6,38 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lintel/eval/matching.hpp"
+
 namespace lintel::eval {
 
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-struct Candidate {
-  double cost;
-  std::size_t detected, truth;
-};
-
-// Greedy one-to-one assignment by increasing cost.
-std::vector<std::pair<std::size_t, std::size_t>> assign(std::vector<Candidate> candidates) {
-  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  std::vector<bool> used_d, used_t;
-  for (const auto& c : candidates) {
-    if (used_d.size() <= c.detected) used_d.resize(c.detected + 1, false);
-    if (used_t.size() <= c.truth) used_t.resize(c.truth + 1, false);
-    if (used_d[c.detected] || used_t[c.truth]) continue;
-    used_d[c.detected] = used_t[c.truth] = true;
-    out.emplace_back(c.detected, c.truth);
-  }
-  return out;
-}
 
 // How much of the detected wall's bottom segment lies along the GT wall (fraction of its length)
 // and the distance of its middle from the GT centreline plane beyond the faces.
@@ -134,7 +109,7 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
     door_observed[j] = truth.doors[j].observed_frames >= o.min_observed_frames;
     m.gt_doors_observed += door_observed[j];
   }
-  std::vector<Candidate> door_candidates;
+  std::vector<MatchCandidate> door_candidates;
   for (std::size_t i = 0; i < graph.doors.size(); ++i) {
     const SgDoor& d = graph.doors[i];
     const auto host = detected_wall_to_gt.find(d.wall);
@@ -149,7 +124,7 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
   }
   std::vector<double> centroid_errors, width_errors, height_errors;
   int state_correct = 0, door_matched_unobserved = 0;
-  for (auto [i, j] : assign(door_candidates)) {
+  for (auto [i, j] : greedyAssign(door_candidates)) {
     const SgDoor& d = graph.doors[i];
     const sim::GtDoor& g = truth.doors[j];
     m.door_matches.emplace_back(d.id, g.id);

@@ -138,7 +138,8 @@ PassageTiming PassageDetector::addKeyframe(std::size_t kf, const Frame& frame, c
   return timing;
 }
 
-std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map) const {
+std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map,
+                                               const PassageStrategies& strategies) const {
   std::vector<Passage> out;
   const auto doors = map.reportedDoors();
   for (const mapping::MapWall* wall : map.reportedWalls()) {
@@ -150,7 +151,7 @@ std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map
     std::vector<Candidate> found;
 
     // Doors hosted by this wall: a closed one blocks its doorway, an open one leaves it free.
-    if (strategies_.doors) {
+    if (strategies.doors) {
       for (const mapping::MapDoor* d : doors) {
         if (d->wall != wall->id) continue;
         const mapping::Extent2d de = d->extent();
@@ -184,7 +185,7 @@ std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map
     }
 
     // Validated openings: they confirm a door's doorway or stand on their own.
-    if (strategies_.openings) {
+    if (strategies.openings) {
       if (const auto op = openings_.find(wall->id); op != openings_.end()) {
         for (const Opening& o : op->second) {
           if (o.verdict != OpeningVerdict::kPassage) continue;
@@ -217,7 +218,7 @@ std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map
     }
 
     // Crossings of this wall within its extent and at a plausible height, grouped along it.
-    if (strategies_.traversals) {
+    if (strategies.traversals) {
       std::vector<double> us;
       for (const Crossing& x : traversals_.crossings()) {
         if (x.wall != wall->id) continue;
@@ -303,9 +304,10 @@ PassageStats PassageDetector::stats() const {
   return s;
 }
 
-void PassageDetector::addTo(SceneGraph& graph, const mapping::StructuralMap& map) const {
+void PassageDetector::addTo(SceneGraph& graph, const mapping::StructuralMap& map,
+                            const PassageStrategies& strategies) const {
   int next = 0;
-  for (const Passage& p : passages(map)) {
+  for (const Passage& p : passages(map, strategies)) {
     SgPassage s;
     s.id = nodeId('q', next++);
     s.centroid = p.centroid;

@@ -62,13 +62,16 @@ class PassageDetector {
   PassageTiming addKeyframe(std::size_t kf, const Frame& frame, const Pose& T_world_cam,
                             const mapping::StructuralMap& map);
 
-  /// One passage per physical opening on the map's reported walls.
-  std::vector<Passage> passages(const mapping::StructuralMap& map) const;
+  /// One passage per physical opening on the map's reported walls, from the evidence of the
+  /// detector's strategies, or of `strategies` (an ablation: evidence is gathered the same).
+  std::vector<Passage> passages(const mapping::StructuralMap& map) const { return passages(map, strategies_); }
+  std::vector<Passage> passages(const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
   std::vector<Window> windows(const mapping::StructuralMap& map) const;
   PassageStats stats() const;
   /// Adds passages, windows and their relations (passage_in_wall, passage_door,
   /// window_in_wall) to `graph`, whose walls and doors came from the same map.
-  void addTo(SceneGraph& graph, const mapping::StructuralMap& map) const;
+  void addTo(SceneGraph& graph, const mapping::StructuralMap& map) const { addTo(graph, map, strategies_); }
+  void addTo(SceneGraph& graph, const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
 
   const std::map<int, WallEvidence>& evidence() const { return evidence_; }
 

@@ -22,4 +22,10 @@ SceneGraph StructuralPipeline::sceneGraph() const {
   return g;
 }
 
+SceneGraph StructuralPipeline::sceneGraph(const passages::PassageStrategies& strategies) const {
+  SceneGraph g = mapper_.sceneGraph();
+  passages_.addTo(g, mapper_.map(), strategies);
+  return g;
+}
+
 }  // namespace lintel::pipeline

@@ -34,6 +34,8 @@ class StructuralPipeline {
   bool addFrame(const Frame& frame, const Pose& T_world_cam);
 
   SceneGraph sceneGraph() const;
+  /// The scene graph with passages from `strategies` only (the ablation of docs/passages.md).
+  SceneGraph sceneGraph(const passages::PassageStrategies& strategies) const;
   const mapping::Mapper& mapper() const { return mapper_; }
   const passages::PassageDetector& passages() const { return passages_; }
   const std::vector<PipelineTiming>& timings() const { return timings_; }

@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# Passage accuracy over simulated seeds: simulate -> map (with --ablation) -> eval, then a table
+# per run, pooled figures per group, and the ablation of the strategies (docs/passages.md).
+# Usage: bench/passages/passage_bench.sh [--lintel BIN] [--work DIR] [--keep]
+#        [--office-seeds "16 17 18 19 20"] [--apartment-seeds "16 17 18"]
+#        [--single-room-seeds "16 17 18"] [--imperfect]
+# Noise is on; poses are ground truth; labels perfect, and with --imperfect also the office
+# seeds with the segmentation-imperfection model at its default strength. Sequences are deleted
+# after mapping unless --keep; a sequence already in WORK/NAME/seq is mapped, not re-simulated.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/../.." && pwd)
+lintel="$here/build/lintel"
+work="${TMPDIR:-/tmp}/lintel-bench"
+office="16 17 18 19 20"
+apartment="16 17 18"
+single="16 17 18"
+imperfect=0
+keep=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --lintel) lintel=$2; shift 2 ;;
+    --work) work=$2; shift 2 ;;
+    --office-seeds) office=$2; shift 2 ;;
+    --apartment-seeds) apartment=$2; shift 2 ;;
+    --single-room-seeds) single=$2; shift 2 ;;
+    --imperfect) imperfect=1; shift ;;
+    --keep) keep=1; shift ;;
+    *) echo "passage_bench: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+mkdir -p "$work"
+
+run() {  # preset seed label-mode
+  local preset=$1 seed=$2 mode=$3 name="$1-$2-$3" flags=""
+  [ "$mode" = imperfect ] && flags="--imperfect-labels"
+  local dir="$work/$name"
+  if [ ! -f "$dir/seq/ground_truth.json" ] && [ ! -f "$dir/ground_truth.json" ]; then
+    "$lintel" simulate --preset "$preset" --seed "$seed" --out "$dir/seq" -q $flags > "$work/$name.simulate.txt"
+  fi
+  [ -f "$dir/seq/ground_truth.json" ] && cp "$dir/seq/ground_truth.json" "$dir/ground_truth.json"
+  if [ -d "$dir/seq" ]; then
+    "$lintel" map "$dir/seq" --out "$dir/map" --ablation -q > "$work/$name.map.txt"
+  fi
+  "$lintel" eval "$dir/map/scene_graph.json" "$dir/ground_truth.json" --out "$dir/metrics.json" > /dev/null
+  for v in doors_only traversals_only openings_only traversals_openings; do
+    "$lintel" eval "$dir/map/ablation/scene_graph.$v.json" "$dir/ground_truth.json" --out "$dir/metrics.$v.json" > /dev/null
+  done
+  [ "$keep" = 1 ] || rm -rf "$dir/seq"
+  echo "$name"
+}
+
+runs=()
+for s in $office; do runs+=("$(run office "$s" perfect)"); done
+for s in $apartment; do runs+=("$(run apartment "$s" perfect)"); done
+for s in $single; do runs+=("$(run single-room "$s" perfect)"); done
+if [ "$imperfect" = 1 ]; then for s in $office; do runs+=("$(run office "$s" imperfect)"); done; fi
+
+python3 - "$work" "${runs[@]}" <<'PY'
+import json, statistics, sys
+work, runs = sys.argv[1], sys.argv[2:]
+
+def load(run, variant=""):
+    return json.load(open(f"{work}/{run}/metrics{'.' + variant if variant else ''}.json"))
+
+print(f"{'run':26} {'P':>6} {'R':>6} {'F1':>6} {'R trav':>6} {'R untr':>6} {'trav acc':>8} {'c err':>6} {'w err':>6} {'w II':>6} {'found':>5} {'gt':>4} {'distr':>5} {'false':>5} {'doorF1':>6} {'wallF1':>6} {'kf ms':>6} {'pass ms':>7}")
+for r in runs:
+    m = load(r); p, d = m["passages"], m["distractors"]
+    rep = json.load(open(f"{work}/{r}/map/report.json"))["per_keyframe"]
+    print(f"{r:26} {p['precision']:6.3f} {p['recall']:6.3f} {p['f1']:6.3f} {p['recall_traversed']:6.3f} {p['recall_observed_untraversed']:6.3f} "
+          f"{p['traversable_accuracy']:8.3f} {p['centroid_error_median_m']:6.3f} {p['width_error_median_m']:6.3f} {p['width_error_median_opening_m']:6.3f} "
+          f"{p['true_positives'] + p['false_positives']:5d} {p['ground_truth_observed']:4d} {d['count']:5d} {d['false_passages']:5d} "
+          f"{m['doors']['f1']:6.3f} {m['walls']['f1']:6.3f} {rep['total']['median_ms']:6.1f} {rep['passages']['median_ms']:7.2f}")
+
+def pooled(group, variant=""):
+    sel = [r for r in runs if group(r)]
+    if not sel: return None
+    tp = fp = fn = ct = ft = cu = fu = 0; acc = []; cerr = []; werr = []; w2 = []; dc = df = 0
+    for r in sel:
+        m = load(r, variant); p, d = m["passages"], m["distractors"]
+        tp += p["true_positives"]; fp += p["false_positives"]; fn += p["false_negatives"]
+        ct += p["ground_truth_crossed"]; ft += p["found_crossed"]; cu += p["ground_truth_uncrossed"]; fu += p["found_uncrossed"]
+        if p["true_positives"]:
+            acc.append((p["traversable_accuracy"], p["true_positives"])); cerr.append(p["centroid_error_median_m"]); werr.append(p["width_error_median_m"])
+        if p["matched_with_opening"]: w2.append(p["width_error_median_opening_m"])
+        dc += d["count"]; df += d["false_passages"]
+    P = tp / (tp + fp) if tp + fp else 1.0; R = tp / (tp + fn) if tp + fn else 1.0
+    F = 2 * P * R / (P + R) if P + R else 0.0
+    ta = sum(a * n for a, n in acc) / sum(n for _, n in acc) if acc else 0.0
+    med = lambda v: statistics.median(v) if v else float("nan")
+    return dict(n=len(sel), P=P, R=R, F=F, Rt=ft / ct if ct else 1.0, Ru=fu / cu if cu else 1.0, ta=ta, c=med(cerr), w=med(werr),
+                w2=med(w2), dc=dc, df=df, found=tp + fp)
+
+groups = [("office perfect", lambda r: r.startswith("office-") and r.endswith("-perfect")),
+          ("apartment perfect", lambda r: r.startswith("apartment-")),
+          ("office+apartment", lambda r: (r.startswith("office-") or r.startswith("apartment-")) and r.endswith("-perfect")),
+          ("single-room", lambda r: r.startswith("single-room-")),
+          ("office imperfect", lambda r: r.endswith("-imperfect"))]
+print()
+print("pooled over runs (errors: median of per-run medians)")
+print(f"{'group':22} {'runs':>4} {'P':>6} {'R':>6} {'F1':>6} {'R trav':>6} {'R untr':>6} {'trav acc':>8} {'c err':>6} {'w err':>6} {'w II':>6} {'distr':>5} {'false':>5} {'passages':>8}")
+for name, g in groups:
+    s = pooled(g)
+    if s: print(f"{name:22} {s['n']:4d} {s['P']:6.3f} {s['R']:6.3f} {s['F']:6.3f} {s['Rt']:6.3f} {s['Ru']:6.3f} {s['ta']:8.3f} {s['c']:6.3f} {s['w']:6.3f} {s['w2']:6.3f} {s['dc']:5d} {s['df']:5d} {s['found']:8d}")
+print()
+print("ablation over office+apartment, perfect labels: which evidence the passages may come from")
+print(f"{'strategies':32} {'P':>6} {'R':>6} {'F1':>6} {'R trav':>6} {'R untr':>6} {'trav acc':>8} {'c err':>6} {'w err':>6} {'false':>5}")
+g = groups[2][1]
+for label, variant in [("doors only", "doors_only"), ("I: traversals only", "traversals_only"),
+                       ("II: openings only", "openings_only"), ("I + II", "traversals_openings"), ("I + II + doors (Lintel)", "")]:
+    s = pooled(g, variant)
+    if s: print(f"{label:32} {s['P']:6.3f} {s['R']:6.3f} {s['F']:6.3f} {s['Rt']:6.3f} {s['Ru']:6.3f} {s['ta']:8.3f} {s['c']:6.3f} {s['w']:6.3f} {s['df']:5d}")
+PY
