@@ -81,6 +81,34 @@ TEST(StructureMetrics, PiecesDuplicatesAndMisses) {
   EXPECT_EQ(m.doors.true_positives, 1);
 }
 
+TEST(StructureMetrics, OneMapWallAlongCollinearGtWallsFindsEach) {
+  // The GT splits the straight wall y = 0 at a T-junction (x = 3) into w0 and w3; the map keeps
+  // one plane across both. A wall only along w3 would still be one piece.
+  sim::GroundTruth gt;
+  gt.walls.push_back({"w0", 1, {0, 0, 3, 0}, {0, 1, 0, 0}, 2.7, 0.12, 100});
+  gt.walls.push_back({"w3", 4, {3, 0, 7, 0}, {0, 1, 0, 0}, 2.7, 0.12, 100});
+  gt.walls.push_back({"w4", 5, {3, 0, 3, 4}, {1, 0, 0, -3}, 2.7, 0.12, 100});  // the stem of the T
+  sim::GtDoor d;
+  d.id = "o0", d.wall = "w3", d.centroid = {5.0, 0.0, 1.0}, d.width = 0.9, d.height = 2.0, d.state = "closed";
+  d.leaf_plane = {0, 1, 0, 0}, d.observed_frames = 50;
+  gt.doors.push_back(d);
+  SceneGraph g;
+  g.walls.push_back(wall("w9", {0.1, 0.06, 0}, {6.9, 0.06, 0}, {0, 1, 0}));
+  SgDoor door;
+  door.id = "d0", door.centroid = {5.0, 0.02, 1.0}, door.width = 0.9, door.height = 2.0, door.state = "closed";
+  door.wall = "w9", door.plane = Plane::fromPointNormal(door.centroid, {0, 1, 0});
+  g.doors.push_back(door);
+  const StructureMetrics m = evaluateStructure(g, gt);
+  EXPECT_EQ(m.walls.true_positives, 1);
+  EXPECT_EQ(m.walls.false_positives, 0);
+  EXPECT_EQ(m.walls.found_in_truth, 2);  // w0 and w3
+  EXPECT_EQ(m.walls.false_negatives, 1);  // w4
+  EXPECT_EQ(m.doors.true_positives, 1);   // hosted by the map wall that covers w3
+  // A perpendicular wall is never on that line.
+  g.walls.push_back(wall("w8", {3.06, 0.2, 0}, {3.06, 3.8, 0}, {1, 0, 0}));
+  EXPECT_EQ(evaluateStructure(g, gt).walls.found_in_truth, 3);
+}
+
 TEST(StructureMetrics, DoorOnTheWrongWallOrTooFarIsNotAMatch) {
   SceneGraph g = perfectGraph();
   g.doors[0].centroid.x() += 0.7;

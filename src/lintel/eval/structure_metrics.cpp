@@ -14,24 +14,69 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// How much of the detected wall's bottom segment lies along the GT wall (fraction of its length)
-// and the distance of its middle from the GT centreline plane beyond the faces.
+// Where a detected wall's bottom segment lies along a GT wall: its coordinates s0, s1 along
+// the GT segment from its first end point.
+std::pair<double, double> alongGt(const SgWall& d, const sim::GtWall& g) {
+  const Eigen::Vector2d a(g.segment[0], g.segment[1]), b(g.segment[2], g.segment[3]);
+  const Eigen::Vector2d t = (b - a).normalized();
+  const double s0 = t.dot(d.segment[0].head<2>() - a), s1 = t.dot(d.segment[1].head<2>() - a);
+  return {std::min(s0, s1), std::max(s0, s1)};
+}
+
+// GT walls on one line, end to end: the simulator splits a straight wall where another wall
+// meets it (a T-junction), but it is one plane, and a map rightly keeps it as one wall.
+bool sameLine(const sim::GtWall& a, const sim::GtWall& b) {
+  const Eigen::Vector3d na(a.plane[0], a.plane[1], a.plane[2]), nb(b.plane[0], b.plane[1], b.plane[2]);
+  if (std::abs(na.dot(nb)) < std::cos(1.0 * kDeg)) return false;
+  const Eigen::Vector3d pb(b.segment[0], b.segment[1], 0.0);
+  return std::abs(na.dot(pb) + a.plane[3]) < 0.02 && std::abs(a.thickness - b.thickness) < 0.01;
+}
+
+// The GT walls that continue wall j along its line, j included, as intervals [lo, hi] along j
+// (the junction's gap, up to the thickness of the crossing wall, is bridged).
+std::vector<std::pair<std::size_t, std::pair<double, double>>> wallLine(const sim::GroundTruth& truth, std::size_t j) {
+  const sim::GtWall& g = truth.walls[j];
+  const Eigen::Vector2d a(g.segment[0], g.segment[1]), t = (Eigen::Vector2d(g.segment[2], g.segment[3]) - a).normalized();
+  std::vector<std::pair<std::size_t, std::pair<double, double>>> line;
+  for (std::size_t k = 0; k < truth.walls.size(); ++k) {
+    const sim::GtWall& w = truth.walls[k];
+    if (k != j && !sameLine(g, w)) continue;
+    const double s0 = t.dot(Eigen::Vector2d(w.segment[0], w.segment[1]) - a), s1 = t.dot(Eigen::Vector2d(w.segment[2], w.segment[3]) - a);
+    line.push_back({k, {std::min(s0, s1) - w.thickness / 2, std::max(s0, s1) + w.thickness / 2}});
+  }
+  // Keep only the walls connected to j through touching neighbours.
+  std::sort(line.begin(), line.end(), [](const auto& x, const auto& y) { return x.second.first < y.second.first; });
+  std::size_t self = 0;
+  while (line[self].first != j) ++self;
+  constexpr double kJunction = 0.3;
+  std::size_t lo = self, hi = self;
+  double reach_hi = line[self].second.second;
+  while (hi + 1 < line.size() && line[hi + 1].second.first < reach_hi + kJunction) reach_hi = std::max(reach_hi, line[++hi].second.second);
+  double reach_lo = line[self].second.first;
+  while (lo > 0 && line[lo - 1].second.second > reach_lo - kJunction) reach_lo = std::min(reach_lo, line[--lo].second.first);
+  return {line.begin() + static_cast<long>(lo), line.begin() + static_cast<long>(hi) + 1};
+}
+
+// How much of the detected wall's bottom segment lies along the GT wall's line (fraction of its
+// length) and the distance of its middle from the GT centreline plane beyond the faces.
 struct WallFit {
   double overlap_fraction, distance, angle;
 };
 
-WallFit wallFit(const SgWall& d, const sim::GtWall& g) {
-  const Eigen::Vector2d a(g.segment[0], g.segment[1]), b(g.segment[2], g.segment[3]);
-  const Eigen::Vector2d t = (b - a).normalized();
-  const double len = (b - a).norm();
-  const double s0 = t.dot(d.segment[0].head<2>() - a), s1 = t.dot(d.segment[1].head<2>() - a);
-  const double lo = std::max(0.0 - g.thickness / 2, std::min(s0, s1)), hi = std::min(len + g.thickness / 2, std::max(s0, s1));
-  const double d_len = std::abs(s1 - s0);
+WallFit wallFit(const SgWall& d, const sim::GtWall& g, const std::vector<std::pair<std::size_t, std::pair<double, double>>>& line) {
+  const auto [lo, hi] = alongGt(d, g);
+  double covered = 0;
+  double reach = -1e300;  // the intervals are sorted by their start: sweep their union
+  for (const auto& [k, iv] : line) {
+    const double a = std::max({lo, iv.first, reach}), b = std::min(hi, iv.second);
+    if (b > a) covered += b - a;
+    reach = std::max(reach, iv.second);
+  }
   const Eigen::Vector3d mid = (d.segment[0] + d.segment[1]) / 2;
   const Eigen::Vector3d n(g.plane[0], g.plane[1], g.plane[2]);
   const double dist = std::max(0.0, std::abs(n.dot(mid) + g.plane[3]) - g.thickness / 2);
   const double angle = std::acos(std::clamp(std::abs(n.dot(d.plane.n)), 0.0, 1.0));
-  return {d_len > 0 ? std::max(0.0, hi - lo) / d_len : 0.0, dist, angle};
+  return {hi > lo ? covered / (hi - lo) : 0.0, dist, angle};
 }
 
 }  // namespace
@@ -65,7 +110,9 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
   std::vector<std::size_t> order(graph.walls.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return graph.walls[a].length > graph.walls[b].length; });
-  std::map<std::string, std::string> detected_wall_to_gt;
+  std::vector<std::vector<std::pair<std::size_t, std::pair<double, double>>>> lines(truth.walls.size());
+  for (std::size_t j = 0; j < truth.walls.size(); ++j) lines[j] = wallLine(truth, j);
+  std::map<std::string, std::vector<std::string>> detected_wall_to_gt;
   std::vector<std::vector<std::pair<double, double>>> pieces(truth.walls.size());
   int matched_unobserved = 0;
   for (std::size_t i : order) {
@@ -73,7 +120,7 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
     double best_cost = 1e300;
     std::size_t best = truth.walls.size();
     for (std::size_t j = 0; j < truth.walls.size(); ++j) {
-      const WallFit f = wallFit(d, truth.walls[j]);
+      const WallFit f = wallFit(d, truth.walls[j], lines[j]);
       if (f.angle < o.wall_angle_deg * kDeg && f.distance < o.wall_distance && f.overlap_fraction >= o.wall_min_overlap &&
           f.distance - f.overlap_fraction < best_cost) {
         best_cost = f.distance - f.overlap_fraction;
@@ -81,19 +128,33 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
       }
     }
     if (best == truth.walls.size()) continue;
-    const sim::GtWall& g = truth.walls[best];
-    const Eigen::Vector2d a(g.segment[0], g.segment[1]), t = (Eigen::Vector2d(g.segment[2], g.segment[3]) - a).normalized();
-    const double s0 = t.dot(d.segment[0].head<2>() - a), s1 = t.dot(d.segment[1].head<2>() - a);
-    const double lo = std::min(s0, s1), hi = std::max(s0, s1);
+    // The detected wall is a piece of every GT wall on the line that it covers for at least
+    // half a metre (or half of that GT wall); a piece overlapping an earlier piece of the same
+    // GT wall by more than half its length is a duplicate.
+    const auto [lo, hi] = alongGt(d, truth.walls[best]);
+    std::vector<std::pair<std::size_t, std::pair<double, double>>> covered;
+    std::size_t most = lines[best].front().first;
+    double most_overlap = -1e300;
+    for (const auto& [k, iv] : lines[best]) {
+      const double overlap = std::min(hi, iv.second) - std::max(lo, iv.first);
+      if (overlap > most_overlap) most_overlap = overlap, most = k;
+    }
     bool duplicate = false;
-    for (const auto& [plo, phi] : pieces[best]) {
-      duplicate |= std::min(hi, phi) - std::max(lo, plo) > 0.5 * (hi - lo);
+    for (const auto& [k, iv] : lines[best]) {
+      const double a = std::max(lo, iv.first), b = std::min(hi, iv.second);
+      if (k != most && b - a < std::min(0.5, 0.5 * (iv.second - iv.first))) continue;
+      for (const auto& [plo, phi] : pieces[k]) duplicate |= std::min(b, phi) - std::max(a, plo) > 0.5 * (b - a);
+      covered.push_back({k, {a, b}});
     }
     if (duplicate) continue;
-    pieces[best].emplace_back(lo, hi);
-    detected_wall_to_gt[d.id] = g.id;
-    m.wall_matches.emplace_back(d.id, g.id);
-    if (wall_observed[best]) ++m.walls.true_positives;
+    bool observed = false;
+    for (const auto& [k, iv] : covered) {
+      pieces[k].push_back(iv);
+      detected_wall_to_gt[d.id].push_back(truth.walls[k].id);
+      m.wall_matches.emplace_back(d.id, truth.walls[k].id);
+      observed |= wall_observed[k];
+    }
+    if (observed) ++m.walls.true_positives;
     else ++matched_unobserved;  // a wall the GT counts as barely seen: neither rewarded nor punished
   }
   int gt_found = 0;
@@ -115,7 +176,10 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
     const auto host = detected_wall_to_gt.find(d.wall);
     for (std::size_t j = 0; j < truth.doors.size(); ++j) {
       const sim::GtDoor& g = truth.doors[j];
-      if (host == detected_wall_to_gt.end() || host->second != g.wall) continue;
+      if (host == detected_wall_to_gt.end() ||
+          std::find(host->second.begin(), host->second.end(), g.wall) == host->second.end()) {
+        continue;
+      }
       const double distance = (d.centroid - g.centroid).norm();
       const Eigen::Vector3d n(g.leaf_plane[0], g.leaf_plane[1], g.leaf_plane[2]);
       const double angle = std::acos(std::clamp(std::abs(n.dot(d.plane.n)), 0.0, 1.0));
