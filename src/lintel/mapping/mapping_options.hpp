@@ -18,7 +18,7 @@ struct MappingOptions {
   double door_tau_theta_deg = 10.0;
   double door_tau_d = 0.10;
   double door_association_distance = 0.5;
-  double door_host_distance = 0.35;
+  double door_host_distance = 0.45;
   double door_min_width = 0.4;
   double door_min_height = 1.0;
   int door_min_keyframes = 2;

@@ -12,6 +12,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
+constexpr double kCollinearAngle = 10.0 * M_PI / 180.0;  // walls on one line: normals within this ...
+constexpr double kCollinearOffset = 0.15;                // ... and planes within this at the crossing
+
 // A passage under construction: an interval along its wall (evidence-grid u) and heights.
 struct Candidate {
   double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;
@@ -48,7 +51,30 @@ int seeThroughCells(const WallEvidence& e, double u0, double u1, double v0, doub
   return n;
 }
 
+// Distance from x to the interval [lo, hi] (0 inside).
+double outside(double x, double lo, double hi) { return std::max({0.0, lo - x, x - hi}); }
+
 }  // namespace
+
+bool PassageDetector::ownsGapCrossing(const mapping::StructuralMap& map, const mapping::MapWall& wall,
+                                      const Eigen::Vector3d& point) const {
+  // A crossing past the end of a wall is still a passage when a collinear wall continues on the
+  // other side of it: the camera went through the gap between two wall pieces (a doorway whose
+  // far jamb was never mapped). Of the two pieces, the nearer one (then the lower id) owns it.
+  const double own = outside(wall.u(point), wall.extent().u_min, wall.extent().u_max);
+  for (const mapping::MapWall* other : map.reportedWalls()) {
+    if (other->id == wall.id || angleBetween(other->plane, wall.plane) > kCollinearAngle) continue;
+    if (std::abs(other->plane.signedDistance(point)) > kCollinearOffset) continue;
+    const mapping::Extent2d oe = other->extent();
+    const double theirs = outside(other->u(point), oe.u_min, oe.u_max);
+    if (theirs <= 0 || own + theirs > options_.opening_max_width + 0.2) continue;
+    // The two pieces must lie on opposite sides of the crossing.
+    const Eigen::Vector3d to_own = wall.extentCentre() - point, to_other = other->extentCentre() - point;
+    if (to_own.dot(to_other) >= 0) continue;
+    if (own < theirs || (own == theirs && wall.id < other->id)) return true;
+  }
+  return false;
+}
 
 PassageDetector::PassageDetector(const CameraIntrinsics& camera, const PassageOptions& options,
                                  PassageStrategies strategies)
@@ -224,7 +250,7 @@ std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map
         if (x.wall != wall->id) continue;
         const double u = ev.u(x.point), v = ev.v(x.point) - ground;
         const double m = options_.traversal_extent_margin;
-        if (u < extent.u_min - m || u > extent.u_max + m) continue;
+        if ((u < extent.u_min - m || u > extent.u_max + m) && !ownsGapCrossing(map, *wall, x.point)) continue;
         if (v < options_.traversal_min_height || ev.v(x.point) > extent.v_max) continue;
         us.push_back(u);
       }

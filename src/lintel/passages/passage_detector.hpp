@@ -79,6 +79,7 @@ class PassageDetector {
   void replayMerges(const mapping::StructuralMap& map);
   mapping::Extent2d evidenceExtent(const mapping::MapWall& wall) const;
   double groundHeight(const mapping::StructuralMap& map, const mapping::MapWall& wall) const;
+  bool ownsGapCrossing(const mapping::StructuralMap& map, const mapping::MapWall& wall, const Eigen::Vector3d& point) const;
 
   CameraIntrinsics camera_;
   PassageOptions options_;
