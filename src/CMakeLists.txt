@@ -8,6 +8,7 @@ add_library(lintel
   lintel/core/semantic.cpp
   lintel/eval/passage_metrics.cpp
   lintel/eval/structure_metrics.cpp
+  lintel/eval/topology_metrics.cpp
   lintel/io/atomic_write.cpp
   lintel/io/camera_yaml.cpp
   lintel/io/class_map.cpp
@@ -15,6 +16,7 @@ add_library(lintel
   lintel/io/dataset.cpp
   lintel/io/dataset_info.cpp
   lintel/io/floorplan_json.cpp
+  lintel/io/floorplan_svg.cpp
   lintel/io/ground_truth_json.cpp
   lintel/io/json_fields.cpp
   lintel/io/frame_stream.cpp
@@ -36,6 +38,7 @@ add_library(lintel
   lintel/perception/organized_planes.cpp
   lintel/perception/plane_segments.cpp
   lintel/pipeline/structural_pipeline.cpp
+  lintel/topology/rooms.cpp
   lintel/sim/box_room.cpp
   lintel/sim/floorplan.cpp
   lintel/sim/presets.cpp

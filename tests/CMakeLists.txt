@@ -4,10 +4,12 @@ add_executable(lintel_tests
   core/test_plane.cpp
   io/test_bad_input.cpp
   io/test_config.cpp
+  io/test_floorplan_svg.cpp
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
   eval/test_passage_metrics.cpp
   eval/test_structure_metrics.cpp
+  eval/test_topology_metrics.cpp
   io/test_writers.cpp
   mapping/test_structural_map.cpp
   passages/test_passages.cpp

@@ -1,5 +1,6 @@
 // lintel eval SCENE_GRAPH.json GROUND_TRUTH.json [--out metrics.json]: how well a map matches
-// the truth, as a table and as JSON (docs/evaluation.md).
+// the truth (walls, doors, passages, rooms and the room graph), as a table and as JSON
+// (docs/evaluation.md).
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +8,7 @@
 #include "commands.hpp"
 #include "lintel/eval/passage_metrics.hpp"
 #include "lintel/eval/structure_metrics.hpp"
+#include "lintel/eval/topology_metrics.hpp"
 #include "lintel/io/ground_truth_json.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/io/scene_graph_json.hpp"
@@ -30,6 +32,7 @@ void addEvalCommand(CLI::App& app) {
     const sim::GroundTruth truth = io::readGroundTruth(args->ground_truth);
     const eval::StructureMetrics m = eval::evaluateStructure(graph, truth, args->options);
     const eval::PassageMetrics pm = eval::evaluatePassages(graph, truth, args->options);
+    const eval::TopologyMetrics tm = eval::evaluateTopology(graph, truth, args->options);
     std::printf("%-8s %9s %9s %9s %5s %5s %5s\n", "", "precision", "recall", "f1", "tp", "fp", "fn");
     auto row = [](const char* name, const eval::DetectionScore& s) {
       std::printf("%-8s %9.3f %9.3f %9.3f %5d %5d %5d\n", name, s.precision(), s.recall(), s.f1(), s.true_positives,
@@ -38,6 +41,7 @@ void addEvalCommand(CLI::App& app) {
     row("walls", m.walls);
     row("doors", m.doors);
     row("passages", pm.passages);
+    row("rooms", tm.rooms);
     std::printf("doors: state accuracy %.3f, median errors: centroid %.3f m, width %.3f m, height %.3f m\n",
                 m.doors.state_accuracy, m.doors.centroid_error_median, m.doors.width_error_median,
                 m.doors.height_error_median);
@@ -51,7 +55,13 @@ void addEvalCommand(CLI::App& app) {
                 p.matched_with_opening);
     std::printf("distractors: %d observed, %d with a false passage (rate %.3f)\n", pm.distractors.count,
                 pm.distractors.false_passages, pm.distractors.falsePassageRate());
-    if (!args->out.empty()) io::writeJson(args->out, eval::metricsToJson(m, pm));
+    std::printf("rooms: median IoU %.3f over %d matched\n", tm.rooms.iou_median, tm.rooms.true_positives);
+    const eval::ConnectivityScore& c = tm.connectivity;
+    std::printf("connectivity: edges precision %.3f, recall %.3f, f1 %.3f (tp %d, fp %d, fn %d), exact %s, "
+                "traversable accuracy %.3f\n",
+                c.precision(), c.recall(), c.f1(), c.true_positives, c.false_positives, c.false_negatives,
+                c.exact ? "yes" : "no", c.traversable_accuracy);
+    if (!args->out.empty()) io::writeJson(args->out, eval::metricsToJson(m, pm, tm));
   });
 }
 

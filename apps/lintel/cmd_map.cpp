@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "lintel/core/error.hpp"
+#include "lintel/io/floorplan_svg.hpp"
 #include "lintel/io/frame_stream.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/io/ply.hpp"
@@ -115,7 +116,7 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
     }
     const std::vector<Pose> poses = framePoses(*seq, poses_file, config.dataset.max_time_difference);
     pipeline::StructuralPipeline pipeline(seq->intrinsics(),
-                                          {config.perception, config.mapping, config.passages, {}});
+                                          {config.perception, config.mapping, config.passages, {}, config.rooms});
     std::vector<io::StampedPose> trajectory;
     std::vector<std::size_t> all(seq->size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
@@ -135,6 +136,7 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
     const std::filesystem::path out = out_dir;
     io::writeSceneGraph(out / "scene_graph.json", graph);
     io::writeSceneGraphDot(out / "scene_graph.dot", graph);
+    io::writeFloorPlanSvg(out / "floorplan.svg", graph, {});
     io::writePly(out / "walls.ply", supportCloud(mapper.map()));
     io::writeTumTrajectory(out / "trajectory.txt", trajectory);
     if (ablation) writeAblation(pipeline, out);

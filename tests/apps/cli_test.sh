@@ -56,11 +56,15 @@ expect_error bad-floorplan "$tmp/plan.json: doors: unknown key" -- simulate --fl
 printf 'camera:\n  width: 160\n  height: 120\n  fx: 131.25\n  fy: 131.25\n  cx: 79.5\n  cy: 59.5\n' >"$tmp/small.yaml"
 "$lintel" simulate --preset office --seed 2 --out "$tmp/office" -q --duration 6 --config "$tmp/small.yaml" >/dev/null || fail "simulate small office"
 expect_output map "keyframes" -- map "$tmp/office" --out "$tmp/map" -q
-for f in scene_graph.json scene_graph.dot walls.ply trajectory.txt report.json; do
+for f in scene_graph.json scene_graph.dot floorplan.svg walls.ply trajectory.txt report.json; do
   [ -s "$tmp/map/$f" ] || fail "map wrote no $f"
 done
 expect_output eval "walls" -- eval "$tmp/map/scene_graph.json" "$tmp/office/ground_truth.json" --out "$tmp/metrics.json"
 grep -q '"centroid_error_median_m"' "$tmp/metrics.json" || fail "metrics.json lacks doors.centroid_error_median_m"
+grep -qF 'connectivity: edges precision' "$tmp/out" || fail "eval printed no connectivity line"
+for key in '"rooms"' '"connectivity"' '"edge_f1"' '"exact"'; do
+  grep -qF "$key" "$tmp/metrics.json" || fail "metrics.json lacks $key"
+done
 printf '# timestamp tx ty tz qx qy qz qw\n1000.0 0 0 0 0 0 0 1\n' >"$tmp/short.txt"
 expect_error poses-uncovered "$tmp/short.txt: no pose within 0.020000 s of frame 1000.033333" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
 printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"

@@ -77,6 +77,7 @@ struct SgRoom {
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   double area = 0;
   std::string kind;  ///< room or corridor
+  std::string name;  ///< empty unless a person named it (lintel route accepts names)
 };
 
 struct SgFloor {

@@ -19,6 +19,7 @@ struct EvalOptions {
   double door_angle_deg = 15.0;      ///< ... with leaf normals within this angle, on the same wall
   double passage_distance = 0.6;     ///< passage centroids match within this, horizontally
   double distractor_distance = 0.5;  ///< an unmatched passage this near a distractor is false
+  double room_min_iou = 0.5;         ///< a detected room matches a GT room at this polygon IoU
 };
 
 struct DetectionScore {

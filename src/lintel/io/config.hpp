@@ -10,6 +10,7 @@
 #include "lintel/passages/passage_options.hpp"
 #include "lintel/perception/perception_options.hpp"
 #include "lintel/sim/sim_options.hpp"
+#include "lintel/topology/rooms.hpp"
 
 namespace lintel::io {
 
@@ -18,6 +19,7 @@ struct Config {
   perception::PerceptionOptions perception;
   mapping::MappingOptions mapping;
   passages::PassageOptions passages;
+  topology::RoomOptions rooms;
   sim::CameraOptions camera;
   sim::WalkOptions walk;
   sim::SensorOptions sensor;
@@ -30,6 +32,7 @@ struct Config {
     v("perception", "Per-keyframe points and planes", perception);
     v("mapping", "Walls, grounds and doors", mapping);
     v("passages", "Passages: traversals, openings and their fusion (docs/passages.md)", passages);
+    v("rooms", "Rooms and their connectivity (docs/topology.md)", rooms);
     v("camera", "Simulated camera", camera);
     v("walk", "Simulated camera walks", walk);
     v("sensor", "Simulated depth and colour noise (Kinect v1-like)", sensor);

@@ -68,7 +68,7 @@ json sceneGraphToJson(const SceneGraph& g) {
     json poly = json::array();
     for (const auto& p : r.polygon) poly.push_back({p.x(), p.y()});
     j["rooms"].push_back({{"id", r.id}, {"polygon", poly}, {"centroid", {r.centroid.x(), r.centroid.y()}},
-                          {"area", r.area}, {"kind", r.kind}});
+                          {"area", r.area}, {"kind", r.kind}, {"name", nullable(r.name)}});
   }
   j["floors"] = json::array();
   for (const auto& f : g.floors) j["floors"].push_back({{"id", f.id}, {"height", f.height}});
@@ -164,6 +164,7 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     r.centroid = {c[0], c[1]};
     r.area = f.number("area");
     r.kind = f.text("kind");
+    r.name = f.optionalText("name").value_or("");
     g.rooms.push_back(r);
   });
   forEachObject(top, "floors", file, [&](const JsonFields& f) { g.floors.push_back({f.text("id"), f.number("height")}); });

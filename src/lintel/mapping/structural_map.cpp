@@ -42,6 +42,17 @@ std::pair<double, double> rangeAlong(const perception::Points& points, const Eig
 
 }  // namespace
 
+std::pair<Eigen::Vector3d, Eigen::Vector3d> groundAxes(const Eigen::Vector3d& up) {
+  const Eigen::Vector3d a =
+      (std::abs(up.z()) < 0.9 ? up.cross(Eigen::Vector3d::UnitZ()) : up.cross(Eigen::Vector3d::UnitX())).normalized();
+  return {a, up.cross(a)};
+}
+
+Eigen::Vector3d MapGround::at(double u, double v) const {
+  const auto [a, b] = groundAxes(plane.n);
+  return u * a + v * b + height() * plane.n;
+}
+
 Eigen::Vector3d VerticalEntity::at(double u_grid, double v_grid) const {
   // p = -d n + s a + v up with a = up x n lies on the plane; its grid u is axis_u . p.
   const Eigen::Vector3d a = up.cross(plane.n).normalized();
@@ -188,8 +199,7 @@ void StructuralMap::integrateGround(const perception::PlaneSegment& s, std::size
     grounds_.push_back(MapGround{next_ground_id_++, Plane{up, -height}, SupportGrid(2 * options_.support_cell), {}, {}});
     ground = &grounds_.back();
   }
-  const Eigen::Vector3d a = (std::abs(up.z()) < 0.9 ? up.cross(Eigen::Vector3d::UnitZ()) : up.cross(Eigen::Vector3d::UnitX())).normalized();
-  const Eigen::Vector3d b = up.cross(a);
+  const auto [a, b] = groundAxes(up);
   for (const auto& pf : s.points) {
     const Eigen::Vector3d p = pf.cast<double>();
     ground->grid.add(a.dot(p), b.dot(p));

@@ -60,7 +60,12 @@ struct MapGround {
   PlaneAccumulator sums;
   std::vector<std::size_t> keyframes;
   double height() const { return -plane.d; }
+  /// The world point of grid coordinates (u, v) on the ground.
+  Eigen::Vector3d at(double u, double v) const;
 };
+
+/// The two horizontal axes of a ground's support grid under `up` (a, b with a x b = up).
+std::pair<Eigen::Vector3d, Eigen::Vector3d> groundAxes(const Eigen::Vector3d& up);
 
 struct MapDoor : VerticalEntity {
   int wall = -1;  ///< host wall id, -1 when none

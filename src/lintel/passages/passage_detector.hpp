@@ -68,12 +68,14 @@ class PassageDetector {
   std::vector<Passage> passages(const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
   std::vector<Window> windows(const mapping::StructuralMap& map) const;
   PassageStats stats() const;
-  /// Adds passages, windows and their relations (passage_in_wall, passage_door,
-  /// window_in_wall) to `graph`, whose walls and doors came from the same map.
+  /// Adds passages (ids q<i> in the order of passages()), windows and their relations
+  /// (passage_in_wall, passage_door, window_in_wall) to `graph`, whose walls and doors came
+  /// from the same map.
   void addTo(SceneGraph& graph, const mapping::StructuralMap& map) const { addTo(graph, map, strategies_); }
   void addTo(SceneGraph& graph, const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
 
   const std::map<int, WallEvidence>& evidence() const { return evidence_; }
+  const PassageStrategies& strategies() const { return strategies_; }
 
  private:
   void replayMerges(const mapping::StructuralMap& map);

@@ -1,7 +1,9 @@
 #pragma once
 // The whole per-frame step, stage after stage: structural mapping (keyframes, planes, walls,
-// grounds, doors), then passages on top of the map. Reads like KISS-ICP's RegisterFrame: a
-// short function that composes the stages; each stage lives in its own layer.
+// grounds, doors), then passages on top of the map; rooms and their connectivity when the scene
+// graph is asked for (they need the whole map and cost a few milliseconds, so they do not run
+// per keyframe). Reads like KISS-ICP's RegisterFrame: a short function that composes the
+// stages; each stage lives in its own layer.
 #include <vector>
 
 #include "lintel/core/camera.hpp"
@@ -9,6 +11,7 @@
 #include "lintel/core/scene_graph.hpp"
 #include "lintel/mapping/mapper.hpp"
 #include "lintel/passages/passage_detector.hpp"
+#include "lintel/topology/rooms.hpp"
 
 namespace lintel::pipeline {
 
@@ -17,6 +20,7 @@ struct PipelineOptions {
   mapping::MappingOptions mapping;
   passages::PassageOptions passages;
   passages::PassageStrategies strategies;
+  topology::RoomOptions rooms;
 };
 
 /// Milliseconds per keyframe: the mapping stages, the passage update and their sum.
@@ -39,11 +43,17 @@ class StructuralPipeline {
   const mapping::Mapper& mapper() const { return mapper_; }
   const passages::PassageDetector& passages() const { return passages_; }
   const std::vector<PipelineTiming>& timings() const { return timings_; }
+  /// Milliseconds the last room segmentation took.
+  double roomMilliseconds() const { return room_ms_; }
 
  private:
+  SceneGraph withTopology(SceneGraph g, const std::vector<passages::Passage>& found) const;
+
   mapping::Mapper mapper_;
   passages::PassageDetector passages_;
   std::vector<PipelineTiming> timings_;
+  topology::RoomOptions rooms_;
+  mutable double room_ms_ = 0;
 };
 
 }  // namespace lintel::pipeline

@@ -1,0 +1,200 @@
+#include "lintel/topology/rooms.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+namespace lintel::topology {
+
+PlanFrame::PlanFrame(const Eigen::Vector3d& up_in) : up(up_in.normalized()) {
+  // e1 x e2 = up, never mirrored; for up = +z exactly world (x, y).
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  e1 = std::abs(up.z()) > 0.9 ? x : Eigen::Vector3d((x - x.dot(up) * up).normalized());
+  e2 = up.cross(e1);
+}
+
+namespace {
+
+// The plan as a raster: plan point <-> pixel (col, row) with cells of `cell` metres.
+struct Raster {
+  double x0 = 0, y0 = 0, cell = 0.1;
+  int cols = 0, rows = 0;
+  cv::Point pixel(const Eigen::Vector2d& p) const {
+    return {static_cast<int>(std::floor((p.x() - x0) / cell)), static_cast<int>(std::floor((p.y() - y0) / cell))};
+  }
+  Eigen::Vector2d point(double col, double row) const { return {x0 + col * cell, y0 + row * cell}; }
+  bool inside(const cv::Point& q) const { return q.x >= 0 && q.y >= 0 && q.x < cols && q.y < rows; }
+};
+
+struct WallLine {
+  int id;
+  Eigen::Vector2d a, b;
+  double thickness;
+};
+
+std::vector<WallLine> wallLines(const mapping::StructuralMap& map, const PlanFrame& frame) {
+  std::vector<WallLine> out;
+  for (const mapping::MapWall* w : map.reportedWalls()) {
+    const mapping::Extent2d e = w->extent();
+    out.push_back({w->id, frame.project(w->at(e.u_min, e.v_min)), frame.project(w->at(e.u_max, e.v_min)), w->thickness});
+  }
+  return out;
+}
+
+Raster rasterFor(const std::vector<Eigen::Vector2d>& points, double cell) {
+  Raster r;
+  r.cell = cell;
+  if (points.empty()) return r;
+  Eigen::Vector2d lo = points[0], hi = points[0];
+  for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  constexpr double kMargin = 1.0;
+  r.x0 = lo.x() - kMargin, r.y0 = lo.y() - kMargin;
+  r.cols = static_cast<int>(std::ceil((hi.x() - lo.x() + 2 * kMargin) / cell));
+  r.rows = static_cast<int>(std::ceil((hi.y() - lo.y() + 2 * kMargin) / cell));
+  return r;
+}
+
+// Labels grow into unlabelled, unblocked cells, one 4-neighbour ring per step.
+void growLabels(cv::Mat& labels, const cv::Mat& barrier, int steps) {
+  for (int s = 0; s < steps; ++s) {
+    cv::Mat next = labels.clone();
+    for (int row = 0; row < labels.rows; ++row) {
+      for (int col = 0; col < labels.cols; ++col) {
+        if (labels.at<int>(row, col) != 0 || barrier.at<std::uint8_t>(row, col)) continue;
+        const int dr[] = {-1, 1, 0, 0}, dc[] = {0, 0, -1, 1};
+        for (int k = 0; k < 4; ++k) {
+          const int r = row + dr[k], c = col + dc[k];
+          if (r < 0 || c < 0 || r >= labels.rows || c >= labels.cols) continue;
+          if (const int l = labels.at<int>(r, c); l > 0) {
+            next.at<int>(row, col) = l;
+            break;
+          }
+        }
+      }
+    }
+    labels = next;
+  }
+}
+
+// The label found first walking from `from` along `dir` between `near` and `far` metres.
+int labelAlong(const cv::Mat& labels, const Raster& r, const Eigen::Vector2d& from, const Eigen::Vector2d& dir,
+               double near, double far) {
+  for (double d = near; d <= far + 1e-9; d += r.cell / 2) {
+    const cv::Point q = r.pixel(from + d * dir);
+    if (!r.inside(q)) return 0;
+    if (const int l = labels.at<int>(q); l > 0) return l;
+  }
+  return 0;
+}
+
+}  // namespace
+
+RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
+                              const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
+                              const RoomOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  RoomSegmentation out;
+  out.passage_rooms.assign(passages.size(), {-1, -1});
+  const PlanFrame frame(up);
+
+  // Everything the plan must hold: observed floor, walls, the camera path.
+  std::vector<Eigen::Vector2d> floor, extent_points;
+  for (const auto& g : map.grounds()) {
+    g.grid.forEachCell([&](double u, double v, std::uint32_t) { floor.push_back(frame.project(g.at(u, v))); });
+  }
+  const std::vector<WallLine> walls = wallLines(map, frame);
+  extent_points = floor;
+  for (const auto& w : walls) extent_points.push_back(w.a), extent_points.push_back(w.b);
+  for (const auto& c : camera_positions) extent_points.push_back(frame.project(c));
+  const Raster r = rasterFor(extent_points, options.cell);
+  if (r.cols <= 0 || r.rows <= 0) return out;
+
+  // Free space: the observed floor, closed over small holes (floor hidden under furniture), and
+  // a disc around every camera position.
+  cv::Mat free = cv::Mat::zeros(r.rows, r.cols, CV_8U), barrier = cv::Mat::zeros(r.rows, r.cols, CV_8U);
+  for (const auto& p : floor) {
+    if (const cv::Point q = r.pixel(p); r.inside(q)) free.at<std::uint8_t>(q) = 255;
+  }
+  if (const int k = static_cast<int>(std::round(options.close_radius / r.cell)); k > 0) {
+    cv::morphologyEx(free, free, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
+  }
+  const int camera_px = std::max(1, static_cast<int>(std::round(options.camera_radius / r.cell)));
+  for (const auto& c : camera_positions) cv::circle(free, r.pixel(frame.project(c)), camera_px, 255, cv::FILLED);
+
+  // Barriers: every wall over its whole extent (which runs across its doorways) and a cut across
+  // every passage (a passage beyond a wall's mapped end still separates the rooms).
+  auto drawBarrier = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double thickness) {
+    const int px = std::max(1, static_cast<int>(std::ceil(std::max(thickness, options.min_wall_thickness) / r.cell)));
+    cv::line(barrier, r.pixel(a), r.pixel(b), 255, px, cv::LINE_8);
+  };
+  for (const auto& w : walls) drawBarrier(w.a, w.b, w.thickness);
+  for (const auto& p : passages) {
+    const mapping::MapWall* wall = map.findWall(p.wall);
+    if (!wall) continue;
+    const Eigen::Vector2d c = frame.project(p.centroid);
+    const Eigen::Vector2d along = frame.project(wall->at(1.0, 0.0) - wall->at(0.0, 0.0)).normalized();
+    drawBarrier(c - (p.width / 2 + 0.1) * along, c + (p.width / 2 + 0.1) * along, wall->thickness);
+  }
+  free.setTo(0, barrier);
+
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(free, labels, stats, centroids, 4, CV_32S);
+  growLabels(labels, barrier, static_cast<int>(std::round(options.grow_distance / r.cell)));
+
+  // Rooms: regions large enough, with their outline, centroid, area, kind and walls.
+  std::vector<int> room_of_label(static_cast<std::size_t>(count), -1);
+  for (int label = 1; label < count; ++label) {
+    cv::Mat mask = labels == label;
+    const double area = cv::countNonZero(mask) * r.cell * r.cell;
+    if (area < options.min_room_area) continue;
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    if (contours.empty()) continue;
+    const auto& outline = *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+      return cv::contourArea(a) < cv::contourArea(b);
+    });
+    std::vector<cv::Point> simple;
+    cv::approxPolyDP(outline, simple, options.polygon_tolerance / r.cell, true);
+    Room room;
+    room.id = static_cast<int>(out.rooms.size());
+    // Pixel corners to plan points: the outline runs through cell centres.
+    for (const auto& q : simple) room.polygon.push_back(r.point(q.x + 0.5, q.y + 0.5));
+    const cv::Moments m = cv::moments(mask, true);
+    room.centroid = r.point(m.m10 / m.m00 + 0.5, m.m01 / m.m00 + 0.5);
+    room.area = area;
+    const cv::RotatedRect box = cv::minAreaRect(outline);
+    const double long_side = std::max(box.size.width, box.size.height), short_side = std::min(box.size.width, box.size.height);
+    room.kind = short_side > 0 && long_side / short_side >= options.corridor_aspect ? "corridor" : "room";
+    for (const auto& w : walls) {
+      // A wall bounds the room when the room reaches it somewhere along its length.
+      const Eigen::Vector2d d = (w.b - w.a);
+      const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()).normalized();
+      bool touches = false;
+      for (double t = 0.05; t < 1.0 && !touches; t += 0.1) {
+        for (double side : {1.0, -1.0}) touches |= labelAlong(labels, r, w.a + t * d, side * n, 0.05, 0.4) == label;
+      }
+      if (touches) room.walls.push_back(w.id);
+    }
+    room_of_label[static_cast<std::size_t>(label)] = room.id;
+    out.rooms.push_back(std::move(room));
+  }
+
+  // The rooms on the two sides of every passage.
+  for (std::size_t i = 0; i < passages.size(); ++i) {
+    const mapping::MapWall* wall = map.findWall(passages[i].wall);
+    if (!wall) continue;
+    const Eigen::Vector2d c = frame.project(passages[i].centroid);
+    const Eigen::Vector2d n = frame.project(wall->plane.n).normalized();
+    for (int side = 0; side < 2; ++side) {
+      const int label = labelAlong(labels, r, c, side == 0 ? n : Eigen::Vector2d(-n), 0.1, options.side_probe);
+      out.passage_rooms[i][static_cast<std::size_t>(side)] = label > 0 ? room_of_label[static_cast<std::size_t>(label)] : -1;
+    }
+  }
+  out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace lintel::topology

@@ -1,0 +1,80 @@
+#pragma once
+// Rooms from walls, passages and observed free space (docs/topology.md): a 2D grid on the ground
+// in which the floor that the camera saw (and the camera's own path) is free, walls are
+// barriers, and every passage is a cut across its wall; rooms are the connected free regions
+// the barriers separate. Each room gets a polygon, centroid, area and kind (room or corridor);
+// each passage learns the rooms on its two sides.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lintel/core/error.hpp"
+#include "lintel/mapping/structural_map.hpp"
+#include "lintel/passages/passage_detector.hpp"
+
+namespace lintel::topology {
+
+/// Room segmentation (config section `rooms`).
+struct RoomOptions {
+  double cell = 0.1;
+  double min_wall_thickness = 0.1;
+  double camera_radius = 0.3;
+  double close_radius = 0.3;
+  double grow_distance = 0.3;
+  double min_room_area = 1.5;
+  double corridor_aspect = 2.5;
+  double side_probe = 0.6;
+  double polygon_tolerance = 0.1;
+
+  void validate() const {
+    if (!(cell > 0) || !(min_wall_thickness > 0) || camera_radius < 0 || close_radius < 0 || grow_distance < 0 ||
+        min_room_area < 0 || !(corridor_aspect >= 1) || !(side_probe > 0) || polygon_tolerance < 0) {
+      throw ConfigError("rooms: cell, min_wall_thickness and side_probe must be positive, corridor_aspect >= 1, the rest >= 0");
+    }
+  }
+  template <typename V>
+  void visit(V&& v) {
+    v("cell", cell, "m; cell of the free-space grid on the ground");
+    v("min_wall_thickness", min_wall_thickness, "m; walls are drawn at least this thick as barriers");
+    v("camera_radius", camera_radius, "m; the disc around each keyframe's camera is free space");
+    v("close_radius", close_radius, "m; holes in the observed floor up to this size (under furniture) are closed");
+    v("grow_distance", grow_distance, "m; rooms grow this far into unobserved cells, never across a barrier");
+    v("min_room_area", min_room_area, "m^2; smaller regions are not rooms");
+    v("corridor_aspect", corridor_aspect, "a room whose bounding rectangle is this elongated is a corridor");
+    v("side_probe", side_probe, "m; a passage's rooms are looked up this far either side of its wall");
+    v("polygon_tolerance", polygon_tolerance, "m; room outlines are simplified to this tolerance");
+  }
+};
+
+struct Room {
+  int id = 0;
+  std::vector<Eigen::Vector2d> polygon;  ///< outline in the plan frame (see PlanFrame)
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  double area = 0;
+  std::string kind;  ///< room or corridor
+  std::vector<int> walls;  ///< map walls along its outline
+};
+
+/// The horizontal frame rooms are drawn in: e1 = world x (projected onto the horizontal when up
+/// is not near z), e2 = up x e1; for up = +z exactly world (x, y).
+struct PlanFrame {
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), e1 = Eigen::Vector3d::UnitX(), e2 = Eigen::Vector3d::UnitY();
+  explicit PlanFrame(const Eigen::Vector3d& up);
+  Eigen::Vector2d project(const Eigen::Vector3d& p) const { return {e1.dot(p), e2.dot(p)}; }
+};
+
+struct RoomSegmentation {
+  std::vector<Room> rooms;
+  /// Per passage (same order as the input), the ids of the rooms on its two sides, -1 where none.
+  std::vector<std::array<int, 2>> passage_rooms;
+  double milliseconds = 0;
+};
+
+/// Segments the explored ground into rooms.
+RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
+                              const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
+                              const RoomOptions& options);
+
+}  // namespace lintel::topology
