@@ -7,6 +7,7 @@ add_executable(lintel_cli
   lintel/cmd_eval.cpp
   lintel/cmd_info.cpp
   lintel/cmd_map.cpp
+  lintel/cmd_route.cpp
   lintel/cmd_simulate.cpp
 )
 set_target_properties(lintel_cli PROPERTIES OUTPUT_NAME lintel RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -39,6 +39,7 @@ add_library(lintel
   lintel/perception/plane_segments.cpp
   lintel/pipeline/structural_pipeline.cpp
   lintel/topology/rooms.cpp
+  lintel/topology/route.cpp
   lintel/sim/box_room.cpp
   lintel/sim/floorplan.cpp
   lintel/sim/presets.cpp

@@ -1,5 +1,7 @@
 #include "lintel/core/scene_graph.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 
 #include "lintel/core/error.hpp"
@@ -13,6 +15,22 @@ const T* findById(const std::vector<T>& nodes, const std::string& id) {
   return it == nodes.end() ? nullptr : &*it;
 }
 }  // namespace
+
+Eigen::Vector3d SceneGraph::up() const {
+  if (grounds.empty()) return Eigen::Vector3d::UnitZ();
+  Plane ground = grounds.front().plane;
+  const double n = ground.n.norm();
+  if (!(n > 1e-9) || !std::isfinite(n)) return Eigen::Vector3d::UnitZ();
+  ground.n /= n;
+  ground.d /= n;
+  if (!keyframes.empty()) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& k : keyframes) mean += k.T_world_cam.translation();
+    mean /= static_cast<double>(keyframes.size());
+    if (ground.signedDistance(mean) < 0) ground = ground.flipped();
+  }
+  return ground.n;
+}
 
 bool SceneGraph::hasNode(const std::string& id) const {
   return findById(keyframes, id) || findById(walls, id) || findById(grounds, id) || findById(doors, id) ||

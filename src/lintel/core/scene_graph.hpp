@@ -103,6 +103,9 @@ struct SceneGraph {
   std::vector<SgFloor> floors;
   std::vector<SgEdge> edges;
 
+  /// World up: the first ground's normal, turned towards the mean keyframe position (the
+  /// cameras are above the floor); +z when there is no ground.
+  Eigen::Vector3d up() const;
   bool hasNode(const std::string& id) const;
   const SgWall* findWall(const std::string& id) const;
   const SgWall& getWall(const std::string& id) const;

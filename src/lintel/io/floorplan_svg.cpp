@@ -805,21 +805,7 @@ void drawHeader(SvgWriter& w, const SceneGraph& g, const SvgOptions& o, const Sv
 
 }  // namespace
 
-Eigen::Vector3d floorPlanUp(const SceneGraph& graph) {
-  if (graph.grounds.empty()) return Vector3d::UnitZ();
-  Plane ground = graph.grounds.front().plane;
-  const double n = ground.n.norm();
-  if (!(n > 1e-9) || !std::isfinite(n)) return Vector3d::UnitZ();
-  ground.n /= n;
-  ground.d /= n;
-  if (!graph.keyframes.empty()) {
-    Vector3d mean = Vector3d::Zero();
-    for (const auto& k : graph.keyframes) mean += k.T_world_cam.translation();
-    mean /= static_cast<double>(graph.keyframes.size());
-    if (ground.signedDistance(mean) < 0) ground = ground.flipped();
-  }
-  return ground.n;
-}
+Eigen::Vector3d floorPlanUp(const SceneGraph& graph) { return graph.up(); }
 
 SvgProjection makeSvgProjection(const SceneGraph& graph, const SvgOptions& options) {
   return layoutPage(graph, options).projection;
