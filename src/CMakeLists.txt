@@ -7,6 +7,7 @@ add_library(lintel
   lintel/core/scene_graph.cpp
   lintel/core/semantic.cpp
   lintel/eval/passage_metrics.cpp
+  lintel/eval/route_metrics.cpp
   lintel/eval/structure_metrics.cpp
   lintel/eval/topology_metrics.cpp
   lintel/io/atomic_write.cpp

@@ -8,6 +8,7 @@ add_executable(lintel_tests
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
   eval/test_passage_metrics.cpp
+  eval/test_route_metrics.cpp
   eval/test_structure_metrics.cpp
   eval/test_topology_metrics.cpp
   io/test_writers.cpp
@@ -19,6 +20,7 @@ add_executable(lintel_tests
   sim/test_renderer.cpp
   sim/test_simulate.cpp
   sim/test_walk.cpp
+  topology/test_topology.cpp
 )
 target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main opencv_imgcodecs TBB::tbb)
 target_compile_definitions(lintel_tests PRIVATE

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "lintel/eval/passage_metrics.hpp"
+#include "lintel/eval/route_metrics.hpp"
 #include "lintel/eval/structure_metrics.hpp"
 #include "lintel/eval/topology_metrics.hpp"
 #include "lintel/io/ground_truth_json.hpp"
@@ -33,6 +34,7 @@ void addEvalCommand(CLI::App& app) {
     const eval::StructureMetrics m = eval::evaluateStructure(graph, truth, args->options);
     const eval::PassageMetrics pm = eval::evaluatePassages(graph, truth, args->options);
     const eval::TopologyMetrics tm = eval::evaluateTopology(graph, truth, args->options);
+    const eval::RouteScore routes = eval::evaluateRoutes(graph, truth, tm.room_matches, args->options);
     std::printf("%-8s %9s %9s %9s %5s %5s %5s\n", "", "precision", "recall", "f1", "tp", "fp", "fn");
     auto row = [](const char* name, const eval::DetectionScore& s) {
       std::printf("%-8s %9.3f %9.3f %9.3f %5d %5d %5d\n", name, s.precision(), s.recall(), s.f1(), s.true_positives,
@@ -61,7 +63,14 @@ void addEvalCommand(CLI::App& app) {
                 "traversable accuracy %.3f\n",
                 c.precision(), c.recall(), c.f1(), c.true_positives, c.false_positives, c.false_negatives,
                 c.exact ? "yes" : "no", c.traversable_accuracy);
-    if (!args->out.empty()) io::writeJson(args->out, eval::metricsToJson(m, pm, tm));
+    std::printf("routes: %d of %d connected room pairs found, %d within 20 %% of the truth's length (median ratio %.3f, "
+                "worst error %.3f)\n",
+                routes.found, routes.pairs, routes.within_tolerance, routes.length_ratio_median, routes.length_ratio_max_error);
+    if (!args->out.empty()) {
+      nlohmann::json j = eval::metricsToJson(m, pm, tm);
+      j["routes"] = eval::routesToJson(routes);
+      io::writeJson(args->out, j);
+    }
   });
 }
 

@@ -133,6 +133,7 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
 
     const mapping::Mapper& mapper = pipeline.mapper();
     const SceneGraph graph = pipeline.sceneGraph();
+    const double rooms_ms = pipeline.roomMilliseconds();
     const std::filesystem::path out = out_dir;
     io::writeSceneGraph(out / "scene_graph.json", graph);
     io::writeSceneGraphDot(out / "scene_graph.dot", graph);
@@ -169,6 +170,7 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
         {"gravity", {{"up", {up.x(), up.y(), up.z()}}, {"from_ground", mapper.gravity().fromGround()}}},
         {"skipped_frames", {{"no_valid_depth", skipped.no_valid_depth}}},
         {"seconds", seconds},
+        {"rooms_ms", rooms_ms},
         {"per_keyframe",
          {{"total", stage(total)}, {"extract", stage(extract)}, {"downsample", stage(downsample)},
           {"planes", stage(planes)}, {"integrate", stage(integrate)}, {"passages", stage(passages)},

@@ -3,7 +3,8 @@
 # per run, pooled figures per group, and the ablation of the strategies (docs/passages.md).
 # Usage: bench/passages/passage_bench.sh [--lintel BIN] [--work DIR] [--keep]
 #        [--office-seeds "16 17 18 19 20"] [--apartment-seeds "16 17 18"]
-#        [--single-room-seeds "16 17 18"] [--imperfect]
+#        [--single-room-seeds "16 17 18"] [--imperfect] [--eval-only]
+# --eval-only scores the maps already in WORK again (after a change to lintel eval).
 # Noise is on; poses are ground truth; labels perfect, and with --imperfect also the office
 # seeds with the segmentation-imperfection model at its default strength. Sequences are deleted
 # after mapping unless --keep; a sequence already in WORK/NAME/seq is mapped, not re-simulated.
@@ -16,6 +17,7 @@ apartment="16 17 18"
 single="16 17 18"
 imperfect=0
 keep=0
+eval_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --lintel) lintel=$2; shift 2 ;;
@@ -25,6 +27,7 @@ while [ $# -gt 0 ]; do
     --single-room-seeds) single=$2; shift 2 ;;
     --imperfect) imperfect=1; shift ;;
     --keep) keep=1; shift ;;
+    --eval-only) eval_only=1; shift ;;
     *) echo "passage_bench: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -38,7 +41,7 @@ run() {  # preset seed label-mode
     "$lintel" simulate --preset "$preset" --seed "$seed" --out "$dir/seq" -q $flags > "$work/$name.simulate.txt"
   fi
   [ -f "$dir/seq/ground_truth.json" ] && cp "$dir/seq/ground_truth.json" "$dir/ground_truth.json"
-  if [ -d "$dir/seq" ]; then
+  if [ -d "$dir/seq" ] && [ "$eval_only" = 0 ]; then
     "$lintel" map "$dir/seq" --out "$dir/map" --ablation -q > "$work/$name.map.txt"
   fi
   "$lintel" eval "$dir/map/scene_graph.json" "$dir/ground_truth.json" --out "$dir/metrics.json" > /dev/null
@@ -101,6 +104,25 @@ print(f"{'group':22} {'runs':>4} {'P':>6} {'R':>6} {'F1':>6} {'R trav':>6} {'R u
 for name, g in groups:
     s = pooled(g)
     if s: print(f"{name:22} {s['n']:4d} {s['P']:6.3f} {s['R']:6.3f} {s['F']:6.3f} {s['Rt']:6.3f} {s['Ru']:6.3f} {s['ta']:8.3f} {s['c']:6.3f} {s['w']:6.3f} {s['w2']:6.3f} {s['dc']:5d} {s['df']:5d} {s['found']:8d}")
+print()
+print("rooms and connectivity (issue 6)")
+print(f"{'run':26} {'room P':>6} {'room R':>6} {'room F1':>7} {'IoU':>5} {'edge P':>6} {'edge R':>6} {'edge F1':>7} {'exact':>5} {'rooms':>5} {'gt':>3} {'room ms':>7}")
+room_rows = []
+for r in runs:
+    m = load(r); ro, c = m.get("rooms"), m.get("connectivity")
+    if ro is None: continue
+    rep = json.load(open(f"{work}/{r}/map/report.json"))
+    ef = c["edge_f1"]
+    room_rows.append((r, ro, c))
+    print(f"{r:26} {ro['precision']:6.3f} {ro['recall']:6.3f} {ro['f1']:7.3f} {ro['iou_median']:5.2f} {c['edge_precision']:6.3f} {c['edge_recall']:6.3f} {ef:7.3f} {str(c['exact']):>5} "
+          f"{ro['true_positives'] + ro['false_positives']:5d} {ro['ground_truth_observed']:3d} {rep.get('rooms_ms', float('nan')):7.1f}")
+for name, g in groups[:3] + groups[4:]:
+    sel = [x for x in room_rows if g(x[0])]
+    if not sel: continue
+    tp = sum(x[1]["true_positives"] for x in sel); fp = sum(x[1]["false_positives"] for x in sel); fn = sum(x[1]["false_negatives"] for x in sel)
+    etp = sum(x[2]["edge_true_positives"] for x in sel); efp = sum(x[2]["edge_false_positives"] for x in sel); efn = sum(x[2]["edge_false_negatives"] for x in sel)
+    f1 = lambda a, b, c: 2 * a / (2 * a + b + c) if a + b + c else 1.0
+    print(f"{name:26} pooled room F1 {f1(tp, fp, fn):.3f} (tp {tp} fp {fp} fn {fn}), edge F1 {f1(etp, efp, efn):.3f} (tp {etp} fp {efp} fn {efn}), exact {sum(x[2]['exact'] for x in sel)}/{len(sel)}")
 print()
 print("ablation over office+apartment, perfect labels: which evidence the passages may come from")
 print(f"{'strategies':32} {'P':>6} {'R':>6} {'F1':>6} {'R trav':>6} {'R untr':>6} {'trav acc':>8} {'c err':>6} {'w err':>6} {'false':>5}")

@@ -164,7 +164,7 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     r.centroid = {c[0], c[1]};
     r.area = f.number("area");
     r.kind = f.text("kind");
-    r.name = f.optionalText("name").value_or("");
+    if (f.has("name")) r.name = f.optionalText("name").value_or("");
     g.rooms.push_back(r);
   });
   forEachObject(top, "floors", file, [&](const JsonFields& f) { g.floors.push_back({f.text("id"), f.number("height")}); });

@@ -1,0 +1,92 @@
+#include "lintel/eval/route_metrics.hpp"
+
+#include <cmath>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "lintel/eval/matching.hpp"
+#include "lintel/topology/route.hpp"
+
+namespace lintel::eval {
+
+namespace {
+constexpr double kLengthTolerance = 0.2;  // a route's length within 20 % of the truth's
+}
+
+SceneGraph truthSceneGraph(const sim::GroundTruth& truth) {
+  SceneGraph g;
+  for (const auto& w : truth.walls) {
+    SgWall s;
+    s.id = w.id;
+    s.segment = {Eigen::Vector3d(w.segment[0], w.segment[1], 0), Eigen::Vector3d(w.segment[2], w.segment[3], 0)};
+    s.plane = Plane{Eigen::Vector3d(w.plane[0], w.plane[1], w.plane[2]), w.plane[3]};
+    s.length = (s.segment[1] - s.segment[0]).norm();
+    g.walls.push_back(s);
+  }
+  for (const auto& r : truth.rooms) {
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto& p : r.polygon) c += p;
+    if (!r.polygon.empty()) c /= static_cast<double>(r.polygon.size());
+    g.rooms.push_back({r.id, r.polygon, c, r.area, r.kind, r.name});
+  }
+  for (const auto& p : truth.passages) {
+    SgPassage& s = g.passages.emplace_back();
+    s.id = p.id;
+    s.centroid = p.centroid;
+    s.width = p.width;
+    s.height = p.height;
+    s.kind = p.kind;
+    s.traversable = p.traversable;
+    s.wall = p.wall;
+    s.door = p.door;
+  }
+  for (const auto& e : truth.connectivity) {
+    g.edges.push_back({e.passage, e.from, "joins"});
+    g.edges.push_back({e.passage, e.to, "joins"});
+  }
+  return g;
+}
+
+RouteScore evaluateRoutes(const SceneGraph& graph, const sim::GroundTruth& truth,
+                          const std::vector<std::pair<std::string, std::string>>& room_matches,
+                          const EvalOptions& options) {
+  RouteScore score;
+  const SceneGraph gt_graph = truthSceneGraph(truth);
+  std::map<std::string, std::string> detected_of;  // GT room id -> detected room id
+  for (const auto& [d, g] : room_matches) detected_of[g] = d;
+  std::vector<const sim::GtRoom*> observed;
+  for (const auto& r : truth.rooms) {
+    if (r.observed_frames >= options.min_observed_frames) observed.push_back(&r);
+  }
+  std::vector<double> ratios;
+  for (std::size_t i = 0; i < observed.size(); ++i) {
+    for (std::size_t j = i + 1; j < observed.size(); ++j) {
+      const topology::Route truth_route = topology::planRoute(gt_graph, observed[i]->id, observed[j]->id);
+      if (!truth_route.found) continue;  // the truth does not connect them (or only through closed doors)
+      ++score.pairs;
+      const auto a = detected_of.find(observed[i]->id), b = detected_of.find(observed[j]->id);
+      if (a == detected_of.end() || b == detected_of.end()) continue;
+      const topology::Route route = topology::planRoute(graph, a->second, b->second);
+      if (!route.found) continue;
+      ++score.found;
+      const double ratio = truth_route.length > 0 ? route.length / truth_route.length : 1.0;
+      ratios.push_back(ratio);
+      score.within_tolerance += std::abs(ratio - 1.0) <= kLengthTolerance;
+      score.length_ratio_max_error = std::max(score.length_ratio_max_error, std::abs(ratio - 1.0));
+    }
+  }
+  score.length_ratio_median = median(ratios);
+  return score;
+}
+
+nlohmann::json routesToJson(const RouteScore& s) {
+  return {{"pairs", s.pairs},
+          {"found", s.found},
+          {"found_fraction", s.pairs ? static_cast<double>(s.found) / s.pairs : 1.0},
+          {"within_20_percent", s.within_tolerance},
+          {"length_ratio_median", s.length_ratio_median},
+          {"length_ratio_max_error", s.length_ratio_max_error}};
+}
+
+}  // namespace lintel::eval

@@ -1,0 +1,202 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "lintel/core/error.hpp"
+#include "lintel/mapping/structural_map.hpp"
+#include "lintel/passages/passage_detector.hpp"
+#include "lintel/topology/rooms.hpp"
+#include "lintel/topology/route.hpp"
+
+namespace lintel::topology {
+namespace {
+
+const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
+
+// A vertical wall patch from a to b (floor to 2.5 m), points every 4 cm.
+perception::PlaneSegment wallPatch(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  perception::PlaneSegment s;
+  s.cls = SemanticClass::kWall;
+  const Eigen::Vector2d d = b - a;
+  for (double t = 0; t <= d.norm() + 1e-9; t += 0.04) {
+    for (double z = 0; z <= 2.5; z += 0.04) {
+      const Eigen::Vector2d p = a + t * d.normalized();
+      s.points.push_back(Eigen::Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(z)));
+    }
+  }
+  const Eigen::Vector3d n = Eigen::Vector3d(-d.y(), d.x(), 0).normalized();
+  s.centroid = Eigen::Vector3d((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, 1.25);
+  s.plane = Plane::fromPointNormal(s.centroid, n);
+  return s;
+}
+
+perception::PlaneSegment floorPatch(double x0, double x1, double y0, double y1) {
+  perception::PlaneSegment s;
+  s.cls = SemanticClass::kFloor;
+  for (double x = x0; x <= x1; x += 0.08)
+    for (double y = y0; y <= y1; y += 0.08) s.points.push_back(Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), 0.0f));
+  s.plane = Plane{kUp, 0.0};
+  s.centroid = Eigen::Vector3d((x0 + x1) / 2, (y0 + y1) / 2, 0);
+  return s;
+}
+
+// Two 4 x 3 m rooms side by side (x in [0, 4] and [4, 8], y in [0, 3]) split by the wall x = 4
+// with a doorway at y in [1, 2]; each wall seen from a camera inside the rooms in 3 keyframes.
+struct TwoRooms {
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  std::vector<passages::Passage> passages;
+  std::vector<Eigen::Vector3d> cameras{{2, 1.5, 1.4}, {6, 1.5, 1.4}};
+  TwoRooms() {
+    const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> walls{
+        {{0, 0}, {8, 0}}, {{0, 3}, {8, 3}}, {{0, 0}, {0, 3}}, {{8, 0}, {8, 3}}};
+    for (std::size_t kf = 0; kf < 3; ++kf) {
+      std::vector<perception::PlaneSegment> segments;
+      for (const auto& [a, b] : walls) segments.push_back(wallPatch(a, b));
+      segments.push_back(wallPatch({4, 0}, {4, 1}));
+      segments.push_back(wallPatch({4, 2}, {4, 3}));
+      segments.push_back(floorPatch(0.1, 7.9, 0.1, 2.9));
+      map.integrate(segments, kf, cameras[kf % 2], kUp);
+    }
+    passages::Passage p;
+    p.wall = wallAt(4.0);
+    p.centroid = {4, 1.5, 1.0};
+    p.width = 1.0;
+    p.height = 2.0;
+    p.kind = "doorway";
+    passages.push_back(p);
+  }
+  int wallAt(double x) const {
+    for (const auto& w : map.walls()) {
+      if (std::abs(std::abs(w.plane.n.x()) - 1) < 1e-3 && std::abs(w.plane.signedDistance({x, 1.5, 1})) < 0.05) return w.id;
+    }
+    return -1;
+  }
+};
+
+TEST(Rooms, AWallWithADoorwaySplitsTwoRoomsAndThePassageJoinsThem) {
+  TwoRooms world;
+  ASSERT_GE(world.passages[0].wall, 0);
+  const RoomSegmentation seg = segmentRooms(world.map, world.passages, world.cameras, kUp, RoomOptions{});
+  ASSERT_EQ(seg.rooms.size(), 2u);
+  for (const Room& r : seg.rooms) {
+    EXPECT_NEAR(r.area, 12.0, 1.5);  // 4 x 3 m, less the walls' half thickness
+    EXPECT_EQ(r.kind, "room");
+    EXPECT_GE(r.polygon.size(), 4u);
+  }
+  const bool left_first = seg.rooms[0].centroid.x() < 4;
+  EXPECT_NEAR(seg.rooms[left_first ? 0 : 1].centroid.x(), 2.0, 0.2);
+  EXPECT_NEAR(seg.rooms[left_first ? 1 : 0].centroid.x(), 6.0, 0.2);
+  const auto sides = seg.passage_rooms[0];
+  EXPECT_NE(sides[0], -1);
+  EXPECT_NE(sides[1], -1);
+  EXPECT_NE(sides[0], sides[1]);
+}
+
+TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
+  // The dividing wall's two pieces merge into one wall across the doorway (its extent spans it),
+  // so the rooms stay apart even with no passage given; remove the wall and they are one room.
+  TwoRooms world;
+  EXPECT_EQ(segmentRooms(world.map, {}, world.cameras, kUp, RoomOptions{}).rooms.size(), 2u);
+  mapping::StructuralMap open_plan{mapping::MappingOptions{}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    open_plan.integrate({wallPatch({0, 0}, {8, 0}), wallPatch({0, 3}, {8, 3}), wallPatch({0, 0}, {0, 3}),
+                         wallPatch({8, 0}, {8, 3}), floorPatch(0.1, 7.9, 0.1, 2.9)},
+                        kf, world.cameras[kf % 2], kUp);
+  }
+  const auto one = segmentRooms(open_plan, {}, world.cameras, kUp, RoomOptions{});
+  ASSERT_EQ(one.rooms.size(), 1u);
+  EXPECT_NEAR(one.rooms[0].area, 24.0, 2.5);
+  // 8 x 3 m: a corridor when rooms this elongated count as corridors, a room otherwise.
+  RoomOptions options;
+  options.corridor_aspect = 2.0;
+  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, "corridor");
+  options.corridor_aspect = 3.5;
+  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, "room");
+}
+
+// A scene graph of three rooms in a row, r0 - q0 - r1 - q1 - r2, with q1 a closed door.
+SceneGraph threeRooms() {
+  SceneGraph g;
+  auto wall = [&](const std::string& id, Eigen::Vector3d a, Eigen::Vector3d b) {
+    SgWall w;
+    w.id = id;
+    w.segment = {a, b};
+    const Eigen::Vector3d d = b - a;
+    w.plane = Plane::fromPointNormal(a, Eigen::Vector3d(-d.y(), d.x(), 0));
+    w.length = d.norm();
+    g.walls.push_back(w);
+  };
+  wall("w0", {0, 0, 0}, {12, 0, 0});
+  wall("w1", {0, 4, 0}, {12, 4, 0});
+  wall("w2", {4, 0, 0}, {4, 4, 0});
+  wall("w3", {8, 0, 0}, {8, 4, 0});
+  for (int i = 0; i < 3; ++i) {
+    const double x0 = 4.0 * i;
+    g.rooms.push_back({"r" + std::to_string(i), {{x0 + 0.1, 0.1}, {x0 + 3.9, 0.1}, {x0 + 3.9, 3.9}, {x0 + 0.1, 3.9}},
+                       {x0 + 2, 2}, 14.4, "room", i == 2 ? "lab" : ""});
+  }
+  SgPassage q0;
+  q0.id = "q0", q0.centroid = {4, 3, 1}, q0.width = 1.0, q0.height = 2.0, q0.kind = "doorway", q0.traversable = true, q0.wall = "w2";
+  SgPassage q1 = q0;
+  q1.id = "q1", q1.centroid = {8, 1, 1}, q1.traversable = false, q1.wall = "w3", q1.door = "d0";
+  g.passages = {q0, q1};
+  g.edges = {{"q0", "r0", "joins"}, {"q0", "r1", "joins"}, {"q1", "r1", "joins"}, {"q1", "r2", "joins"}};
+  return g;
+}
+
+TEST(Route, ThroughOpenPassagesWithAMetricPathAroundTheWalls) {
+  const SceneGraph g = threeRooms();
+  const Route r = planRoute(g, "r0", "r1");
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.rooms, (std::vector<std::string>{"r0", "r1"}));
+  EXPECT_EQ(r.passages, (std::vector<std::string>{"q0"}));
+  // Centroid (2, 2) to (6, 2) through the doorway y in [2.5, 3.5] kept 0.15 m off its jamb:
+  // 2 * sqrt(2^2 + 0.65^2) = 4.21 m; through its middle 4.47 m.
+  EXPECT_GT(r.length, 4.2);
+  EXPECT_LT(r.length, 4.47);
+  EXPECT_NEAR(r.path.front().x(), 2.0, 0.06);
+  EXPECT_NEAR(r.path.back().x(), 6.0, 0.06);
+  // Every point of the path crosses the wall x = 4 only within the doorway (y in [2.5, 3.5]).
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    const Eigen::Vector2d a = r.path[i - 1], b = r.path[i];
+    if ((a.x() - 4) * (b.x() - 4) < 0) {
+      const double y = a.y() + (4 - a.x()) / (b.x() - a.x()) * (b.y() - a.y());
+      EXPECT_GT(y, 2.5);
+      EXPECT_LT(y, 3.5);
+    }
+  }
+}
+
+TEST(Route, AClosedDoorBlocksUnlessAllowedAndRoomsGoByName) {
+  const SceneGraph g = threeRooms();
+  const Route blocked = planRoute(g, "r0", "lab");
+  EXPECT_FALSE(blocked.found);
+  EXPECT_TRUE(blocked.exists_through_closed_doors);
+  RouteOptions through;
+  through.through_closed_doors = true;
+  const Route r = planRoute(g, "r0", "lab", through);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.rooms, (std::vector<std::string>{"r0", "r1", "r2"}));
+  EXPECT_EQ(r.closed_doors, (std::vector<std::string>{"d0"}));
+  EXPECT_THROW(planRoute(g, "r0", "kitchen"), DataError);
+  try {
+    findRoom(g, "kitchen");
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("r2 (lab)"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Route, ConnectivityIgnoresPassagesWithoutTwoRooms) {
+  SceneGraph g = threeRooms();
+  g.edges.push_back({"q2", "r0", "joins"});  // a passage to the outside: one room only
+  SgPassage q2 = g.passages[0];
+  q2.id = "q2";
+  g.passages.push_back(q2);
+  const auto edges = roomConnectivity(g);
+  ASSERT_EQ(edges.size(), 2u);
+  EXPECT_EQ(edges[1].passage, "q1");
+  EXPECT_FALSE(edges[1].traversable);
+}
+
+}  // namespace
+}  // namespace lintel::topology
