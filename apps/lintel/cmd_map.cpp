@@ -1,5 +1,6 @@
-// lintel map DATASET --out DIR: posed RGB-D frames in, walls, grounds and doors out, as a scene
-// graph with its point support, a Graphviz picture, the trajectory and a report.
+// lintel map DATASET --out DIR: posed RGB-D frames in; walls, grounds, doors, passages, windows
+// and rooms out, as a scene graph with its point support, a Graphviz and a floor-plan picture,
+// the trajectory and a report.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -163,7 +164,7 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
         {"path", seq->hasLabels() && config.perception.labels != "off" ? "semantic" : "geometric"},
         {"counts",
          {{"walls", graph.walls.size()}, {"grounds", graph.grounds.size()}, {"doors", graph.doors.size()},
-          {"passages", graph.passages.size()}, {"windows", graph.windows.size()}}},
+          {"passages", graph.passages.size()}, {"windows", graph.windows.size()}, {"rooms", graph.rooms.size()}}},
         {"passage_evidence",
          {{"crossings", pstats.crossings}, {"openings", pstats.openings}, {"windows", pstats.windows},
           {"deferred_openings", pstats.deferred}, {"rejected_openings", pstats.rejected}}},
@@ -178,16 +179,16 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
     io::writeJson(out / "report.json", report);
     std::printf("map: %zu frames, %zu keyframes (%zu skipped without depth) in %.1f s; per keyframe median %.1f ms, p99 %.1f ms\n",
                 seq->size(), graph.keyframes.size(), skipped.count(), seconds, percentile(total, 0.5), percentile(total, 0.99));
-    std::printf("map: %zu walls, %zu grounds, %zu doors, %zu passages, %zu windows -> %s\n", graph.walls.size(),
-                graph.grounds.size(), graph.doors.size(), graph.passages.size(), graph.windows.size(),
-                out.string().c_str());
+    std::printf("map: %zu walls, %zu grounds, %zu doors, %zu passages, %zu windows, %zu rooms -> %s\n",
+                graph.walls.size(), graph.grounds.size(), graph.doors.size(), graph.passages.size(),
+                graph.windows.size(), graph.rooms.size(), out.string().c_str());
     return graph;
 }
 
 
 void addMapCommand(CLI::App& app) {
   auto args = std::make_shared<MapArgs>();
-  CLI::App* cmd = app.add_subcommand("map", "Map walls, grounds and doors from a posed RGB-D sequence");
+  CLI::App* cmd = app.add_subcommand("map", "Map walls, grounds, doors, passages and rooms from a posed RGB-D sequence");
   args->dataset.add(*cmd);
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--poses", args->poses, "Camera poses (TUM trajectory) over the dataset's own");
