@@ -65,6 +65,27 @@ grep -qF 'connectivity: edges precision' "$tmp/out" || fail "eval printed no con
 for key in '"rooms"' '"connectivity"' '"edge_f1"' '"exact"'; do
   grep -qF "$key" "$tmp/metrics.json" || fail "metrics.json lacks $key"
 done
+# Routes: a scene graph of two rooms joined by a doorway, and one with a closed door to a third.
+cat >"$tmp/rooms.json" <<'JSON'
+{"format": "lintel-scene-graph", "version": 1, "keyframes": [], "walls": [
+  {"id": "w0", "plane": [1, 0, 0, -4], "segment": [[4, 0, 0], [4, 4, 0]], "bottom": 0, "top": 2.7, "length": 4, "support_cells": 1, "keyframes": 3},
+  {"id": "w1", "plane": [1, 0, 0, -8], "segment": [[8, 0, 0], [8, 4, 0]], "bottom": 0, "top": 2.7, "length": 4, "support_cells": 1, "keyframes": 3}],
+ "grounds": [], "doors": [], "windows": [], "floors": [],
+ "passages": [
+  {"id": "q0", "centroid": [4, 2, 1], "width": 1, "height": 2, "kind": "doorway", "traversable": true, "wall": "w0", "door": null, "confidence": 0.9},
+  {"id": "q1", "centroid": [8, 2, 1], "width": 1, "height": 2, "kind": "doorway", "traversable": false, "wall": "w1", "door": null, "confidence": 0.9}],
+ "rooms": [
+  {"id": "r0", "polygon": [[0, 0], [4, 0], [4, 4], [0, 4]], "centroid": [2, 2], "area": 16, "kind": "room", "name": "office"},
+  {"id": "r1", "polygon": [[4, 0], [8, 0], [8, 4], [4, 4]], "centroid": [6, 2], "area": 16, "kind": "room"},
+  {"id": "r2", "polygon": [[8, 0], [12, 0], [12, 4], [8, 4]], "centroid": [10, 2], "area": 16, "kind": "room"}],
+ "edges": [{"from": "q0", "to": "r0", "relation": "joins"}, {"from": "q0", "to": "r1", "relation": "joins"},
+           {"from": "q1", "to": "r1", "relation": "joins"}, {"from": "q1", "to": "r2", "relation": "joins"}]}
+JSON
+expect_output route "r0 (office) -> q0 (doorway) -> r1 (room)" -- route "$tmp/rooms.json" --from office --to r1 --svg "$tmp/route.svg"
+grep -q 'class="route"' "$tmp/route.svg" || fail "route.svg has no route"
+expect_error route-unknown "no room 'kitchen' in the scene graph; its rooms are: r0 (office), r1, r2" -- route "$tmp/rooms.json" --from kitchen --to r1
+expect_error route-closed "there is one through closed doors" -- route "$tmp/rooms.json" --from r0 --to r2
+expect_output route-through "q1 (doorway, closed)" -- route "$tmp/rooms.json" --from r0 --to r2 --through-closed-doors
 printf '# timestamp tx ty tz qx qy qz qw\n1000.0 0 0 0 0 0 0 1\n' >"$tmp/short.txt"
 expect_error poses-uncovered "$tmp/short.txt: no pose within 0.020000 s of frame 1000.033333" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
 printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"
