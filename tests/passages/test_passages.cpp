@@ -205,21 +205,25 @@ perception::PlaneSegment wallSegment() {
   return s;
 }
 
-TEST(PassageDetector, AWalkThroughTheDoorwayFusesTraversalAndOpening) {
-  mapping::StructuralMap map{mapping::MappingOptions{}};
-  PassageDetector detector(kCamera, PassageOptions{});
-  // The camera looks at the wall from three places in front of the window, then walks north
-  // through the doorway's middle (x = 0.65), 0.2 m per keyframe.
+// The camera looks at the wall from three places in front of the window, then walks north
+// through the doorway's middle (x = 0.65), 0.2 m per keyframe; the map sees the wall until the
+// camera is in the doorway.
+void walkThroughTheDoorway(mapping::StructuralMap& map, PassageDetector& detector) {
   std::vector<Eigen::Vector3d> path{{-1.0, -1.5, 1.4}, {-0.6, -1.5, 1.4}, {-0.2, -1.5, 1.4}};
   for (double y = -1.5; y <= 3.5; y += 0.2) path.emplace_back(0.65, y, 1.4);
   for (std::size_t kf = 0; kf < path.size(); ++kf) {
     const Pose T = lookingNorth(path[kf]);
-    const double y = path[kf].y();
-    if (y < 1.8) map.integrate({wallSegment()}, kf, T.translation(), kUp);
+    if (path[kf].y() < 1.8) map.integrate({wallSegment()}, kf, T.translation(), kUp);
     Frame frame;
     frame.depth = renderDepth(T);
     detector.addKeyframe(kf, frame, T, map);
   }
+}
+
+TEST(PassageDetector, AWalkThroughTheDoorwayFusesTraversalAndOpening) {
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  PassageDetector detector(kCamera, PassageOptions{});
+  walkThroughTheDoorway(map, detector);
   const auto passages = detector.passages(map);
   ASSERT_EQ(passages.size(), 1u);
   const Passage& p = passages[0];
@@ -243,14 +247,7 @@ TEST(PassageDetector, TraversalsAloneGiveAnUnknownPassageOfDefaultSize) {
   PassageStrategies only_traversals;
   only_traversals.openings = false;
   PassageDetector detector(kCamera, PassageOptions{}, only_traversals);
-  std::size_t kf = 0;
-  for (double y = -1.5; y <= 3.5; y += 0.2, ++kf) {
-    const Pose T = lookingNorth({0.65, y, 1.4});
-    if (y < 1.8) map.integrate({wallSegment()}, kf, T.translation(), kUp);
-    Frame frame;
-    frame.depth = renderDepth(T);
-    detector.addKeyframe(kf, frame, T, map);
-  }
+  walkThroughTheDoorway(map, detector);
   const auto passages = detector.passages(map);
   ASSERT_EQ(passages.size(), 1u);
   EXPECT_EQ(passages[0].kind, "unknown");
