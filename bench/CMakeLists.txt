@@ -4,6 +4,10 @@ add_executable(lintel_bench_mapping mapping/bench_mapping.cpp)
 target_link_libraries(lintel_bench_mapping PRIVATE lintel benchmark::benchmark)
 lintel_warnings(lintel_bench_mapping)
 
+add_executable(lintel_bench_passages passages/bench_passages.cpp)
+target_link_libraries(lintel_bench_passages PRIVATE lintel benchmark::benchmark)
+lintel_warnings(lintel_bench_passages)
+
 add_executable(lintel_bench_sim sim/bench_renderer.cpp)
 target_link_libraries(lintel_bench_sim PRIVATE lintel benchmark::benchmark TBB::tbb opencv_imgcodecs)
 lintel_warnings(lintel_bench_sim)

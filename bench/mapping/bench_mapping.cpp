@@ -12,37 +12,12 @@
 #include "lintel/mapping/mapper.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/perception/plane_segments.hpp"
-#include "lintel/sim/presets.hpp"
-#include "lintel/sim/renderer.hpp"
-#include "lintel/sim/simulate.hpp"
-#include "lintel/sim/walk.hpp"
+#include "../common/sim_world.hpp"
 
 namespace {
 using namespace lintel;
 
-struct World {
-  sim::FloorPlan plan;
-  sim::Scene scene;
-  sim::Walk walk;
-  CameraIntrinsics cam = sim::intrinsicsOf(sim::CameraOptions{});
-  sim::Renderer renderer;
-  explicit World(std::uint64_t seed)
-      : plan(sim::makePreset("office", seed)),
-        scene(plan),
-        walk(sim::planWalk(plan, sim::WalkOptions{}, 30.0, seed)),
-        renderer(scene, cam, sim::SensorOptions{}, sim::SegmentationOptions{}, seed) {}
-  Frame frame(std::size_t i) const {
-    const sim::RenderedFrame r = renderer.render(walk.poses[i], i);
-    Frame f;
-    f.index = i;
-    f.timestamp = walk.timestamps[i];
-    f.rgb = r.rgb;
-    f.depth = r.depth;
-    f.labels = r.labels;
-    f.T_world_cam = walk.poses[i];
-    return f;
-  }
-};
+using World = bench::SimWorld;
 
 World& world() {
   static World w(12);
