@@ -167,6 +167,8 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
     room.area = area;
     const cv::RotatedRect box = cv::minAreaRect(outline);
     const double long_side = std::max(box.size.width, box.size.height), short_side = std::min(box.size.width, box.size.height);
+    // The rectangle runs through the outline's cell centres: one cell narrower than the region.
+    if ((short_side + 1) * r.cell < options.min_room_width) continue;
     room.kind = short_side > 0 && long_side / short_side >= options.corridor_aspect ? "corridor" : "room";
     for (const auto& w : walls) {
       // A wall bounds the room when the room reaches it somewhere along its length.

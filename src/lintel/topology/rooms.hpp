@@ -24,13 +24,14 @@ struct RoomOptions {
   double close_radius = 0.3;
   double grow_distance = 0.3;
   double min_room_area = 1.5;
+  double min_room_width = 0.8;
   double corridor_aspect = 2.5;
   double side_probe = 0.6;
   double polygon_tolerance = 0.1;
 
   void validate() const {
     if (!(cell > 0) || !(min_wall_thickness > 0) || camera_radius < 0 || close_radius < 0 || grow_distance < 0 ||
-        min_room_area < 0 || !(corridor_aspect >= 1) || !(side_probe > 0) || polygon_tolerance < 0) {
+        min_room_area < 0 || min_room_width < 0 || !(corridor_aspect >= 1) || !(side_probe > 0) || polygon_tolerance < 0) {
       throw ConfigError("rooms: cell, min_wall_thickness and side_probe must be positive, corridor_aspect >= 1, the rest >= 0");
     }
   }
@@ -42,6 +43,7 @@ struct RoomOptions {
     v("close_radius", close_radius, "m; holes in the observed floor up to this size (under furniture) are closed");
     v("grow_distance", grow_distance, "m; rooms grow this far into unobserved cells, never across a barrier");
     v("min_room_area", min_room_area, "m^2; smaller regions are not rooms");
+    v("min_room_width", min_room_width, "m; regions narrower than this (their minimum-area rectangle's short side) are not rooms: slivers between a wall and a stray plane, or floor seen past a wall's end");
     v("corridor_aspect", corridor_aspect, "a room whose bounding rectangle is this elongated is a corridor");
     v("side_probe", side_probe, "m; a passage's rooms are looked up this far either side of its wall");
     v("polygon_tolerance", polygon_tolerance, "m; room outlines are simplified to this tolerance");
