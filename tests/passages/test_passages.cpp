@@ -206,11 +206,11 @@ perception::PlaneSegment wallSegment() {
 }
 
 // The camera looks at the wall from three places in front of the window, then walks north
-// through the doorway's middle (x = 0.65), 0.2 m per keyframe; the map sees the wall until the
-// camera is in the doorway.
-void walkThroughTheDoorway(mapping::StructuralMap& map, PassageDetector& detector) {
+// along x (through the doorway's middle for x = 0.65), 0.2 m per keyframe; the map sees the wall
+// until the camera reaches it.
+void walkThroughTheDoorway(mapping::StructuralMap& map, PassageDetector& detector, double x = 0.65) {
   std::vector<Eigen::Vector3d> path{{-1.0, -1.5, 1.4}, {-0.6, -1.5, 1.4}, {-0.2, -1.5, 1.4}};
-  for (double y = -1.5; y <= 3.5; y += 0.2) path.emplace_back(0.65, y, 1.4);
+  for (double y = -1.5; y <= 3.5; y += 0.2) path.emplace_back(x, y, 1.4);
   for (std::size_t kf = 0; kf < path.size(); ++kf) {
     const Pose T = lookingNorth(path[kf]);
     if (path[kf].y() < 1.8) map.integrate({wallSegment()}, kf, T.translation(), kUp);
@@ -240,6 +240,20 @@ TEST(PassageDetector, AWalkThroughTheDoorwayFusesTraversalAndOpening) {
   ASSERT_EQ(windows.size(), 1u);
   EXPECT_NEAR(windows[0].centroid.x(), -1.5, 0.06);
   EXPECT_NEAR(windows[0].centroid.z(), 1.4, 0.06);
+}
+
+TEST(PassageDetector, ACrossingWhereTheRaysSawSolidWallIsNoPassage) {
+  // The poses walk through solid wall at x = 1.8 (a bad pose, or a misfitted plane): the
+  // crossing is confirmed, but the rays saw wall there, so only the doorway (from its opening)
+  // remains, without traversals.
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  PassageDetector detector(kCamera, PassageOptions{});
+  walkThroughTheDoorway(map, detector, 1.8);
+  const auto passages = detector.passages(map);
+  ASSERT_EQ(passages.size(), 1u);
+  EXPECT_EQ(passages[0].traversals, 0);
+  EXPECT_TRUE(passages[0].opening);
+  EXPECT_NEAR(passages[0].centroid.x(), 0.65, 0.05);
 }
 
 TEST(PassageDetector, TraversalsAloneGiveAnUnknownPassageOfDefaultSize) {

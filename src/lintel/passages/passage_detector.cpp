@@ -14,6 +14,7 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 
 constexpr double kCollinearAngle = 10.0 * M_PI / 180.0;  // walls on one line: normals within this ...
 constexpr double kCollinearOffset = 0.15;                // ... and planes within this at the crossing
+constexpr int kSolidCrossingRays = 20;  // solid rays around a crossing that make it implausible
 
 // A passage under construction: an interval along its wall (evidence-grid u) and heights.
 struct Candidate {
@@ -49,6 +50,18 @@ int seeThroughCells(const WallEvidence& e, double u0, double u1, double v0, doub
     }
   }
   return n;
+}
+
+// True when the rays saw solid wall around (u, v), clearly more often than through it: a
+// camera "crossing" there went through the wall only in its pose (or in a misfitted plane).
+bool raysShowSolid(const WallEvidence& e, double u, double v) {
+  int solid = 0, through = 0;
+  for (int iu = e.index(u) - 1; iu <= e.index(u) + 1; ++iu) {
+    for (int iv = e.index(v) - 2; iv <= e.index(v) + 2; ++iv) {
+      if (const CellEvidence* c = e.find(iu, iv)) solid += c->solid, through += c->see_through;
+    }
+  }
+  return solid >= kSolidCrossingRays && solid > 4 * through;
 }
 
 // Distance from x to the interval [lo, hi] (0 inside).
@@ -252,6 +265,7 @@ std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map
         const double m = options_.traversal_extent_margin;
         if ((u < extent.u_min - m || u > extent.u_max + m) && !ownsGapCrossing(map, *wall, x.point)) continue;
         if (v < options_.traversal_min_height || ev.v(x.point) > extent.v_max) continue;
+        if (raysShowSolid(ev, u, ev.v(x.point))) continue;  // a bad pose or plane, not a way through
         us.push_back(u);
       }
       std::sort(us.begin(), us.end());
