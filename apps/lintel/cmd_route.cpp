@@ -56,7 +56,9 @@ void addRouteCommand(CLI::App& app) {
                 route.closed_doors.empty() ? "" : ", through closed doors");
     if (!args->svg.empty()) {
       io::SvgOptions svg;
-      svg.title = "Route " + route.rooms.front() + " -> " + route.rooms.back() + " (" + std::to_string(route.length).substr(0, 5) + " m)";
+      char length[32];
+      std::snprintf(length, sizeof length, "%.2f m", route.length);
+      svg.title = "Route " + route.rooms.front() + " -> " + route.rooms.back() + " (" + length + ")";
       svg.route = route.path_world;
       io::writeFloorPlanSvg(args->svg, graph, svg);
     }

@@ -114,6 +114,18 @@ TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
   EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, "room");
 }
 
+TEST(PlanFrame, RightHandedForAnyUpAndWorldXYForZUp) {
+  for (const Eigen::Vector3d& up : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0),
+                                    Eigen::Vector3d(0.1, 0.99, 0.05).normalized()}) {
+    const PlanFrame f(up);
+    EXPECT_NEAR(f.e1.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(f.e1.dot(up), 0.0, 1e-12);
+    EXPECT_NEAR((f.e1.cross(f.e2) - up).norm(), 0.0, 1e-12);
+  }
+  const PlanFrame z(Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(z.project({3, 4, 5}), Eigen::Vector2d(3, 4));
+}
+
 // A scene graph of three rooms in a row, r0 - q0 - r1 - q1 - r2, with q1 a closed door.
 SceneGraph threeRooms() {
   SceneGraph g;

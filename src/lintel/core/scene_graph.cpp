@@ -17,6 +17,7 @@ const T* findById(const std::vector<T>& nodes, const std::string& id) {
 }  // namespace
 
 Eigen::Vector3d SceneGraph::up() const {
+  if (gravity_up && gravity_up->norm() > 1e-9 && gravity_up->allFinite()) return gravity_up->normalized();
   if (grounds.empty()) return Eigen::Vector3d::UnitZ();
   Plane ground = grounds.front().plane;
   const double n = ground.n.norm();

@@ -103,8 +103,10 @@ struct SceneGraph {
   std::vector<SgFloor> floors;
   std::vector<SgEdge> edges;
 
-  /// World up: the first ground's normal, turned towards the mean keyframe position (the
-  /// cameras are above the floor); +z when there is no ground.
+  /// The mapper's up direction (gravity), when the graph was written by a mapper.
+  std::optional<Eigen::Vector3d> gravity_up;
+  /// World up: `gravity_up` when known, else the first ground's normal turned towards the mean
+  /// keyframe position (the cameras are above the floor), else +z.
   Eigen::Vector3d up() const;
   bool hasNode(const std::string& id) const;
   const SgWall* findWall(const std::string& id) const;

@@ -12,7 +12,24 @@ namespace lintel::eval {
 
 namespace {
 constexpr double kLengthTolerance = 0.2;  // a route's length within 20 % of the truth's
+
+// The centroid of the polygon's area (shoelace), as detected rooms' centroids are of their
+// cells; the vertex mean when the polygon has no area.
+Eigen::Vector2d areaCentroid(const std::vector<Eigen::Vector2d>& poly) {
+  double a2 = 0;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero(), mean = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& p = poly[i];
+    const Eigen::Vector2d& q = poly[(i + 1) % poly.size()];
+    const double cross = p.x() * q.y() - q.x() * p.y();
+    a2 += cross;
+    c += cross * (p + q);
+    mean += p;
+  }
+  if (std::abs(a2) < 1e-12) return poly.empty() ? mean : Eigen::Vector2d(mean / static_cast<double>(poly.size()));
+  return c / (3.0 * a2);
 }
+}  // namespace
 
 SceneGraph truthSceneGraph(const sim::GroundTruth& truth) {
   SceneGraph g;
@@ -25,10 +42,7 @@ SceneGraph truthSceneGraph(const sim::GroundTruth& truth) {
     g.walls.push_back(s);
   }
   for (const auto& r : truth.rooms) {
-    Eigen::Vector2d c = Eigen::Vector2d::Zero();
-    for (const auto& p : r.polygon) c += p;
-    if (!r.polygon.empty()) c /= static_cast<double>(r.polygon.size());
-    g.rooms.push_back({r.id, r.polygon, c, r.area, r.kind, r.name});
+    g.rooms.push_back({r.id, r.polygon, areaCentroid(r.polygon), r.area, r.kind, r.name});
   }
   for (const auto& p : truth.passages) {
     SgPassage& s = g.passages.emplace_back();

@@ -1,5 +1,7 @@
 #include "lintel/io/floorplan_svg.hpp"
 
+#include "lintel/core/plan_frame.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -223,11 +225,10 @@ struct Layout {
 };
 
 void axesFor(const Vector3d& up, SvgProjection& pr) {
-  pr.up = up;
-  Vector3d right = Vector3d::UnitX() - up * up.x();
-  if (right.norm() < 0.3) right = Vector3d::UnitY() - up * up.y();  // looking along x
-  pr.right = right.normalized();
-  pr.forward = up.cross(pr.right).normalized();
+  const PlanFrame plan(up);  // the frame room polygons are in
+  pr.up = plan.up;
+  pr.right = plan.e1;
+  pr.forward = plan.e2;
 }
 
 std::vector<Vector2d> drawnPoints(const SceneGraph& g, const SvgOptions& o,

@@ -28,6 +28,7 @@ json nullable(const std::optional<std::string>& s) { return s ? json(*s) : json(
 
 json sceneGraphToJson(const SceneGraph& g) {
   json j = {{"format", kSceneGraphFormat}, {"version", kSceneGraphVersion}};
+  if (g.gravity_up) j["up"] = vec3(*g.gravity_up);
   j["keyframes"] = json::array();
   for (const auto& k : g.keyframes) {
     const Eigen::Quaterniond q(k.T_world_cam.linear());
@@ -82,6 +83,7 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
   if (top.text("format") != kSceneGraphFormat) top.fail("format", "must be \"lintel-scene-graph\"");
   if (top.integer("version", 0) != kSceneGraphVersion) top.fail("version", "must be 1");
   SceneGraph g;
+  if (top.has("up")) g.gravity_up = top.vector3("up");
   forEachObject(top, "keyframes", file, [&](const JsonFields& f) {
     SgKeyframe k;
     k.id = f.text("id");

@@ -108,6 +108,7 @@ bool Mapper::addFrame(const Frame& frame, const Pose& T_world_cam) {
 
 SceneGraph Mapper::sceneGraph() const {
   SceneGraph g;
+  g.gravity_up = gravity_.up();
   g.keyframes = keyframes_;
   for (const MapWall* wall : map_.reportedWalls()) {
     const MapWall& w = *wall;

@@ -198,6 +198,9 @@ std::vector<Opening> findOpenings(const WallEvidence& evidence, const mapping::E
     o.arched = isArched(box, r, options.arch_rise);
     o.unknown_border = unknownBorder(box, r);
     o.verdict = judge(o, o.extent.v_min - ground, wall_extent.v_max - o.extent.v_max, options);
+    // A region at the floor is a passage or nothing: its see-through part may start higher up
+    // (dark cells below), but that does not make it a window.
+    if (at_floor && o.verdict == OpeningVerdict::kWindow) o.verdict = OpeningVerdict::kRejected;
     out.push_back(o);
   }
   return out;

@@ -229,11 +229,17 @@ std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map
         for (const Opening& o : op->second) {
           if (o.verdict != OpeningVerdict::kPassage) continue;
           const double u_mid = (o.extent.u_min + o.extent.u_max) / 2;
+          // The door whose doorway overlaps the opening most, else the nearest within reach.
           Candidate* door = nullptr;
+          double best_overlap = 0, best_gap = options_.door_distance;
           for (auto& c : found) {
-            if (c.door >= 0 && (overlap(c.u_lo, c.u_hi, o.extent.u_min, o.extent.u_max) > 0 ||
-                                std::abs(c.u_mid() - u_mid) < options_.door_distance)) {
+            if (c.door < 0) continue;
+            const double o_len = overlap(c.u_lo, c.u_hi, o.extent.u_min, o.extent.u_max);
+            const double gap = std::abs(c.u_mid() - u_mid);
+            if (o_len > best_overlap || (best_overlap <= 0 && o_len <= 0 && gap < best_gap)) {
               door = &c;
+              best_overlap = std::max(best_overlap, o_len);
+              best_gap = gap;
             }
           }
           if (door) {
@@ -265,7 +271,13 @@ std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map
         const double m = options_.traversal_extent_margin;
         if ((u < extent.u_min - m || u > extent.u_max + m) && !ownsGapCrossing(map, *wall, x.point)) continue;
         if (v < options_.traversal_min_height || ev.v(x.point) > extent.v_max) continue;
-        if (raysShowSolid(ev, u, ev.v(x.point))) continue;  // a bad pose or plane, not a way through
+        // Where the rays saw solid wall and no door or opening stands, the camera went through
+        // the wall only in a bad pose or a misfitted plane. (A closed door that the camera then
+        // opened and walked through is solid too, but it is a door candidate.)
+        const bool at_candidate = std::any_of(found.begin(), found.end(), [&](const Candidate& c) {
+          return u > c.u_lo - options_.door_distance / 2 && u < c.u_hi + options_.door_distance / 2;
+        });
+        if (!at_candidate && raysShowSolid(ev, u, ev.v(x.point))) continue;
         us.push_back(u);
       }
       std::sort(us.begin(), us.end());

@@ -3,18 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <opencv2/imgproc.hpp>
 
 namespace lintel::topology {
-
-PlanFrame::PlanFrame(const Eigen::Vector3d& up_in) : up(up_in.normalized()) {
-  // e1 x e2 = up, never mirrored; for up = +z exactly world (x, y).
-  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
-  e1 = std::abs(up.z()) > 0.9 ? x : Eigen::Vector3d((x - x.dot(up) * up).normalized());
-  e2 = up.cross(e1);
-}
 
 namespace {
 
@@ -79,13 +73,14 @@ void growLabels(cv::Mat& labels, const cv::Mat& barrier, int steps) {
   }
 }
 
-// The label found first walking from `from` along `dir` between `near` and `far` metres.
+// The first label walking from `from` along `dir` between `near` and `far` metres that
+// `accept` takes (any label by default).
 int labelAlong(const cv::Mat& labels, const Raster& r, const Eigen::Vector2d& from, const Eigen::Vector2d& dir,
-               double near, double far) {
+               double near, double far, const std::function<bool(int)>& accept = [](int) { return true; }) {
   for (double d = near; d <= far + 1e-9; d += r.cell / 2) {
     const cv::Point q = r.pixel(from + d * dir);
     if (!r.inside(q)) return 0;
-    if (const int l = labels.at<int>(q); l > 0) return l;
+    if (const int l = labels.at<int>(q); l > 0 && accept(l)) return l;
   }
   return 0;
 }
@@ -191,7 +186,9 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
     const Eigen::Vector2d c = frame.project(passages[i].centroid);
     const Eigen::Vector2d n = frame.project(wall->plane.n).normalized();
     for (int side = 0; side < 2; ++side) {
-      const int label = labelAlong(labels, r, c, side == 0 ? n : Eigen::Vector2d(-n), 0.1, options.side_probe);
+      // Regions that did not become rooms (too small, too narrow) are looked past.
+      const int label = labelAlong(labels, r, c, side == 0 ? n : Eigen::Vector2d(-n), 0.1, options.side_probe,
+                                   [&](int l) { return room_of_label[static_cast<std::size_t>(l)] >= 0; });
       out.passage_rooms[i][static_cast<std::size_t>(side)] = label > 0 ? room_of_label[static_cast<std::size_t>(label)] : -1;
     }
   }

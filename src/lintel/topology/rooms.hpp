@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "lintel/core/error.hpp"
+#include "lintel/core/plan_frame.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/passages/passage_detector.hpp"
 
@@ -59,13 +60,8 @@ struct Room {
   std::vector<int> walls;  ///< map walls along its outline
 };
 
-/// The horizontal frame rooms are drawn in: e1 = world x (projected onto the horizontal when up
-/// is not near z), e2 = up x e1; for up = +z exactly world (x, y).
-struct PlanFrame {
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), e1 = Eigen::Vector3d::UnitX(), e2 = Eigen::Vector3d::UnitY();
-  explicit PlanFrame(const Eigen::Vector3d& up);
-  Eigen::Vector2d project(const Eigen::Vector3d& p) const { return {e1.dot(p), e2.dot(p)}; }
-};
+/// Rooms are drawn in the plan frame of core/plan_frame.hpp.
+using lintel::PlanFrame;
 
 struct RoomSegmentation {
   std::vector<Room> rooms;
