@@ -4,6 +4,7 @@ add_library(lintel
   lintel/core/camera.cpp
   lintel/core/frame.cpp
   lintel/core/plane.cpp
+  lintel/core/plane_accumulator.cpp
   lintel/core/scene_graph.cpp
   lintel/core/semantic.cpp
   lintel/eval/passage_metrics.cpp

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
 
 namespace lintel::mapping {
 
@@ -64,13 +63,6 @@ Extent2d SupportGrid::robustExtent(double fraction, double min_sum) const {
   robust_min_sum_ = min_sum;
   robust_valid_ = true;
   return e;
-}
-
-Eigen::Vector3d PlaneAccumulator::normal() const {
-  const Eigen::Vector3d m = mean();
-  const Eigen::Matrix3d cov = outer / count - m * m.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  return eig.eigenvectors().col(0);
 }
 
 }  // namespace lintel::mapping

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "lintel/core/plane_accumulator.hpp"
+
 namespace lintel::mapping {
 
 struct Extent2d {
@@ -50,24 +52,6 @@ class SupportGrid {
   mutable bool robust_valid_ = false;
   mutable double robust_fraction_ = 0, robust_min_sum_ = 0;
   mutable Extent2d robust_;
-};
-
-/// Running sums for a least-squares plane over every point ever added, in constant memory.
-struct PlaneAccumulator {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  double count = 0;
-  void add(const Eigen::Vector3d& p) {
-    sum += p;
-    outer += p * p.transpose();
-    count += 1;
-  }
-  void merge(const PlaneAccumulator& o) {
-    sum += o.sum, outer += o.outer, count += o.count;
-  }
-  Eigen::Vector3d mean() const { return sum / count; }
-  /// Normal of the best-fit plane (smallest eigenvector of the covariance).
-  Eigen::Vector3d normal() const;
 };
 
 }  // namespace lintel::mapping

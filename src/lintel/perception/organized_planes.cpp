@@ -1,43 +1,26 @@
 #include "lintel/perception/organized_planes.hpp"
 
+#include "lintel/core/plane_accumulator.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
 
-#include <Eigen/Eigenvalues>
 
 namespace lintel::perception {
 
 namespace {
 
-// Running sums of a set of points: enough for its least-squares plane and fit error.
-struct Moments {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  double count = 0;
-  void add(const Eigen::Vector3d& p) {
-    sum += p;
-    outer += p * p.transpose();
-    count += 1;
-  }
-  void add(const Moments& m) {
-    sum += m.sum, outer += m.outer, count += m.count;
-  }
-  Eigen::Vector3d mean() const { return sum / count; }
-  // Normal, offset and RMS distance of the points to their plane.
-  void fit(Eigen::Vector3d& n, double& d, double& rms) const {
-    const Eigen::Vector3d m = mean();
-    const Eigen::Matrix3d cov = outer / count - m * m.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-    n = eig.eigenvectors().col(0);
-    if (n.dot(m) > 0) n = -n;  // towards the camera at the origin
-    d = -n.dot(m);
-    rms = std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
-  }
-};
+// A cell's or region's plane from its sums, its normal turned towards the camera at the origin.
+void fitTowardsCamera(const PlaneAccumulator& m, Eigen::Vector3d& n, double& d, double& rms) {
+  const PlaneAccumulator::Fit f = m.fit();
+  n = f.n.dot(m.mean()) > 0 ? Eigen::Vector3d(-f.n) : f.n;
+  d = -n.dot(m.mean());
+  rms = f.rms;
+}
 
 struct Cell {
-  Moments moments;
+  PlaneAccumulator moments;
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   double d = 0, rms = 0, range = 0;
   bool planar = false;
@@ -67,7 +50,7 @@ std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const Cam
         }
       }
       if (c.moments.count < o.min_valid_fraction * per_cell) continue;
-      c.moments.fit(c.n, c.d, c.rms);
+      fitTowardsCamera(c.moments, c.n, c.d, c.rms);
       c.range = c.moments.mean().norm();
       c.planar = c.rms < o.max_cell_rms * std::max(1.0, c.range * c.range);
     }
@@ -80,7 +63,7 @@ std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const Cam
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return cells[a].rms < cells[b].rms; });
   const double cos_angle = std::cos(o.max_angle_deg * M_PI / 180.0);
   struct Region {
-    Moments moments;
+    PlaneAccumulator moments;
     std::vector<std::size_t> cells;
     Eigen::Vector3d n;
     double d;
@@ -107,9 +90,9 @@ std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const Cam
         if (std::abs(c.n.dot(r.n)) < cos_angle || std::abs(r.n.dot(c.moments.mean()) + r.d) > offset_tol) continue;
         c.region = id;
         r.cells.push_back(j);
-        r.moments.add(c.moments);
+        r.moments.merge(c.moments);
         double rms;
-        r.moments.fit(r.n, r.d, rms);
+        fitTowardsCamera(r.moments, r.n, r.d, rms);
         frontier.push(j);
       }
     }
@@ -125,10 +108,10 @@ std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const Cam
       const Eigen::Vector3d mb = regions[b].moments.mean();
       const double tol = o.max_offset * std::max(1.0, mb.squaredNorm());
       if (std::abs(regions[a].n.dot(regions[b].n)) < cos_angle || std::abs(regions[a].n.dot(mb) + regions[a].d) > tol) continue;
-      regions[a].moments.add(regions[b].moments);
+      regions[a].moments.merge(regions[b].moments);
       regions[a].cells.insert(regions[a].cells.end(), regions[b].cells.begin(), regions[b].cells.end());
       double rms;
-      regions[a].moments.fit(regions[a].n, regions[a].d, rms);
+      fitTowardsCamera(regions[a].moments, regions[a].n, regions[a].d, rms);
       absorbed[b] = true;
     }
   }
