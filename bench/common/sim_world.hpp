@@ -2,6 +2,7 @@
 // A simulated office for the benchmarks: floor plan, Embree scene, walk and renderer (noise on,
 // labels perfect), frames rendered on demand.
 #include <cstdint>
+#include <vector>
 
 #include "lintel/core/frame.hpp"
 #include "lintel/sim/presets.hpp"
@@ -34,5 +35,22 @@ struct SimWorld {
     return f;
   }
 };
+
+/// The benchmarks' world: office seed 12, built once.
+inline SimWorld& officeWorld() {
+  static SimWorld w(12);
+  return w;
+}
+
+/// 40 frames spread over the office walk (far enough apart that each is a keyframe), rendered once.
+inline const std::vector<Frame>& sampleFrames() {
+  static const std::vector<Frame> frames = [] {
+    std::vector<Frame> out;
+    const std::size_t n = officeWorld().walk.poses.size();
+    for (std::size_t i = 0; i < 40; ++i) out.push_back(officeWorld().frame(i * n / 40));
+    return out;
+  }();
+  return frames;
+}
 
 }  // namespace lintel::bench

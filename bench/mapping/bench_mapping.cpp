@@ -17,22 +17,8 @@
 namespace {
 using namespace lintel;
 
-using World = bench::SimWorld;
-
-World& world() {
-  static World w(12);
-  return w;
-}
-
-// Frames spread over the walk, every one of them a keyframe.
-const std::vector<Frame>& sampleFrames() {
-  static const std::vector<Frame> frames = [] {
-    std::vector<Frame> out;
-    for (std::size_t i = 0; i < 40; ++i) out.push_back(world().frame(i * world().walk.poses.size() / 40));
-    return out;
-  }();
-  return frames;
-}
+bench::SimWorld& world() { return bench::officeWorld(); }
+using bench::sampleFrames;
 
 void BM_ExtractPoints(benchmark::State& state) {
   const auto& frames = sampleFrames();

@@ -357,9 +357,9 @@ PassageStats PassageDetector::stats() const {
 }
 
 void PassageDetector::addTo(SceneGraph& graph, const mapping::StructuralMap& map,
-                            const PassageStrategies& strategies) const {
+                            const std::vector<Passage>& found) const {
   int next = 0;
-  for (const Passage& p : passages(map, strategies)) {
+  for (const Passage& p : found) {
     SgPassage s;
     s.id = nodeId('q', next++);
     s.centroid = p.centroid;

@@ -71,8 +71,9 @@ class PassageDetector {
   /// Adds passages (ids q<i> in the order of passages()), windows and their relations
   /// (passage_in_wall, passage_door, window_in_wall) to `graph`, whose walls and doors came
   /// from the same map.
-  void addTo(SceneGraph& graph, const mapping::StructuralMap& map) const { addTo(graph, map, strategies_); }
-  void addTo(SceneGraph& graph, const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
+  void addTo(SceneGraph& graph, const mapping::StructuralMap& map) const { addTo(graph, map, passages(map)); }
+  /// The same with passages already found (by passages(), for example of an ablation).
+  void addTo(SceneGraph& graph, const mapping::StructuralMap& map, const std::vector<Passage>& found) const;
 
   const std::map<int, WallEvidence>& evidence() const { return evidence_; }
   const PassageStrategies& strategies() const { return strategies_; }

@@ -22,8 +22,9 @@ SceneGraph StructuralPipeline::sceneGraph() const { return sceneGraph(passages_.
 
 SceneGraph StructuralPipeline::sceneGraph(const passages::PassageStrategies& strategies) const {
   SceneGraph g = mapper_.sceneGraph();
-  passages_.addTo(g, mapper_.map(), strategies);
-  return withTopology(std::move(g), passages_.passages(mapper_.map(), strategies));
+  const std::vector<passages::Passage> found = passages_.passages(mapper_.map(), strategies);
+  passages_.addTo(g, mapper_.map(), found);
+  return withTopology(std::move(g), found);
 }
 
 SceneGraph StructuralPipeline::withTopology(SceneGraph g, const std::vector<passages::Passage>& found) const {
@@ -43,7 +44,7 @@ SceneGraph StructuralPipeline::withTopology(SceneGraph g, const std::vector<pass
       if (g.findWall(nodeId('w', w))) g.edges.push_back({s.id, nodeId('w', w), "room_bounded_by"});
     }
   }
-  // Passage q<i> is found[i] (addTo numbers them in that order).
+  // Passage q<i> is found[i]: addTo numbers them in that order.
   for (std::size_t i = 0; i < found.size() && i < g.passages.size(); ++i) {
     for (int room : rooms.passage_rooms[i]) {
       if (room >= 0) g.edges.push_back({g.passages[i].id, nodeId('r', room), "joins"});
