@@ -84,11 +84,8 @@ io::PointCloud supportCloud(const mapping::StructuralMap& map) {
   for (const auto& w : map.walls()) addVertical(w, SemanticClass::kWall);
   for (const auto* d : map.reportedDoors()) addVertical(*d, SemanticClass::kDoor);
   for (const auto& g : map.grounds()) {
-    const Eigen::Vector3d up = g.plane.n;
-    const Eigen::Vector3d a = (std::abs(up.z()) < 0.9 ? up.cross(Eigen::Vector3d::UnitZ()) : up.cross(Eigen::Vector3d::UnitX())).normalized();
-    const Eigen::Vector3d b = up.cross(a);
     g.grid.forEachCell([&](double u, double v, std::uint32_t) {
-      cloud.points.push_back((u * a + v * b + g.height() * up).cast<float>());
+      cloud.points.push_back(g.at(u, v).cast<float>());
       cloud.colors.push_back({150, 150, 150});
       cloud.labels.push_back(static_cast<std::uint16_t>(SemanticClass::kFloor));
     });
