@@ -189,6 +189,36 @@ TEST(Openings, AnOpeningTooLowButBorderedByTheUnknownIsDeferred) {
   EXPECT_GT(openings[0].unknown_border, 0.3);
 }
 
+// A doorway x in [0.2, 1.1], z in [0, 2.0] onto a room deeper than the sensor's range: its rays
+// show the far floor up to `foot` and return nothing above; the wall around it is solid.
+WallEvidence doorwayPastTheRange(double foot, bool floor_seen) {
+  WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
+  for (double u = -2.0; u < 2.0; u += 0.05) {
+    for (double v = 0.0; v < 2.7; v += 0.05) {
+      RayOutcome outcome = RayOutcome::kSolid;
+      if (u > 0.2 && u < 1.1 && v < 2.0) outcome = v < foot && floor_seen ? RayOutcome::kSeeThrough : RayOutcome::kDark;
+      for (int k = 0; k < 4; ++k) ev.add(u + 0.025, v + 0.025, outcome);
+    }
+  }
+  return ev;
+}
+
+TEST(Openings, ADoorwayWhoseUpperPartIsDarkTakesItsHeightFromTheDarkCells) {
+  const auto openings = findOpenings(doorwayPastTheRange(0.7, true), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  ASSERT_EQ(openings.size(), 1u);
+  EXPECT_EQ(openings[0].verdict, OpeningVerdict::kPassage);
+  EXPECT_NEAR(openings[0].extent.u_min, 0.2, 0.06);
+  EXPECT_NEAR(openings[0].extent.u_max, 1.1, 0.06);
+  EXPECT_NEAR(openings[0].extent.v_min, 0.0, 1e-9);
+  EXPECT_NEAR(openings[0].extent.v_max, 2.0, 0.06);
+}
+
+TEST(Openings, ADarkGapThatNeverShowedTheFloorIsNoPassage) {
+  // The same gap all dark (glass to the floor, or nothing seen through it): not open.
+  for (const auto& o : findOpenings(doorwayPastTheRange(0.7, false), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{})) {
+    EXPECT_NE(o.verdict, OpeningVerdict::kPassage);
+  }
+}
 // ---- Fusion --------------------------------------------------------------------------------
 
 perception::PlaneSegment wallSegment() {

@@ -19,7 +19,8 @@ Cell classify(const CellEvidence* e, const PassageOptions& o) {
   if (e->occluded > solid + through + dark) return Cell::kOccluded;
   if (through >= o.min_see_through_rays && solid < o.tau_rho * (solid + through)) return Cell::kSeeThrough;
   // No return where the wall should be: glass (a window), or a view past the sensor's range.
-  // Only windows may be made of such cells: a dark doorway is unobserved, not open.
+  // Alone such cells make only windows; a doorway's dark upper part counts only above a
+  // see-through foot (floorOpeningBox).
   if (dark > through && through + dark >= o.min_see_through_rays && solid < o.tau_rho * (solid + through + dark)) {
     return Cell::kDark;
   }
@@ -120,6 +121,22 @@ Box trimmedBox(const std::vector<std::pair<int, int>>& region, const Raster& r, 
   return {c_min + a, c_min + b, r_min + e, r_min + f};
 }
 
+// The box of a region that reaches the floor. Its see-through cells give its columns and its
+// foot: the floor was seen behind the wall there, so the gap is open at the bottom. Above them,
+// the region's dark cells in the same columns give its height: rays that passed the wall plane
+// and met nothing within the sensor's range (a doorway onto a room deeper than the range shows
+// the far floor through its lower part and nothing through its upper part). A dark region with
+// no see-through foot (glass, or a view the floor never confirmed) never reaches here.
+Box floorOpeningBox(const std::vector<std::pair<int, int>>& region, const Raster& r) {
+  const Box foot = trimmedBox(region, r, true);
+  std::vector<std::pair<int, int>> columns;
+  for (const auto& cr : region) {
+    if (cr.first >= foot.c0 && cr.first <= foot.c1 && cr.second >= foot.r0) columns.push_back(cr);
+  }
+  const Box above = trimmedBox(columns, r, false);
+  return {foot.c0, foot.c1, foot.r0, std::max(foot.r1, above.r1)};
+}
+
 // The top of an archway rises from its sides to its middle; a doorway's top is flat.
 bool isArched(const Box& box, const Raster& r, double rise) {
   const int width = box.c1 - box.c0 + 1;
@@ -183,13 +200,13 @@ std::vector<Opening> findOpenings(const WallEvidence& evidence, const mapping::E
     if (region.size() < 4) continue;
     const std::size_t see_through = static_cast<std::size_t>(std::count_if(
         region.begin(), region.end(), [&](const auto& cr) { return r.at(cr.first, cr.second) == Cell::kSeeThrough; }));
-    // A region at the floor can only be a passage, and only its see-through cells show it.
+    // A region at the floor can only be a passage, and its see-through foot shows it (floorOpeningBox).
     Box box = trimmedBox(region, r, false);
     const double bottom = (r.v0 + box.r0) * r.cell - ground;
     const bool at_floor = bottom <= options.floor_contact;
     if (at_floor) {
       if (see_through < 4) continue;
-      box = trimmedBox(region, r, true);
+      box = floorOpeningBox(region, r);
     }
     Opening o;
     o.extent = {(r.u0 + box.c0) * r.cell, (r.u0 + box.c1 + 1) * r.cell, (r.v0 + box.r0) * r.cell,
