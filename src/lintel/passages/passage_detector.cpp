@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 namespace lintel::passages {
 
@@ -177,6 +179,155 @@ PassageTiming PassageDetector::addKeyframe(std::size_t kf, const Frame& frame, c
   return timing;
 }
 
+namespace {
+
+// The doorway an open leaf leaves: a leaf turns about its hinge, the edge nearest the wall, so
+// the opening runs the leaf's width from the hinge to the side the rays see through. Without
+// such evidence, towards where the free edge projects (right for leaves opened under 90 degrees).
+std::pair<double, double> openLeafInterval(const WallEvidence& ev, const mapping::MapWall& wall,
+                                           const Eigen::Vector3d& a, const Eigen::Vector3d& b, double width,
+                                           double ground) {
+  const bool a_hinge = std::abs(wall.plane.signedDistance(a)) < std::abs(wall.plane.signedDistance(b));
+  const double hinge = ev.u(a_hinge ? a : b), free_edge = ev.u(a_hinge ? b : a);
+  const double v0 = ground + 0.3, v1 = ground + 1.8;
+  const int plus = seeThroughCells(ev, hinge, hinge + width, v0, v1);
+  const int minus = seeThroughCells(ev, hinge - width, hinge, v0, v1);
+  double dir = free_edge >= hinge ? 1.0 : -1.0;
+  if (std::max(plus, minus) >= 2 * std::min(plus, minus) + 5) dir = plus > minus ? 1.0 : -1.0;
+  return {std::min(hinge, hinge + dir * width), std::max(hinge, hinge + dir * width)};
+}
+
+// Doors hosted by the wall: a closed one blocks its doorway, an open one leaves it free.
+std::vector<Candidate> doorCandidates(const WallEvidence& ev, const mapping::MapWall& wall,
+                                      const std::vector<const mapping::MapDoor*>& doors, double ground) {
+  std::vector<Candidate> found;
+  for (const mapping::MapDoor* d : doors) {
+    if (d->wall != wall.id) continue;
+    const mapping::Extent2d de = d->extent();
+    const double v_mid = (de.v_min + de.v_max) / 2;
+    const Eigen::Vector3d a = d->at(de.u_min, v_mid), b = d->at(de.u_max, v_mid);
+    Candidate c;
+    c.door = d->id;
+    c.door_closed = d->closed();
+    c.kind = "doorway";
+    c.v_lo = ground;
+    c.v_hi = ground + de.height();
+    if (c.door_closed) {
+      c.u_lo = std::min(ev.u(a), ev.u(b));
+      c.u_hi = c.u_lo + de.width();
+    } else {
+      std::tie(c.u_lo, c.u_hi) = openLeafInterval(ev, wall, a, b, de.width(), ground);
+    }
+    found.push_back(c);
+  }
+  return found;
+}
+
+// The door candidate whose doorway overlaps the opening most, else the nearest within reach.
+Candidate* doorOfOpening(std::vector<Candidate>& found, const Opening& o, double reach) {
+  const double u_mid = (o.extent.u_min + o.extent.u_max) / 2;
+  Candidate* door = nullptr;
+  double best_overlap = 0, best_gap = reach;
+  for (auto& c : found) {
+    if (c.door < 0) continue;
+    const double o_len = overlap(c.u_lo, c.u_hi, o.extent.u_min, o.extent.u_max);
+    const double gap = std::abs(c.u_mid() - u_mid);
+    if (o_len > best_overlap || (best_overlap <= 0 && o_len <= 0 && gap < best_gap)) {
+      door = &c;
+      best_overlap = std::max(best_overlap, o_len);
+      best_gap = gap;
+    }
+  }
+  return door;
+}
+
+// Validated openings confirm a door's doorway or stand on their own.
+void addOpenings(std::vector<Candidate>& found, const std::vector<Opening>& openings, double ground,
+                 const PassageOptions& options) {
+  for (const Opening& o : openings) {
+    if (o.verdict != OpeningVerdict::kPassage) continue;
+    if (Candidate* door = doorOfOpening(found, o, options.door_distance)) {
+      door->opening = true;
+      // The see-through region places the doorway better than a swung leaf's hinge does, when
+      // it spans about the door's width.
+      if (std::abs(o.width() - door->width()) < 0.2) {
+        const double u_mid = (o.extent.u_min + o.extent.u_max) / 2, w = door->width();
+        door->u_lo = u_mid - w / 2, door->u_hi = u_mid + w / 2;
+      }
+      continue;
+    }
+    Candidate c;
+    c.u_lo = o.extent.u_min, c.u_hi = o.extent.u_max;
+    c.v_lo = ground, c.v_hi = o.extent.v_max;
+    c.kind = o.arched ? "archway" : "doorway";
+    c.opening = true;
+    found.push_back(c);
+  }
+}
+
+// Crossings (positions along the wall) grouped: those within traversal_merge_distance of each
+// other are one passage, which joins a candidate it falls in or near, or stands as `unknown`.
+void addCrossings(std::vector<Candidate>& found, std::vector<double> us, double ground, const PassageOptions& options) {
+  std::sort(us.begin(), us.end());
+  for (std::size_t i = 0; i < us.size();) {
+    std::size_t j = i + 1;
+    while (j < us.size() && us[j] - us[j - 1] < options.traversal_merge_distance) ++j;
+    double u = 0;
+    for (std::size_t k = i; k < j; ++k) u += us[k];
+    u /= static_cast<double>(j - i);
+    Candidate* near = nullptr;
+    double best = std::numeric_limits<double>::infinity();
+    for (auto& c : found) {
+      const double gap = std::max(0.0, std::max(c.u_lo - u, u - c.u_hi));
+      if (gap < options.door_distance / 2 && gap < best) best = gap, near = &c;
+    }
+    if (near) {
+      near->traversals += static_cast<int>(j - i);
+    } else {
+      Candidate c;
+      c.u_lo = u - options.default_width / 2, c.u_hi = u + options.default_width / 2;
+      c.v_lo = ground, c.v_hi = ground + options.default_height;
+      c.traversals = static_cast<int>(j - i);
+      found.push_back(c);
+    }
+    i = j;
+  }
+}
+
+Passage toPassage(const Candidate& c, int wall, const WallEvidence& ev) {
+  Passage p;
+  p.wall = wall;
+  p.centroid = ev.at(c.u_mid(), (c.v_lo + c.v_hi) / 2);
+  p.width = c.width();
+  p.height = c.v_hi - c.v_lo;
+  p.kind = c.kind;
+  p.door = c.door;
+  p.traversable = c.door < 0 || !c.door_closed || c.traversals > 0;
+  p.traversals = c.traversals;
+  p.opening = c.opening;
+  p.confidence = confidenceOf(c);
+  return p;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> PassageDetector::crossingsOf(const mapping::StructuralMap& map,
+                                                         const mapping::MapWall& wall, double ground) const {
+  // Crossings of the wall within its extent (or in a gap it owns) and at a plausible height.
+  const WallEvidence& ev = evidence_.at(wall.id);
+  const mapping::Extent2d extent = evidenceExtent(wall);
+  const double m = options_.traversal_extent_margin;
+  std::vector<Eigen::Vector2d> out;
+  for (const Crossing& x : traversals_.crossings()) {
+    if (x.wall != wall.id) continue;
+    const double u = ev.u(x.point), v = ev.v(x.point);
+    if ((u < extent.u_min - m || u > extent.u_max + m) && !ownsGapCrossing(map, wall, x.point)) continue;
+    if (v - ground < options_.traversal_min_height || v > extent.v_max) continue;
+    out.emplace_back(u, v);
+  }
+  return out;
+}
+
 std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map,
                                                const PassageStrategies& strategies) const {
   std::vector<Passage> out;
@@ -185,141 +336,29 @@ std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map
     const auto ev_it = evidence_.find(wall->id);
     if (ev_it == evidence_.end()) continue;
     const WallEvidence& ev = ev_it->second;
-    const mapping::Extent2d extent = evidenceExtent(*wall);
     const double ground = groundHeight(map, *wall);
+
     std::vector<Candidate> found;
-
-    // Doors hosted by this wall: a closed one blocks its doorway, an open one leaves it free.
-    if (strategies.doors) {
-      for (const mapping::MapDoor* d : doors) {
-        if (d->wall != wall->id) continue;
-        const mapping::Extent2d de = d->extent();
-        const double v_mid = (de.v_min + de.v_max) / 2;
-        const Eigen::Vector3d a = d->at(de.u_min, v_mid), b = d->at(de.u_max, v_mid);
-        Candidate c;
-        c.door = d->id;
-        c.door_closed = d->closed();
-        c.kind = "doorway";
-        c.v_lo = ground;
-        c.v_hi = ground + de.height();
-        if (c.door_closed) {
-          c.u_lo = std::min(ev.u(a), ev.u(b));
-          c.u_hi = c.u_lo + de.width();
-        } else {
-          // An open leaf turns about its hinge, the edge nearest the wall; the opening runs the
-          // leaf's width from the hinge to the side the rays see through. Without such evidence,
-          // towards where the free edge projects (right for leaves opened less than 90 degrees).
-          const bool a_hinge = std::abs(wall->plane.signedDistance(a)) < std::abs(wall->plane.signedDistance(b));
-          const double hinge = ev.u(a_hinge ? a : b), free_edge = ev.u(a_hinge ? b : a);
-          const double w = de.width();
-          const double v0 = ground + 0.3, v1 = ground + 1.8;
-          const int plus = seeThroughCells(ev, hinge, hinge + w, v0, v1), minus = seeThroughCells(ev, hinge - w, hinge, v0, v1);
-          double dir = free_edge >= hinge ? 1.0 : -1.0;
-          if (std::max(plus, minus) >= 2 * std::min(plus, minus) + 5) dir = plus > minus ? 1.0 : -1.0;
-          c.u_lo = std::min(hinge, hinge + dir * w);
-          c.u_hi = std::max(hinge, hinge + dir * w);
-        }
-        found.push_back(c);
-      }
-    }
-
-    // Validated openings: they confirm a door's doorway or stand on their own.
+    if (strategies.doors) found = doorCandidates(ev, *wall, doors, ground);
     if (strategies.openings) {
-      if (const auto op = openings_.find(wall->id); op != openings_.end()) {
-        for (const Opening& o : op->second) {
-          if (o.verdict != OpeningVerdict::kPassage) continue;
-          const double u_mid = (o.extent.u_min + o.extent.u_max) / 2;
-          // The door whose doorway overlaps the opening most, else the nearest within reach.
-          Candidate* door = nullptr;
-          double best_overlap = 0, best_gap = options_.door_distance;
-          for (auto& c : found) {
-            if (c.door < 0) continue;
-            const double o_len = overlap(c.u_lo, c.u_hi, o.extent.u_min, o.extent.u_max);
-            const double gap = std::abs(c.u_mid() - u_mid);
-            if (o_len > best_overlap || (best_overlap <= 0 && o_len <= 0 && gap < best_gap)) {
-              door = &c;
-              best_overlap = std::max(best_overlap, o_len);
-              best_gap = gap;
-            }
-          }
-          if (door) {
-            door->opening = true;
-            // The see-through region places the doorway better than a swung leaf's hinge does,
-            // when it spans about the door's width.
-            if (std::abs(o.width() - door->width()) < 0.2) {
-              const double w = door->width();
-              door->u_lo = u_mid - w / 2, door->u_hi = u_mid + w / 2;
-            }
-            continue;
-          }
-          Candidate c;
-          c.u_lo = o.extent.u_min, c.u_hi = o.extent.u_max;
-          c.v_lo = ground, c.v_hi = o.extent.v_max;
-          c.kind = o.arched ? "archway" : "doorway";
-          c.opening = true;
-          found.push_back(c);
-        }
-      }
+      if (const auto op = openings_.find(wall->id); op != openings_.end()) addOpenings(found, op->second, ground, options_);
     }
-
-    // Crossings of this wall within its extent and at a plausible height, grouped along it.
     if (strategies.traversals) {
       std::vector<double> us;
-      for (const Crossing& x : traversals_.crossings()) {
-        if (x.wall != wall->id) continue;
-        const double u = ev.u(x.point), v = ev.v(x.point) - ground;
-        const double m = options_.traversal_extent_margin;
-        if ((u < extent.u_min - m || u > extent.u_max + m) && !ownsGapCrossing(map, *wall, x.point)) continue;
-        if (v < options_.traversal_min_height || ev.v(x.point) > extent.v_max) continue;
+      for (const Eigen::Vector2d& uv : crossingsOf(map, *wall, ground)) {
         // Where the rays saw solid wall and no door or opening stands, the camera went through
         // the wall only in a bad pose or a misfitted plane. (A closed door that the camera then
         // opened and walked through is solid too, but it is a door candidate.)
+        const double reach = options_.door_distance / 2;
         const bool at_candidate = std::any_of(found.begin(), found.end(), [&](const Candidate& c) {
-          return u > c.u_lo - options_.door_distance / 2 && u < c.u_hi + options_.door_distance / 2;
+          return uv.x() > c.u_lo - reach && uv.x() < c.u_hi + reach;
         });
-        if (!at_candidate && raysShowSolid(ev, u, ev.v(x.point))) continue;
-        us.push_back(u);
+        if (!at_candidate && raysShowSolid(ev, uv.x(), uv.y())) continue;
+        us.push_back(uv.x());
       }
-      std::sort(us.begin(), us.end());
-      for (std::size_t i = 0; i < us.size();) {
-        std::size_t j = i + 1;
-        while (j < us.size() && us[j] - us[j - 1] < options_.traversal_merge_distance) ++j;
-        double u = 0;
-        for (std::size_t k = i; k < j; ++k) u += us[k];
-        u /= static_cast<double>(j - i);
-        Candidate* near = nullptr;
-        double best = std::numeric_limits<double>::infinity();
-        for (auto& c : found) {
-          const double gap = std::max(0.0, std::max(c.u_lo - u, u - c.u_hi));
-          if (gap < options_.door_distance / 2 && gap < best) best = gap, near = &c;
-        }
-        if (near) {
-          near->traversals += static_cast<int>(j - i);
-        } else {
-          Candidate c;
-          c.u_lo = u - options_.default_width / 2, c.u_hi = u + options_.default_width / 2;
-          c.v_lo = ground, c.v_hi = ground + options_.default_height;
-          c.traversals = static_cast<int>(j - i);
-          found.push_back(c);
-        }
-        i = j;
-      }
+      addCrossings(found, std::move(us), ground, options_);
     }
-
-    for (const Candidate& c : found) {
-      Passage p;
-      p.wall = wall->id;
-      p.centroid = ev.at(c.u_mid(), (c.v_lo + c.v_hi) / 2);
-      p.width = c.width();
-      p.height = c.v_hi - c.v_lo;
-      p.kind = c.kind;
-      p.door = c.door;
-      p.traversable = c.door < 0 || !c.door_closed || c.traversals > 0;
-      p.traversals = c.traversals;
-      p.opening = c.opening;
-      p.confidence = confidenceOf(c);
-      out.push_back(p);
-    }
+    for (const Candidate& c : found) out.push_back(toPassage(c, wall->id, ev));
   }
   return out;
 }

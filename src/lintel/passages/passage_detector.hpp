@@ -83,6 +83,10 @@ class PassageDetector {
   mapping::Extent2d evidenceExtent(const mapping::MapWall& wall) const;
   double groundHeight(const mapping::StructuralMap& map, const mapping::MapWall& wall) const;
   bool ownsGapCrossing(const mapping::StructuralMap& map, const mapping::MapWall& wall, const Eigen::Vector3d& point) const;
+  /// The wall's confirmed crossings as evidence-grid (u, v), kept when inside its extent (or a
+  /// gap it owns) and at a plausible height above `ground`.
+  std::vector<Eigen::Vector2d> crossingsOf(const mapping::StructuralMap& map, const mapping::MapWall& wall,
+                                           double ground) const;
 
   CameraIntrinsics camera_;
   PassageOptions options_;
