@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -85,6 +86,88 @@ int labelAlong(const cv::Mat& labels, const Raster& r, const Eigen::Vector2d& fr
   return 0;
 }
 
+// Free space: the observed floor, closed over small holes (floor hidden under furniture), and a
+// disc around every camera position.
+cv::Mat freeSpace(const Raster& r, const std::vector<Eigen::Vector2d>& floor, const std::vector<Eigen::Vector2d>& cameras,
+                  const RoomOptions& options) {
+  cv::Mat free = cv::Mat::zeros(r.rows, r.cols, CV_8U);
+  for (const auto& p : floor) {
+    if (const cv::Point q = r.pixel(p); r.inside(q)) free.at<std::uint8_t>(q) = 255;
+  }
+  if (const int k = static_cast<int>(std::round(options.close_radius / r.cell)); k > 0) {
+    cv::morphologyEx(free, free, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
+  }
+  const int camera_px = std::max(1, static_cast<int>(std::round(options.camera_radius / r.cell)));
+  for (const auto& c : cameras) cv::circle(free, r.pixel(c), camera_px, 255, cv::FILLED);
+  return free;
+}
+
+// Barriers: every wall over its whole extent (which runs across its doorways) and a cut across
+// every passage (a passage beyond a wall's mapped end still separates the rooms).
+cv::Mat barriers(const Raster& r, const std::vector<WallLine>& walls, const mapping::StructuralMap& map,
+                 const std::vector<passages::Passage>& passages, const PlanFrame& frame, const RoomOptions& options) {
+  cv::Mat barrier = cv::Mat::zeros(r.rows, r.cols, CV_8U);
+  auto draw = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double thickness) {
+    const int px = std::max(1, static_cast<int>(std::ceil(std::max(thickness, options.min_wall_thickness) / r.cell)));
+    cv::line(barrier, r.pixel(a), r.pixel(b), 255, px, cv::LINE_8);
+  };
+  for (const auto& w : walls) draw(w.a, w.b, w.thickness);
+  for (const auto& p : passages) {
+    const mapping::MapWall* wall = map.findWall(p.wall);
+    if (!wall) continue;
+    const Eigen::Vector2d c = frame.project(p.centroid);
+    const Eigen::Vector2d along = frame.project(wall->at(1.0, 0.0) - wall->at(0.0, 0.0)).normalized();
+    draw(c - (p.width / 2 + 0.1) * along, c + (p.width / 2 + 0.1) * along, wall->thickness);
+  }
+  return barrier;
+}
+
+// The walls a region reaches somewhere along their length.
+std::vector<int> boundingWalls(const cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls) {
+  std::vector<int> out;
+  for (const auto& w : walls) {
+    const Eigen::Vector2d d = (w.b - w.a);
+    const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()).normalized();
+    bool touches = false;
+    for (double t = 0.05; t < 1.0 && !touches; t += 0.1) {
+      for (double side : {1.0, -1.0}) touches |= labelAlong(labels, r, w.a + t * d, side * n, 0.05, 0.4) == label;
+    }
+    if (touches) out.push_back(w.id);
+  }
+  return out;
+}
+
+// The room a labelled region makes, with its outline, centroid, area, kind and walls; none when
+// it is too small or too narrow to be one.
+std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls,
+                           const RoomOptions& options) {
+  cv::Mat mask = labels == label;
+  const double area = cv::countNonZero(mask) * r.cell * r.cell;
+  if (area < options.min_room_area) return std::nullopt;
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  if (contours.empty()) return std::nullopt;
+  const auto& outline = *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+  const cv::RotatedRect box = cv::minAreaRect(outline);
+  const double long_side = std::max(box.size.width, box.size.height), short_side = std::min(box.size.width, box.size.height);
+  // The rectangle runs through the outline's cell centres: one cell narrower than the region.
+  if ((short_side + 1) * r.cell < options.min_room_width) return std::nullopt;
+
+  Room room;
+  std::vector<cv::Point> simple;
+  cv::approxPolyDP(outline, simple, options.polygon_tolerance / r.cell, true);
+  // Pixel corners to plan points: the outline runs through cell centres.
+  for (const auto& q : simple) room.polygon.push_back(r.point(q.x + 0.5, q.y + 0.5));
+  const cv::Moments m = cv::moments(mask, true);
+  room.centroid = r.point(m.m10 / m.m00 + 0.5, m.m01 / m.m00 + 0.5);
+  room.area = area;
+  room.kind = short_side > 0 && long_side / short_side >= options.corridor_aspect ? "corridor" : "room";
+  room.walls = boundingWalls(labels, label, r, walls);
+  return room;
+}
+
 }  // namespace
 
 RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
@@ -96,99 +179,44 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   const PlanFrame frame(up);
 
   // Everything the plan must hold: observed floor, walls, the camera path.
-  std::vector<Eigen::Vector2d> floor, extent_points;
+  std::vector<Eigen::Vector2d> floor, cameras;
   for (const auto& g : map.grounds()) {
     g.grid.forEachCell([&](double u, double v, std::uint32_t) { floor.push_back(frame.project(g.at(u, v))); });
   }
+  for (const auto& c : camera_positions) cameras.push_back(frame.project(c));
   const std::vector<WallLine> walls = wallLines(map, frame);
-  extent_points = floor;
+  std::vector<Eigen::Vector2d> extent_points = floor;
   for (const auto& w : walls) extent_points.push_back(w.a), extent_points.push_back(w.b);
-  for (const auto& c : camera_positions) extent_points.push_back(frame.project(c));
+  extent_points.insert(extent_points.end(), cameras.begin(), cameras.end());
   const Raster r = rasterFor(extent_points, options.cell);
   if (r.cols <= 0 || r.rows <= 0) return out;
 
-  // Free space: the observed floor, closed over small holes (floor hidden under furniture), and
-  // a disc around every camera position.
-  cv::Mat free = cv::Mat::zeros(r.rows, r.cols, CV_8U), barrier = cv::Mat::zeros(r.rows, r.cols, CV_8U);
-  for (const auto& p : floor) {
-    if (const cv::Point q = r.pixel(p); r.inside(q)) free.at<std::uint8_t>(q) = 255;
-  }
-  if (const int k = static_cast<int>(std::round(options.close_radius / r.cell)); k > 0) {
-    cv::morphologyEx(free, free, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
-  }
-  const int camera_px = std::max(1, static_cast<int>(std::round(options.camera_radius / r.cell)));
-  for (const auto& c : camera_positions) cv::circle(free, r.pixel(frame.project(c)), camera_px, 255, cv::FILLED);
-
-  // Barriers: every wall over its whole extent (which runs across its doorways) and a cut across
-  // every passage (a passage beyond a wall's mapped end still separates the rooms).
-  auto drawBarrier = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double thickness) {
-    const int px = std::max(1, static_cast<int>(std::ceil(std::max(thickness, options.min_wall_thickness) / r.cell)));
-    cv::line(barrier, r.pixel(a), r.pixel(b), 255, px, cv::LINE_8);
-  };
-  for (const auto& w : walls) drawBarrier(w.a, w.b, w.thickness);
-  for (const auto& p : passages) {
-    const mapping::MapWall* wall = map.findWall(p.wall);
-    if (!wall) continue;
-    const Eigen::Vector2d c = frame.project(p.centroid);
-    const Eigen::Vector2d along = frame.project(wall->at(1.0, 0.0) - wall->at(0.0, 0.0)).normalized();
-    drawBarrier(c - (p.width / 2 + 0.1) * along, c + (p.width / 2 + 0.1) * along, wall->thickness);
-  }
+  cv::Mat free = freeSpace(r, floor, cameras, options);
+  const cv::Mat barrier = barriers(r, walls, map, passages, frame, options);
   free.setTo(0, barrier);
-
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(free, labels, stats, centroids, 4, CV_32S);
   growLabels(labels, barrier, static_cast<int>(std::round(options.grow_distance / r.cell)));
 
-  // Rooms: regions large enough, with their outline, centroid, area, kind and walls.
   std::vector<int> room_of_label(static_cast<std::size_t>(count), -1);
   for (int label = 1; label < count; ++label) {
-    cv::Mat mask = labels == label;
-    const double area = cv::countNonZero(mask) * r.cell * r.cell;
-    if (area < options.min_room_area) continue;
-    std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-    if (contours.empty()) continue;
-    const auto& outline = *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-      return cv::contourArea(a) < cv::contourArea(b);
-    });
-    std::vector<cv::Point> simple;
-    cv::approxPolyDP(outline, simple, options.polygon_tolerance / r.cell, true);
-    Room room;
-    room.id = static_cast<int>(out.rooms.size());
-    // Pixel corners to plan points: the outline runs through cell centres.
-    for (const auto& q : simple) room.polygon.push_back(r.point(q.x + 0.5, q.y + 0.5));
-    const cv::Moments m = cv::moments(mask, true);
-    room.centroid = r.point(m.m10 / m.m00 + 0.5, m.m01 / m.m00 + 0.5);
-    room.area = area;
-    const cv::RotatedRect box = cv::minAreaRect(outline);
-    const double long_side = std::max(box.size.width, box.size.height), short_side = std::min(box.size.width, box.size.height);
-    // The rectangle runs through the outline's cell centres: one cell narrower than the region.
-    if ((short_side + 1) * r.cell < options.min_room_width) continue;
-    room.kind = short_side > 0 && long_side / short_side >= options.corridor_aspect ? "corridor" : "room";
-    for (const auto& w : walls) {
-      // A wall bounds the room when the room reaches it somewhere along its length.
-      const Eigen::Vector2d d = (w.b - w.a);
-      const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()).normalized();
-      bool touches = false;
-      for (double t = 0.05; t < 1.0 && !touches; t += 0.1) {
-        for (double side : {1.0, -1.0}) touches |= labelAlong(labels, r, w.a + t * d, side * n, 0.05, 0.4) == label;
-      }
-      if (touches) room.walls.push_back(w.id);
-    }
-    room_of_label[static_cast<std::size_t>(label)] = room.id;
-    out.rooms.push_back(std::move(room));
+    std::optional<Room> room = roomOf(labels, label, r, walls, options);
+    if (!room) continue;
+    room->id = static_cast<int>(out.rooms.size());
+    room_of_label[static_cast<std::size_t>(label)] = room->id;
+    out.rooms.push_back(std::move(*room));
   }
 
-  // The rooms on the two sides of every passage.
+  // The rooms on the two sides of every passage; regions that did not become rooms (too small,
+  // too narrow) are looked past.
+  const auto isRoom = [&](int l) { return room_of_label[static_cast<std::size_t>(l)] >= 0; };
   for (std::size_t i = 0; i < passages.size(); ++i) {
     const mapping::MapWall* wall = map.findWall(passages[i].wall);
     if (!wall) continue;
     const Eigen::Vector2d c = frame.project(passages[i].centroid);
     const Eigen::Vector2d n = frame.project(wall->plane.n).normalized();
     for (int side = 0; side < 2; ++side) {
-      // Regions that did not become rooms (too small, too narrow) are looked past.
-      const int label = labelAlong(labels, r, c, side == 0 ? n : Eigen::Vector2d(-n), 0.1, options.side_probe,
-                                   [&](int l) { return room_of_label[static_cast<std::size_t>(l)] >= 0; });
+      const int label = labelAlong(labels, r, c, side == 0 ? n : Eigen::Vector2d(-n), 0.1, options.side_probe, isRoom);
       out.passage_rooms[i][static_cast<std::size_t>(side)] = label > 0 ? room_of_label[static_cast<std::size_t>(label)] : -1;
     }
   }
