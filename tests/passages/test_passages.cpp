@@ -238,12 +238,28 @@ perception::PlaneSegment wallSegment() {
 // The camera looks at the wall from three places in front of the window, then walks north
 // along x (through the doorway's middle for x = 0.65), 0.2 m per keyframe; the map sees the wall
 // until the camera reaches it.
-void walkThroughTheDoorway(mapping::StructuralMap& map, PassageDetector& detector, double x = 0.65) {
+// With `closed_door`, the map also sees a closed door x in [1.4, 2.2], z in [0, 2.0] in the wall
+// (the depth images show it as wall: a closed door is as solid to the rays).
+perception::PlaneSegment closedDoorSegment() {
+  perception::PlaneSegment s;
+  s.cls = SemanticClass::kDoor;
+  for (double x = 1.42; x <= 2.18; x += 0.04) {
+    for (double z = 0.02; z <= 2.0; z += 0.04) s.points.push_back(Eigen::Vector3f(static_cast<float>(x), 2.0f, static_cast<float>(z)));
+  }
+  s.plane = Plane{Eigen::Vector3d(0, -1, 0), 2.0};
+  s.centroid = Eigen::Vector3d(1.8, 2, 1.0);
+  return s;
+}
+
+void walkThroughTheDoorway(mapping::StructuralMap& map, PassageDetector& detector, double x = 0.65,
+                           bool closed_door = false) {
   std::vector<Eigen::Vector3d> path{{-1.0, -1.5, 1.4}, {-0.6, -1.5, 1.4}, {-0.2, -1.5, 1.4}};
   for (double y = -1.5; y <= 3.5; y += 0.2) path.emplace_back(x, y, 1.4);
   for (std::size_t kf = 0; kf < path.size(); ++kf) {
     const Pose T = lookingNorth(path[kf]);
-    if (path[kf].y() < 1.8) map.integrate({wallSegment()}, kf, T.translation(), kUp);
+    std::vector<perception::PlaneSegment> seen{wallSegment()};
+    if (closed_door) seen.push_back(closedDoorSegment());
+    if (path[kf].y() < 1.8) map.integrate(seen, kf, T.translation(), kUp);
     Frame frame;
     frame.depth = renderDepth(T);
     detector.addKeyframe(kf, frame, T, map);
@@ -284,6 +300,28 @@ TEST(PassageDetector, ACrossingWhereTheRaysSawSolidWallIsNoPassage) {
   EXPECT_EQ(passages[0].traversals, 0);
   EXPECT_TRUE(passages[0].opening);
   EXPECT_NEAR(passages[0].centroid.x(), 0.65, 0.05);
+}
+
+TEST(PassageDetector, ACrossingThroughAClosedDoorIsKeptDespiteTheSolidRays) {
+  // The same walk at x = 1.8, but a closed door stands there: the camera opened it and went
+  // through (the depth images still show it shut). The door's doorway takes the crossing and is
+  // traversable; the opening's doorway stays as it is.
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  PassageDetector detector(kCamera, PassageOptions{});
+  walkThroughTheDoorway(map, detector, 1.8, true);
+  ASSERT_EQ(map.reportedDoors().size(), 1u);
+  ASSERT_TRUE(map.reportedDoors()[0]->closed());
+  const auto passages = detector.passages(map);
+  ASSERT_EQ(passages.size(), 2u);
+  const Passage& door = passages[0].door >= 0 ? passages[0] : passages[1];
+  const Passage& opening = passages[0].door >= 0 ? passages[1] : passages[0];
+  EXPECT_EQ(door.traversals, 1);
+  EXPECT_TRUE(door.traversable);
+  EXPECT_NEAR(door.centroid.x(), 1.8, 0.06);
+  EXPECT_NEAR(door.width, 0.8, 0.1);
+  EXPECT_EQ(opening.traversals, 0);
+  EXPECT_TRUE(opening.opening);
+  EXPECT_NEAR(opening.centroid.x(), 0.65, 0.05);
 }
 
 TEST(PassageDetector, TraversalsAloneGiveAnUnknownPassageOfDefaultSize) {
