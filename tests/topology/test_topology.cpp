@@ -114,6 +114,31 @@ TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
   EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, "room");
 }
 
+TEST(Rooms, ACameraIsJoinedToTheFloorItSawAhead) {
+  // One 4 x 3 m room; the camera stands at x = 0.6 and saw the floor only from x = 2 on (it
+  // looks ahead, not down). Its room reaches back to it; without the join it would not.
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  const std::vector<Eigen::Vector3d> cameras{{0.6, 1.5, 1.4}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({0, 0}, {0, 3}), wallPatch({4, 0}, {4, 3}),
+                   floorPatch(2.0, 3.9, 0.1, 2.9)},
+                  kf, cameras[0], kUp);
+  }
+  auto minX = [](const Room& room) {
+    double x = 1e9;
+    for (const auto& p : room.polygon) x = std::min(x, p.x());
+    return x;
+  };
+  const auto joined = segmentRooms(map, {}, cameras, kUp, RoomOptions{});
+  ASSERT_EQ(joined.rooms.size(), 1u);
+  EXPECT_LT(minX(joined.rooms[0]), 0.4);
+  RoomOptions no_join;
+  no_join.camera_floor_reach = 0;
+  const auto alone = segmentRooms(map, {}, cameras, kUp, no_join);
+  ASSERT_EQ(alone.rooms.size(), 1u);  // the camera's own disc is too small to be a room
+  EXPECT_GT(minX(alone.rooms[0]), 1.5);
+}
+
 TEST(PlanFrame, RightHandedForAnyUpAndWorldXYForZUp) {
   for (const Eigen::Vector3d& up : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0),
                                     Eigen::Vector3d(0.1, 0.99, 0.05).normalized()}) {

@@ -86,6 +86,21 @@ int labelAlong(const cv::Mat& labels, const Raster& r, const Eigen::Vector2d& fr
   return 0;
 }
 
+// The set pixel of `mask` nearest to `at` within `reach` pixels, when none lies within `near`.
+std::optional<cv::Point> nearestSet(const cv::Mat& mask, const cv::Point& at, int near, int reach) {
+  std::optional<cv::Point> best;
+  int best_d2 = reach * reach + 1;
+  for (int row = std::max(0, at.y - reach); row <= std::min(mask.rows - 1, at.y + reach); ++row) {
+    for (int col = std::max(0, at.x - reach); col <= std::min(mask.cols - 1, at.x + reach); ++col) {
+      if (!mask.at<std::uint8_t>(row, col)) continue;
+      const int d2 = (col - at.x) * (col - at.x) + (row - at.y) * (row - at.y);
+      if (d2 <= near * near) return std::nullopt;
+      if (d2 < best_d2) best_d2 = d2, best = cv::Point(col, row);
+    }
+  }
+  return best;
+}
+
 // Free space: the observed floor, closed over small holes (floor hidden under furniture), and a
 // disc around every camera position.
 cv::Mat freeSpace(const Raster& r, const std::vector<Eigen::Vector2d>& floor, const std::vector<Eigen::Vector2d>& cameras,
@@ -98,7 +113,17 @@ cv::Mat freeSpace(const Raster& r, const std::vector<Eigen::Vector2d>& floor, co
     cv::morphologyEx(free, free, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
   }
   const int camera_px = std::max(1, static_cast<int>(std::round(options.camera_radius / r.cell)));
-  for (const auto& c : cameras) cv::circle(free, r.pixel(c), camera_px, 255, cv::FILLED);
+  const cv::Mat floor_seen = free.clone();
+  for (const auto& c : cameras) {
+    const cv::Point at = r.pixel(c);
+    cv::circle(free, at, camera_px, 255, cv::FILLED);
+    // A camera sees the floor ahead of it, not under it: when no observed floor lies under its
+    // disc (a short sequence, the first keyframes), its rays passed over the free floor between
+    // it and the nearest floor it saw.
+    if (const auto seen = nearestSet(floor_seen, at, camera_px, static_cast<int>(std::round(options.camera_floor_reach / r.cell)))) {
+      cv::line(free, at, *seen, 255, 2 * camera_px + 1, cv::LINE_8);
+    }
+  }
   return free;
 }
 

@@ -22,6 +22,7 @@ struct RoomOptions {
   double cell = 0.1;
   double min_wall_thickness = 0.1;
   double camera_radius = 0.3;
+  double camera_floor_reach = 3.0;
   double close_radius = 0.3;
   double grow_distance = 0.3;
   double min_room_area = 1.5;
@@ -31,7 +32,7 @@ struct RoomOptions {
   double polygon_tolerance = 0.1;
 
   void validate() const {
-    if (!(cell > 0) || !(min_wall_thickness > 0) || camera_radius < 0 || close_radius < 0 || grow_distance < 0 ||
+    if (!(cell > 0) || !(min_wall_thickness > 0) || camera_radius < 0 || camera_floor_reach < 0 || close_radius < 0 || grow_distance < 0 ||
         min_room_area < 0 || min_room_width < 0 || !(corridor_aspect >= 1) || !(side_probe > 0) || polygon_tolerance < 0) {
       throw ConfigError("rooms: cell, min_wall_thickness and side_probe must be positive, corridor_aspect >= 1, the rest >= 0");
     }
@@ -41,6 +42,7 @@ struct RoomOptions {
     v("cell", cell, "m; cell of the free-space grid on the ground");
     v("min_wall_thickness", min_wall_thickness, "m; walls are drawn at least this thick as barriers");
     v("camera_radius", camera_radius, "m; the disc around each keyframe's camera is free space");
+    v("camera_floor_reach", camera_floor_reach, "m; a camera with no observed floor under its disc is joined to the nearest observed floor within this (it saw the floor ahead, not below)");
     v("close_radius", close_radius, "m; holes in the observed floor up to this size (under furniture) are closed");
     v("grow_distance", grow_distance, "m; rooms grow this far into unobserved cells, never across a barrier");
     v("min_room_area", min_room_area, "m^2; smaller regions are not rooms");
