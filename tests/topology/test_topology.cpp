@@ -13,30 +13,30 @@ namespace {
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 
-// A vertical wall patch from a to b (floor to 2.5 m), points every 4 cm.
-perception::PlaneSegment wallPatch(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+// A vertical wall patch from a to b (from z0 to 2.5 m above it), points every 4 cm.
+perception::PlaneSegment wallPatch(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z0 = 0) {
   perception::PlaneSegment s;
   s.cls = SemanticClass::kWall;
   const Eigen::Vector2d d = b - a;
   for (double t = 0; t <= d.norm() + 1e-9; t += 0.04) {
-    for (double z = 0; z <= 2.5; z += 0.04) {
+    for (double z = z0; z <= z0 + 2.5; z += 0.04) {
       const Eigen::Vector2d p = a + t * d.normalized();
       s.points.push_back(Eigen::Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(z)));
     }
   }
   const Eigen::Vector3d n = Eigen::Vector3d(-d.y(), d.x(), 0).normalized();
-  s.centroid = Eigen::Vector3d((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, 1.25);
+  s.centroid = Eigen::Vector3d((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, z0 + 1.25);
   s.plane = Plane::fromPointNormal(s.centroid, n);
   return s;
 }
 
-perception::PlaneSegment floorPatch(double x0, double x1, double y0, double y1) {
+perception::PlaneSegment floorPatch(double x0, double x1, double y0, double y1, double z = 0) {
   perception::PlaneSegment s;
   s.cls = SemanticClass::kFloor;
   for (double x = x0; x <= x1; x += 0.08)
-    for (double y = y0; y <= y1; y += 0.08) s.points.push_back(Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), 0.0f));
-  s.plane = Plane{kUp, 0.0};
-  s.centroid = Eigen::Vector3d((x0 + x1) / 2, (y0 + y1) / 2, 0);
+    for (double y = y0; y <= y1; y += 0.08) s.points.push_back(Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)));
+  s.plane = Plane{kUp, -z};
+  s.centroid = Eigen::Vector3d((x0 + x1) / 2, (y0 + y1) / 2, z);
   return s;
 }
 
@@ -137,6 +137,43 @@ TEST(Rooms, ACameraIsJoinedToTheFloorItSawAhead) {
   const auto alone = segmentRooms(map, {}, cameras, kUp, no_join);
   ASSERT_EQ(alone.rooms.size(), 1u);  // the camera's own disc is too small to be a room
   EXPECT_GT(minX(alone.rooms[0]), 1.5);
+}
+
+TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
+  // Ground floor (z = 0): one 8 x 3 m room. First floor (z = 3): the same outline split by a
+  // wall at x = 4 into two rooms. Seen together, the upper dividing wall would split the room
+  // below; per storey it does not.
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  const std::vector<Eigen::Vector3d> cameras{{2, 1.5, 1.4}, {6, 1.5, 1.4}, {2, 1.5, 4.4}, {6, 1.5, 4.4}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    std::vector<perception::PlaneSegment> seen;
+    for (double z0 : {0.0, 3.0}) {
+      for (const auto& [a, b] : std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>{
+               {{0, 0}, {8, 0}}, {{0, 3}, {8, 3}}, {{0, 0}, {0, 3}}, {{8, 0}, {8, 3}}}) {
+        seen.push_back(wallPatch(a, b, z0));
+      }
+      seen.push_back(floorPatch(0.1, 7.9, 0.1, 2.9, z0));
+    }
+    seen.push_back(wallPatch({4, 0}, {4, 3}, 3.0));
+    map.integrate(seen, kf, cameras[kf], kUp);
+  }
+  const auto found = storeys(map, RoomOptions{});
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_NEAR(found[0].floor_height, 0.0, 0.02);
+  EXPECT_NEAR(found[1].floor_height, 3.0, 0.02);
+  EXPECT_TRUE(found[0].contains(1.4));
+  EXPECT_FALSE(found[0].contains(4.4));
+  EXPECT_TRUE(found[1].contains(4.4));
+  const auto below = segmentRooms(map, {}, cameras, kUp, RoomOptions{}, found[0]);
+  ASSERT_EQ(below.rooms.size(), 1u);
+  EXPECT_NEAR(below.rooms[0].area, 24.0, 2.5);
+  const auto above = segmentRooms(map, {}, cameras, kUp, RoomOptions{}, found[1]);
+  ASSERT_EQ(above.rooms.size(), 2u);
+  EXPECT_EQ(segmentRooms(map, {}, cameras, kUp, RoomOptions{}).rooms.size(), 2u);  // both at once: split
+  // Grounds nearer than storey_min_height are one storey (a step).
+  RoomOptions tall;
+  tall.storey_min_height = 3.5;
+  EXPECT_EQ(storeys(map, tall).size(), 1u);
 }
 
 TEST(PlanFrame, RightHandedForAnyUpAndWorldXYForZUp) {

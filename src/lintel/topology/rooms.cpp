@@ -30,10 +30,11 @@ struct WallLine {
   double thickness;
 };
 
-std::vector<WallLine> wallLines(const mapping::StructuralMap& map, const PlanFrame& frame) {
+std::vector<WallLine> wallLines(const mapping::StructuralMap& map, const PlanFrame& frame, const Storey& storey) {
   std::vector<WallLine> out;
   for (const mapping::MapWall* w : map.reportedWalls()) {
     const mapping::Extent2d e = w->extent();
+    if (e.v_max <= storey.lo || e.v_min >= storey.hi) continue;  // another storey's wall
     out.push_back({w->id, frame.project(w->at(e.u_min, e.v_min)), frame.project(w->at(e.u_max, e.v_min)), w->thickness});
   }
   return out;
@@ -195,21 +196,49 @@ std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, co
 
 }  // namespace
 
+std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions& options) {
+  std::vector<const mapping::MapGround*> grounds;
+  for (const auto& g : map.grounds()) grounds.push_back(&g);
+  std::sort(grounds.begin(), grounds.end(), [](const auto* a, const auto* b) { return a->height() < b->height(); });
+  std::vector<Storey> out;
+  for (const mapping::MapGround* g : grounds) {
+    // Grounds are sorted: a ground joins the storey below when it is within reach of its highest.
+    const bool same = !out.empty() && g->height() - out.back().hi < options.storey_min_height;
+    if (!same) out.push_back({g->height(), g->height(), g->height(), {}});
+    out.back().hi = g->height();  // the storey's highest ground, for now
+    out.back().grounds.push_back(g->id);
+  }
+  constexpr double kBelowFloor = 0.5;  // m below a storey's floor that still belongs to it
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].lo = i == 0 ? -std::numeric_limits<double>::infinity() : out[i].floor_height - kBelowFloor;
+    out[i].hi = i + 1 == out.size() ? std::numeric_limits<double>::infinity() : out[i + 1].floor_height - kBelowFloor;
+  }
+  return out;
+}
+
 RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
                               const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
-                              const RoomOptions& options) {
+                              const RoomOptions& options, const Storey& storey) {
   const auto start = std::chrono::steady_clock::now();
   RoomSegmentation out;
   out.passage_rooms.assign(passages.size(), {-1, -1});
   const PlanFrame frame(up);
 
-  // Everything the plan must hold: observed floor, walls, the camera path.
+  // Everything the plan must hold: observed floor, walls, the camera path (of this storey).
   std::vector<Eigen::Vector2d> floor, cameras;
   for (const auto& g : map.grounds()) {
+    if (!storey.grounds.empty() && std::find(storey.grounds.begin(), storey.grounds.end(), g.id) == storey.grounds.end()) continue;
     g.grid.forEachCell([&](double u, double v, std::uint32_t) { floor.push_back(frame.project(g.at(u, v))); });
   }
-  for (const auto& c : camera_positions) cameras.push_back(frame.project(c));
-  const std::vector<WallLine> walls = wallLines(map, frame);
+  for (const auto& c : camera_positions) {
+    if (storey.contains(up.dot(c))) cameras.push_back(frame.project(c));
+  }
+  std::vector<passages::Passage> here;  // this storey's passages; the others keep no rooms
+  std::vector<std::size_t> here_index;
+  for (std::size_t i = 0; i < passages.size(); ++i) {
+    if (storey.contains(up.dot(passages[i].centroid))) here.push_back(passages[i]), here_index.push_back(i);
+  }
+  const std::vector<WallLine> walls = wallLines(map, frame, storey);
   std::vector<Eigen::Vector2d> extent_points = floor;
   for (const auto& w : walls) extent_points.push_back(w.a), extent_points.push_back(w.b);
   extent_points.insert(extent_points.end(), cameras.begin(), cameras.end());
@@ -217,7 +246,7 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   if (r.cols <= 0 || r.rows <= 0) return out;
 
   cv::Mat free = freeSpace(r, floor, cameras, options);
-  const cv::Mat barrier = barriers(r, walls, map, passages, frame, options);
+  const cv::Mat barrier = barriers(r, walls, map, here, frame, options);
   free.setTo(0, barrier);
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(free, labels, stats, centroids, 4, CV_32S);
@@ -235,14 +264,15 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   // The rooms on the two sides of every passage; regions that did not become rooms (too small,
   // too narrow) are looked past.
   const auto isRoom = [&](int l) { return room_of_label[static_cast<std::size_t>(l)] >= 0; };
-  for (std::size_t i = 0; i < passages.size(); ++i) {
-    const mapping::MapWall* wall = map.findWall(passages[i].wall);
+  for (std::size_t k = 0; k < here.size(); ++k) {
+    const mapping::MapWall* wall = map.findWall(here[k].wall);
     if (!wall) continue;
-    const Eigen::Vector2d c = frame.project(passages[i].centroid);
+    const Eigen::Vector2d c = frame.project(here[k].centroid);
     const Eigen::Vector2d n = frame.project(wall->plane.n).normalized();
     for (int side = 0; side < 2; ++side) {
       const int label = labelAlong(labels, r, c, side == 0 ? n : Eigen::Vector2d(-n), 0.1, options.side_probe, isRoom);
-      out.passage_rooms[i][static_cast<std::size_t>(side)] = label > 0 ? room_of_label[static_cast<std::size_t>(label)] : -1;
+      out.passage_rooms[here_index[k]][static_cast<std::size_t>(side)] =
+          label > 0 ? room_of_label[static_cast<std::size_t>(label)] : -1;
     }
   }
   out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -5,6 +5,7 @@
 // the barriers separate. Each room gets a polygon, centroid, area and kind (room or corridor);
 // each passage learns the rooms on its two sides.
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,10 +31,12 @@ struct RoomOptions {
   double corridor_aspect = 2.5;
   double side_probe = 0.6;
   double polygon_tolerance = 0.1;
+  double storey_min_height = 2.0;
 
   void validate() const {
     if (!(cell > 0) || !(min_wall_thickness > 0) || camera_radius < 0 || camera_floor_reach < 0 || close_radius < 0 || grow_distance < 0 ||
-        min_room_area < 0 || min_room_width < 0 || !(corridor_aspect >= 1) || !(side_probe > 0) || polygon_tolerance < 0) {
+        min_room_area < 0 || min_room_width < 0 || !(corridor_aspect >= 1) || !(side_probe > 0) || polygon_tolerance < 0 ||
+        !(storey_min_height > 0)) {
       throw ConfigError("rooms: cell, min_wall_thickness and side_probe must be positive, corridor_aspect >= 1, the rest >= 0");
     }
   }
@@ -50,6 +53,7 @@ struct RoomOptions {
     v("corridor_aspect", corridor_aspect, "a room whose bounding rectangle is this elongated is a corridor");
     v("side_probe", side_probe, "m; a passage's rooms are looked up this far either side of its wall");
     v("polygon_tolerance", polygon_tolerance, "m; room outlines are simplified to this tolerance");
+    v("storey_min_height", storey_min_height, "m; grounds farther apart in height than this are different storeys (each is segmented on its own); nearer ones (a step, a ramp) are one storey");
   }
 };
 
@@ -72,9 +76,23 @@ struct RoomSegmentation {
   double milliseconds = 0;
 };
 
-/// Segments the explored ground into rooms.
+/// A storey: the grounds within storey_min_height of each other, and the band of heights (along
+/// up) that belongs to it: from half a metre below its lowest ground to half a metre below the
+/// next storey's (unbounded below the lowest storey and above the highest).
+struct Storey {
+  double floor_height = 0;  ///< its lowest ground
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  std::vector<int> grounds;  ///< map ground ids
+  bool contains(double height) const { return height >= lo && height < hi; }
+};
+
+/// The map's storeys, lowest first; none without a ground.
+std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions& options);
+
+/// Segments the explored ground into rooms. With a storey, only its grounds, the walls reaching
+/// into its band and the cameras and passages within it take part (other passages get no rooms).
 RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
                               const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
-                              const RoomOptions& options);
+                              const RoomOptions& options, const Storey& storey = {});
 
 }  // namespace lintel::topology
