@@ -124,6 +124,16 @@ for name, g in groups[:3] + groups[4:]:
     f1 = lambda a, b, c: 2 * a / (2 * a + b + c) if a + b + c else 1.0
     print(f"{name:26} pooled room F1 {f1(tp, fp, fn):.3f} (tp {tp} fp {fp} fn {fn}), edge F1 {f1(etp, efp, efn):.3f} (tp {etp} fp {efp} fn {efn}), exact {sum(x[2]['exact'] for x in sel)}/{len(sel)}")
 print()
+print("routes between observed rooms the truth connects (issue 6: all found, length within 20 %)")
+print(f"{'group':26} {'pairs':>5} {'found':>5} {'<=20%':>5} {'median ratio':>12} {'worst err':>9}")
+for name, g in groups[:3] + groups[4:]:
+    sel = [load(r)["routes"] for r in runs if g(r) and "routes" in load(r)]
+    if not sel: continue
+    medians = [x["length_ratio_median"] for x in sel if x["found"]]
+    worst = max((x["length_ratio_max_error"] for x in sel if x["found"]), default=float("nan"))
+    print(f"{name:26} {sum(x['pairs'] for x in sel):5d} {sum(x['found'] for x in sel):5d} {sum(x['within_20_percent'] for x in sel):5d} "
+          f"{statistics.median(medians) if medians else float('nan'):12.3f} {worst:9.3f}")
+print()
 print("ablation over office+apartment, perfect labels: which evidence the passages may come from")
 print(f"{'strategies':32} {'P':>6} {'R':>6} {'F1':>6} {'R trav':>6} {'R untr':>6} {'trav acc':>8} {'c err':>6} {'w err':>6} {'false':>5}")
 g = groups[2][1]
