@@ -389,8 +389,8 @@ class SvgWriter {
   }
 
   /// Places a label near `anchor` (pixels) at the first of `offsets` whose box hits no earlier
-  /// label and stays in the drawing; the first offset when none does.
-  void label(const Vector2d& anchor, const std::vector<Vector2d>& offsets, const std::string& s,
+  /// label and stays in the drawing; the first offset when none does. Returns where it went.
+  Vector2d label(const Vector2d& anchor, const std::vector<Vector2d>& offsets, const std::string& s,
              double font_px, bool bold = false) {
     const Vector2d half(textWidth(s, font_px, bold) / 2 + 2, font_px * 0.62);
     const Box area{pr_.drawing_min, pr_.drawing_max};
@@ -411,6 +411,7 @@ class SvgWriter {
     out_ << "<g class=\"label\">\n";
     text(at, s, font_px, bold);
     out_ << "</g>\n";
+    return at;
   }
 
  private:
@@ -471,8 +472,9 @@ void labelRooms(SvgWriter& w, const SceneGraph& g) {
     if (!finite(c)) continue;
     const Vector2d at = w.px(c);
     std::vector<Vector2d> offs = {{0, 0}, {0, -18}, {0, 18}, {-40, 0}, {40, 0}};
-    w.label(at, offs, r.id, kRoomFontPx, true);
-    if (r.kind == "corridor") w.label(at, {{0, 16}, {0, -16}, {0, 30}}, "corridor", kLabelFontPx);
+    const Vector2d id_at = w.label(at, offs, r.id, kRoomFontPx, true);
+    // The kind goes under (or over) the id wherever the id went.
+    if (r.kind == "corridor") w.label(id_at, {{0, 17}, {0, -17}, {0, 31}, {0, -31}}, "corridor", kLabelFontPx);
   }
 }
 
