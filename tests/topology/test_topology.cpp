@@ -139,6 +139,28 @@ TEST(Rooms, ACameraIsJoinedToTheFloorItSawAhead) {
   EXPECT_GT(minX(alone.rooms[0]), 1.5);
 }
 
+TEST(Rooms, ASmallPieceOfFloorJoinsTheRoomItTouches) {
+  // One 4 x 3 m room whose floor was seen in two pieces, x in [0.1, 2.7] and a patch x in
+  // [3.6, 3.9], y in [1.0, 1.8], with 0.9 m of floor between them never seen (wider than the
+  // closing fills). The patch is too small to be a room; grown 0.4 m, it touches the big piece
+  // with no barrier between, so it joins it (dropped, the room would end at x = 3.1).
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  const std::vector<Eigen::Vector3d> cameras{{1.5, 1.5, 1.4}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({0, 0}, {0, 3}), wallPatch({4, 0}, {4, 3}),
+                   floorPatch(0.1, 2.7, 0.1, 2.9), floorPatch(3.6, 3.9, 1.0, 1.8)},
+                  kf, cameras[0], kUp);
+  }
+  RoomOptions options;
+  options.grow_distance = 0.4;
+  const auto seg = segmentRooms(map, {}, cameras, kUp, options);
+  ASSERT_EQ(seg.rooms.size(), 1u);
+  EXPECT_NEAR(seg.rooms[0].area, 10.0, 0.5);  // dropped, it would be 9.0
+  double max_x = -1e9;
+  for (const auto& p : seg.rooms[0].polygon) max_x = std::max(max_x, p.x());
+  EXPECT_GT(max_x, 3.8);
+}
+
 TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
   // Ground floor (z = 0): one 8 x 3 m room. First floor (z = 3): the same outline split by a
   // wall at x = 4 into two rooms. Seen together, the upper dividing wall would split the room

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include <opencv2/imgproc.hpp>
@@ -163,33 +164,80 @@ std::vector<int> boundingWalls(const cv::Mat& labels, int label, const Raster& r
   return out;
 }
 
+// A labelled region's outer outline, area and minimum-area rectangle (in cells).
+struct RegionShape {
+  cv::Mat mask;
+  std::vector<cv::Point> outline;
+  double area = 0, long_side = 0, short_side = 0;
+  bool roomSized(const RoomOptions& options, double cell) const {
+    // The rectangle runs through the outline's cell centres: one cell narrower than the region.
+    return area >= options.min_room_area && (short_side + 1) * cell >= options.min_room_width;
+  }
+};
+
+std::optional<RegionShape> shapeOf(const cv::Mat& labels, int label, const Raster& r) {
+  RegionShape s;
+  s.mask = labels == label;
+  s.area = cv::countNonZero(s.mask) * r.cell * r.cell;
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(s.mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  if (contours.empty()) return std::nullopt;
+  s.outline = *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+  const cv::RotatedRect box = cv::minAreaRect(s.outline);
+  s.long_side = std::max(box.size.width, box.size.height), s.short_side = std::min(box.size.width, box.size.height);
+  return s;
+}
+
+// Regions too small or too narrow to be rooms join the room-sized region they share the longest
+// border with: after growing, regions touch only where nothing but unobserved floor parted them
+// (floor seen in pieces around an obstacle), never across a barrier. Those touching none stay
+// out of every room.
+void mergeSmallRegions(cv::Mat& labels, int count, const Raster& r, const RoomOptions& options) {
+  std::vector<char> sized(static_cast<std::size_t>(count), 0);
+  for (int label = 1; label < count; ++label) {
+    const auto shape = shapeOf(labels, label, r);
+    sized[static_cast<std::size_t>(label)] = shape && shape->roomSized(options, r.cell);
+  }
+  std::map<std::pair<int, int>, int> border;  // (small, room-sized) -> 4-neighbour pixel pairs
+  auto meet = [&](int a, int b) {
+    if (a <= 0 || b <= 0 || a == b) return;
+    if (!sized[static_cast<std::size_t>(a)] && sized[static_cast<std::size_t>(b)]) ++border[{a, b}];
+    if (!sized[static_cast<std::size_t>(b)] && sized[static_cast<std::size_t>(a)]) ++border[{b, a}];
+  };
+  for (int row = 0; row < labels.rows; ++row) {
+    for (int col = 0; col < labels.cols; ++col) {
+      if (col + 1 < labels.cols) meet(labels.at<int>(row, col), labels.at<int>(row, col + 1));
+      if (row + 1 < labels.rows) meet(labels.at<int>(row, col), labels.at<int>(row + 1, col));
+    }
+  }
+  std::vector<int> into(static_cast<std::size_t>(count), 0), longest(static_cast<std::size_t>(count), 0);
+  for (const auto& [pair, length] : border) {
+    const auto small = static_cast<std::size_t>(pair.first);
+    if (length > longest[small]) longest[small] = length, into[small] = pair.second;
+  }
+  labels.forEach<int>([&](int& l, const int*) {
+    if (l > 0 && into[static_cast<std::size_t>(l)] > 0) l = into[static_cast<std::size_t>(l)];
+  });
+}
+
 // The room a labelled region makes, with its outline, centroid, area, kind and walls; none when
 // it is too small or too narrow to be one.
 std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls,
                            const RoomOptions& options) {
-  cv::Mat mask = labels == label;
-  const double area = cv::countNonZero(mask) * r.cell * r.cell;
-  if (area < options.min_room_area) return std::nullopt;
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  if (contours.empty()) return std::nullopt;
-  const auto& outline = *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-  const cv::RotatedRect box = cv::minAreaRect(outline);
-  const double long_side = std::max(box.size.width, box.size.height), short_side = std::min(box.size.width, box.size.height);
-  // The rectangle runs through the outline's cell centres: one cell narrower than the region.
-  if ((short_side + 1) * r.cell < options.min_room_width) return std::nullopt;
-
+  const std::optional<RegionShape> shape = shapeOf(labels, label, r);
+  if (!shape || !shape->roomSized(options, r.cell)) return std::nullopt;
   Room room;
   std::vector<cv::Point> simple;
-  cv::approxPolyDP(outline, simple, options.polygon_tolerance / r.cell, true);
+  cv::approxPolyDP(shape->outline, simple, options.polygon_tolerance / r.cell, true);
   // Pixel corners to plan points: the outline runs through cell centres.
   for (const auto& q : simple) room.polygon.push_back(r.point(q.x + 0.5, q.y + 0.5));
-  const cv::Moments m = cv::moments(mask, true);
+  const cv::Moments m = cv::moments(shape->mask, true);
   room.centroid = r.point(m.m10 / m.m00 + 0.5, m.m01 / m.m00 + 0.5);
-  room.area = area;
-  room.kind = short_side > 0 && long_side / short_side >= options.corridor_aspect ? "corridor" : "room";
+  room.area = shape->area;
+  const bool elongated = shape->short_side > 0 && shape->long_side / shape->short_side >= options.corridor_aspect;
+  room.kind = elongated ? "corridor" : "room";
   room.walls = boundingWalls(labels, label, r, walls);
   return room;
 }
@@ -251,6 +299,7 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(free, labels, stats, centroids, 4, CV_32S);
   growLabels(labels, barrier, static_cast<int>(std::round(options.grow_distance / r.cell)));
+  mergeSmallRegions(labels, count, r, options);
 
   std::vector<int> room_of_label(static_cast<std::size_t>(count), -1);
   for (int label = 1; label < count; ++label) {
