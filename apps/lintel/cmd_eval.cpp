@@ -48,9 +48,10 @@ void addEvalCommand(CLI::App& app) {
                 m.doors.state_accuracy, m.doors.centroid_error_median, m.doors.width_error_median,
                 m.doors.height_error_median);
     const eval::PassageScore& p = pm.passages;
-    std::printf("passages: recall traversed %.3f (%d/%d), observed untraversed %.3f (%d/%d), traversable accuracy %.3f\n",
+    std::printf("passages: recall traversed %.3f (%d/%d), observed untraversed %.3f (%d/%d), traversable accuracy %.3f, "
+                "kind accuracy %.3f (of %d with a kind)\n",
                 p.recallTraversed(), p.found_crossed, p.gt_crossed, p.recallObservedUntraversed(), p.found_uncrossed,
-                p.gt_uncrossed, p.traversable_accuracy);
+                p.gt_uncrossed, p.traversable_accuracy, p.kind_accuracy, p.kind_known);
     std::printf("passages: median errors: centroid %.3f m, width %.3f m (openings %.3f m); matched with traversals %d, "
                 "as openings %d\n",
                 p.centroid_error_median, p.width_error_median, p.width_error_median_opening, p.matched_with_traversals,

@@ -77,7 +77,7 @@ for r in runs:
 def pooled(group, variant=""):
     sel = [r for r in runs if group(r)]
     if not sel: return None
-    tp = fp = fn = ct = ft = cu = fu = 0; acc = []; cerr = []; werr = []; w2 = []; dc = df = 0
+    tp = fp = fn = ct = ft = cu = fu = 0; acc = []; cerr = []; werr = []; w2 = []; dc = df = 0; kk = kc = 0
     for r in sel:
         m = load(r, variant); p, d = m["passages"], m["distractors"]
         tp += p["true_positives"]; fp += p["false_positives"]; fn += p["false_negatives"]
@@ -86,12 +86,13 @@ def pooled(group, variant=""):
             acc.append((p["traversable_accuracy"], p["true_positives"])); cerr.append(p["centroid_error_median_m"]); werr.append(p["width_error_median_m"])
         if p["matched_with_opening"]: w2.append(p["width_error_median_opening_m"])
         dc += d["count"]; df += d["false_passages"]
+        kk += p.get("kind_known", 0); kc += p.get("kind_accuracy", 0) * p.get("kind_known", 0)
     P = tp / (tp + fp) if tp + fp else 1.0; R = tp / (tp + fn) if tp + fn else 1.0
     F = 2 * P * R / (P + R) if P + R else 0.0
     ta = sum(a * n for a, n in acc) / sum(n for _, n in acc) if acc else 0.0
     med = lambda v: statistics.median(v) if v else float("nan")
     return dict(n=len(sel), P=P, R=R, F=F, Rt=ft / ct if ct else 1.0, Ru=fu / cu if cu else 1.0, ta=ta, c=med(cerr), w=med(werr),
-                w2=med(w2), dc=dc, df=df, found=tp + fp)
+                w2=med(w2), dc=dc, df=df, found=tp + fp, kind=kc / kk if kk else float("nan"), kk=kk)
 
 groups = [("office perfect", lambda r: r.startswith("office-") and r.endswith("-perfect")),
           ("apartment perfect", lambda r: r.startswith("apartment-")),
@@ -100,10 +101,10 @@ groups = [("office perfect", lambda r: r.startswith("office-") and r.endswith("-
           ("office imperfect", lambda r: r.endswith("-imperfect"))]
 print()
 print("pooled over runs (errors: median of per-run medians)")
-print(f"{'group':22} {'runs':>4} {'P':>6} {'R':>6} {'F1':>6} {'R trav':>6} {'R untr':>6} {'trav acc':>8} {'c err':>6} {'w err':>6} {'w II':>6} {'distr':>5} {'false':>5} {'passages':>8}")
+print(f"{'group':22} {'runs':>4} {'P':>6} {'R':>6} {'F1':>6} {'R trav':>6} {'R untr':>6} {'trav acc':>8} {'c err':>6} {'w err':>6} {'w II':>6} {'distr':>5} {'false':>5} {'passages':>8} {'kind acc':>8}")
 for name, g in groups:
     s = pooled(g)
-    if s: print(f"{name:22} {s['n']:4d} {s['P']:6.3f} {s['R']:6.3f} {s['F']:6.3f} {s['Rt']:6.3f} {s['Ru']:6.3f} {s['ta']:8.3f} {s['c']:6.3f} {s['w']:6.3f} {s['w2']:6.3f} {s['dc']:5d} {s['df']:5d} {s['found']:8d}")
+    if s: print(f"{name:22} {s['n']:4d} {s['P']:6.3f} {s['R']:6.3f} {s['F']:6.3f} {s['Rt']:6.3f} {s['Ru']:6.3f} {s['ta']:8.3f} {s['c']:6.3f} {s['w']:6.3f} {s['w2']:6.3f} {s['dc']:5d} {s['df']:5d} {s['found']:8d} {s['kind']:8.3f}")
 print()
 print("rooms and connectivity (issue 6)")
 print(f"{'run':26} {'room P':>6} {'room R':>6} {'room F1':>7} {'IoU':>5} {'edge P':>6} {'edge R':>6} {'edge F1':>7} {'exact':>5} {'rooms':>5} {'gt':>3} {'room ms':>7}")

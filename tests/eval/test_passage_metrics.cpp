@@ -129,6 +129,20 @@ TEST(PassageMetrics, TraversabilityErrorsAndEvidence) {
   EXPECT_EQ(s.matched_with_opening, 1);
 }
 
+TEST(PassageMetrics, KindAccuracyOverPassagesWithAKind) {
+  // Every detection says doorway: right for the doorway q0 and the closed door q2, wrong for the
+  // archway q1.
+  SceneGraph g = passageGraph();
+  PassageScore s = evaluatePassages(g, passageTruth()).passages;
+  EXPECT_EQ(s.kind_known, 3);
+  EXPECT_DOUBLE_EQ(s.kind_accuracy, 2.0 / 3.0);
+  g.passages[1].kind = "archway";  // now right
+  g.passages[2].kind = "unknown";  // no kind claimed: left out
+  s = evaluatePassages(g, passageTruth()).passages;
+  EXPECT_EQ(s.kind_known, 2);
+  EXPECT_DOUBLE_EQ(s.kind_accuracy, 1.0);
+}
+
 TEST(PassageMetrics, UnobservedPassageCountsNowhere) {
   sim::GroundTruth gt = walls();
   gt.passages.push_back(gtPassage("q0", "doorway", {2, 0, 1.0}, 0.9, "w0", false, 14));

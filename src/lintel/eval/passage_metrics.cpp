@@ -115,7 +115,7 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
   }
   std::vector<bool> detection_matched(graph.passages.size(), false);
   std::vector<double> centroid_errors, width_errors, width_errors_opening;
-  int traversable_correct = 0, matched_unobserved = 0;
+  int traversable_correct = 0, matched_unobserved = 0, kind_correct = 0;
   for (auto [i, j] : greedyAssign(std::move(candidates))) {
     const SgPassage& d = graph.passages[i];
     const sim::GtPassage& g = truth.passages[j];
@@ -128,6 +128,10 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
     ++s.true_positives;
     ++(g.crossed ? s.found_crossed : s.found_uncrossed);
     traversable_correct += d.traversable == g.traversable;
+    if (d.kind != "unknown") {
+      ++s.kind_known;
+      kind_correct += d.kind == (g.kind == "archway" ? "archway" : "doorway");
+    }
     centroid_errors.push_back((d.centroid - g.centroid).norm());
     width_errors.push_back(std::abs(d.width - g.width));
     if (d.opening) width_errors_opening.push_back(width_errors.back());
@@ -138,6 +142,7 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
       static_cast<int>(graph.passages.size()) - s.true_positives - matched_unobserved;
   s.false_negatives = s.gt_observed - s.true_positives;
   s.traversable_accuracy = ratio(traversable_correct, s.true_positives, 0.0);
+  s.kind_accuracy = ratio(kind_correct, s.kind_known, 0.0);
   s.centroid_error_median = median(centroid_errors);
   s.width_error_median = median(width_errors);
   s.width_error_median_opening = median(width_errors_opening);
@@ -173,6 +178,8 @@ nlohmann::json metricsToJson(const StructureMetrics& structure, const PassageMet
                    {"recall_traversed", s.recallTraversed()},
                    {"recall_observed_untraversed", s.recallObservedUntraversed()},
                    {"traversable_accuracy", s.traversable_accuracy},
+                   {"kind_known", s.kind_known},
+                   {"kind_accuracy", s.kind_accuracy},
                    {"centroid_error_median_m", s.centroid_error_median},
                    {"width_error_median_m", s.width_error_median},
                    {"width_error_median_opening_m", s.width_error_median_opening},

@@ -24,6 +24,9 @@ struct PassageScore : DetectionScore {
   int gt_uncrossed = 0;                   ///< observed GT passages the walk did not cross
   int found_uncrossed = 0;                ///< ... of those matched
   double traversable_accuracy = 0;        ///< true positives whose traversable flag is right
+  int kind_known = 0;                     ///< true positives with a kind other than unknown
+  double kind_accuracy = 0;               ///< ... whose kind is right: archway for an archway,
+                                          ///< doorway for a doorway or a door (open or closed)
   double centroid_error_median = 0;       ///< 3D, over true positives
   double width_error_median = 0;          ///< over true positives
   double width_error_median_opening = 0;  ///< over true positives found as openings (strategy II)
