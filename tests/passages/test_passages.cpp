@@ -1,4 +1,5 @@
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -167,7 +168,7 @@ TEST(Openings, DoorwayIsAPassageCabinetIsNotWindowIsAWindow) {
   EXPECT_NEAR(passage->extent.u_max, 1.1, 0.06);
   EXPECT_NEAR(passage->extent.v_min, 0.0, 0.06);
   EXPECT_NEAR(passage->extent.v_max, 2.0, 0.06);
-  EXPECT_FALSE(passage->arched);
+  EXPECT_EQ(passage->top, TopShape::kFlat);
   ASSERT_NE(window, nullptr);
   EXPECT_NEAR((window->extent.u_min + window->extent.u_max) / 2, -1.5, 0.06);
   EXPECT_NEAR(window->extent.v_min, 1.0, 0.06);
@@ -211,6 +212,59 @@ TEST(Openings, ADoorwayWhoseUpperPartIsDarkTakesItsHeightFromTheDarkCells) {
   EXPECT_NEAR(openings[0].extent.u_max, 1.1, 0.06);
   EXPECT_NEAR(openings[0].extent.v_min, 0.0, 1e-9);
   EXPECT_NEAR(openings[0].extent.v_max, 2.0, 0.06);
+}
+
+// An opening x in [0.2, 1.6] whose top is `top(x)`: see-through below it, solid above (rays
+// ended on the lintel or the arch's underside); `hidden(x, z)` cells were occluded instead.
+WallEvidence openingWithTop(const std::function<double(double)>& top,
+                            const std::function<bool(double, double)>& hidden = [](double, double) { return false; }) {
+  WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
+  for (double u = -1.0; u < 2.8; u += 0.05) {
+    for (double v = 0.0; v < 2.7; v += 0.05) {
+      const double x = u + 0.025, z = v + 0.025;
+      RayOutcome outcome = x > 0.2 && x < 1.6 && z < top(x) ? RayOutcome::kSeeThrough : RayOutcome::kSolid;
+      if (hidden(x, z)) outcome = RayOutcome::kOccluded;
+      for (int k = 0; k < 4; ++k) ev.add(x, z, outcome);
+    }
+  }
+  return ev;
+}
+
+const Opening* thePassage(const std::vector<Opening>& openings) {
+  const Opening* found = nullptr;
+  for (const auto& o : openings) {
+    if (o.verdict == OpeningVerdict::kPassage) found = &o;
+  }
+  return found;
+}
+
+TEST(Openings, AnArchedTopIsAnArchwayAFlatOneIsNot) {
+  // Spring at 1.9 m, apex 2.4 m over the 1.4 m span (the simulator's archways).
+  const auto arch = [](double x) { const double t = (x - 0.9) / 0.7; return 1.9 + 0.5 * std::sqrt(std::max(0.0, 1 - t * t)); };
+  const auto openings = findOpenings(openingWithTop(arch), {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  const Opening* a = thePassage(openings);
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(a->top, TopShape::kArched);
+  const Opening* flat = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }), {-1.0, 2.8, 0.0, 2.7, false},
+                                                0.0, PassageOptions{}));
+  ASSERT_NE(flat, nullptr);
+  EXPECT_EQ(flat->top, TopShape::kFlat);
+}
+
+TEST(Openings, AHiddenCornerLeavesADoorwayFlatAHiddenTopLeavesItUnseen) {
+  // A flat 2.1 m doorway; something in front hid its upper left corner (x < 0.6, z > 1.6): the
+  // corner's open cells end lower, but the solid top above them is still the lintel.
+  const auto hidden = [](double x, double z) { return x < 0.6 && z > 1.6 && z < 2.15; };
+  const Opening* d = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }, hidden),
+                                             {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->top, TopShape::kFlat);
+  // Its whole top hidden (seen only from the next room, through another wall): not known.
+  const auto top_hidden = [](double, double z) { return z > 1.9 && z < 2.3; };
+  const Opening* u = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }, top_hidden),
+                                             {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
+  ASSERT_NE(u, nullptr);
+  EXPECT_EQ(u->top, TopShape::kUnseen);
 }
 
 TEST(Openings, ADarkGapThatNeverShowedTheFloorIsNoPassage) {

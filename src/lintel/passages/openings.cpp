@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
+#include <optional>
 
 namespace lintel::passages {
 
@@ -15,8 +16,10 @@ enum class Cell : std::uint8_t { kUnknown, kSolid, kOccluded, kSeeThrough, kDark
 Cell classify(const CellEvidence* e, const PassageOptions& o) {
   if (!e) return Cell::kUnknown;
   const double solid = e->solid, through = e->see_through, dark = e->dark;
-  // Something in front of the wall hid this cell more often than the cell was seen.
-  if (e->occluded > solid + through + dark) return Cell::kOccluded;
+  // A ray that ended in front of the wall (furniture, or another wall between the camera and
+  // this one, seen from the next room) says nothing about the cell: the direct rays decide, and
+  // the cell is occluded only when too few of them reached it.
+  if (e->occluded > 0 && solid + through + dark < o.min_see_through_rays) return Cell::kOccluded;
   if (through >= o.min_see_through_rays && solid < o.tau_rho * (solid + through)) return Cell::kSeeThrough;
   // No return where the wall should be: glass (a window), or a view past the sensor's range.
   // Alone such cells make only windows; a doorway's dark upper part counts only above a
@@ -137,24 +140,42 @@ Box floorOpeningBox(const std::vector<std::pair<int, int>>& region, const Raster
   return {foot.c0, foot.c1, foot.r0, std::max(foot.r1, above.r1)};
 }
 
-// The top of an archway rises from its sides to its middle; a doorway's top is flat.
-bool isArched(const Box& box, const Raster& r, double rise) {
+// The top of column c above row `from`: the lowest two solid cells in a row (one stray mixed
+// cell does not count), that is the lintel or the arch's underside where rays ended on it, when
+// it was seen from the opening: the cell under it is open. None when an occluded or unobserved
+// cell lies under it (the top was hidden, so it may be lower) or the column reaches the wall's
+// top without meeting solid wall.
+std::optional<int> seenTop(const Raster& r, int c, int from) {
+  for (int row = std::max(0, from); row + 1 < r.rows; ++row) {
+    if (r.at(c, row) != Cell::kSolid || r.at(c, row + 1) != Cell::kSolid) continue;
+    if (row == 0 || !isOpen(r.at(c, row - 1))) return std::nullopt;
+    return row;
+  }
+  return std::nullopt;
+}
+
+// The top of an archway rises from its sides to its middle; a doorway's top is flat. Compares
+// the median seen top of the middle fifth of the columns with those of the outer fifths (the
+// mean of the two, or the one seen). Unseen when the middle's top or both sides' were not seen.
+TopShape topShape(const Box& box, const Raster& r, double rise) {
   const int width = box.c1 - box.c0 + 1;
-  if (width < 5) return false;
-  auto topOf = [&](int c) {
-    for (int row = box.r1; row >= box.r0; --row) {
-      if (isOpen(r.at(c, row))) return row;
+  if (width < 5) return TopShape::kUnseen;
+  auto bandTop = [&](int from, int to) -> std::optional<double> {
+    std::vector<int> tops;
+    for (int c = from; c <= to; ++c) {
+      if (const auto t = seenTop(r, c, box.r0)) tops.push_back(*t);
     }
-    return box.r0;
+    // Half the band at least: a few columns seen past an occluder's edge are not its top.
+    if (tops.empty() || 2 * static_cast<int>(tops.size()) < to - from + 1) return std::nullopt;
+    std::nth_element(tops.begin(), tops.begin() + static_cast<std::ptrdiff_t>(tops.size() / 2), tops.end());
+    return tops[tops.size() / 2];
   };
-  auto meanTop = [&](int from, int to) {
-    double sum = 0;
-    for (int c = from; c <= to; ++c) sum += topOf(c);
-    return sum / (to - from + 1);
-  };
-  const int side = std::max(1, width / 7), mid = box.c0 + width / 2, half_mid = std::max(0, width / 10);
-  const double sides = (meanTop(box.c0, box.c0 + side - 1) + meanTop(box.c1 - side + 1, box.c1)) / 2;
-  return (meanTop(mid - half_mid, mid + half_mid) - sides) * r.cell >= rise;
+  const int band = std::max(1, width / 5), mid = box.c0 + width / 2;
+  const auto middle = bandTop(mid - band / 2, mid - band / 2 + band - 1);
+  const auto left = bandTop(box.c0, box.c0 + band - 1), right = bandTop(box.c1 - band + 1, box.c1);
+  if (!middle || (!left && !right)) return TopShape::kUnseen;
+  const double sides = left && right ? (*left + *right) / 2 : (left ? *left : *right);
+  return (*middle - sides) * r.cell >= rise ? TopShape::kArched : TopShape::kFlat;
 }
 
 // Fraction of the cells just outside the box (within the wall) that nobody saw or that an
@@ -212,7 +233,7 @@ std::vector<Opening> findOpenings(const WallEvidence& evidence, const mapping::E
     o.extent = {(r.u0 + box.c0) * r.cell, (r.u0 + box.c1 + 1) * r.cell, (r.v0 + box.r0) * r.cell,
                 (r.v0 + box.r1 + 1) * r.cell, false};
     o.cells = static_cast<int>(region.size());
-    o.arched = isArched(box, r, options.arch_rise);
+    o.top = topShape(box, r, options.arch_rise);
     o.unknown_border = unknownBorder(box, r);
     o.verdict = judge(o, o.extent.v_min - ground, wall_extent.v_max - o.extent.v_max, options);
     // A region at the floor is a passage or nothing: its see-through part may start higher up

@@ -13,10 +13,14 @@ namespace lintel::passages {
 
 enum class OpeningVerdict { kPassage, kWindow, kDeferred, kRejected };
 
+/// The shape of an opening's top: flat (a doorway), arched (an archway), or not seen well enough
+/// to tell (its middle or both its sides hidden or never observed).
+enum class TopShape { kFlat, kArched, kUnseen };
+
 struct Opening {
   mapping::Extent2d extent;  ///< in the wall's evidence-grid coordinates (u, v), cell edges
   int cells = 0;
-  bool arched = false;
+  TopShape top = TopShape::kUnseen;
   double unknown_border = 0;  ///< fraction of the border cells unobserved or occluded
   OpeningVerdict verdict = OpeningVerdict::kRejected;
   double width() const { return extent.width(); }

@@ -259,7 +259,8 @@ void addOpenings(std::vector<Candidate>& found, const std::vector<Opening>& open
     Candidate c;
     c.u_lo = o.extent.u_min, c.u_hi = o.extent.u_max;
     c.v_lo = ground, c.v_hi = o.extent.v_max;
-    c.kind = o.arched ? "archway" : "doorway";
+    // A doorway or an archway by the shape of its top; unknown when the top was not seen.
+    c.kind = o.top == TopShape::kArched ? "archway" : o.top == TopShape::kFlat ? "doorway" : "unknown";
     c.opening = true;
     found.push_back(c);
   }
