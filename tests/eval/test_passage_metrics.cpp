@@ -130,8 +130,8 @@ TEST(PassageMetrics, TraversabilityErrorsAndEvidence) {
 }
 
 TEST(PassageMetrics, KindAccuracyOverPassagesWithAKind) {
-  // Every detection says doorway: right for the doorway q0 and the closed door q2, wrong for the
-  // archway q1.
+  // Every detection says doorway and has no door: right for the doorway q0 and the closed door
+  // q2, wrong for the archway q1.
   SceneGraph g = passageGraph();
   PassageScore s = evaluatePassages(g, passageTruth()).passages;
   EXPECT_EQ(s.kind_known, 3);
@@ -141,6 +141,9 @@ TEST(PassageMetrics, KindAccuracyOverPassagesWithAKind) {
   s = evaluatePassages(g, passageTruth()).passages;
   EXPECT_EQ(s.kind_known, 2);
   EXPECT_DOUBLE_EQ(s.kind_accuracy, 1.0);
+  g.passages[0].door = "d0";  // a door's doorway: a doorway by construction, left out
+  s = evaluatePassages(g, passageTruth()).passages;
+  EXPECT_EQ(s.kind_known, 1);
 }
 
 TEST(PassageMetrics, UnobservedPassageCountsNowhere) {

@@ -230,24 +230,45 @@ WallEvidence openingWithTop(const std::function<double(double)>& top,
   return ev;
 }
 
-const Opening* thePassage(const std::vector<Opening>& openings) {
-  const Opening* found = nullptr;
+// The (last) opening judged a passage, by value: callers pass findOpenings' result straight in.
+std::optional<Opening> thePassage(const std::vector<Opening>& openings) {
+  std::optional<Opening> found;
   for (const auto& o : openings) {
-    if (o.verdict == OpeningVerdict::kPassage) found = &o;
+    if (o.verdict == OpeningVerdict::kPassage) found = o;
   }
   return found;
+}
+
+TEST(Openings, RaysStoppedInFrontOfTheWallDoNotOutvoteTheDirectOnes) {
+  // The doorway x in [0.2, 1.1], z in [0, 2.0], seen through directly by 4 rays per cell, and
+  // "hidden" by 10 rays per cell from the next room, which ended on the wall between (the same
+  // cells, from cameras that could not see them). The direct rays decide: still a passage.
+  WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
+  for (double u = -2.0; u < 2.0; u += 0.05) {
+    for (double v = 0.0; v < 2.7; v += 0.05) {
+      const bool doorway = u > 0.2 && u < 1.1 && v < 2.0;
+      for (int k = 0; k < 4; ++k) ev.add(u + 0.025, v + 0.025, doorway ? RayOutcome::kSeeThrough : RayOutcome::kSolid);
+      for (int k = 0; k < 10; ++k) ev.add(u + 0.025, v + 0.025, RayOutcome::kOccluded);
+    }
+  }
+  const auto p = thePassage(findOpenings(ev, {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{}));
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(p->extent.u_min, 0.2, 0.06);
+  EXPECT_NEAR(p->extent.u_max, 1.1, 0.06);
+  EXPECT_NEAR(p->extent.v_max, 2.0, 0.06);
+  EXPECT_EQ(p->top, TopShape::kFlat);
 }
 
 TEST(Openings, AnArchedTopIsAnArchwayAFlatOneIsNot) {
   // Spring at 1.9 m, apex 2.4 m over the 1.4 m span (the simulator's archways).
   const auto arch = [](double x) { const double t = (x - 0.9) / 0.7; return 1.9 + 0.5 * std::sqrt(std::max(0.0, 1 - t * t)); };
   const auto openings = findOpenings(openingWithTop(arch), {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{});
-  const Opening* a = thePassage(openings);
-  ASSERT_NE(a, nullptr);
+  const auto a = thePassage(openings);
+  ASSERT_TRUE(a.has_value());
   EXPECT_EQ(a->top, TopShape::kArched);
-  const Opening* flat = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }), {-1.0, 2.8, 0.0, 2.7, false},
+  const auto flat = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }), {-1.0, 2.8, 0.0, 2.7, false},
                                                 0.0, PassageOptions{}));
-  ASSERT_NE(flat, nullptr);
+  ASSERT_TRUE(flat.has_value());
   EXPECT_EQ(flat->top, TopShape::kFlat);
 }
 
@@ -255,15 +276,15 @@ TEST(Openings, AHiddenCornerLeavesADoorwayFlatAHiddenTopLeavesItUnseen) {
   // A flat 2.1 m doorway; something in front hid its upper left corner (x < 0.6, z > 1.6): the
   // corner's open cells end lower, but the solid top above them is still the lintel.
   const auto hidden = [](double x, double z) { return x < 0.6 && z > 1.6 && z < 2.15; };
-  const Opening* d = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }, hidden),
+  const auto d = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }, hidden),
                                              {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
-  ASSERT_NE(d, nullptr);
+  ASSERT_TRUE(d.has_value());
   EXPECT_EQ(d->top, TopShape::kFlat);
   // Its whole top hidden (seen only from the next room, through another wall): not known.
   const auto top_hidden = [](double, double z) { return z > 1.9 && z < 2.3; };
-  const Opening* u = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }, top_hidden),
+  const auto u = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }, top_hidden),
                                              {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
-  ASSERT_NE(u, nullptr);
+  ASSERT_TRUE(u.has_value());
   EXPECT_EQ(u->top, TopShape::kUnseen);
 }
 

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -13,19 +14,20 @@ namespace {
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 
-// A vertical wall patch from a to b (from z0 to 2.5 m above it), points every 4 cm.
-perception::PlaneSegment wallPatch(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z0 = 0) {
+// A vertical wall patch from a to b (from z0 to `height` above it), points every 4 cm.
+perception::PlaneSegment wallPatch(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z0 = 0,
+                                   double height = 2.5) {
   perception::PlaneSegment s;
   s.cls = SemanticClass::kWall;
   const Eigen::Vector2d d = b - a;
   for (double t = 0; t <= d.norm() + 1e-9; t += 0.04) {
-    for (double z = z0; z <= z0 + 2.5; z += 0.04) {
+    for (double z = z0; z <= z0 + height; z += 0.04) {
       const Eigen::Vector2d p = a + t * d.normalized();
       s.points.push_back(Eigen::Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(z)));
     }
   }
   const Eigen::Vector3d n = Eigen::Vector3d(-d.y(), d.x(), 0).normalized();
-  s.centroid = Eigen::Vector3d((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, z0 + 1.25);
+  s.centroid = Eigen::Vector3d((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, z0 + height / 2);
   s.plane = Plane::fromPointNormal(s.centroid, n);
   return s;
 }
@@ -162,37 +164,96 @@ TEST(Rooms, ASmallPieceOfFloorJoinsTheRoomItTouches) {
 }
 
 TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
-  // Ground floor (z = 0): one 8 x 3 m room. First floor (z = 3): the same outline split by a
-  // wall at x = 4 into two rooms. Seen together, the upper dividing wall would split the room
-  // below; per storey it does not.
+  // Two storeys over one 8 x 3 m outline, floors at z = 0 and z = 3, walls 2.7 m tall (up to
+  // the slab under the next floor). Ground floor: a wall at x = 2 parts a 2 x 3 m room from a
+  // 6 x 3 m one; a stair landing at z = 1.5 (in the larger room) is no storey of its own. First
+  // floor: a wall at x = 4 with a passage in it parts two 4 x 3 m rooms. Each storey's walls
+  // divide only its own rooms, and the passage joins the first floor's.
   mapping::StructuralMap map{mapping::MappingOptions{}};
-  const std::vector<Eigen::Vector3d> cameras{{2, 1.5, 1.4}, {6, 1.5, 1.4}, {2, 1.5, 4.4}, {6, 1.5, 4.4}};
-  for (std::size_t kf = 0; kf < 3; ++kf) {
+  const std::vector<Eigen::Vector3d> cameras{{1, 1.5, 1.4}, {6, 1.5, 1.4}, {2, 1.5, 4.4}, {6, 1.5, 4.4}};
+  for (std::size_t kf = 0; kf < 4; ++kf) {
     std::vector<perception::PlaneSegment> seen;
     for (double z0 : {0.0, 3.0}) {
       for (const auto& [a, b] : std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>{
                {{0, 0}, {8, 0}}, {{0, 3}, {8, 3}}, {{0, 0}, {0, 3}}, {{8, 0}, {8, 3}}}) {
-        seen.push_back(wallPatch(a, b, z0));
+        seen.push_back(wallPatch(a, b, z0, 2.7));
       }
       seen.push_back(floorPatch(0.1, 7.9, 0.1, 2.9, z0));
     }
-    seen.push_back(wallPatch({4, 0}, {4, 3}, 3.0));
+    seen.push_back(wallPatch({2, 0}, {2, 3}, 0.0, 2.7));
+    seen.push_back(wallPatch({4, 0}, {4, 3}, 3.0, 2.7));
+    seen.push_back(floorPatch(6.0, 7.9, 0.1, 1.5, 1.5));
     map.integrate(seen, kf, cameras[kf], kUp);
   }
   const auto found = storeys(map, RoomOptions{});
   ASSERT_EQ(found.size(), 2u);
   EXPECT_NEAR(found[0].floor_height, 0.0, 0.02);
   EXPECT_NEAR(found[1].floor_height, 3.0, 0.02);
+  EXPECT_EQ(found[0].grounds.size(), 2u);  // the floor and the landing
+  EXPECT_EQ(found[1].grounds.size(), 1u);
   EXPECT_TRUE(found[0].contains(1.4));
   EXPECT_FALSE(found[0].contains(4.4));
   EXPECT_TRUE(found[1].contains(4.4));
-  const auto below = segmentRooms(map, {}, cameras, kUp, RoomOptions{}, found[0]);
-  ASSERT_EQ(below.rooms.size(), 1u);
-  EXPECT_NEAR(below.rooms[0].area, 24.0, 2.5);
-  const auto above = segmentRooms(map, {}, cameras, kUp, RoomOptions{}, found[1]);
+
+  int upper_wall = -1;
+  for (const auto& w : map.walls()) {
+    if (std::abs(w.plane.signedDistance({4, 1.5, 4})) < 0.05 && w.extent().v_min > 2.5) upper_wall = w.id;
+  }
+  ASSERT_GE(upper_wall, 0);
+  passages::Passage door;
+  door.wall = upper_wall;
+  door.centroid = {4, 1.5, 4.0};
+  door.width = 1.0;
+  door.height = 2.0;
+
+  auto areas = [](const RoomSegmentation& seg) {
+    std::vector<double> a;
+    for (const Room& r : seg.rooms) a.push_back(r.area);
+    std::sort(a.begin(), a.end());
+    return a;
+  };
+  const auto below = segmentRooms(map, {door}, cameras, kUp, RoomOptions{}, found[0]);
+  ASSERT_EQ(below.rooms.size(), 2u);
+
+  EXPECT_NEAR(areas(below)[0], 6.0, 1.0);
+  EXPECT_NEAR(areas(below)[1], 18.0, 2.0);
+  EXPECT_EQ(below.passage_rooms[0][0], -1);  // the passage is not on this storey
+  EXPECT_EQ(below.passage_rooms[0][1], -1);
+  const auto above = segmentRooms(map, {door}, cameras, kUp, RoomOptions{}, found[1]);
   ASSERT_EQ(above.rooms.size(), 2u);
-  EXPECT_EQ(segmentRooms(map, {}, cameras, kUp, RoomOptions{}).rooms.size(), 2u);  // both at once: split
-  // Grounds nearer than storey_min_height are one storey (a step).
+  EXPECT_NEAR(areas(above)[0], 12.0, 1.5);
+  EXPECT_NEAR(areas(above)[1], 12.0, 1.5);
+  EXPECT_GE(above.passage_rooms[0][0], 0);
+  EXPECT_GE(above.passage_rooms[0][1], 0);
+  EXPECT_NE(above.passage_rooms[0][0], above.passage_rooms[0][1]);
+  EXPECT_EQ(segmentRooms(map, {}, cameras, kUp, RoomOptions{}).rooms.size(), 3u);  // both at once: x = 2 and 4 cut
+
+  // In the scene graph: a floor per storey holding its rooms, room ids running on, the passage
+  // joining the two first-floor rooms.
+  SceneGraph g;
+  for (const auto& w : map.walls()) {
+    SgWall sw;
+    sw.id = nodeId('w', w.id);
+    g.walls.push_back(sw);
+  }
+  SgPassage q;
+  q.id = "q0";
+  g.passages.push_back(q);
+  addRooms(g, map, {door}, cameras, kUp, RoomOptions{});
+  ASSERT_EQ(g.floors.size(), 2u);
+  EXPECT_EQ(g.floors[0].id, "f0");
+  EXPECT_NEAR(g.floors[1].height, 3.0, 0.02);
+  ASSERT_EQ(g.rooms.size(), 4u);
+  std::map<std::string, std::string> floor_of;
+  std::vector<std::string> joined;
+  for (const auto& e : g.edges) {
+    if (e.relation == "floor_has_room") floor_of[e.to] = e.from;
+    if (e.relation == "joins") joined.push_back(e.to);
+  }
+  EXPECT_EQ(floor_of, (std::map<std::string, std::string>{{"r0", "f0"}, {"r1", "f0"}, {"r2", "f1"}, {"r3", "f1"}}));
+  std::sort(joined.begin(), joined.end());
+  EXPECT_EQ(joined, (std::vector<std::string>{"r2", "r3"}));
+  // Grounds nearer than storey_min_height are one storey.
   RoomOptions tall;
   tall.storey_min_height = 3.5;
   EXPECT_EQ(storeys(map, tall).size(), 1u);

@@ -128,7 +128,8 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
     ++s.true_positives;
     ++(g.crossed ? s.found_crossed : s.found_uncrossed);
     traversable_correct += d.traversable == g.traversable;
-    if (d.kind != "unknown") {
+    // Only kinds the openings decided: a door's passage is a doorway by construction.
+    if (d.kind != "unknown" && !d.door) {
       ++s.kind_known;
       kind_correct += d.kind == (g.kind == "archway" ? "archway" : "doorway");
     }

@@ -24,7 +24,7 @@ struct PassageScore : DetectionScore {
   int gt_uncrossed = 0;                   ///< observed GT passages the walk did not cross
   int found_uncrossed = 0;                ///< ... of those matched
   double traversable_accuracy = 0;        ///< true positives whose traversable flag is right
-  int kind_known = 0;                     ///< true positives with a kind other than unknown
+  int kind_known = 0;                     ///< true positives without a door whose kind is not unknown
   double kind_accuracy = 0;               ///< ... whose kind is right: archway for an archway,
                                           ///< doorway for a doorway or a door (open or closed)
   double centroid_error_median = 0;       ///< 3D, over true positives

@@ -473,8 +473,12 @@ void labelRooms(SvgWriter& w, const SceneGraph& g) {
     const Vector2d at = w.px(c);
     std::vector<Vector2d> offs = {{0, 0}, {0, -18}, {0, 18}, {-40, 0}, {40, 0}};
     const Vector2d id_at = w.label(at, offs, r.id, kRoomFontPx, true);
-    // The kind goes under (or over) the id wherever the id went.
-    if (r.kind == "corridor") w.label(id_at, {{0, 17}, {0, -17}, {0, 31}, {0, -31}}, "corridor", kLabelFontPx);
+    // The kind goes just under (or over) the id wherever the id went: the two boxes' half
+    // heights apart (label() pads boxes to 0.62 of the font size), and a line further.
+    if (r.kind == "corridor") {
+      const double gap = 0.62 * (kRoomFontPx + kLabelFontPx) + 1;
+      w.label(id_at, {{0, gap}, {0, -gap}, {0, 2 * gap}, {0, -2 * gap}}, "corridor", kLabelFontPx);
+    }
   }
 }
 

@@ -66,7 +66,7 @@ struct PassageOptions {
     v("solid_margin", solid_margin, "m; a depth within this of the wall's faces is solid support");
     v("see_through_margin", see_through_margin, "m; a depth this far behind the wall's far face is see-through");
     v("occluded_margin", occluded_margin, "m; a depth this far in front of the wall's near face is an occluder (never an opening)");
-    v("min_see_through_rays", min_see_through_rays, "see-through rays a cell needs before it can be part of an opening");
+    v("min_see_through_rays", min_see_through_rays, "see-through rays a cell needs before it can be part of an opening; also the direct rays (solid, see-through, dark) that outweigh any number of rays ending in front of the wall");
     v("tau_rho", tau_rho, "an opening cell has solid rays below this fraction of its solid + see-through rays");
     v("opening_min_width", opening_min_width, "m; narrower openings are not passages");
     v("opening_max_width", opening_max_width, "m; wider openings are not passages");

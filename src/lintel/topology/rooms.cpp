@@ -35,7 +35,7 @@ std::vector<WallLine> wallLines(const mapping::StructuralMap& map, const PlanFra
   std::vector<WallLine> out;
   for (const mapping::MapWall* w : map.reportedWalls()) {
     const mapping::Extent2d e = w->extent();
-    if (e.v_max <= storey.lo || e.v_min >= storey.hi) continue;  // another storey's wall
+    if (e.empty || !storey.holdsWall(e.v_min, e.v_max)) continue;
     out.push_back({w->id, frame.project(w->at(e.u_min, e.v_min)), frame.project(w->at(e.u_max, e.v_min)), w->thickness});
   }
   return out;
@@ -246,20 +246,30 @@ std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, co
 
 std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions& options) {
   std::vector<const mapping::MapGround*> grounds;
-  for (const auto& g : map.grounds()) grounds.push_back(&g);
+  std::size_t most_cells = 0;
+  for (const auto& g : map.grounds()) grounds.push_back(&g), most_cells = std::max(most_cells, g.grid.cellCount());
   std::sort(grounds.begin(), grounds.end(), [](const auto* a, const auto* b) { return a->height() < b->height(); });
+  // Storeys start at well-supported grounds (a tenth of the largest at least: a stray patch of
+  // floor-like plane does not make a storey) farther than storey_min_height above the last
+  // storey's floor; every ground then belongs to the storey whose band holds it.
   std::vector<Storey> out;
   for (const mapping::MapGround* g : grounds) {
-    // Grounds are sorted: a ground joins the storey below when it is within reach of its highest.
-    const bool same = !out.empty() && g->height() - out.back().hi < options.storey_min_height;
-    if (!same) out.push_back({g->height(), g->height(), g->height(), {}});
-    out.back().hi = g->height();  // the storey's highest ground, for now
-    out.back().grounds.push_back(g->id);
+    if (10 * g->grid.cellCount() < most_cells) continue;
+    if (out.empty() || g->height() - out.back().floor_height >= options.storey_min_height) {
+      Storey s;
+      s.floor_height = g->height();
+      out.push_back(s);
+    }
   }
   constexpr double kBelowFloor = 0.5;  // m below a storey's floor that still belongs to it
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i].lo = i == 0 ? -std::numeric_limits<double>::infinity() : out[i].floor_height - kBelowFloor;
     out[i].hi = i + 1 == out.size() ? std::numeric_limits<double>::infinity() : out[i + 1].floor_height - kBelowFloor;
+  }
+  for (const mapping::MapGround* g : grounds) {
+    for (auto& s : out) {
+      if (s.contains(g->height())) s.grounds.push_back(g->id);
+    }
   }
   return out;
 }
@@ -284,7 +294,9 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   std::vector<passages::Passage> here;  // this storey's passages; the others keep no rooms
   std::vector<std::size_t> here_index;
   for (std::size_t i = 0; i < passages.size(); ++i) {
-    if (storey.contains(up.dot(passages[i].centroid))) here.push_back(passages[i]), here_index.push_back(i);
+    // A passage is on the storey that holds its foot (its centroid is half its height up).
+    const double foot = up.dot(passages[i].centroid) - passages[i].height / 2;
+    if (storey.contains(foot)) here.push_back(passages[i]), here_index.push_back(i);
   }
   const std::vector<WallLine> walls = wallLines(map, frame, storey);
   std::vector<Eigen::Vector2d> extent_points = floor;
@@ -326,6 +338,37 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   }
   out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+double addRooms(SceneGraph& g, const mapping::StructuralMap& map, const std::vector<passages::Passage>& found,
+                const std::vector<Eigen::Vector3d>& cameras, const Eigen::Vector3d& up, const RoomOptions& options) {
+  std::vector<Storey> levels = storeys(map, options);
+  const bool floors = !levels.empty();
+  if (!floors) levels.emplace_back();
+  double ms = 0;
+  int next_room = 0;
+  for (std::size_t f = 0; f < levels.size(); ++f) {
+    const RoomSegmentation rooms = segmentRooms(map, found, cameras, up, options, levels[f]);
+    ms += rooms.milliseconds;
+    const std::string floor_id = nodeId('f', static_cast<int>(f));
+    if (floors) g.floors.push_back({floor_id, levels[f].floor_height});
+    const int first_room = next_room;
+    for (const auto& r : rooms.rooms) {
+      SgRoom s{nodeId('r', first_room + r.id), r.polygon, r.centroid, r.area, r.kind, ""};
+      g.rooms.push_back(s);
+      ++next_room;
+      if (floors) g.edges.push_back({floor_id, s.id, "floor_has_room"});
+      for (int w : r.walls) {
+        if (g.findWall(nodeId('w', w))) g.edges.push_back({s.id, nodeId('w', w), "room_bounded_by"});
+      }
+    }
+    for (std::size_t i = 0; i < found.size() && i < g.passages.size(); ++i) {
+      for (int room : rooms.passage_rooms[i]) {
+        if (room >= 0) g.edges.push_back({g.passages[i].id, nodeId('r', first_room + room), "joins"});
+      }
+    }
+  }
+  return ms;
 }
 
 }  // namespace lintel::topology

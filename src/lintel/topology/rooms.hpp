@@ -13,6 +13,7 @@
 
 #include "lintel/core/error.hpp"
 #include "lintel/core/plan_frame.hpp"
+#include "lintel/core/scene_graph.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/passages/passage_detector.hpp"
 
@@ -53,7 +54,7 @@ struct RoomOptions {
     v("corridor_aspect", corridor_aspect, "a room whose bounding rectangle is this elongated is a corridor");
     v("side_probe", side_probe, "m; a passage's rooms are looked up this far either side of its wall");
     v("polygon_tolerance", polygon_tolerance, "m; room outlines are simplified to this tolerance");
-    v("storey_min_height", storey_min_height, "m; grounds farther apart in height than this are different storeys (each is segmented on its own); nearer ones (a step, a ramp) are one storey");
+    v("storey_min_height", storey_min_height, "m; a well-supported ground this far or more above a storey's floor starts a new storey (each is segmented on its own); nearer ones (a step, a landing) belong to it");
   }
 };
 
@@ -76,23 +77,39 @@ struct RoomSegmentation {
   double milliseconds = 0;
 };
 
-/// A storey: the grounds within storey_min_height of each other, and the band of heights (along
-/// up) that belongs to it: from half a metre below its lowest ground to half a metre below the
-/// next storey's (unbounded below the lowest storey and above the highest).
+/// A storey: its floor (lowest ground), the band of heights (along up) that belongs to it, from
+/// half a metre below its floor to half a metre below the next storey's (unbounded below the
+/// lowest storey and above the highest), and the grounds in that band (see storeys()).
 struct Storey {
-  double floor_height = 0;  ///< its lowest ground
+  double floor_height = 0;  ///< the well-supported ground that starts it
   double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
-  std::vector<int> grounds;  ///< map ground ids
+  std::vector<int> grounds;  ///< map ground ids; empty for "everything" (no storeys known)
   bool contains(double height) const { return height >= lo && height < hi; }
+  /// A wall from `bottom` to `top` stands on this storey when it is there at body height above
+  /// its floor: a wall below reaches up to this floor's slab but not into the room, and a
+  /// facade plane mapped over several storeys stands on each.
+  bool holdsWall(double bottom, double top) const {
+    return grounds.empty() || (bottom < floor_height + 2.0 && top > floor_height + 0.2);
+  }
 };
 
 /// The map's storeys, lowest first; none without a ground.
 std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions& options);
 
-/// Segments the explored ground into rooms. With a storey, only its grounds, the walls reaching
-/// into its band and the cameras and passages within it take part (other passages get no rooms).
+/// Segments the explored ground into rooms. With a storey, only its grounds, the walls it holds
+/// (Storey::holdsWall) and the cameras and passage feet within its band take part (the other
+/// passages get no rooms).
 RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
                               const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
                               const RoomOptions& options, const Storey& storey = {});
+
+/// Adds the rooms of every storey to `graph` (whose walls and passages came from `map` and
+/// `passages`, passage q<i> being passages[i]): one floor node per storey (f0, f1, ... lowest
+/// first) with `floor_has_room` edges, rooms r0, r1, ... numbered on across storeys with
+/// `room_bounded_by` edges, and `joins` from each passage to the rooms on its sides. Without a
+/// ground, rooms come from the camera path alone and no floor holds them. Returns the
+/// milliseconds the segmentation took.
+double addRooms(SceneGraph& graph, const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
+                const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up, const RoomOptions& options);
 
 }  // namespace lintel::topology
