@@ -140,16 +140,17 @@ Box floorOpeningBox(const std::vector<std::pair<int, int>>& region, const Raster
   return {foot.c0, foot.c1, foot.r0, std::max(foot.r1, above.r1)};
 }
 
-// The top of column c above its open part (from row `from` up): the lowest two solid cells in a
-// row (one stray mixed cell does not count), that is the lintel or the arch's underside where
-// rays ended on it, when it was seen from the opening: the cell under it is open. None when an occluded or unobserved
+// The top of column c above its open part (from row `from` up): the lowest solid cell with no
+// open cell above it (a stray mixed cell inside the opening has), that is the lintel or the
+// arch's underside where rays ended on it (often the only row of wall seen above an opening),
+// when it was seen from the opening: the cell under it is open. None when an occluded or unobserved
 // cell lies under it (the top was hidden, so it may be lower) or the column reaches the wall's
 // top without meeting solid wall.
 std::optional<int> seenTop(const Raster& r, int c, int from) {
   int row = std::max(0, from);
   while (row < r.rows && !isOpen(r.at(c, row))) ++row;  // up to the column's open part
   for (; row + 1 < r.rows; ++row) {
-    if (r.at(c, row) != Cell::kSolid || r.at(c, row + 1) != Cell::kSolid) continue;
+    if (r.at(c, row) != Cell::kSolid || isOpen(r.at(c, row + 1))) continue;
     if (!isOpen(r.at(c, row - 1))) return std::nullopt;
     return row;
   }

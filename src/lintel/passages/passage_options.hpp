@@ -19,6 +19,7 @@ struct PassageOptions {
   int ray_pixel_stride = 4;
   double ray_min_range = 0.3;
   double ray_max_range = 4.0;
+  double dark_max_incidence_deg = 70.0;
   double solid_margin = 0.08;
   double see_through_margin = 0.20;
   double occluded_margin = 0.15;
@@ -37,8 +38,9 @@ struct PassageOptions {
 
   void validate() const {
     if (!(traversal_max_distance > 0) || !(traversal_merge_distance > 0) || !(default_width > 0) ||
-        !(default_height > 0) || !(evidence_cell > 0) || !(ray_max_range > ray_min_range) || ray_min_range < 0) {
-      throw ConfigError("passages distances must be positive (ray_max_range > ray_min_range >= 0)");
+        !(default_height > 0) || !(evidence_cell > 0) || !(ray_max_range > ray_min_range) || ray_min_range < 0 ||
+        !(dark_max_incidence_deg > 0 && dark_max_incidence_deg <= 90)) {
+      throw ConfigError("passages distances must be positive (ray_max_range > ray_min_range >= 0), dark_max_incidence_deg in (0, 90]");
     }
     if (traversal_confirm_keyframes < 1 || ray_pixel_stride < 1 || min_see_through_rays < 1) {
       throw ConfigError("passages.traversal_confirm_keyframes, ray_pixel_stride and min_see_through_rays must be >= 1");
@@ -63,6 +65,7 @@ struct PassageOptions {
     v("ray_pixel_stride", ray_pixel_stride, "every n-th pixel in both directions casts an evidence ray");
     v("ray_min_range", ray_min_range, "m; rays meeting the wall plane nearer than this are ignored");
     v("ray_max_range", ray_max_range, "m; ... or farther than this");
+    v("dark_max_incidence_deg", dark_max_incidence_deg, "deg; a ray with no depth counts as dark only when it meets the wall plane within this of its normal (depth sensors return nothing at grazing incidence, even from solid wall)");
     v("solid_margin", solid_margin, "m; a depth within this of the wall's faces is solid support");
     v("see_through_margin", see_through_margin, "m; a depth this far behind the wall's far face is see-through");
     v("occluded_margin", occluded_margin, "m; a depth this far in front of the wall's near face is an occluder (never an opening)");

@@ -78,6 +78,7 @@ std::size_t castRays(const cv::Mat& depth, const CameraIntrinsics& camera, const
   if (prepared.empty()) return 0;
   std::size_t recorded = 0;
   const int stride = options.ray_pixel_stride;
+  const double dark_min_cos = std::cos(options.dark_max_incidence_deg * M_PI / 180.0);
   for (int y = stride / 2; y < depth.rows; y += stride) {
     const float* row = depth.ptr<float>(y);
     for (int x = stride / 2; x < depth.cols; x += stride) {
@@ -97,6 +98,8 @@ std::size_t castRays(const cv::Mat& depth, const CameraIntrinsics& camera, const
         if (u < win.u_min || u > win.u_max || v < win.v_min || v > win.v_max) continue;
         RayOutcome outcome;
         if (dark) {
+          // No depth at grazing incidence says nothing: sensors drop such returns from solid wall.
+          if (std::abs(denom) < dark_min_cos * ray.norm()) continue;
           outcome = RayOutcome::kDark;
         } else {
           // How far behind the centreline (seen from the camera) the measured point lies.
