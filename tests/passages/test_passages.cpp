@@ -146,6 +146,34 @@ TEST(WallEvidence, RaysSortSolidSeeThroughOccludedAndDark) {
   EXPECT_GT(cell(-1.5, 1.4).dark, 0);  // the glass
 }
 
+TEST(WallEvidence, NoDepthAtGrazingIncidenceIsNoDarkEvidence) {
+  // A depth image with no returns at all. Seen head-on, the wall's cells are dark (glass, or
+  // out of range); seen along the wall from 0.5 m off it, rays meet the wall plane within 20
+  // degrees of grazing beyond about 1.4 m, where sensors return nothing from solid wall either.
+  const cv::Mat nothing = cv::Mat::zeros(kCamera.height, kCamera.width, CV_32F);
+  auto darkCells = [&](const Pose& T, double x0, double x1, const PassageOptions& options = {}) {
+    WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
+    std::vector<RayTarget> targets{{&ev, 0.0, {-5.0, 5.0, -0.05, 2.75, false}, 0.0}};
+    castRays(nothing, kCamera, T, targets, options);
+    int n = 0;
+    for (double x = x0; x < x1; x += 0.05) {
+      for (double z = 0.0; z < 2.7; z += 0.05) {
+        const CellEvidence* c = ev.find(ev.index(x + 0.025), ev.index(z + 0.025));
+        n += c && c->dark > 0;
+      }
+    }
+    return n;
+  };
+  EXPECT_GT(darkCells(lookingNorth({0.0, -1.5, 1.4}), -1.0, 1.0), 100);
+  Pose east = Pose::Identity();
+  east.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // camera z = world x, camera x = world -y
+  east.translation() = Eigen::Vector3d(0.0, 1.5, 1.4);
+  EXPECT_EQ(darkCells(east, 1.6, 3.9), 0);
+  PassageOptions any_angle;
+  any_angle.dark_max_incidence_deg = 90;
+  EXPECT_GT(darkCells(east, 1.6, 3.9, any_angle), 100);  // the rule is what keeps them out
+}
+
 TEST(Openings, DoorwayIsAPassageCabinetIsNotWindowIsAWindow) {
   WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
   std::vector<RayTarget> targets{{&ev, 0.0, {-2.6, 2.6, -0.05, 2.75, false}, 0.0}};
@@ -215,13 +243,16 @@ TEST(Openings, ADoorwayWhoseUpperPartIsDarkTakesItsHeightFromTheDarkCells) {
 }
 
 // An opening x in [0.2, 1.6] whose top is `top(x)`: see-through below it, solid above (rays
-// ended on the lintel or the arch's underside); `hidden(x, z)` cells were occluded instead.
+// ended on the lintel or the arch's underside) up to `seen_above` over the top, unobserved
+// higher; `hidden(x, z)` cells were occluded instead.
 WallEvidence openingWithTop(const std::function<double(double)>& top,
-                            const std::function<bool(double, double)>& hidden = [](double, double) { return false; }) {
+                            const std::function<bool(double, double)>& hidden = [](double, double) { return false; },
+                            double seen_above = 10.0) {
   WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
   for (double u = -1.0; u < 2.8; u += 0.05) {
     for (double v = 0.0; v < 2.7; v += 0.05) {
       const double x = u + 0.025, z = v + 0.025;
+      if (x > 0.2 && x < 1.6 && z > top(x) + seen_above) continue;  // never observed
       RayOutcome outcome = x > 0.2 && x < 1.6 && z < top(x) ? RayOutcome::kSeeThrough : RayOutcome::kSolid;
       if (hidden(x, z)) outcome = RayOutcome::kOccluded;
       for (int k = 0; k < 4; ++k) ev.add(x, z, outcome);
@@ -270,6 +301,11 @@ TEST(Openings, AnArchedTopIsAnArchwayAFlatOneIsNot) {
                                                 0.0, PassageOptions{}));
   ASSERT_TRUE(flat.has_value());
   EXPECT_EQ(flat->top, TopShape::kFlat);
+  // Seen from below, only the arch's underside (one row of wall) above the opening: still one.
+  const auto thin = thePassage(findOpenings(openingWithTop(arch, [](double, double) { return false; }, 0.05),
+                                            {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
+  ASSERT_TRUE(thin.has_value());
+  EXPECT_EQ(thin->top, TopShape::kArched);
 }
 
 TEST(Openings, AHiddenCornerLeavesADoorwayFlatAHiddenTopLeavesItUnseen) {
