@@ -341,6 +341,16 @@ std::vector<const MapWall*> StructuralMap::reportedWalls() const {
   return out;
 }
 
+std::vector<const MapGround*> StructuralMap::floorGrounds() const {
+  std::size_t most_cells = 0;
+  for (const auto& g : grounds_) most_cells = std::max(most_cells, g.grid.cellCount());
+  std::vector<const MapGround*> out;
+  for (const auto& g : grounds_) {
+    if (10 * g.grid.cellCount() >= most_cells) out.push_back(&g);
+  }
+  return out;
+}
+
 std::vector<const MapDoor*> StructuralMap::reportedDoors() const {
   std::vector<const MapDoor*> out;
   for (const auto& d : doors_) {

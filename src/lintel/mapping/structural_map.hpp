@@ -97,6 +97,9 @@ class StructuralMap {
   std::vector<const MapDoor*> reportedDoors() const;
   /// Walls seen in enough keyframes to report.
   std::vector<const MapWall*> reportedWalls() const;
+  /// Grounds with at least a tenth of the largest ground's support: floors a storey or a wall
+  /// can stand on, not a stray floor-like patch.
+  std::vector<const MapGround*> floorGrounds() const;
   /// True when the door's plane agrees with its host wall's (the paper's equation 1), offsets
   /// compared at the door's centre `at`.
   bool doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at, const MapWall& wall) const;

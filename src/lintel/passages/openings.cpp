@@ -143,9 +143,9 @@ Box floorOpeningBox(const std::vector<std::pair<int, int>>& region, const Raster
 // The top of column c above its open part (from row `from` up): the lowest solid cell with no
 // open cell above it (a stray mixed cell inside the opening has), that is the lintel or the
 // arch's underside where rays ended on it (often the only row of wall seen above an opening),
-// when it was seen from the opening: the cell under it is open. None when an occluded or unobserved
-// cell lies under it (the top was hidden, so it may be lower) or the column reaches the wall's
-// top without meeting solid wall.
+// when it was seen from the opening: the cell under it is open. None when an occluded or
+// unobserved cell lies under it (the top was hidden, so it may be lower) or the column reaches
+// the wall's top without meeting solid wall.
 std::optional<int> seenTop(const Raster& r, int c, int from) {
   int row = std::max(0, from);
   while (row < r.rows && !isOpen(r.at(c, row))) ++row;  // up to the column's open part

@@ -120,17 +120,13 @@ mapping::Extent2d PassageDetector::evidenceExtent(const mapping::MapWall& wall) 
 }
 
 double PassageDetector::groundHeight(const mapping::StructuralMap& map, const mapping::MapWall& wall) const {
-  // The nearest well-supported ground below the wall's middle (the floor it stands on, not the
-  // storey below; a tenth of the largest ground's support at least, so a stray floor-like patch
-  // does not count); the wall's own bottom when none is known.
+  // The nearest floor ground below the wall's middle (the floor it stands on, not the storey
+  // below); the wall's own bottom when none is known.
   const mapping::Extent2d e = wall.extent();
   const double mid = (e.v_min + e.v_max) / 2;
-  std::size_t most_cells = 0;
-  for (const auto& g : map.grounds()) most_cells = std::max(most_cells, g.grid.cellCount());
   const mapping::MapGround* best = nullptr;
-  for (const auto& g : map.grounds()) {
-    if (g.height() >= mid || 10 * g.grid.cellCount() < most_cells) continue;
-    if (!best || g.height() > best->height()) best = &g;
+  for (const mapping::MapGround* g : map.floorGrounds()) {
+    if (g->height() < mid && (!best || g->height() > best->height())) best = g;
   }
   return best ? best->height() : e.v_min;
 }

@@ -245,16 +245,13 @@ std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, co
 }  // namespace
 
 std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions& options) {
-  std::vector<const mapping::MapGround*> grounds;
-  std::size_t most_cells = 0;
-  for (const auto& g : map.grounds()) grounds.push_back(&g), most_cells = std::max(most_cells, g.grid.cellCount());
-  std::sort(grounds.begin(), grounds.end(), [](const auto* a, const auto* b) { return a->height() < b->height(); });
-  // Storeys start at well-supported grounds (a tenth of the largest at least: a stray patch of
-  // floor-like plane does not make a storey) farther than storey_min_height above the last
-  // storey's floor; every ground then belongs to the storey whose band holds it.
+  // Storeys start at floor grounds (StructuralMap::floorGrounds: a stray patch of floor-like
+  // plane does not make a storey) storey_min_height or more above the last storey's floor;
+  // every ground then belongs to the storey whose band holds it.
+  std::vector<const mapping::MapGround*> floors = map.floorGrounds();
+  std::sort(floors.begin(), floors.end(), [](const auto* a, const auto* b) { return a->height() < b->height(); });
   std::vector<Storey> out;
-  for (const mapping::MapGround* g : grounds) {
-    if (10 * g->grid.cellCount() < most_cells) continue;
+  for (const mapping::MapGround* g : floors) {
     if (out.empty() || g->height() - out.back().floor_height >= options.storey_min_height) {
       Storey s;
       s.floor_height = g->height();
@@ -266,9 +263,9 @@ std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions
     out[i].lo = i == 0 ? -std::numeric_limits<double>::infinity() : out[i].floor_height - kBelowFloor;
     out[i].hi = i + 1 == out.size() ? std::numeric_limits<double>::infinity() : out[i + 1].floor_height - kBelowFloor;
   }
-  for (const mapping::MapGround* g : grounds) {
+  for (const auto& g : map.grounds()) {
     for (auto& s : out) {
-      if (s.contains(g->height())) s.grounds.push_back(g->id);
+      if (s.contains(g.height())) s.grounds.push_back(g.id);
     }
   }
   return out;
