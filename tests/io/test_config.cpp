@@ -31,6 +31,15 @@ TEST(Config, PartialFileKeepsOtherDefaults) {
   EXPECT_DOUBLE_EQ(loadConfig(dir / "empty.yaml").dataset.max_time_difference, 0.02);
 }
 
+TEST(Config, OutOfRangeRoomAndPassageKeysAreNamed) {
+  test::TempDir dir;
+  test::writeText(dir / "rooms.yaml", "rooms:\n  storey_min_height: 0\n");
+  test::expectErrorMentions<ConfigError>([&] { loadConfig(dir / "rooms.yaml"); }, {"rooms.yaml", "storey_min_height"});
+  test::writeText(dir / "passages.yaml", "passages:\n  dark_max_incidence_deg: 120\n");
+  test::expectErrorMentions<ConfigError>([&] { loadConfig(dir / "passages.yaml"); },
+                                         {"passages.yaml", "dark_max_incidence_deg"});
+}
+
 TEST(Config, DocsAreInSyncWithTheCode) {
   std::ifstream in(test::sourceDir() / "docs" / "config.md");
   ASSERT_TRUE(in) << "docs/config.md missing";

@@ -38,7 +38,8 @@ struct RoomOptions {
     if (!(cell > 0) || !(min_wall_thickness > 0) || camera_radius < 0 || camera_floor_reach < 0 || close_radius < 0 || grow_distance < 0 ||
         min_room_area < 0 || min_room_width < 0 || !(corridor_aspect >= 1) || !(side_probe > 0) || polygon_tolerance < 0 ||
         !(storey_min_height > 0)) {
-      throw ConfigError("rooms: cell, min_wall_thickness and side_probe must be positive, corridor_aspect >= 1, the rest >= 0");
+      throw ConfigError(
+          "rooms: cell, min_wall_thickness, side_probe and storey_min_height must be positive, corridor_aspect >= 1, the rest >= 0");
     }
   }
   template <typename V>
