@@ -1,60 +1,133 @@
-# The lintel library: one target, sources grouped by layer (core, io, stages); see
-# docs/architecture.md.
-add_library(lintel
-  lintel/core/camera.cpp
-  lintel/core/frame.cpp
-  lintel/core/plane.cpp
-  lintel/core/plane_accumulator.cpp
-  lintel/core/scene_graph.cpp
-  lintel/core/semantic.cpp
-  lintel/eval/passage_metrics.cpp
-  lintel/eval/route_metrics.cpp
-  lintel/eval/structure_metrics.cpp
-  lintel/eval/topology_metrics.cpp
-  lintel/io/atomic_write.cpp
-  lintel/io/camera_yaml.cpp
-  lintel/io/class_map.cpp
-  lintel/io/config.cpp
-  lintel/io/dataset.cpp
-  lintel/io/dataset_info.cpp
-  lintel/io/floorplan_json.cpp
-  lintel/io/floorplan_svg.cpp
-  lintel/io/ground_truth_json.cpp
-  lintel/io/json_fields.cpp
-  lintel/io/frame_stream.cpp
-  lintel/io/image_io.cpp
-  lintel/io/json_io.cpp
-  lintel/io/ply.cpp
-  lintel/io/scene_graph_json.cpp
-  lintel/io/text_file.cpp
-  lintel/io/trajectory.cpp
-  lintel/io/yaml_util.cpp
-  lintel/mapping/gravity.cpp
-  lintel/mapping/mapper.cpp
-  lintel/mapping/structural_map.cpp
-  lintel/mapping/support_grid.cpp
-  lintel/passages/openings.cpp
-  lintel/passages/passage_detector.cpp
-  lintel/passages/traversal.cpp
-  lintel/passages/wall_evidence.cpp
-  lintel/perception/organized_planes.cpp
-  lintel/perception/plane_segments.cpp
-  lintel/pipeline/structural_pipeline.cpp
-  lintel/topology/rooms.cpp
-  lintel/topology/route.cpp
-  lintel/sim/box_room.cpp
-  lintel/sim/floorplan.cpp
-  lintel/sim/presets.cpp
-  lintel/sim/renderer.cpp
-  lintel/sim/scene.cpp
-  lintel/sim/simulate.cpp
-  lintel/sim/walk.cpp
-)
+# The lintel library: one static library per layer (docs/architecture.md), lowest first. A layer
+# may use the layers listed before it and none after: each layer compiles against an include
+# folder that holds only its own headers and those below it, so a layer that includes one above
+# fails to build. Users link the one target lintel::lintel, which brings every layer.
+set(LINTEL_LAYERS core io sim perception mapping passages topology pipeline eval)
+
+set(lintel_layer_targets "")
+set(lintel_visible_layers "")
+# lintel_layer(NAME SOURCES ... [PUBLIC libs...] [PRIVATE libs...])
+function(lintel_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  list(GET LINTEL_LAYERS ${lintel_layer_index} expected)
+  if(NOT name STREQUAL expected)
+    message(FATAL_ERROR "lintel_layer: layer '${name}' declared out of order (expected '${expected}')")
+  endif()
+  # The include folder of this layer: symbolic links to its own and the lower layers' headers.
+  set(visible ${lintel_visible_layers} ${name})
+  set(root ${CMAKE_CURRENT_BINARY_DIR}/layer_include/${name})
+  file(MAKE_DIRECTORY ${root}/lintel)
+  foreach(layer IN LISTS visible)
+    if(NOT EXISTS ${root}/lintel/${layer})
+      file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/lintel/${layer} ${root}/lintel/${layer} SYMBOLIC)
+    endif()
+  endforeach()
+
+  set(target lintel_${name})
+  add_library(${target} STATIC ${ARG_SOURCES})
+  target_include_directories(${target} PRIVATE ${root})
+  target_link_libraries(${target} PUBLIC ${lintel_layer_targets} ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  lintel_warnings(${target})
+
+  math(EXPR next "${lintel_layer_index} + 1")
+  set(lintel_layer_index ${next} PARENT_SCOPE)
+  set(lintel_visible_layers ${visible} PARENT_SCOPE)
+  set(lintel_layer_targets ${lintel_layer_targets} ${target} PARENT_SCOPE)
+endfunction()
+set(lintel_layer_index 0)
+
+lintel_layer(core
+  SOURCES
+    lintel/core/camera.cpp
+    lintel/core/frame.cpp
+    lintel/core/plane.cpp
+    lintel/core/plane_accumulator.cpp
+    lintel/core/scene_graph.cpp
+    lintel/core/semantic.cpp
+  PUBLIC Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json)
+
+lintel_layer(io
+  SOURCES
+    lintel/io/atomic_write.cpp
+    lintel/io/camera_yaml.cpp
+    lintel/io/class_map.cpp
+    lintel/io/dataset.cpp
+    lintel/io/dataset_info.cpp
+    lintel/io/floorplan_svg.cpp
+    lintel/io/frame_stream.cpp
+    lintel/io/image_io.cpp
+    lintel/io/json_fields.cpp
+    lintel/io/json_io.cpp
+    lintel/io/map_report.cpp
+    lintel/io/options_yaml.cpp
+    lintel/io/ply.cpp
+    lintel/io/scene_graph_json.cpp
+    lintel/io/text_file.cpp
+    lintel/io/trajectory.cpp
+    lintel/io/tum_writer.cpp
+    lintel/io/yaml_util.cpp
+  PUBLIC opencv_imgcodecs
+  PRIVATE spdlog::spdlog yaml-cpp)
+
+lintel_layer(sim
+  SOURCES
+    lintel/sim/floorplan.cpp
+    lintel/sim/floorplan_json.cpp
+    lintel/sim/ground_truth_json.cpp
+    lintel/sim/presets.cpp
+    lintel/sim/renderer.cpp
+    lintel/sim/scene.cpp
+    lintel/sim/simulate.cpp
+    lintel/sim/walk.cpp
+  PRIVATE opencv_imgproc TBB::tbb embree)
+
+lintel_layer(perception
+  SOURCES
+    lintel/perception/organized_planes.cpp
+    lintel/perception/plane_perception.cpp
+    lintel/perception/plane_segments.cpp)
+
+lintel_layer(mapping
+  SOURCES
+    lintel/mapping/gravity.cpp
+    lintel/mapping/mapper.cpp
+    lintel/mapping/structural_map.cpp
+    lintel/mapping/support_grid.cpp
+  PRIVATE spdlog::spdlog)
+
+lintel_layer(passages
+  SOURCES
+    lintel/passages/openings.cpp
+    lintel/passages/passage_detector.cpp
+    lintel/passages/traversal.cpp
+    lintel/passages/wall_evidence.cpp)
+
+lintel_layer(topology
+  SOURCES
+    lintel/topology/rooms.cpp
+    lintel/topology/route.cpp
+  PUBLIC opencv_imgproc)
+
+lintel_layer(pipeline
+  SOURCES
+    lintel/pipeline/config.cpp
+    lintel/pipeline/map_dataset.cpp
+    lintel/pipeline/scene_graph_builder.cpp
+    lintel/pipeline/structural_pipeline.cpp)
+
+lintel_layer(eval
+  SOURCES
+    lintel/eval/passage_metrics.cpp
+    lintel/eval/route_metrics.cpp
+    lintel/eval/structure_metrics.cpp
+    lintel/eval/topology_metrics.cpp)
+
+# The one target users link: every layer, and the whole include tree.
+add_library(lintel INTERFACE)
 add_library(lintel::lintel ALIAS lintel)
-target_include_directories(lintel PUBLIC
+target_include_directories(lintel INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(lintel
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json
-  PRIVATE spdlog::spdlog yaml-cpp TBB::tbb embree)
-lintel_warnings(lintel)
+target_link_libraries(lintel INTERFACE ${lintel_layer_targets})
+set(LINTEL_LAYER_TARGETS ${lintel_layer_targets} PARENT_SCOPE)

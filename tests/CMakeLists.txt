@@ -2,8 +2,9 @@ include(GoogleTest)
 add_executable(lintel_tests
   core/test_camera.cpp
   core/test_plane.cpp
+  io/box_room.cpp
   io/test_bad_input.cpp
-  io/test_config.cpp
+  pipeline/test_config.cpp
   io/test_floorplan_svg.cpp
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
@@ -33,3 +34,15 @@ gtest_discover_tests(lintel_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:lintel_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# The layers are enforced by the build (src/CMakeLists.txt): compiled as part of the mapping
+# layer, a source sees perception's headers but not those of passages, a layer above it.
+set(mapping_layer_include ${PROJECT_BINARY_DIR}/src/layer_include/mapping)
+add_test(NAME layers.lower_layer_is_visible
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${mapping_layer_include}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layers/includes_lower_layer.cpp)
+add_test(NAME layers.higher_layer_is_refused
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${mapping_layer_include}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layers/includes_higher_layer.cpp)
+set_tests_properties(layers.higher_layer_is_refused PROPERTIES
+                     PASS_REGULAR_EXPRESSION "lintel/passages/passage_options.hpp: No such file")

@@ -7,8 +7,8 @@ void CommonArgs::add(CLI::App& cmd) {
   cmd.add_flag("-q,--quiet", quiet, "No progress output");
 }
 
-io::Config CommonArgs::loadConfig() const {
-  return config_file.empty() ? io::Config{} : io::loadConfig(config_file);
+pipeline::Config CommonArgs::loadConfig() const {
+  return config_file.empty() ? pipeline::Config{} : pipeline::loadConfig(config_file);
 }
 
 void DatasetArgs::add(CLI::App& cmd) {

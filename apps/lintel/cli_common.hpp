@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "lintel/core/scene_graph.hpp"
-#include "lintel/io/config.hpp"
+#include "lintel/pipeline/config.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/sim/simulate.hpp"
 
@@ -20,7 +20,7 @@ struct CommonArgs {
 
   void add(CLI::App& cmd);
   /// The defaults, or the file's values over them.
-  io::Config loadConfig() const;
+  pipeline::Config loadConfig() const;
 };
 
 /// --labels, --class-map, --intrinsics: what the user brings over what lies beside the data.
@@ -36,12 +36,12 @@ struct DatasetArgs {
 
 /// `lintel simulate` as a function: renders `plan` with the config's camera, walk, sensor and
 /// segmentation sections into `out`, with a progress bar unless quiet.
-sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& config, std::uint64_t seed,
+sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config, std::uint64_t seed,
                                 const std::string& out, bool quiet);
 
 /// `lintel map` as a function, for the demo: maps the dataset, writes every output into out_dir,
 /// prints the summary lines, returns the scene graph.
-SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const io::Config& config,
+SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
                   const std::string& poses_file, bool quiet, bool ablation = false);
 
 }  // namespace lintel::cli

@@ -10,7 +10,7 @@
 #include "lintel/eval/route_metrics.hpp"
 #include "lintel/eval/structure_metrics.hpp"
 #include "lintel/eval/topology_metrics.hpp"
-#include "lintel/io/ground_truth_json.hpp"
+#include "lintel/sim/ground_truth_json.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/io/scene_graph_json.hpp"
 
@@ -30,7 +30,7 @@ void addEvalCommand(CLI::App& app) {
                   "Ground-truth elements seen in fewer frames do not count in recall")->capture_default_str();
   cmd->callback([args] {
     const SceneGraph graph = io::readSceneGraph(args->scene_graph);
-    const sim::GroundTruth truth = io::readGroundTruth(args->ground_truth);
+    const sim::GroundTruth truth = sim::readGroundTruth(args->ground_truth);
     const eval::StructureMetrics m = eval::evaluateStructure(graph, truth, args->options);
     const eval::PassageMetrics pm = eval::evaluatePassages(graph, truth, args->options);
     const eval::TopologyMetrics tm = eval::evaluateTopology(graph, truth, args->options);

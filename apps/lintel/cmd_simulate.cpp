@@ -4,7 +4,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "lintel/io/floorplan_json.hpp"
+#include "lintel/sim/floorplan_json.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
 #include "progress.hpp"
@@ -24,7 +24,7 @@ struct SimulateArgs {
 };
 }  // namespace
 
-sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& config, std::uint64_t seed,
+sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config, std::uint64_t seed,
                                 const std::string& out, bool quiet) {
   sim::SimulateOptions options;
   options.camera = config.camera;
@@ -48,12 +48,12 @@ void addSimulateCommand(CLI::App& app) {
   cmd->add_flag("--imperfect-labels", args->imperfect_labels, "Segmentation imperfection on (segmentation.enabled)");
   args->common.add(*cmd);
   cmd->callback([args] {
-    io::Config config = args->common.loadConfig();
+    pipeline::Config config = args->common.loadConfig();
     if (args->no_noise) config.sensor.enabled = false;
     if (args->imperfect_labels) config.segmentation.enabled = true;
     if (args->duration >= 0) config.walk.duration = args->duration;
     const sim::FloorPlan plan = args->floorplan.empty() ? sim::makePreset(args->preset, args->seed)
-                                                        : io::readFloorPlan(args->floorplan);
+                                                        : sim::readFloorPlan(args->floorplan);
     const auto r = runSimulate(plan, config, args->seed, args->out, args->common.quiet);
     const auto& gt = r.ground_truth;
     int crossed = 0;

@@ -4,7 +4,7 @@
 #include "lintel/core/error.hpp"
 #include "lintel/io/camera_yaml.hpp"
 #include "lintel/io/class_map.hpp"
-#include "lintel/io/config.hpp"
+#include "lintel/pipeline/config.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/io/frame_stream.hpp"
 #include "lintel/io/trajectory.hpp"
@@ -137,34 +137,34 @@ TEST(BadInput, EmptySequence) {
 TEST(BadInput, UnknownConfigKeyIsNamed) {
   TempDir dir;
   writeText(dir / "c.yaml", "dataset:\n  max_time_difference: 0.03\n  tum_depht_scale: 5000\n");
-  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c.yaml"); },
+  expectErrorMentions<ConfigError>([&] { pipeline::loadConfig(dir / "c.yaml"); },
                                    {(dir / "c.yaml").string() + ":3", "dataset.tum_depht_scale"});
 }
 
 TEST(BadInput, UnknownConfigSectionIsNamed) {
   TempDir dir;
   writeText(dir / "c.yaml", "mapping_typo:\n  x: 1\n");
-  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c.yaml"); }, {"c.yaml:1", "mapping_typo"});
+  expectErrorMentions<ConfigError>([&] { pipeline::loadConfig(dir / "c.yaml"); }, {"c.yaml:1", "mapping_typo"});
 }
 
 TEST(BadInput, WrongConfigTypeIsNamed) {
   TempDir dir;
   writeText(dir / "c.yaml", "dataset:\n  info_sample_frames: many\n");
-  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c.yaml"); },
+  expectErrorMentions<ConfigError>([&] { pipeline::loadConfig(dir / "c.yaml"); },
                                    {"c.yaml:2", "dataset.info_sample_frames", "an integer", "many"});
 }
 
 TEST(BadInput, OutOfRangeConfigValueIsNamed) {
   TempDir dir;
   writeText(dir / "c.yaml", "dataset:\n  tum_depth_scale: -1\n");
-  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c.yaml"); },
+  expectErrorMentions<ConfigError>([&] { pipeline::loadConfig(dir / "c.yaml"); },
                                    {"c.yaml", "dataset.tum_depth_scale", "positive"});
 }
 
 TEST(BadInput, MalformedYaml) {
   TempDir dir;
   writeText(dir / "c.yaml", "dataset:\n  a: [1, 2\n");
-  expectErrorMentions<ParseError>([&] { loadConfig(dir / "c.yaml"); }, {"c.yaml:", "malformed YAML"});
+  expectErrorMentions<ParseError>([&] { pipeline::loadConfig(dir / "c.yaml"); }, {"c.yaml:", "malformed YAML"});
 }
 
 TEST(BadInput, ClassMapWithUnknownClass) {

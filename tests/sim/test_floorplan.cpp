@@ -2,7 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lintel/core/error.hpp"
-#include "lintel/io/floorplan_json.hpp"
+#include "lintel/sim/floorplan_json.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/sim/presets.hpp"
 #include "../test_util.hpp"
@@ -22,27 +22,27 @@ json planWithDoorway() {
   o.width = 1.0;
   o.height = 2.1;
   plan.openings.push_back(o);
-  return io::floorPlanToJson(plan);
+  return sim::floorPlanToJson(plan);
 }
 
 template <typename E>
 void expectPlanError(const json& j, const std::vector<std::string>& parts) {
   test::TempDir dir;
   io::writeJson(dir / "plan.json", j);
-  test::expectErrorMentions<E>([&] { io::readFloorPlan(dir / "plan.json"); }, parts);
+  test::expectErrorMentions<E>([&] { sim::readFloorPlan(dir / "plan.json"); }, parts);
 }
 
 TEST(FloorPlan, JsonRoundTrip) {
   const FloorPlan plan = makePreset("office", 4);
   test::TempDir dir;
-  io::writeFloorPlan(dir / "f.json", plan);
-  const FloorPlan back = io::readFloorPlan(dir / "f.json");
-  EXPECT_EQ(io::floorPlanToJson(back), io::floorPlanToJson(plan));
+  sim::writeFloorPlan(dir / "f.json", plan);
+  const FloorPlan back = sim::readFloorPlan(dir / "f.json");
+  EXPECT_EQ(sim::floorPlanToJson(back), sim::floorPlanToJson(plan));
   EXPECT_EQ(back.openings.size(), plan.openings.size());
 }
 
 TEST(FloorPlan, DocumentedExampleReads) {
-  const FloorPlan plan = io::readFloorPlan(test::sourceDir() / "docs" / "floorplan_example.json");
+  const FloorPlan plan = sim::readFloorPlan(test::sourceDir() / "docs" / "floorplan_example.json");
   EXPECT_EQ(plan.rooms.size(), 2u);
   EXPECT_GE(plan.openings.size(), 4u);
 }

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lintel/io/frame_source.hpp"
-#include "lintel/io/ground_truth_json.hpp"
+#include "lintel/sim/ground_truth_json.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
 #include "../test_util.hpp"
@@ -69,9 +69,9 @@ TEST(Simulate, GroundTruthRoundTripsAndDescribesThePlan) {
   test::TempDir dir;
   const FloorPlan plan = makePreset("office", 3);
   simulateSequence(plan, tinyOptions(3), dir.path());
-  const GroundTruth gt = io::readGroundTruth(dir / "ground_truth.json");
+  const GroundTruth gt = sim::readGroundTruth(dir / "ground_truth.json");
   const nlohmann::json original = nlohmann::json::parse(std::ifstream(dir / "ground_truth.json"));
-  EXPECT_EQ(io::groundTruthToJson(gt), original);
+  EXPECT_EQ(sim::groundTruthToJson(gt), original);
   EXPECT_EQ(original["format"], "lintel-ground-truth");
   EXPECT_EQ(gt.walls.size(), plan.walls.size());
   std::size_t passages = 0, windows = 0, doors = 0;

@@ -228,31 +228,16 @@ TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
   EXPECT_NE(above.passage_rooms[0][0], above.passage_rooms[0][1]);
   EXPECT_EQ(segmentRooms(map, {}, cameras, kUp, RoomOptions{}).rooms.size(), 3u);  // both at once: x = 2 and 4 cut
 
-  // In the scene graph: a floor per storey holding its rooms, room ids running on, the passage
-  // joining the two first-floor rooms.
-  SceneGraph g;
-  for (const auto& w : map.walls()) {
-    SgWall sw;
-    sw.id = nodeId('w', w.id);
-    g.walls.push_back(sw);
-  }
-  SgPassage q;
-  q.id = "q0";
-  g.passages.push_back(q);
-  addRooms(g, map, {door}, cameras, kUp, RoomOptions{});
-  ASSERT_EQ(g.floors.size(), 2u);
-  EXPECT_EQ(g.floors[0].id, "f0");
-  EXPECT_NEAR(g.floors[1].height, 3.0, 0.02);
-  ASSERT_EQ(g.rooms.size(), 4u);
-  std::map<std::string, std::string> floor_of;
-  std::vector<std::string> joined;
-  for (const auto& e : g.edges) {
-    if (e.relation == "floor_has_room") floor_of[e.to] = e.from;
-    if (e.relation == "joins") joined.push_back(e.to);
-  }
-  EXPECT_EQ(floor_of, (std::map<std::string, std::string>{{"r0", "f0"}, {"r1", "f0"}, {"r2", "f1"}, {"r3", "f1"}}));
-  std::sort(joined.begin(), joined.end());
-  EXPECT_EQ(joined, (std::vector<std::string>{"r2", "r3"}));
+  // The whole map: a storey per well-supported ground, each with its rooms, the passage joining
+  // the two first-floor rooms only.
+  const MapRooms all = segmentMapRooms(map, {door}, cameras, kUp, RoomOptions{});
+  ASSERT_TRUE(all.has_floors);
+  ASSERT_EQ(all.storeys.size(), 2u);
+  EXPECT_NEAR(all.storeys[1].storey.floor_height, 3.0, 0.02);
+  EXPECT_EQ(all.storeys[0].segmentation.rooms.size(), 2u);
+  EXPECT_EQ(all.storeys[1].segmentation.rooms.size(), 2u);
+  EXPECT_EQ(all.storeys[0].segmentation.passage_rooms[0], (std::array<int, 2>{-1, -1}));
+  EXPECT_EQ(all.storeys[1].segmentation.passage_rooms[0], above.passage_rooms[0]);
   // Grounds nearer than storey_min_height are one storey.
   RoomOptions tall;
   tall.storey_min_height = 3.5;

@@ -1,14 +1,15 @@
-#include "lintel/io/ground_truth_json.hpp"
+#include "lintel/sim/ground_truth_json.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include "lintel/io/json_fields.hpp"
 #include "lintel/io/json_io.hpp"
 
-namespace lintel::io {
+namespace lintel::sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
-using namespace lintel::sim;
+using io::JsonFields;
+using io::forEachObject;
 
 namespace {
 
@@ -156,8 +157,8 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
   return gt;
 }
 
-GroundTruth readGroundTruth(const fs::path& file) { return groundTruthFromJson(readJson(file), file); }
+GroundTruth readGroundTruth(const fs::path& file) { return groundTruthFromJson(io::readJson(file), file); }
 
-void writeGroundTruth(const fs::path& file, const GroundTruth& gt) { writeJson(file, groundTruthToJson(gt)); }
+void writeGroundTruth(const fs::path& file, const GroundTruth& gt) { io::writeJson(file, groundTruthToJson(gt)); }
 
-}  // namespace lintel::io
+}  // namespace lintel::sim

@@ -1,4 +1,4 @@
-#include "lintel/io/floorplan_json.hpp"
+#include "lintel/sim/floorplan_json.hpp"
 
 #include <map>
 
@@ -7,10 +7,11 @@
 #include "lintel/io/json_fields.hpp"
 #include "lintel/io/json_io.hpp"
 
-namespace lintel::io {
+namespace lintel::sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
-using namespace lintel::sim;
+using io::JsonFields;
+using io::forEachObject;
 
 namespace {
 
@@ -189,7 +190,7 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
   return plan;
 }
 
-FloorPlan readFloorPlan(const fs::path& file) { return floorPlanFromJson(readJson(file), file); }
+FloorPlan readFloorPlan(const fs::path& file) { return floorPlanFromJson(io::readJson(file), file); }
 
 json floorPlanToJson(const FloorPlan& plan) {
   auto side = [](int s) { return s > 0 ? "left" : "right"; };
@@ -242,7 +243,7 @@ json floorPlanToJson(const FloorPlan& plan) {
 }
 
 void writeFloorPlan(const fs::path& file, const FloorPlan& plan) {
-  writeJson(file, floorPlanToJson(plan));
+  io::writeJson(file, floorPlanToJson(plan));
 }
 
-}  // namespace lintel::io
+}  // namespace lintel::sim

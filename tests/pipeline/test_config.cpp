@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "lintel/io/config.hpp"
+#include "lintel/pipeline/config.hpp"
 #include "../test_util.hpp"
 
-namespace lintel::io {
+namespace lintel::pipeline {
 namespace {
 
 TEST(Config, DumpReadsBackAsTheSameValues) {
@@ -26,7 +26,7 @@ TEST(Config, PartialFileKeepsOtherDefaults) {
   test::writeText(dir / "c.yaml", "dataset:\n  frame_folder_fps: 15\n");
   const Config c = loadConfig(dir / "c.yaml");
   EXPECT_DOUBLE_EQ(c.dataset.frame_folder_fps, 15.0);
-  EXPECT_DOUBLE_EQ(c.dataset.tum_depth_scale, DatasetOptions{}.tum_depth_scale);
+  EXPECT_DOUBLE_EQ(c.dataset.tum_depth_scale, io::DatasetOptions{}.tum_depth_scale);
   test::writeText(dir / "empty.yaml", "");
   EXPECT_DOUBLE_EQ(loadConfig(dir / "empty.yaml").dataset.max_time_difference, 0.02);
 }
@@ -50,4 +50,4 @@ TEST(Config, DocsAreInSyncWithTheCode) {
 }
 
 }  // namespace
-}  // namespace lintel::io
+}  // namespace lintel::pipeline
