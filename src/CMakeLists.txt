@@ -45,6 +45,7 @@ lintel_layer(core
     lintel/core/plane_accumulator.cpp
     lintel/core/scene_graph.cpp
     lintel/core/semantic.cpp
+    lintel/core/vocabulary.cpp
   PUBLIC Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json)
 
 lintel_layer(io

@@ -6,6 +6,7 @@ add_executable(lintel_tests
   io/test_bad_input.cpp
   pipeline/test_config.cpp
   io/test_floorplan_svg.cpp
+  io/test_scene_graph_json.cpp
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
   eval/test_passage_metrics.cpp

@@ -42,7 +42,7 @@ SgPassage passage(const std::string& id, Eigen::Vector3d centroid, double width 
   p.centroid = centroid;
   p.width = width;
   p.height = 2.0;
-  p.kind = "doorway";
+  p.kind = PassageKind::kDoorway;
   p.traversable = traversable;
   p.wall = "w0";
   return p;
@@ -136,8 +136,8 @@ TEST(PassageMetrics, KindAccuracyOverPassagesWithAKind) {
   PassageScore s = evaluatePassages(g, passageTruth()).passages;
   EXPECT_EQ(s.kind_known, 3);
   EXPECT_DOUBLE_EQ(s.kind_accuracy, 2.0 / 3.0);
-  g.passages[1].kind = "archway";  // now right
-  g.passages[2].kind = "unknown";  // no kind claimed: left out
+  g.passages[1].kind = PassageKind::kArchway;  // now right
+  g.passages[2].kind = PassageKind::kUnknown;  // no kind claimed: left out
   s = evaluatePassages(g, passageTruth()).passages;
   EXPECT_EQ(s.kind_known, 2);
   EXPECT_DOUBLE_EQ(s.kind_accuracy, 1.0);

@@ -90,13 +90,13 @@ TEST(Simulate, GroundTruthRoundTripsAndDescribesThePlan) {
   }
   // The corridor is the only elongated room.
   int corridors = 0;
-  for (const auto& r : gt.rooms) corridors += r.kind == "corridor";
+  for (const auto& r : gt.rooms) corridors += r.kind == RoomKind::kCorridor;
   EXPECT_EQ(corridors, 1);
   // Closed doors lie in their wall's plane; open ones do not.
   for (const auto& d : gt.doors) {
     const auto& w = *std::find_if(gt.walls.begin(), gt.walls.end(), [&](const GtWall& x) { return x.id == d.wall; });
     const double dist = std::abs(w.plane[0] * d.centroid.x() + w.plane[1] * d.centroid.y() + w.plane[3]);
-    if (d.state == "closed") EXPECT_LT(dist, 1e-9) << d.id;
+    if (d.state == DoorState::kClosed) EXPECT_LT(dist, 1e-9) << d.id;
     else EXPECT_GT(dist, 0.3) << d.id;
   }
 }

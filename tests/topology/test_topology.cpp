@@ -64,7 +64,7 @@ struct TwoRooms {
     p.centroid = {4, 1.5, 1.0};
     p.width = 1.0;
     p.height = 2.0;
-    p.kind = "doorway";
+    p.kind = PassageKind::kDoorway;
     passages.push_back(p);
   }
   int wallAt(double x) const {
@@ -82,7 +82,7 @@ TEST(Rooms, AWallWithADoorwaySplitsTwoRoomsAndThePassageJoinsThem) {
   ASSERT_EQ(seg.rooms.size(), 2u);
   for (const Room& r : seg.rooms) {
     EXPECT_NEAR(r.area, 12.0, 1.5);  // 4 x 3 m, less the walls' half thickness
-    EXPECT_EQ(r.kind, "room");
+    EXPECT_EQ(r.kind, RoomKind::kRoom);
     EXPECT_GE(r.polygon.size(), 4u);
   }
   const bool left_first = seg.rooms[0].centroid.x() < 4;
@@ -111,9 +111,9 @@ TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
   // 8 x 3 m: a corridor when rooms this elongated count as corridors, a room otherwise.
   RoomOptions options;
   options.corridor_aspect = 2.0;
-  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, "corridor");
+  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, RoomKind::kCorridor);
   options.corridor_aspect = 3.5;
-  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, "room");
+  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, RoomKind::kRoom);
 }
 
 TEST(Rooms, ACameraIsJoinedToTheFloorItSawAhead) {
@@ -275,14 +275,14 @@ SceneGraph threeRooms() {
   for (int i = 0; i < 3; ++i) {
     const double x0 = 4.0 * i;
     g.rooms.push_back({"r" + std::to_string(i), {{x0 + 0.1, 0.1}, {x0 + 3.9, 0.1}, {x0 + 3.9, 3.9}, {x0 + 0.1, 3.9}},
-                       {x0 + 2, 2}, 14.4, "room", i == 2 ? "lab" : ""});
+                       {x0 + 2, 2}, 14.4, RoomKind::kRoom, i == 2 ? "lab" : ""});
   }
   SgPassage q0;
-  q0.id = "q0", q0.centroid = {4, 3, 1}, q0.width = 1.0, q0.height = 2.0, q0.kind = "doorway", q0.traversable = true, q0.wall = "w2";
+  q0.id = "q0", q0.centroid = {4, 3, 1}, q0.width = 1.0, q0.height = 2.0, q0.kind = PassageKind::kDoorway, q0.traversable = true, q0.wall = "w2";
   SgPassage q1 = q0;
   q1.id = "q1", q1.centroid = {8, 1, 1}, q1.traversable = false, q1.wall = "w3", q1.door = "d0";
   g.passages = {q0, q1};
-  g.edges = {{"q0", "r0", "joins"}, {"q0", "r1", "joins"}, {"q1", "r1", "joins"}, {"q1", "r2", "joins"}};
+  g.edges = {{"q0", "r0", Relation::kJoins}, {"q0", "r1", Relation::kJoins}, {"q1", "r1", Relation::kJoins}, {"q1", "r2", Relation::kJoins}};
   return g;
 }
 
@@ -330,7 +330,7 @@ TEST(Route, AClosedDoorBlocksUnlessAllowedAndRoomsGoByName) {
 
 TEST(Route, ConnectivityIgnoresPassagesWithoutTwoRooms) {
   SceneGraph g = threeRooms();
-  g.edges.push_back({"q2", "r0", "joins"});  // a passage to the outside: one room only
+  g.edges.push_back({"q2", "r0", Relation::kJoins});  // a passage to the outside: one room only
   SgPassage q2 = g.passages[0];
   q2.id = "q2";
   g.passages.push_back(q2);

@@ -129,9 +129,9 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
     ++(g.crossed ? s.found_crossed : s.found_uncrossed);
     traversable_correct += d.traversable == g.traversable;
     // Only kinds the openings decided: a door's passage is a doorway by construction.
-    if (d.kind != "unknown" && !d.door) {
+    if (d.kind != PassageKind::kUnknown && !d.door) {
       ++s.kind_known;
-      kind_correct += d.kind == (g.kind == "archway" ? "archway" : "doorway");
+      kind_correct += d.kind == (g.kind == "archway" ? PassageKind::kArchway : PassageKind::kDoorway);
     }
     centroid_errors.push_back((d.centroid - g.centroid).norm());
     width_errors.push_back(std::abs(d.width - g.width));

@@ -50,14 +50,15 @@ SceneGraph truthSceneGraph(const sim::GroundTruth& truth) {
     s.centroid = p.centroid;
     s.width = p.width;
     s.height = p.height;
-    s.kind = p.kind;
+    // The truth's kinds: doorway, archway, open door, closed door (a door's passage is a doorway).
+    s.kind = p.kind == "archway" ? PassageKind::kArchway : PassageKind::kDoorway;
     s.traversable = p.traversable;
     s.wall = p.wall;
     s.door = p.door;
   }
   for (const auto& e : truth.connectivity) {
-    g.edges.push_back({e.passage, e.from, "joins"});
-    g.edges.push_back({e.passage, e.to, "joins"});
+    g.edges.push_back({e.passage, e.from, Relation::kJoins});
+    g.edges.push_back({e.passage, e.to, Relation::kJoins});
   }
   return g;
 }

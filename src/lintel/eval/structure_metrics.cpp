@@ -6,13 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/eval/matching.hpp"
 
 namespace lintel::eval {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 // Where a detected wall's bottom segment lies along a GT wall: its coordinates s0, s1 along
 // the GT segment from its first end point.
@@ -27,7 +27,7 @@ std::pair<double, double> alongGt(const SgWall& d, const sim::GtWall& g) {
 // meets it (a T-junction), but it is one plane, and a map rightly keeps it as one wall.
 bool sameLine(const sim::GtWall& a, const sim::GtWall& b) {
   const Eigen::Vector3d na(a.plane[0], a.plane[1], a.plane[2]), nb(b.plane[0], b.plane[1], b.plane[2]);
-  if (std::abs(na.dot(nb)) < std::cos(1.0 * kDeg)) return false;
+  if (std::abs(na.dot(nb)) < std::cos(degToRad(1.0))) return false;
   const Eigen::Vector3d pb(b.segment[0], b.segment[1], 0.0);
   return std::abs(na.dot(pb) + a.plane[3]) < 0.02 && std::abs(a.thickness - b.thickness) < 0.01;
 }
@@ -121,7 +121,7 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
     std::size_t best = truth.walls.size();
     for (std::size_t j = 0; j < truth.walls.size(); ++j) {
       const WallFit f = wallFit(d, truth.walls[j], lines[j]);
-      if (f.angle < o.wall_angle_deg * kDeg && f.distance < o.wall_distance && f.overlap_fraction >= o.wall_min_overlap &&
+      if (f.angle < degToRad(o.wall_angle_deg) && f.distance < o.wall_distance && f.overlap_fraction >= o.wall_min_overlap &&
           f.distance - f.overlap_fraction < best_cost) {
         best_cost = f.distance - f.overlap_fraction;
         best = j;
@@ -183,7 +183,7 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
       const double distance = (d.centroid - g.centroid).norm();
       const Eigen::Vector3d n(g.leaf_plane[0], g.leaf_plane[1], g.leaf_plane[2]);
       const double angle = std::acos(std::clamp(std::abs(n.dot(d.plane.n)), 0.0, 1.0));
-      if (distance < o.door_distance && angle < o.door_angle_deg * kDeg) door_candidates.push_back({distance, i, j});
+      if (distance < o.door_distance && angle < degToRad(o.door_angle_deg)) door_candidates.push_back({distance, i, j});
     }
   }
   std::vector<double> centroid_errors, width_errors, height_errors;

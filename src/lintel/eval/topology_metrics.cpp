@@ -107,7 +107,7 @@ PairEdges detectedRoomPairs(const SceneGraph& graph) {
   const auto passage_index = indexById(graph.passages);
   std::vector<std::set<std::size_t>> joined(graph.passages.size());
   for (const SgEdge& e : graph.edges) {
-    if (e.relation != "joins") continue;
+    if (e.relation != Relation::kJoins) continue;
     const auto p = passage_index.find(e.from);
     if (p == passage_index.end()) {
       throw DataError("scene graph: a joins edge starts at '" + e.from + "', which is no passage");

@@ -379,6 +379,7 @@ Frame FileSequence::read(std::size_t i) const {
 
 std::unique_ptr<FileSequence> openDataset(const fs::path& path, const DatasetOptions& options,
                                           const DatasetOverrides& overrides) {
+  options.validate();
   if (!isDir(path)) {
     throw IoError(where(path) + (fs::exists(path) ? ": not a folder" : ": dataset folder not found"));
   }

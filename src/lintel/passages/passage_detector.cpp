@@ -20,7 +20,7 @@ constexpr int kSolidCrossingRays = 20;  // solid rays around a crossing that mak
 // A passage under construction: an interval along its wall (evidence-grid u) and heights.
 struct Candidate {
   double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;
-  std::string kind = "unknown";
+  PassageKind kind = PassageKind::kUnknown;
   int door = -1;
   bool door_closed = false;
   bool opening = false;
@@ -212,7 +212,7 @@ std::vector<Candidate> doorCandidates(const WallEvidence& ev, const mapping::Map
     Candidate c;
     c.door = d->id;
     c.door_closed = d->closed();
-    c.kind = "doorway";
+    c.kind = PassageKind::kDoorway;
     c.v_lo = ground;
     c.v_hi = ground + de.height();
     if (c.door_closed) {
@@ -263,7 +263,7 @@ void addOpenings(std::vector<Candidate>& found, const std::vector<Opening>& open
     c.u_lo = o.extent.u_min, c.u_hi = o.extent.u_max;
     c.v_lo = ground, c.v_hi = o.extent.v_max;
     // A doorway or an archway by the shape of its top; unknown when the top was not seen.
-    c.kind = o.top == TopShape::kArched ? "archway" : o.top == TopShape::kFlat ? "doorway" : "unknown";
+    c.kind = o.top == TopShape::kArched ? PassageKind::kArchway : o.top == TopShape::kFlat ? PassageKind::kDoorway : PassageKind::kUnknown;
     c.opening = true;
     found.push_back(c);
   }

@@ -11,6 +11,7 @@
 
 #include "lintel/core/camera.hpp"
 #include "lintel/core/frame.hpp"
+#include "lintel/core/scene_graph.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/passages/openings.hpp"
 #include "lintel/passages/passage_options.hpp"
@@ -33,7 +34,7 @@ struct Passage {
   int wall = -1;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< world
   double width = 0, height = 0;
-  std::string kind;  ///< doorway, archway or unknown
+  PassageKind kind = PassageKind::kUnknown;
   bool traversable = true;
   int door = -1;        ///< map door id, -1 when none
   int traversals = 0;   ///< confirmed camera crossings (strategy I)

@@ -7,7 +7,7 @@ namespace {
 std::string keyframeId(std::size_t kf) { return nodeId('k', static_cast<int>(kf)); }
 
 void addObservations(SceneGraph& g, const std::vector<std::size_t>& keyframes, const std::string& id) {
-  for (std::size_t kf : keyframes) g.edges.push_back({keyframeId(kf), id, "observes"});
+  for (std::size_t kf : keyframes) g.edges.push_back({keyframeId(kf), id, Relation::kObserves});
 }
 
 void addWalls(SceneGraph& g, const mapping::StructuralMap& map) {
@@ -21,6 +21,7 @@ void addWalls(SceneGraph& g, const mapping::StructuralMap& map) {
     s.bottom = e.v_min;
     s.top = e.v_max;
     s.length = e.width();
+    s.thickness = w.thickness;
     s.support_cells = static_cast<int>(w.grid.cellCount());
     s.keyframes = static_cast<int>(w.keyframes.size());
     g.walls.push_back(s);
@@ -46,7 +47,7 @@ void addDoors(SceneGraph& g, const StageResults& r) {
     s.centroid = d->extentCentre();
     s.width = e.width();
     s.height = e.height();
-    s.state = d->closed() ? "closed" : "open";
+    s.state = d->closed() ? DoorState::kClosed : DoorState::kOpen;
     const mapping::MapWall* host = r.map.findWall(d->wall);
     const bool host_reported = host && static_cast<int>(host->keyframes.size()) >= r.wall_min_keyframes;
     s.wall = host_reported ? nodeId('w', d->wall) : "";
@@ -55,7 +56,7 @@ void addDoors(SceneGraph& g, const StageResults& r) {
     s.open_votes = d->openVotes();
     s.keyframes = static_cast<int>(d->keyframes.size());
     g.doors.push_back(s);
-    if (!s.wall.empty()) g.edges.push_back({s.id, s.wall, "door_in_wall"});
+    if (!s.wall.empty()) g.edges.push_back({s.id, s.wall, Relation::kDoorInWall});
     addObservations(g, d->keyframes, s.id);
   }
 }
@@ -76,8 +77,8 @@ void addPassages(SceneGraph& g, const std::vector<passages::Passage>& found) {
     s.traversals = p.traversals;
     s.opening = p.opening;
     g.passages.push_back(s);
-    g.edges.push_back({s.id, s.wall, "passage_in_wall"});
-    if (s.door) g.edges.push_back({s.id, *s.door, "passage_door"});
+    g.edges.push_back({s.id, s.wall, Relation::kPassageInWall});
+    if (s.door) g.edges.push_back({s.id, *s.door, Relation::kPassageDoor});
   }
 }
 
@@ -86,7 +87,7 @@ void addWindows(SceneGraph& g, const std::vector<passages::Window>& windows) {
   for (const passages::Window& w : windows) {
     SgWindow s{nodeId('n', next++), w.centroid, w.width, w.height, nodeId('w', w.wall)};
     g.windows.push_back(s);
-    g.edges.push_back({s.id, s.wall, "window_in_wall"});
+    g.edges.push_back({s.id, s.wall, Relation::kWindowInWall});
   }
 }
 
@@ -102,15 +103,15 @@ void addRooms(SceneGraph& g, const topology::MapRooms& rooms) {
       SgRoom s{nodeId('r', first_room + r.id), r.polygon, r.centroid, r.area, r.kind, ""};
       g.rooms.push_back(s);
       ++next_room;
-      if (rooms.has_floors) g.edges.push_back({floor_id, s.id, "floor_has_room"});
+      if (rooms.has_floors) g.edges.push_back({floor_id, s.id, Relation::kFloorHasRoom});
       for (int w : r.walls) {
-        if (g.findWall(nodeId('w', w))) g.edges.push_back({s.id, nodeId('w', w), "room_bounded_by"});
+        if (g.findWall(nodeId('w', w))) g.edges.push_back({s.id, nodeId('w', w), Relation::kRoomBoundedBy});
       }
     }
     const auto& sides = level.segmentation.passage_rooms;
     for (std::size_t i = 0; i < sides.size() && i < g.passages.size(); ++i) {
       for (int room : sides[i]) {
-        if (room >= 0) g.edges.push_back({g.passages[i].id, nodeId('r', first_room + room), "joins"});
+        if (room >= 0) g.edges.push_back({g.passages[i].id, nodeId('r', first_room + room), Relation::kJoins});
       }
     }
   }

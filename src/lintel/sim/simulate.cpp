@@ -126,7 +126,7 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
       d.opening_centroid = centre;
       d.width = o.width;
       d.height = o.height;
-      d.state = o.leaf.state == DoorState::kOpen ? "open" : "closed";
+      d.state = o.leaf.state;
       d.angle_deg = o.leaf.state == DoorState::kOpen ? o.leaf.angle_deg : 0.0;
       const LeafPlacement leaf = leafPlacement(w, o);
       const Eigen::Vector2d lc = leaf.center(), dir = leaf.direction;
@@ -164,7 +164,7 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
     const bool corridor = std::max(ext.x(), ext.y()) > 2.5 * std::min(ext.x(), ext.y());
     int inside = 0;
     for (const auto& pose : walk.poses) inside += pointInPolygon(r.polygon, pose.translation().head<2>()) ? 1 : 0;
-    gt.rooms.push_back({r.id, r.name, corridor ? "corridor" : "room", r.polygon, polygonArea(r.polygon), inside});
+    gt.rooms.push_back({r.id, r.name, corridor ? RoomKind::kCorridor : RoomKind::kRoom, r.polygon, polygonArea(r.polygon), inside});
   }
   return gt;
 }
@@ -172,6 +172,7 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
 SimulateResult renderSequence(const FloorPlan& plan, const SimulateOptions& options, io::FrameSink& sink,
                               const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
+  options.camera.validate();
   const CameraIntrinsics cam = intrinsicsOf(options.camera);
   const Scene scene(plan);
   WalkOptions walk_options = options.walk;

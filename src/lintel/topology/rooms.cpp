@@ -237,7 +237,7 @@ std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, co
   room.centroid = r.point(m.m10 / m.m00 + 0.5, m.m01 / m.m00 + 0.5);
   room.area = shape->area;
   const bool elongated = shape->short_side > 0 && shape->long_side / shape->short_side >= options.corridor_aspect;
-  room.kind = elongated ? "corridor" : "room";
+  room.kind = elongated ? RoomKind::kCorridor : RoomKind::kRoom;
   room.walls = boundingWalls(labels, label, r, walls);
   return room;
 }

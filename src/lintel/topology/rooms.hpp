@@ -25,7 +25,7 @@ struct Room {
   std::vector<Eigen::Vector2d> polygon;  ///< outline in the plan frame (see PlanFrame)
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   double area = 0;
-  std::string kind;  ///< room or corridor
+  RoomKind kind = RoomKind::kRoom;
   std::vector<int> walls;  ///< map walls along its outline
 };
 

@@ -19,7 +19,7 @@ namespace lintel::topology {
 std::vector<RoomEdge> roomConnectivity(const SceneGraph& graph) {
   std::map<std::string, std::vector<std::string>> joins;
   for (const auto& e : graph.edges) {
-    if (e.relation == "joins") joins[e.from].push_back(e.to);
+    if (e.relation == Relation::kJoins) joins[e.from].push_back(e.to);
   }
   std::vector<RoomEdge> out;
   for (const auto& p : graph.passages) {
