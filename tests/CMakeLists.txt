@@ -5,6 +5,7 @@ add_executable(lintel_tests
   io/box_room.cpp
   io/test_bad_input.cpp
   pipeline/test_config.cpp
+  pipeline/test_map_dataset.cpp
   io/test_floorplan_svg.cpp
   io/test_scene_graph_json.cpp
   io/test_frame_folder_reader.cpp
