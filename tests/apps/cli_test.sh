@@ -86,6 +86,24 @@ grep -q 'class="route"' "$tmp/route.svg" || fail "route.svg has no route"
 expect_error route-unknown "no room 'kitchen' in the scene graph; its rooms are: r0 (office), r1, r2" -- route "$tmp/rooms.json" --from kitchen --to r1
 expect_error route-closed "there is one through closed doors" -- route "$tmp/rooms.json" --from r0 --to r2
 expect_output route-through "q1 (doorway, closed)" -- route "$tmp/rooms.json" --from r0 --to r2 --through-closed-doors
+# Closed in by outer walls, with q1 1 m off its wall w1: nothing cuts w1 for it, so the metric
+# path's leg from q1 finds no cells (that crashed in vector::insert, exit 2); the route falls back
+# to straight lines. With q1 on a wall that does not exist, the reader refuses the file.
+python3 - "$tmp/rooms.json" "$tmp/enclosed.json" "$tmp/dangling.json" <<'PY'
+import json, sys
+g = json.load(open(sys.argv[1]))
+def wall(id, a, b, n):
+    return {"id": id, "plane": [n[0], n[1], 0, -(n[0] * a[0] + n[1] * a[1])], "segment": [[*a, 0], [*b, 0]],
+            "bottom": 0, "top": 2.7, "length": abs(b[0] - a[0]) + abs(b[1] - a[1]), "support_cells": 1, "keyframes": 3}
+g["walls"] += [wall("w2", (0, 0), (12, 0), (0, 1)), wall("w3", (0, 4), (12, 4), (0, 1)),
+               wall("w4", (0, 0), (0, 4), (-1, 0)), wall("w5", (12, 0), (12, 4), (-1, 0))]
+g["passages"][1].update(traversable=True, centroid=[9.0, 2, 1])
+json.dump(g, open(sys.argv[2], "w"))
+g["passages"][1]["wall"] = "w9"
+json.dump(g, open(sys.argv[3], "w"))
+PY
+expect_output route-leg-without-cells "route: 8.00 m along the path (4 points)" -- route "$tmp/enclosed.json" --from r0 --to r2
+expect_output route-leg-without-cells-back "route: 8.00 m along the path (4 points)" -- route "$tmp/enclosed.json" --from r2 --to r0
 printf '# timestamp tx ty tz qx qy qz qw\n1000.0 0 0 0 0 0 0 1\n' >"$tmp/short.txt"
 expect_error poses-uncovered "$tmp/short.txt: no pose within 0.020000 s of frame 1000.033333" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
 printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"

@@ -343,6 +343,26 @@ TEST(Route, AClosedDoorBlocksUnlessAllowedAndRoomsGoByName) {
   }
 }
 
+// q1's host wall is not in the graph, so nothing cuts the wall x = 8 for it: the leg from q1 to
+// r2 finds no cells at either clearance (it crashed in vector::insert) and the route falls back
+// to straight lines through the waypoints. The rooms are inset to 0.4 m off the walls, so that,
+// grown by 0.3 m, they do not reach past the outer walls (a way around the end of x = 8).
+TEST(Route, ALegWithNoWayFallsBackToStraightLines) {
+  SceneGraph g = threeRooms();
+  g.passages[1].wall = "w9";
+  for (auto& room : g.rooms) {
+    for (auto& p : room.polygon) p = room.centroid + (p - room.centroid) * (1.6 / 1.9);
+  }
+  RouteOptions through;
+  through.through_closed_doors = true;
+  const Route r = planRoute(g, "r0", "lab", through);
+  ASSERT_TRUE(r.found);
+  const std::vector<Eigen::Vector2d> waypoints{{2, 2}, {4, 3}, {8, 1}, {10, 2}};
+  ASSERT_EQ(r.path.size(), waypoints.size());
+  for (std::size_t i = 0; i < waypoints.size(); ++i) EXPECT_EQ(r.path[i], waypoints[i]) << i;
+  EXPECT_NEAR(r.length, std::sqrt(5.0) + std::sqrt(20.0) + std::sqrt(5.0), 1e-9);
+}
+
 TEST(Route, ConnectivityIgnoresPassagesWithoutTwoRooms) {
   SceneGraph g = threeRooms();
   g.edges.push_back({"q2", "r0", "joins"});  // a passage to the outside: one room only

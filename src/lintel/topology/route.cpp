@@ -242,7 +242,11 @@ std::vector<Eigen::Vector2d> metricPath(const SceneGraph& g, const PlanFrame& pl
         break;
       }
       const auto leg = aStar(grid, *a, *b);
-      ok = !leg.empty();
+      if (leg.empty()) {
+        ok = false;  // no way at this clearance: try the next fallback
+        break;
+      }
+      // Consecutive legs share their end cell; keep it once.
       cells.insert(cells.end(), leg.begin() + (cells.empty() ? 0 : 1), leg.end());
     }
     if (!ok) continue;
