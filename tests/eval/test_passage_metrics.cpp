@@ -270,6 +270,11 @@ TEST(PassageMetrics, JsonKeysBesideTheStructureMetrics) {
 
 TEST(SceneGraphJson, PassageEvidenceRoundTripsAndDefaults) {
   SceneGraph g;
+  g.walls.push_back({"w0", Plane::fromPointNormal({0, 0, 0}, {0, 1, 0}), {}, 0, 2.7, 6, 1, 1});
+  SgDoor door;  // the reader wants the passages' wall and door in the graph
+  door.id = "d0";
+  door.state = "open";
+  g.doors.push_back(door);
   g.passages.push_back(passage("q0", {2, 0, 1}));
   g.passages[0].traversals = 3;
   g.passages[0].door = "d0";

@@ -1,5 +1,6 @@
 #include "lintel/io/scene_graph_json.hpp"
 
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -22,7 +23,77 @@ Plane readPlane(const JsonFields& f, const std::string& key) {
 }
 json nullable(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 json nullable(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
+// Every node of a graph by id, with its layer and JSON path: ids are unique across layers
+// because edges name their ends by id alone.
+class NodeIndex {
+ public:
+  explicit NodeIndex(fs::path file) : file_(std::move(file)) {}
 
+  template <typename Node>
+  void addAll(const char* layer, const std::vector<Node>& nodes) {
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const std::string path = std::string(layer) + "[" + std::to_string(i) + "]";
+      const auto [it, added] = nodes_.emplace(nodes[i].id, Entry{layer, path});
+      if (!added) {
+        fail(path + ".id", "duplicate id '" + nodes[i].id + "' (also " + it->second.path + ")");
+      }
+    }
+  }
+
+  /// Throws unless `id` names a node of `layer` (any layer when null).
+  void requireNode(const std::string& path, const std::string& id, const char* layer,
+                   const char* what) const {
+    const auto it = nodes_.find(id);
+    if (it == nodes_.end() || (layer && it->second.layer != layer)) {
+      fail(path, std::string("no ") + what + " '" + id + "' in the graph");
+    }
+  }
+
+ private:
+  struct Entry {
+    std::string layer, path;
+  };
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw DataError(where(file_) + ": " + path + ": " + what);
+  }
+  fs::path file_;
+  std::map<std::string, Entry> nodes_;
+};
+
+// References between nodes must resolve: a door's, passage's or window's wall, a passage's
+// door, both ends of every edge. A dangling one would send routes and eval into walls that do
+// not exist.
+void checkReferences(const SceneGraph& g, const fs::path& file) {
+  NodeIndex index(file);
+  index.addAll("keyframes", g.keyframes);
+  index.addAll("walls", g.walls);
+  index.addAll("grounds", g.grounds);
+  index.addAll("doors", g.doors);
+  index.addAll("passages", g.passages);
+  index.addAll("windows", g.windows);
+  index.addAll("rooms", g.rooms);
+  index.addAll("floors", g.floors);
+  auto at = [](const char* layer, std::size_t i, const char* key) {
+    return std::string(layer) + "[" + std::to_string(i) + "]." + key;
+  };
+  for (std::size_t i = 0; i < g.doors.size(); ++i) {
+    if (!g.doors[i].wall.empty()) {
+      index.requireNode(at("doors", i, "wall"), g.doors[i].wall, "walls", "wall");
+    }
+  }
+  for (std::size_t i = 0; i < g.passages.size(); ++i) {
+    const SgPassage& p = g.passages[i];
+    index.requireNode(at("passages", i, "wall"), p.wall, "walls", "wall");
+    if (p.door) index.requireNode(at("passages", i, "door"), *p.door, "doors", "door");
+  }
+  for (std::size_t i = 0; i < g.windows.size(); ++i) {
+    index.requireNode(at("windows", i, "wall"), g.windows[i].wall, "walls", "wall");
+  }
+  for (std::size_t i = 0; i < g.edges.size(); ++i) {
+    index.requireNode(at("edges", i, "from"), g.edges[i].from, nullptr, "node");
+    index.requireNode(at("edges", i, "to"), g.edges[i].to, nullptr, "node");
+  }
+}
 
 }  // namespace
 
@@ -174,6 +245,7 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     g.edges.push_back({f.text("from"), f.text("to"), f.text("relation")});
   });
   top.rejectUnknownKeys();
+  checkReferences(g, file);
   return g;
 }
 

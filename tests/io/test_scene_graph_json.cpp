@@ -1,0 +1,94 @@
+// scene_graph.json: references between nodes must resolve and ids must be unique.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../test_util.hpp"
+#include "lintel/core/error.hpp"
+#include "lintel/io/scene_graph_json.hpp"
+
+namespace lintel::io {
+namespace {
+using nlohmann::json;
+using test::expectErrorMentions;
+
+// A wall w0 with a door d0, a passage q0 through it and a window n0 in it, two rooms joined by
+// q0, a ground, a floor and a keyframe: one node of every layer.
+SceneGraph graphOfEveryLayer() {
+  SceneGraph g;
+  g.keyframes.push_back({"k0", 1.0, Pose::Identity()});
+  SgWall w;
+  w.id = "w0";
+  w.plane = Plane::fromPointNormal({0, 0, 0}, {0, 1, 0});
+  w.segment = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(4, 0, 0)};
+  w.length = 4;
+  g.walls.push_back(w);
+  g.grounds.push_back({"g0", Plane::fromPointNormal({0, 0, 0}, {0, 0, 1}), 0.0, 10.0, 3});
+  SgDoor d;
+  d.id = "d0";
+  d.state = "open";
+  d.wall = "w0";
+  d.plane = w.plane;
+  g.doors.push_back(d);
+  SgPassage q;
+  q.id = "q0";
+  q.kind = "doorway";
+  q.wall = "w0";
+  q.door = "d0";
+  g.passages.push_back(q);
+  g.windows.push_back({"n0", {3, 0, 1.5}, 1.0, 1.0, "w0"});
+  g.rooms.push_back({"r0", {{0, 0}, {4, 0}, {4, -3}}, {2.7, -1}, 6, "room", ""});
+  g.rooms.push_back({"r1", {{0, 0}, {4, 0}, {4, 3}}, {2.7, 1}, 6, "room", ""});
+  g.floors.push_back({"f0", 0.0});
+  g.edges = {{"k0", "w0", "observes"},        {"d0", "w0", "door_in_wall"},
+             {"q0", "w0", "passage_in_wall"}, {"q0", "d0", "passage_door"},
+             {"n0", "w0", "window_in_wall"},  {"q0", "r0", "joins"},
+             {"q0", "r1", "joins"},           {"r0", "w0", "room_bounded_by"},
+             {"f0", "r0", "floor_has_room"},  {"k0", "g0", "observes"}};
+  return g;
+}
+
+TEST(SceneGraphJson, AGraphWhoseReferencesResolveReadsBack) {
+  const json j = sceneGraphToJson(graphOfEveryLayer());
+  EXPECT_EQ(sceneGraphToJson(sceneGraphFromJson(j, "sg.json")), j);
+}
+
+TEST(SceneGraphJson, DanglingReferencesAreNamedWithTheirPath) {
+  const json good = sceneGraphToJson(graphOfEveryLayer());
+  struct Case {
+    const char* array;
+    const char* key;
+    const char* value;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"doors", "wall", "w9", "sg.json: doors[0].wall: no wall 'w9' in the graph"},
+      {"passages", "wall", "w9", "sg.json: passages[0].wall: no wall 'w9' in the graph"},
+      {"passages", "wall", "d0", "sg.json: passages[0].wall: no wall 'd0' in the graph"},
+      {"passages", "door", "d7", "sg.json: passages[0].door: no door 'd7' in the graph"},
+      {"windows", "wall", "w2", "sg.json: windows[0].wall: no wall 'w2' in the graph"},
+      {"edges", "from", "q5", "sg.json: edges[0].from: no node 'q5' in the graph"},
+      {"edges", "to", "r7", "sg.json: edges[0].to: no node 'r7' in the graph"},
+  };
+  for (const Case& c : cases) {
+    json bad = good;
+    bad[c.array][0][c.key] = c.value;
+    if (std::string(c.key) == "door") bad[c.array][0]["evidence"]["door"] = true;
+    expectErrorMentions<DataError>([&] { sceneGraphFromJson(bad, "sg.json"); }, {c.message});
+  }
+}
+
+TEST(SceneGraphJson, DuplicateIdsAreNamedWithBothPaths) {
+  const json good = sceneGraphToJson(graphOfEveryLayer());
+  json bad = good;
+  bad["walls"].push_back(bad["walls"][0]);
+  expectErrorMentions<DataError>([&] { sceneGraphFromJson(bad, "sg.json"); },
+                                 {"sg.json: walls[1].id: duplicate id 'w0' (also walls[0])"});
+  // Across layers too: edges could not tell the two apart.
+  bad = good;
+  bad["rooms"][1]["id"] = "q0";
+  expectErrorMentions<DataError>([&] { sceneGraphFromJson(bad, "sg.json"); },
+                                 {"sg.json: rooms[1].id: duplicate id 'q0' (also passages[0])"});
+}
+
+}  // namespace
+}  // namespace lintel::io
