@@ -106,6 +106,11 @@ expect_output route-leg-without-cells "route: 8.00 m along the path (4 points)" 
 expect_output route-leg-without-cells-back "route: 8.00 m along the path (4 points)" -- route "$tmp/enclosed.json" --from r2 --to r0
 expect_error route-dangling-wall "$tmp/dangling.json: passages[1].wall: no wall 'w9' in the graph" -- route "$tmp/dangling.json" --from r0 --to r2
 expect_error eval-dangling-wall "$tmp/dangling.json: passages[1].wall: no wall 'w9' in the graph" -- eval "$tmp/dangling.json" "$tmp/office/ground_truth.json"
+# Every edge of scene_graph.dot names declared nodes (windows and floors were not declared).
+awk '/^  [a-z0-9]+ \[/ { declared[$1] = 1 }
+     / -> / { ends[$1] = 1; ends[$3] = 1 }
+     END { for (e in ends) if (!(e in declared)) { print "undeclared " e; bad = 1 }; exit bad }' \
+  "$tmp/map/scene_graph.dot" >"$tmp/dot.txt" || fail "scene_graph.dot: $(cat "$tmp/dot.txt")"
 printf '# timestamp tx ty tz qx qy qz qw\n1000.0 0 0 0 0 0 0 1\n' >"$tmp/short.txt"
 expect_error poses-uncovered "$tmp/short.txt: no pose within 0.020000 s of frame 1000.033333" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
 printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"

@@ -1,4 +1,9 @@
-// scene_graph.json: references between nodes must resolve and ids must be unique.
+// scene_graph.json: references between nodes must resolve and ids must be unique; the .dot
+// picture declares every node an edge names.
+#include <fstream>
+#include <regex>
+#include <set>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -88,6 +93,28 @@ TEST(SceneGraphJson, DuplicateIdsAreNamedWithBothPaths) {
   bad["rooms"][1]["id"] = "q0";
   expectErrorMentions<DataError>([&] { sceneGraphFromJson(bad, "sg.json"); },
                                  {"sg.json: rooms[1].id: duplicate id 'q0' (also passages[0])"});
+}
+
+// Every node an edge of the picture names is declared (windows and floors were not).
+TEST(SceneGraphDot, DeclaresEveryEdgeEnd) {
+  test::TempDir dir;
+  writeSceneGraphDot(dir / "sg.dot", graphOfEveryLayer());
+  std::ifstream in(dir / "sg.dot");
+  const std::regex node(R"(^  (\w+) \[)"), edge(R"(^  (\w+) -> (\w+) )");
+  std::set<std::string> declared;
+  std::vector<std::string> ends;
+  std::smatch m;
+  for (std::string line; std::getline(in, line);) {
+    if (std::regex_search(line, m, edge)) {
+      ends.push_back(m[1].str()), ends.push_back(m[2].str());
+    } else if (std::regex_search(line, m, node) && m[1] != "node") {  // not `node [fontname=...]`
+      declared.insert(m[1].str());
+    }
+  }
+  EXPECT_EQ(declared, (std::set<std::string>{"w0", "g0", "d0", "q0", "n0", "r0", "r1", "f0"}));
+  // Ten edges, two of them from the keyframe k0 (left out with the keyframes).
+  EXPECT_EQ(ends.size(), 16u);
+  for (const auto& id : ends) EXPECT_TRUE(declared.contains(id)) << id << " is not declared";
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "lintel/io/scene_graph_json.hpp"
 
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -23,6 +24,7 @@ Plane readPlane(const JsonFields& f, const std::string& key) {
 }
 json nullable(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 json nullable(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
+
 // Every node of a graph by id, with its layer and JSON path: ids are unique across layers
 // because edges name their ends by id alone.
 class NodeIndex {
@@ -262,8 +264,19 @@ void writeSceneGraphDot(const fs::path& file, const SceneGraph& g) {
   for (const auto& d : g.doors) out << "  " << d.id << " [shape=box, style=filled, fillcolor=\"" << (d.state == "closed" ? "#f4a582" : "#92c5de") << "\", label=\"" << d.id << "\\ndoor " << d.state << "\"];\n";
   for (const auto& p : g.passages) out << "  " << p.id << " [shape=ellipse, label=\"" << p.id << "\\n" << p.kind << "\"];\n";
   for (const auto& r : g.rooms) out << "  " << r.id << " [shape=ellipse, style=filled, fillcolor=\"#d9f0a3\", label=\"" << r.id << "\\n" << r.kind << "\"];\n";
+  for (const auto& w : g.windows) {
+    out << "  " << w.id << " [shape=box, style=dashed, label=\"" << w.id << "\\nwindow\"];\n";
+  }
+  for (const auto& f : g.floors) {
+    out << "  " << f.id << " [shape=house, label=\"" << f.id << "\\nfloor\"];\n";
+  }
+  // Keyframes are left out (their `observes` edges would drown the picture), and so is any
+  // edge that names one, so that every edge's ends are declared above.
+  std::set<std::string> keyframes;
+  for (const auto& k : g.keyframes) keyframes.insert(k.id);
   for (const auto& e : g.edges) {
-    if (e.relation == "observes") continue;  // keyframe edges would drown the picture
+    const bool names_keyframe = keyframes.contains(e.from) || keyframes.contains(e.to);
+    if (e.relation == "observes" || names_keyframe) continue;
     out << "  " << e.from << " -> " << e.to << " [label=\"" << e.relation << "\"];\n";
   }
   out << "}\n";
