@@ -49,6 +49,10 @@ expect_output simulate "31 frames (1.0 s of walk)" -- simulate --preset single-r
 expect_error bad-preset "--preset: unknown preset 'castle'" -- simulate --preset castle --out "$tmp/x"
 printf '{"format": "lintel-floorplan", "version": 1, "walls": [], "doors": []}' >"$tmp/plan.json"
 expect_error bad-floorplan "$tmp/plan.json: doors: unknown key" -- simulate --floorplan "$tmp/plan.json" --out "$tmp/y"
+# A room vertex at -1e308 aborted inside Embree (exit 134): every number of a plan has a range.
+python3 -c 'import json, sys; p = json.load(open(sys.argv[1])); p["rooms"][0]["polygon"][1] = [-1e308, 0]; json.dump(p, open(sys.argv[2], "w"))' \
+  "$data/../../docs/floorplan_example.json" "$tmp/huge.json"
+expect_error floorplan-huge-vertex "$tmp/huge.json: rooms[0].polygon[1]: coordinates must be within +/- 10000 m, got [-1e+308, 0]" -- simulate --floorplan "$tmp/huge.json" --out "$tmp/y" --duration 0.2
 [ -f "$tmp/demo/groundtruth.txt" ] || fail "demo wrote no groundtruth.txt"
 [ -z "$(find "$tmp/demo" -name '*.tmp.*')" ] || fail "demo left temporary files"
 
