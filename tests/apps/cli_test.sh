@@ -42,6 +42,14 @@ expect_error bad-intrinsics "--intrinsics: expected fx,fy,cx,cy[,depth_scale], g
 cmp -s "$tmp/c.yaml" "$tmp/c2.yaml" || fail "config --dump does not read back unchanged"
 printf 'dataset:\n  fps: 3\n' >"$tmp/bad.yaml"
 expect_error bad-config-key "$tmp/bad.yaml:2: unknown key 'dataset.fps'" -- info "$data/slambook2" --config "$tmp/bad.yaml"
+# A duplicate key: the config kept the first value, a class map the last.
+printf 'dataset:\n  tum_depth_scale: 5000\n  tum_depth_scale: 1000\n' >"$tmp/twice.yaml"
+expect_error config-duplicate-key "$tmp/twice.yaml:3: duplicate key 'tum_depth_scale' (first on line 2)" -- config --check "$tmp/twice.yaml"
+cp -r "$data/slambook2" "$tmp/labelled"
+mkdir -p "$tmp/labelled/semantic"
+for f in "$tmp/labelled"/rgb/*.png; do cp "$f" "$tmp/labelled/semantic/"; done
+printf '0: wall\n1: floor\n0: floor\n' >"$tmp/labelled/semantic/class_map.yaml"
+expect_error class-map-duplicate-key "class_map.yaml:3: duplicate key '0' (first on line 1)" -- info "$tmp/labelled" -q
 
 expect_output demo "read back 31 frames" -- demo --out "$tmp/demo" -q --duration 1
 expect_output simulate "31 frames (1.0 s of walk)" -- simulate --preset single-room --seed 4 --out "$tmp/sim" -q --duration 1 --no-noise

@@ -176,6 +176,41 @@ TEST(BadInput, ClassMapWithUnknownClass) {
   expectErrorMentions<ConfigError>([&] { readClassMap(dir / "map2.yaml"); }, {"map2.yaml:1", "'x'"});
 }
 
+// yaml-cpp keeps both entries of a duplicated key; the config read the first, the class map the
+// last (one duplicate turned every wall into floor). Each is an error naming both lines.
+TEST(BadInput, DuplicateYamlKeysNameBothLines) {
+  TempDir dir;
+  writeText(dir / "map.yaml", "0: other\n1: wall\n2: door\n1: floor\n");
+  expectErrorMentions<ConfigError>(
+      [&] { readClassMap(dir / "map.yaml"); },
+      {(dir / "map.yaml").string() + ":4", "duplicate key '1'", "first on line 2"});
+  writeText(dir / "map2.yaml", "1: wall\n01: floor\n");
+  expectErrorMentions<ConfigError>([&] { readClassMap(dir / "map2.yaml"); },
+                                   {"map2.yaml:2", "label value 1 given twice", "first on line 1"});
+  writeText(dir / "c.yaml",
+            "dataset:\n  tum_depth_scale: 5000\n  frame_folder_fps: 15\n  tum_depth_scale: 1000\n");
+  expectErrorMentions<ConfigError>(
+      [&] { loadConfig(dir / "c.yaml"); },
+      {(dir / "c.yaml").string() + ":4", "duplicate key 'tum_depth_scale'", "first on line 2"});
+  writeText(dir / "c2.yaml",
+            "dataset:\n  frame_folder_fps: 15\nmapping: {}\ndataset:\n  tum_depth_scale: 1000\n");
+  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c2.yaml"); },
+                                   {"c2.yaml:4", "duplicate key 'dataset'", "first on line 1"});
+  // Aliases of aliases name 2^25 nodes: each is checked once, at its place in the text (the
+  // check took minutes), and the config reader names the first unknown section.
+  std::string bomb = "a0: &a0 [1, 2]\n";
+  for (int i = 1; i <= 25; ++i) {
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) +
+            ", *a" + std::to_string(i - 1) + "]\n";
+  }
+  writeText(dir / "bomb.yaml", bomb);
+  expectErrorMentions<ConfigError>([&] { loadConfig(dir / "bomb.yaml"); },
+                                   {"bomb.yaml:1: unknown section 'a0'"});
+  writeText(dir / "camera.yaml", "fx: 500\nfy: 500\ncx: 320\ncy: 240\nfx: 525\n");
+  expectErrorMentions<ConfigError>([&] { readCameraYaml(dir / "camera.yaml"); },
+                                   {"camera.yaml:5", "duplicate key 'fx'", "first on line 1"});
+}
+
 TEST(BadInput, LabelImagesMissing) {
   TempDir dir;
   test::writeTinyTum(dir.path(), 2);
