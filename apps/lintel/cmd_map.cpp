@@ -36,20 +36,7 @@ struct MapArgs {
 std::vector<Pose> framePoses(const io::FileSequence& seq, const std::string& poses_file, double max_dt) {
   std::vector<Pose> poses;
   const auto& frames = seq.index().frames;
-  if (!poses_file.empty()) {
-    const auto trajectory = io::readTumTrajectory(poses_file);
-    for (const auto& f : frames) {
-      const long k = io::nearestPoseIndex(trajectory, f.timestamp, max_dt);
-      if (k < 0) {
-        char msg[64];
-        std::snprintf(msg, sizeof msg, "%.6f", f.timestamp);
-        throw DataError(poses_file + ": no pose within " + std::to_string(max_dt) + " s of frame " + f.name +
-                        " (timestamp " + msg + "), the first frame the trajectory does not cover");
-      }
-      poses.push_back(trajectory[static_cast<std::size_t>(k)].T_world_cam);
-    }
-    return poses;
-  }
+  if (!poses_file.empty()) return io::posesForFrames(poses_file, frames, max_dt);
   for (const auto& f : frames) {
     if (!f.T_world_cam) {
       throw DataError(seq.index().root.string() + ": frame " + f.name +

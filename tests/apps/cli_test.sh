@@ -125,6 +125,11 @@ awk '/^  [a-z0-9]+ \[/ { declared[$1] = 1 }
   "$tmp/map/scene_graph.dot" >"$tmp/dot.txt" || fail "scene_graph.dot: $(cat "$tmp/dot.txt")"
 printf '# timestamp tx ty tz qx qy qz qw\n1000.0 0 0 0 0 0 0 1\n' >"$tmp/short.txt"
 expect_error poses-uncovered "$tmp/short.txt: no pose within 0.020000 s of frame 1000.033333" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
+expect_error poses-uncovered-range "its 1 poses span 1000.000000 to 1000.000000 s" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
+printf '# timestamp tx ty tz qx qy qz qw\n' >"$tmp/empty.txt"
+expect_error poses-empty "$tmp/empty.txt: empty trajectory" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/empty.txt" -q
+printf '1000.0 0 0 0 0 0 0 1\n1000.1 0 0 0 0 0 0 1\n1000.0 1 0 0 0 0 0 1\n' >"$tmp/twice.txt"
+expect_error poses-twice "$tmp/twice.txt:3: a second, different pose at timestamp 1000.000000 (first on line 1)" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/twice.txt" -q
 printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"
 expect_error labels-required "perception.labels is 'required' but the dataset has no label images" -- map "$data/slambook2" --out "$tmp/m3" --config "$tmp/labels.yaml" -q
 expect_error no-poses "frame 1.000000 has no pose; pass --poses FILE" -- map "$data/tum_single" --out "$tmp/m4" -q

@@ -106,6 +106,41 @@ TEST(BadInput, NonUnitQuaternion) {
                                   {(dir / "groundtruth.txt").string() + ":2", "quaternion is not unit"});
 }
 
+TEST(BadInput, TwoDifferentPosesAtOneTimestampNameBothLines) {
+  TempDir dir;
+  writeText(dir / "t.txt",
+            "# t tx ty tz qx qy qz qw\n1.0 0 0 0 0 0 0 1\n1.1 0 0 0 0 0 0 1\n1.0 2 0 0 0 0 0 1\n");
+  expectErrorMentions<ParseError>(
+      [&] { readTumTrajectory(dir / "t.txt"); },
+      {(dir / "t.txt").string() + ":4",
+       "a second, different pose at timestamp 1.000000 (first on line 2)"});
+  // A line repeated exactly is read once.
+  writeText(dir / "same.txt", "1.0 2 0 0 0 0 0 1\n1.1 0 0 0 0 0 0 1\n1.0 2 0 0 0 0 0 1\n");
+  const auto poses = readTumTrajectory(dir / "same.txt");
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_EQ(poses[0].timestamp, 1.0);
+  EXPECT_EQ(poses[0].T_world_cam.translation().x(), 2.0);
+}
+
+TEST(BadInput, PosesForFramesNamesAnEmptyTrajectoryAndTheRangeItCovers) {
+  TempDir dir;
+  std::vector<FrameFiles> frames(2);
+  frames[0].name = "a", frames[0].timestamp = 1.0;
+  frames[1].name = "b", frames[1].timestamp = 1.5;
+  writeText(dir / "empty.txt", "# timestamp tx ty tz qx qy qz qw\n");
+  expectErrorMentions<DataError>([&] { posesForFrames(dir / "empty.txt", frames, 0.02); },
+                                 {(dir / "empty.txt").string() + ": empty trajectory"});
+  writeText(dir / "t.txt", "0.99 0 0 0 0 0 0 1\n1.2 1 0 0 0 0 0 1\n");
+  expectErrorMentions<DataError>(
+      [&] { posesForFrames(dir / "t.txt", frames, 0.02); },
+      {(dir / "t.txt").string() + ": no pose within 0.020000 s of frame b (timestamp 1.500000)",
+       "its 2 poses span 0.990000 to 1.200000 s"});
+  frames.pop_back();
+  const auto poses = posesForFrames(dir / "t.txt", frames, 0.02);
+  ASSERT_EQ(poses.size(), 1u);
+  EXPECT_EQ(poses[0].translation().x(), 0.0);
+}
+
 TEST(BadInput, MalformedPoseMatrix) {
   TempDir dir;
   test::writeTinyFrameFolder(dir.path(), 2);
