@@ -135,5 +135,17 @@ expect_error labels-required "perception.labels is 'required' but the dataset ha
 expect_error no-poses "frame 1.000000 has no pose; pass --poses FILE" -- map "$data/tum_single" --out "$tmp/m4" -q
 expect_error eval-missing "$tmp/none.json: file not found" -- eval "$tmp/none.json" "$tmp/office/ground_truth.json"
 
+
+# Parser errors: one line, exit 1, the unknown word named with the closest known one.
+expect_error typo-command "unknown command 'mpa'; did you mean 'map'?" -- mpa "$tmp/office" --out "$tmp/x"
+expect_error unknown-command "unknown command 'frobnicate'; the commands are info, config, demo, simulate, map, eval, route" -- frobnicate
+expect_error typo-option "unknown option '--outt' for 'map'; did you mean '--out'?" -- map "$tmp/office" --outt "$tmp/x"
+expect_error typo-option-value "unknown option '--sampel' for 'info'; did you mean '--sample'?" -- info "$data/slambook2" --sampel=3
+expect_error no-command "a command is required; see lintel --help" --
+expect_error missing-out "--out is required" -- map "$tmp/office"
+expect_error extra-argument "The following argument was not expected: extra" -- info "$data/slambook2" extra
+expect_error not-a-number "--seed" -- simulate --seed abc --out "$tmp/x"
+expect_output help "Usage:" -- map --help
+expect_output help-main "Subcommands:" -- --help
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]
