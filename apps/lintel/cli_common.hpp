@@ -13,6 +13,15 @@
 
 namespace lintel::cli {
 
+/// Checks for option values that would otherwise be read as something else: CLI11 names the
+/// option in front of the message ("--duration: must be a finite number >= 0, got 'nan'").
+/// A finite number >= 0 (nan and -3 must not fall back to a default).
+CLI::Validator nonNegativeFinite();
+/// Digits only: an unsigned option must not wrap "-1" around to 2^64 - 1.
+CLI::Validator unsignedInteger();
+/// A non-empty text ("" would name the current folder).
+CLI::Validator nonEmpty();
+
 /// --config FILE and --quiet.
 struct CommonArgs {
   std::string config_file;

@@ -41,9 +41,13 @@ void addSimulateCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("simulate", "Render a walk through a building, with exact ground truth");
   cmd->add_option("--preset", args->preset, "office, apartment or single-room")->capture_default_str();
   cmd->add_option("--floorplan", args->floorplan, "A floor-plan JSON (docs/floorplan.md) instead of a preset");
-  cmd->add_option("--seed", args->seed, "Seed of the building, the walk and the noise")->capture_default_str();
-  cmd->add_option("--out", args->out, "Output folder")->required();
-  cmd->add_option("--duration", args->duration, "Seconds of walk (0 = the whole tour; default walk.duration)");
+  cmd->add_option("--seed", args->seed, "Seed of the building, the walk and the noise")
+      ->capture_default_str()
+      ->check(unsignedInteger());
+  cmd->add_option("--out", args->out, "Output folder")->required()->check(nonEmpty());
+  cmd->add_option("--duration", args->duration,
+                  "Seconds of walk (0 = the whole tour; default walk.duration)")
+      ->check(nonNegativeFinite());
   cmd->add_flag("--no-noise", args->no_noise, "Exact depth and colour (sensor.enabled = false)");
   cmd->add_flag("--imperfect-labels", args->imperfect_labels, "Segmentation imperfection on (segmentation.enabled)");
   args->common.add(*cmd);

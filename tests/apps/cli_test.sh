@@ -147,5 +147,12 @@ expect_error extra-argument "The following argument was not expected: extra" -- 
 expect_error not-a-number "--seed" -- simulate --seed abc --out "$tmp/x"
 expect_output help "Usage:" -- map --help
 expect_output help-main "Subcommands:" -- --help
+# Option values that were read as something else.
+expect_error duration-negative "--duration: must be a finite number >= 0, got '-3'" -- simulate --duration -3 --out "$tmp/x"
+expect_error duration-nan "--duration: must be a finite number >= 0, got 'nan'" -- simulate --duration nan --out "$tmp/x"
+expect_error seed-negative "--seed: must be an integer >= 0, got '-1'" -- simulate --seed -1 --out "$tmp/x"
+expect_error out-empty "--out: must not be empty" -- simulate --out "" --duration 0.1
+expect_error sample-negative "--sample: must be an integer >= 0, got '-1'" -- info "$data/slambook2" --sample -1
+[ ! -e "$tmp/x" ] || fail "a refused command wrote $tmp/x"
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]
