@@ -154,5 +154,7 @@ expect_error seed-negative "--seed: must be an integer >= 0, got '-1'" -- simula
 expect_error out-empty "--out: must not be empty" -- simulate --out "" --duration 0.1
 expect_error sample-negative "--sample: must be an integer >= 0, got '-1'" -- info "$data/slambook2" --sample -1
 [ ! -e "$tmp/x" ] || fail "a refused command wrote $tmp/x"
+expect_error intrinsics-off-image "--intrinsics: intrinsics that cannot belong to the images: cx 900 is off the 640 x 480 image" -- info "$data/slambook2" -q --intrinsics 518,519,900,253.5
+expect_error intrinsics-tiny-focal "--intrinsics: intrinsics that cannot belong to the images: fx 1e-09 gives a field of view of 180 degrees" -- info "$data/slambook2" -q --intrinsics 1e-9,519,325.5,253.5
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]

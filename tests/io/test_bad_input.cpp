@@ -278,6 +278,41 @@ TEST(BadInput, CameraYamlUnknownKeyAndBadOption) {
   expectErrorMentions<ConfigError>([] { parseIntrinsicsOption("500,x,320,240"); }, {"--intrinsics", "'x'"});
 }
 
+// Intrinsics that cannot belong to the 8 x 6 tiny images, from each place intrinsics enter.
+// They used to give an empty or fan-shaped map without a word.
+TEST(BadInput, IntrinsicsThatCannotBelongToTheImagesNameTheirSource) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 1);
+  const std::string yaml = (dir / "camera.yaml").string();
+  writeText(dir / "camera.yaml", "fx: 7\nfy: 7\ncx: 3.5\ncy: 2.5\n");
+  EXPECT_EQ(openDataset(dir.path(), DatasetOptions{})->intrinsics().fx, 7.0);  // a 59 degree view
+  writeText(dir / "camera.yaml", "fx: 7\nfy: 7\ncx: 900\ncy: 2.5\n");
+  expectErrorMentions<ConfigError>(
+      opener(dir.path()),
+      {yaml + ": intrinsics that cannot belong to the images: cx 900 is off the 8 x 6 image"});
+  writeText(dir / "camera.yaml", "fx: 7\nfy: 7\ncx: 3.5\ncy: -1\n");
+  expectErrorMentions<ConfigError>(opener(dir.path()), {yaml, "cy -1 is off the 8 x 6 image"});
+  writeText(dir / "camera.yaml", "fx: 1e-9\nfy: 7\ncx: 3.5\ncy: 2.5\n");
+  expectErrorMentions<ConfigError>(
+      opener(dir.path()),
+      {yaml, "fx 1e-09 gives a field of view of 180 degrees across 8 pixels (10 to 170 expected)"});
+  writeText(dir / "camera.yaml", "fx: 7\nfy: 1e9\ncx: 3.5\ncy: 2.5\n");
+  expectErrorMentions<ConfigError>(opener(dir.path()), {yaml, "fy 1e+09 gives a field of view of"});
+
+  DatasetOverrides overrides;
+  overrides.intrinsics = "1e9,7,3.5,2.5";
+  expectErrorMentions<ConfigError>(
+      [&] { openDataset(dir.path(), DatasetOptions{}, overrides); },
+      {"--intrinsics: intrinsics that cannot belong to the images: fx 1e+09"});
+
+  TempDir frames;
+  test::writeTinyFrameFolder(frames.path(), 1);
+  writeText(frames / "camera-intrinsics.txt", "585 0 320\n0 585 240\n0 0 1\n");  // for 640 x 480
+  expectErrorMentions<ConfigError>(
+      opener(frames.path()),
+      {(frames / "camera-intrinsics.txt").string(), "cx 320 is off the 8 x 6 image"});
+}
+
 TEST(BadInput, FrameWithNoValidDepthIsSkippedAndCounted) {
   TempDir dir;
   test::writeTinyTum(dir.path(), 3);

@@ -194,6 +194,20 @@ std::optional<fs::path> findFrameFolder(const fs::path& root) {
   return candidates.front();
 }
 
+// K from the first camera-intrinsics.txt beside the frames, or the Kinect default.
+void readFrameFolderIntrinsics(SequenceIndex& index, const fs::path& frames_dir) {
+  for (const fs::path& dir : {frames_dir, index.root, frames_dir.parent_path()}) {
+    const fs::path k = dir / "camera-intrinsics.txt";
+    if (isFile(k)) {
+      index.intrinsics = readIntrinsicsMatrixFile(k);
+      index.intrinsics_source = k.string();
+      index.notes.push_back("intrinsics from " + k.string());
+      return;
+    }
+  }
+  index.notes.push_back("no camera-intrinsics.txt: Kinect default intrinsics");
+}
+
 SequenceIndex indexFrameFolder(const fs::path& root, const fs::path& frames_dir,
                                const DatasetOptions& options) {
   SequenceIndex index;
@@ -229,17 +243,7 @@ SequenceIndex indexFrameFolder(const fs::path& root, const fs::path& frames_dir,
   if (with_pose > 0) index.notes.push_back("poses from frame-*.pose.txt");
 
   index.intrinsics = defaultIntrinsics(options.frame_folder_depth_scale);
-  bool found_intrinsics = false;
-  for (const fs::path& dir : {frames_dir, root, frames_dir.parent_path()}) {
-    const fs::path k = dir / "camera-intrinsics.txt";
-    if (isFile(k)) {
-      index.intrinsics = readIntrinsicsMatrixFile(k);
-      index.notes.push_back("intrinsics from " + k.string());
-      found_intrinsics = true;
-      break;
-    }
-  }
-  if (!found_intrinsics) index.notes.push_back("no camera-intrinsics.txt: Kinect default intrinsics");
+  readFrameFolderIntrinsics(index, frames_dir);
   index.intrinsics.depth_scale = options.frame_folder_depth_scale;
   return index;
 }
@@ -260,13 +264,25 @@ void resolveIntrinsics(SequenceIndex& index, const DatasetOverrides& overrides) 
   const fs::path yaml = index.root / "camera.yaml";
   if (isFile(yaml)) {
     applyIntrinsicsSpec(readCameraYaml(yaml), index.intrinsics);
+    index.intrinsics_source = yaml.string();
     index.notes.push_back("intrinsics from " + yaml.string());
   } else if (index.format == "tum") {
     index.notes.push_back("no camera.yaml: Kinect default intrinsics (fx = fy = 525)");
   }
   if (overrides.intrinsics) {
     applyIntrinsicsSpec(parseIntrinsicsOption(*overrides.intrinsics), index.intrinsics);
+    index.intrinsics_source = "--intrinsics";
     index.notes.push_back("intrinsics from --intrinsics");
+  }
+}
+
+// Given intrinsics must fit the images (the Kinect default is the user's to replace).
+void checkIntrinsicsFitImages(const SequenceIndex& index) {
+  if (index.intrinsics_source.empty()) return;
+  const std::string problem = index.intrinsics.implausibility();
+  if (!problem.empty()) {
+    throw ConfigError(index.intrinsics_source + ": intrinsics that cannot belong to the images: " +
+                      problem);
   }
 }
 
@@ -395,6 +411,7 @@ std::unique_ptr<FileSequence> openDataset(const fs::path& path, const DatasetOpt
   resolveIntrinsics(index, overrides);
   attachLabels(index, overrides);
   readImageSize(index);
+  checkIntrinsicsFitImages(index);
   return std::make_unique<FileSequence>(std::move(index));
 }
 
