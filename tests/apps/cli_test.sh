@@ -154,7 +154,15 @@ expect_error seed-negative "--seed: must be an integer >= 0, got '-1'" -- simula
 expect_error out-empty "--out: must not be empty" -- simulate --out "" --duration 0.1
 expect_error sample-negative "--sample: must be an integer >= 0, got '-1'" -- info "$data/slambook2" --sample -1
 [ ! -e "$tmp/x" ] || fail "a refused command wrote $tmp/x"
+# Intrinsics: impossible ones are refused; --intrinsics takes precedence over camera.yaml, whose
+# distortion coefficients are accepted (ignored with a warning).
 expect_error intrinsics-off-image "--intrinsics: intrinsics that cannot belong to the images: cx 900 is off the 640 x 480 image" -- info "$data/slambook2" -q --intrinsics 518,519,900,253.5
 expect_error intrinsics-tiny-focal "--intrinsics: intrinsics that cannot belong to the images: fx 1e-09 gives a field of view of 180 degrees" -- info "$data/slambook2" -q --intrinsics 1e-9,519,325.5,253.5
+cp -r "$data/slambook2" "$tmp/calibrated"
+printf 'fx: 518.0\nfy: 519.0\ncx: 325.5\ncy: 253.5\ndepth_scale: 1000\ndistortion_model: plumb_bob\ndistortion: [0.26, -0.95, -0.005, 0.003, 1.16]\n' >"$tmp/calibrated/camera.yaml"
+expect_output distortion "fx 518.000  fy 519.000" -- info "$tmp/calibrated" -q
+grep -qF "camera.yaml: distortion coefficients ignored: Lintel takes the images as rectified" "$tmp/err" || fail "distortion: no warning: $(cat "$tmp/err")"
+printf 'fx: 500\nfy: 500\ncx: 320\ncy: 240\nfocal: 3\n' >"$tmp/calibrated/camera.yaml"
+expect_output intrinsics-over-camera-yaml "fx 600.000  fy 601.000  cx 320.000  cy 240.000  depth scale 1000" -- info "$tmp/calibrated" -q --intrinsics 600,601,320,240,1000
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]

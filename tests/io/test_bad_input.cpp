@@ -313,6 +313,50 @@ TEST(BadInput, IntrinsicsThatCannotBelongToTheImagesNameTheirSource) {
       {(frames / "camera-intrinsics.txt").string(), "cx 320 is off the 8 x 6 image"});
 }
 
+// --intrinsics takes precedence over the files beside the data: they are not read (camera.yaml
+// only for a depth scale the option leaves out).
+TEST(BadInput, GivenIntrinsicsSkipTheFilesBesideTheData) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 1);
+  writeText(dir / "camera.yaml",
+            "fx: 500\nfy: 500\ncx: 320\ncy: 240\nfocal: 3\ndepth_scale: 1000\n");
+  DatasetOverrides overrides;
+  overrides.intrinsics = "7,7,3.5,2.5";
+  const auto seq = openDataset(dir.path(), DatasetOptions{}, overrides);
+  EXPECT_EQ(seq->intrinsics().fx, 7.0);
+  EXPECT_EQ(seq->intrinsics().depth_scale, 1000.0);
+  overrides.intrinsics = "7,7,3.5,2.5,5000";
+  EXPECT_EQ(openDataset(dir.path(), DatasetOptions{}, overrides)->intrinsics().depth_scale, 5000.0);
+
+  TempDir frames;
+  test::writeTinyFrameFolder(frames.path(), 1);
+  writeText(frames / "camera-intrinsics.txt", "not a matrix\n");
+  EXPECT_EQ(openDataset(frames.path(), DatasetOptions{}, overrides)->intrinsics().cx, 3.5);
+  expectErrorMentions<ParseError>(opener(frames.path()), {"camera-intrinsics.txt"});
+}
+
+// Calibration tools write distortion coefficients (and a model): accepted, and taken as ignored
+// (the warning is the CLI test's).
+TEST(BadInput, CameraYamlWithDistortionReads) {
+  TempDir dir;
+  const std::string k = "fx: 500\nfy: 500\ncx: 320\ncy: 240\n";
+  writeText(dir / "zero.yaml", k + "distortion_model: plumb_bob\ndistortion: [0, 0, 0, 0, 0]\n");
+  const IntrinsicsSpec zero = readCameraYaml(dir / "zero.yaml");
+  EXPECT_EQ(zero.distortion, std::vector<double>(5, 0.0));
+  EXPECT_FALSE(zero.hasDistortion());
+  EXPECT_EQ(zero.camera.fx, 500.0);
+  writeText(dir / "some.yaml", k + "distortion: [0.1, -0.2, 0, 0, 0.01]\n");
+  const IntrinsicsSpec some = readCameraYaml(dir / "some.yaml");
+  EXPECT_EQ(some.distortion, (std::vector<double>{0.1, -0.2, 0, 0, 0.01}));
+  EXPECT_TRUE(some.hasDistortion());
+  writeText(dir / "bad.yaml", k + "distortion: 0.1\n");
+  expectErrorMentions<ConfigError>([&] { readCameraYaml(dir / "bad.yaml"); },
+                                   {"bad.yaml:5", "'distortion' must be a list of coefficients"});
+  writeText(dir / "bad2.yaml", k + "distortion: [0.1, x]\n");
+  expectErrorMentions<ConfigError>([&] { readCameraYaml(dir / "bad2.yaml"); },
+                                   {"bad2.yaml:5", "distortion", "'x'"});
+}
+
 TEST(BadInput, FrameWithNoValidDepthIsSkippedAndCounted) {
   TempDir dir;
   test::writeTinyTum(dir.path(), 3);
