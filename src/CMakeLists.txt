@@ -25,6 +25,7 @@ add_library(lintel
   lintel/io/image_io.cpp
   lintel/io/json_io.cpp
   lintel/io/ply.cpp
+  lintel/io/png_check.cpp
   lintel/io/scene_graph_json.cpp
   lintel/io/text_file.cpp
   lintel/io/trajectory.cpp

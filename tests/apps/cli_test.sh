@@ -164,5 +164,15 @@ expect_output distortion "fx 518.000  fy 519.000" -- info "$tmp/calibrated" -q
 grep -qF "camera.yaml: distortion coefficients ignored: Lintel takes the images as rectified" "$tmp/err" || fail "distortion: no warning: $(cat "$tmp/err")"
 printf 'fx: 500\nfy: 500\ncx: 320\ncy: 240\nfocal: 3\n' >"$tmp/calibrated/camera.yaml"
 expect_output intrinsics-over-camera-yaml "fx 600.000  fy 601.000  cx 320.000  cy 240.000  depth scale 1000" -- info "$tmp/calibrated" -q --intrinsics 600,601,320,240,1000
+
+# A truncated and a bit-flipped PNG: Lintel's line only (libpng printed its own beside it).
+cp -r "$data/tum_single" "$tmp/truncated"
+png="$tmp/truncated/depth/1.000000.png"
+head -c 60000 "$data/tum_single/depth/1.000000.png" >"$png"
+expect_error png-truncated "$png: not a readable image: truncated PNG: chunk 'IDAT' at byte 57461 runs past the end of the file" -- info "$tmp/truncated" -q
+cp "$data/tum_single/depth/1.000000.png" "$png"
+printf '\x55' | dd of="$png" bs=1 seek=50000 conv=notrunc status=none
+expect_error png-bit-flipped "$png: not a readable image: corrupt PNG: chunk 'IDAT' at byte 49257: CRC mismatch" -- info "$tmp/truncated" -q
+
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]

@@ -1,4 +1,7 @@
 // Every kind of bad input gets one clear error naming the file (and line) or key.
+#include <fstream>
+#include <iterator>
+
 #include <gtest/gtest.h>
 
 #include "lintel/core/error.hpp"
@@ -7,6 +10,7 @@
 #include "lintel/io/config.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/io/frame_stream.hpp"
+#include "lintel/io/png_check.hpp"
 #include "lintel/io/trajectory.hpp"
 #include "tiny_sequences.hpp"
 
@@ -53,6 +57,55 @@ TEST(BadInput, CorruptPng) {
   writeText(dir / "depth" / "1.105000.png", "\x89PNG\r\n\x1a\n this is not really a png");
   const auto seq = openDataset(dir.path(), DatasetOptions{});
   expectErrorMentions<ParseError>([&] { seq->read(1); }, {"1.105000.png", "not a readable image"});
+}
+
+// The bytes of a file, and a file of bytes.
+std::vector<unsigned char> readBytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+void writeBytes(const std::filesystem::path& file, const std::vector<unsigned char>& bytes) {
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
+}
+
+TEST(PngCheck, Crc32OfTheCheckString) {
+  const std::string text = "123456789";  // the standard check value of CRC-32
+  EXPECT_EQ(crc32(reinterpret_cast<const unsigned char*>(text.data()), text.size()), 0xCBF43926u);
+  EXPECT_EQ(crc32(nullptr, 0), 0u);
+}
+
+// A truncated or bit-flipped PNG is refused before libpng sees it (libpng printed its own line
+// beside Lintel's), naming the chunk.
+TEST(BadInput, TruncatedAndBitFlippedPngNameTheChunk) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  const auto png = dir / "depth" / "1.105000.png";
+  const std::vector<unsigned char> good = readBytes(png);
+  ASSERT_NO_THROW(checkPngStructure(good, png));
+  const auto seq = openDataset(dir.path(), DatasetOptions{});
+
+  std::vector<unsigned char> truncated(good.begin(), good.end() - 20);  // IEND and IDAT's end lost
+  writeBytes(png, truncated);
+  expectErrorMentions<ParseError>(
+      [&] { seq->read(1); },
+      {png.string() + ": not a readable image: truncated PNG: chunk 'IDAT' at byte 33 "
+                      "runs past the end of the file"});
+  std::vector<unsigned char> flipped = good;
+  flipped[good.size() - 20] ^= 0x10;  // a bit of the image data
+  writeBytes(png, flipped);
+  expectErrorMentions<ParseError>(
+      [&] { seq->read(1); },
+      {png.string() +
+       ": not a readable image: corrupt PNG: chunk 'IDAT' at byte 33: CRC mismatch"});
+  std::vector<unsigned char> header = good;
+  header[16] ^= 0x01;  // the width, in IHDR
+  expectErrorMentions<ParseError>([&] { checkPngStructure(header, png); },
+                                  {"corrupt PNG: chunk 'IHDR' at byte 8: CRC mismatch"});
+  std::vector<unsigned char> no_end(good.begin(), good.end() - 12);  // IEND alone lost
+  expectErrorMentions<ParseError>([&] { checkPngStructure(no_end, png); },
+                                  {"truncated PNG", "before IEND"});
 }
 
 TEST(BadInput, ColourAndDepthOfDifferentSizes) {

@@ -9,6 +9,7 @@
 
 #include "lintel/core/error.hpp"
 #include "lintel/io/atomic_write.hpp"
+#include "lintel/io/png_check.hpp"
 
 namespace lintel::io {
 namespace fs = std::filesystem;
@@ -22,6 +23,8 @@ cv::Mat decodeFile(const fs::path& file, int flags) {
   if (!in) throw IoError(where(file) + ": cannot open image");
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
                                    std::istreambuf_iterator<char>());
+  // libpng would print its own line for a corrupt file; ours names the chunk instead.
+  if (hasPngSignature(bytes)) checkPngStructure(bytes, file);
   cv::Mat image;
   try {
     if (!bytes.empty()) image = cv::imdecode(bytes, flags);
