@@ -135,6 +135,12 @@ expect_error labels-required "perception.labels is 'required' but the dataset ha
 expect_error no-poses "frame 1.000000 has no pose; pass --poses FILE" -- map "$data/tum_single" --out "$tmp/m4" -q
 expect_error eval-missing "$tmp/none.json: file not found" -- eval "$tmp/none.json" "$tmp/office/ground_truth.json"
 
+# eval: a metric with nothing to measure is n/a (null in metrics.json), not 0 or 1: the rooms
+# graph has no doors and no windows.
+expect_output eval-nothing-to-measure "doors          n/a     0.000     0.000     0     0" -- eval "$tmp/rooms.json" "$tmp/office/ground_truth.json" --out "$tmp/m-none.json"
+grep -qF "doors: state accuracy n/a, median errors: centroid n/a m" "$tmp/out" || fail "eval-nothing-to-measure: $(cat "$tmp/out")"
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1]))["doors"]; sys.exit(not (d["precision"] is None and d["state_accuracy"] is None and d["recall"] == 0.0))' \
+  "$tmp/m-none.json" || fail "eval-nothing-to-measure: metrics.json doors: $(cat "$tmp/m-none.json")"
 
 # Parser errors: one line, exit 1, the unknown word named with the closest known one.
 expect_error typo-command "unknown command 'mpa'; did you mean 'map'?" -- mpa "$tmp/office" --out "$tmp/x"

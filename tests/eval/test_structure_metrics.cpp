@@ -125,6 +125,30 @@ TEST(StructureMetrics, DoorOnTheWrongWallOrTooFarIsNotAMatch) {
   EXPECT_TRUE(j["walls"].contains("f1"));
 }
 
+// Without detected doors there is no precision, state accuracy or error to speak of: n/a in the
+// table, null in metrics.json (it printed 0.000 state accuracy beside 1.000 precision).
+TEST(StructureMetrics, DoorsWithNothingToMeasure) {
+  SceneGraph g = perfectGraph();
+  g.doors.clear();
+  const StructureMetrics m = evaluateStructure(g, truth());
+  EXPECT_FALSE(isMeasured(m.doors.precision()));
+  EXPECT_EQ(m.doors.recall(), 0.0);
+  EXPECT_EQ(m.doors.f1(), 0.0);
+  for (double v : {m.doors.state_accuracy, m.doors.centroid_error_median,
+                   m.doors.width_error_median, m.doors.height_error_median}) {
+    EXPECT_FALSE(isMeasured(v)) << v;
+  }
+  const nlohmann::json j = metricsToJson(m);
+  for (const char* key : {"precision", "state_accuracy", "centroid_error_median_m",
+                          "width_error_median_m", "height_error_median_m"}) {
+    EXPECT_TRUE(j["doors"][key].is_null()) << key;
+  }
+  EXPECT_EQ(j["doors"]["recall"], 0.0);
+  EXPECT_EQ(j["walls"]["precision"], 1.0);
+  EXPECT_TRUE(std::isnan(kNotMeasured));
+  EXPECT_EQ(metricJson(0.25), 0.25);
+}
+
 TEST(SceneGraph, JsonRoundTripAndLookups) {
   SceneGraph g = perfectGraph();
   g.keyframes.push_back({"k0", 12.5, Pose::Identity()});

@@ -273,20 +273,26 @@ TEST(TopologyMetrics, TraversableWhenAnyPassageOfThePairIs) {
   EXPECT_TRUE(c.exact);  // exactness is about the graph, not the flags
 
   sim::GroundTruth gt = rowTruth();
-  EXPECT_EQ(evaluateTopology(SceneGraph{}, gt).connectivity.traversable_accuracy, 0.0);
+  EXPECT_FALSE(isMeasured(evaluateTopology(SceneGraph{}, gt).connectivity.traversable_accuracy));
 }
 
-TEST(TopologyMetrics, EmptyInputsFollowTheDetectionScoreConvention) {
+TEST(TopologyMetrics, EmptyInputsAreNotMeasured) {
   const TopologyMetrics m = evaluateTopology(SceneGraph{}, sim::GroundTruth{});
-  EXPECT_EQ(m.rooms.precision(), 1.0);
-  EXPECT_EQ(m.rooms.recall(), 1.0);
-  EXPECT_EQ(m.connectivity.precision(), 1.0);
-  EXPECT_EQ(m.connectivity.recall(), 1.0);
+  for (double v : {m.rooms.precision(), m.rooms.recall(), m.rooms.f1(), m.rooms.iou_median,
+                   m.connectivity.precision(), m.connectivity.recall(), m.connectivity.f1(),
+                   m.connectivity.traversable_accuracy}) {
+    EXPECT_FALSE(isMeasured(v)) << v;
+  }
+  const nlohmann::json j = metricsToJson(StructureMetrics{}, PassageMetrics{}, m);
+  EXPECT_TRUE(j["rooms"]["precision"].is_null());
+  EXPECT_TRUE(j["rooms"]["iou_median"].is_null());
+  EXPECT_TRUE(j["connectivity"]["edge_recall"].is_null());
   EXPECT_TRUE(m.connectivity.exact);
   const TopologyMetrics missed = evaluateTopology(SceneGraph{}, rowTruth());
   EXPECT_EQ(missed.rooms.recall(), 0.0);
   EXPECT_EQ(missed.connectivity.recall(), 0.0);
   EXPECT_EQ(missed.connectivity.f1(), 0.0);
+  EXPECT_FALSE(isMeasured(missed.connectivity.precision()));  // nothing detected
   EXPECT_FALSE(missed.connectivity.exact);
 }
 
