@@ -63,6 +63,7 @@ lintel_layer(io
     lintel/io/map_report.cpp
     lintel/io/options_yaml.cpp
     lintel/io/ply.cpp
+    lintel/io/png_check.cpp
     lintel/io/scene_graph_json.cpp
     lintel/io/text_file.cpp
     lintel/io/trajectory.cpp

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_util.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/passages/passage_detector.hpp"
@@ -326,6 +327,39 @@ TEST(Route, AClosedDoorBlocksUnlessAllowedAndRoomsGoByName) {
   } catch (const DataError& e) {
     EXPECT_NE(std::string(e.what()).find("r2 (lab)"), std::string::npos) << e.what();
   }
+}
+
+// q1's host wall is not in the graph, so nothing cuts the wall x = 8 for it: the leg from q1 to
+// r2 finds no cells at either clearance (it crashed in vector::insert) and the route falls back
+// to straight lines through the waypoints. The rooms are inset to 0.4 m off the walls, so that,
+// grown by 0.3 m, they do not reach past the outer walls (a way around the end of x = 8).
+TEST(Route, ALegWithNoWayFallsBackToStraightLines) {
+  SceneGraph g = threeRooms();
+  g.passages[1].wall = "w9";
+  for (auto& room : g.rooms) {
+    for (auto& p : room.polygon) p = room.centroid + (p - room.centroid) * (1.6 / 1.9);
+  }
+  RouteOptions through;
+  through.through_closed_doors = true;
+  const Route r = planRoute(g, "r0", "lab", through);
+  ASSERT_TRUE(r.found);
+  const std::vector<Eigen::Vector2d> waypoints{{2, 2}, {4, 3}, {8, 1}, {10, 2}};
+  ASSERT_EQ(r.path.size(), waypoints.size());
+  for (std::size_t i = 0; i < waypoints.size(); ++i) EXPECT_EQ(r.path[i], waypoints[i]) << i;
+  EXPECT_NEAR(r.length, std::sqrt(5.0) + std::sqrt(20.0) + std::sqrt(5.0), 1e-9);
+}
+
+// A room corner at 1e300 (or rooms 20 km apart) made the grid's size overflow: OpenCV asserted
+// (exit 2). It is an error naming the extent.
+TEST(Route, RoomsTooLargeForTheGridAreAnError) {
+  SceneGraph g = threeRooms();
+  g.rooms[0].polygon[0].y() = 1e300;
+  test::expectErrorMentions<DataError>([&] { planRoute(g, "r0", "r1"); },
+                                       {"route: the rooms on the route span", "1e+300 m"});
+  g = threeRooms();
+  g.rooms[1].polygon[2].x() = 2e4;
+  test::expectErrorMentions<DataError>([&] { planRoute(g, "r0", "r1"); },
+                                       {"route: the rooms on the route span 20001.9 x 5.8 m"});
 }
 
 TEST(Route, ConnectivityIgnoresPassagesWithoutTwoRooms) {

@@ -30,9 +30,9 @@ struct SgWall {
   std::array<Eigen::Vector3d, 2> segment{};  ///< the wall's bottom edge, end points (world)
   double bottom = 0, top = 0;                 ///< heights of its extent along up
   double length = 0;
-  double thickness = 0;  ///< distance between its two faces; 0 until both were seen
   int support_cells = 0;
   int keyframes = 0;
+  double thickness = 0;  ///< distance between its two faces; 0 until both were seen
 };
 
 struct SgGround {

@@ -1,5 +1,7 @@
 #include "lintel/io/scene_graph_json.hpp"
 
+#include <map>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +26,77 @@ json word(std::string_view w) { return std::string(w); }
 json nullable(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 json nullable(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
 
+// Every node of a graph by id, with its layer and JSON path: ids are unique across layers
+// because edges name their ends by id alone.
+class NodeIndex {
+ public:
+  explicit NodeIndex(fs::path file) : file_(std::move(file)) {}
+
+  template <typename Node>
+  void addAll(const char* layer, const std::vector<Node>& nodes) {
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const std::string path = std::string(layer) + "[" + std::to_string(i) + "]";
+      const auto [it, added] = nodes_.emplace(nodes[i].id, Entry{layer, path});
+      if (!added) {
+        fail(path + ".id", "duplicate id '" + nodes[i].id + "' (also " + it->second.path + ")");
+      }
+    }
+  }
+
+  /// Throws unless `id` names a node of `layer` (any layer when null).
+  void requireNode(const std::string& path, const std::string& id, const char* layer,
+                   const char* what) const {
+    const auto it = nodes_.find(id);
+    if (it == nodes_.end() || (layer && it->second.layer != layer)) {
+      fail(path, std::string("no ") + what + " '" + id + "' in the graph");
+    }
+  }
+
+ private:
+  struct Entry {
+    std::string layer, path;
+  };
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw DataError(where(file_) + ": " + path + ": " + what);
+  }
+  fs::path file_;
+  std::map<std::string, Entry> nodes_;
+};
+
+// References between nodes must resolve: a door's, passage's or window's wall, a passage's
+// door, both ends of every edge. A dangling one would send routes and eval into walls that do
+// not exist.
+void checkReferences(const SceneGraph& g, const fs::path& file) {
+  NodeIndex index(file);
+  index.addAll("keyframes", g.keyframes);
+  index.addAll("walls", g.walls);
+  index.addAll("grounds", g.grounds);
+  index.addAll("doors", g.doors);
+  index.addAll("passages", g.passages);
+  index.addAll("windows", g.windows);
+  index.addAll("rooms", g.rooms);
+  index.addAll("floors", g.floors);
+  auto at = [](const char* layer, std::size_t i, const char* key) {
+    return std::string(layer) + "[" + std::to_string(i) + "]." + key;
+  };
+  for (std::size_t i = 0; i < g.doors.size(); ++i) {
+    if (!g.doors[i].wall.empty()) {
+      index.requireNode(at("doors", i, "wall"), g.doors[i].wall, "walls", "wall");
+    }
+  }
+  for (std::size_t i = 0; i < g.passages.size(); ++i) {
+    const SgPassage& p = g.passages[i];
+    index.requireNode(at("passages", i, "wall"), p.wall, "walls", "wall");
+    if (p.door) index.requireNode(at("passages", i, "door"), *p.door, "doors", "door");
+  }
+  for (std::size_t i = 0; i < g.windows.size(); ++i) {
+    index.requireNode(at("windows", i, "wall"), g.windows[i].wall, "walls", "wall");
+  }
+  for (std::size_t i = 0; i < g.edges.size(); ++i) {
+    index.requireNode(at("edges", i, "from"), g.edges[i].from, nullptr, "node");
+    index.requireNode(at("edges", i, "to"), g.edges[i].to, nullptr, "node");
+  }
+}
 
 }  // namespace
 
@@ -183,6 +256,7 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
                                                 "joins, room_bounded_by or floor_has_room")});
   });
   top.rejectUnknownKeys();
+  checkReferences(g, file);
   return g;
 }
 
@@ -199,8 +273,19 @@ void writeSceneGraphDot(const fs::path& file, const SceneGraph& g) {
   for (const auto& d : g.doors) out << "  " << d.id << " [shape=box, style=filled, fillcolor=\"" << (d.state == DoorState::kClosed ? "#f4a582" : "#92c5de") << "\", label=\"" << d.id << "\\ndoor " << toString(d.state) << "\"];\n";
   for (const auto& p : g.passages) out << "  " << p.id << " [shape=ellipse, label=\"" << p.id << "\\n" << toString(p.kind) << "\"];\n";
   for (const auto& r : g.rooms) out << "  " << r.id << " [shape=ellipse, style=filled, fillcolor=\"#d9f0a3\", label=\"" << r.id << "\\n" << toString(r.kind) << "\"];\n";
+  for (const auto& w : g.windows) {
+    out << "  " << w.id << " [shape=box, style=dashed, label=\"" << w.id << "\\nwindow\"];\n";
+  }
+  for (const auto& f : g.floors) {
+    out << "  " << f.id << " [shape=house, label=\"" << f.id << "\\nfloor\"];\n";
+  }
+  // Keyframes are left out (their `observes` edges would drown the picture), and so is any
+  // edge that names one, so that every edge's ends are declared above.
+  std::set<std::string> keyframes;
+  for (const auto& k : g.keyframes) keyframes.insert(k.id);
   for (const auto& e : g.edges) {
-    if (e.relation == Relation::kObserves) continue;  // keyframe edges would drown the picture
+    const bool names_keyframe = keyframes.contains(e.from) || keyframes.contains(e.to);
+    if (e.relation == Relation::kObserves || names_keyframe) continue;
     out << "  " << e.from << " -> " << e.to << " [label=\"" << toString(e.relation) << "\"];\n";
   }
   out << "}\n";
