@@ -11,6 +11,7 @@ add_library(lintel
   lintel/eval/route_metrics.cpp
   lintel/eval/structure_metrics.cpp
   lintel/eval/topology_metrics.cpp
+  lintel/eval/trajectory_metrics.cpp
   lintel/io/atomic_write.cpp
   lintel/io/camera_yaml.cpp
   lintel/io/class_map.cpp

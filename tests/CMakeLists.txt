@@ -11,6 +11,7 @@ add_executable(lintel_tests
   eval/test_route_metrics.cpp
   eval/test_structure_metrics.cpp
   eval/test_topology_metrics.cpp
+  eval/test_trajectory_metrics.cpp
   io/test_writers.cpp
   mapping/test_structural_map.cpp
   passages/test_passages.cpp
