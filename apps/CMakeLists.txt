@@ -5,6 +5,7 @@ add_executable(lintel_cli
   lintel/cmd_config.cpp
   lintel/cmd_demo.cpp
   lintel/cmd_eval.cpp
+  lintel/cmd_eval_trajectory.cpp
   lintel/cmd_info.cpp
   lintel/cmd_map.cpp
   lintel/cmd_route.cpp

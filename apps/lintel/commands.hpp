@@ -10,6 +10,7 @@ void addDemoCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
 void addMapCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
+void addEvalTrajectoryCommand(CLI::App& app);
 void addRouteCommand(CLI::App& app);
 
 }  // namespace lintel::cli

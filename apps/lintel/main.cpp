@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   lintel::cli::addSimulateCommand(app);
   lintel::cli::addMapCommand(app);
   lintel::cli::addEvalCommand(app);
+  lintel::cli::addEvalTrajectoryCommand(app);
   lintel::cli::addRouteCommand(app);
   try {
     app.parse(argc, argv);

@@ -65,6 +65,28 @@ grep -qF 'connectivity: edges precision' "$tmp/out" || fail "eval printed no con
 for key in '"rooms"' '"connectivity"' '"edge_f1"' '"exact"'; do
   grep -qF "$key" "$tmp/metrics.json" || fail "metrics.json lacks $key"
 done
+# eval-trajectory: the corners of a 2 m cube, two opposite ones 0.1 m off along x. The rigid
+# alignment shares the offset out: errors 0.075 m (2 corners) and 0.025 m (6), RMSE 0.0433 m.
+: >"$tmp/cube_gt.txt"; : >"$tmp/cube_est.txt"
+k=0
+for x in -1 1; do for y in -1 1; do for z in -1 1; do
+  ex=$x; [ "$x" = "$y" ] && [ "$y" = "$z" ] && ex=$x.1 && [ "$x" = -1 ] && ex=-0.9
+  echo "$k $x $y $z 0 0 0 1" >>"$tmp/cube_gt.txt"
+  echo "$k $ex $y $z 0 0 0 1" >>"$tmp/cube_est.txt"
+  k=$((k + 1))
+done; done; done
+expect_output eval-trajectory "ATE m         0.0433    0.0375    0.0250    0.0750" -- eval-trajectory "$tmp/cube_est.txt" "$tmp/cube_gt.txt"
+grep -qF "8 estimated, 8 reference, 8 associated within 0.02 s" "$tmp/out" || fail "eval-trajectory pose counts: $(cat "$tmp/out")"
+expect_output eval-trajectory-json '"ate_rmse_m": 0.0433012' -- eval-trajectory "$tmp/cube_est.txt" "$tmp/cube_gt.txt" --json
+expect_output eval-trajectory-sim "181 associated" -- eval-trajectory "$tmp/map/trajectory.txt" "$tmp/office/groundtruth.txt"
+expect_error eval-trajectory-missing "$tmp/none.txt: file not found" -- eval-trajectory "$tmp/none.txt" "$tmp/cube_gt.txt"
+printf '0 0 0 0 0 0 0 1\n1 0 0 x 0 0 0 1\n' >"$tmp/bad_traj.txt"
+expect_error eval-trajectory-malformed "$tmp/bad_traj.txt:2: value 'x' is not a number" -- eval-trajectory "$tmp/bad_traj.txt" "$tmp/cube_gt.txt"
+printf '0.5 0 0 0 0 0 0 1\n1.5 0 0 0 0 0 0 1\n2.5 0 0 0 0 0 0 1\n3 0 0 0 0 0 0 1\n' >"$tmp/shifted.txt"
+expect_error eval-trajectory-few "$tmp/shifted.txt and $tmp/cube_gt.txt: only 1 of 4 estimated poses have a reference pose within 0.02 s (need 3)" -- eval-trajectory "$tmp/shifted.txt" "$tmp/cube_gt.txt"
+expect_output eval-trajectory-max-dt "4 associated within 0.6 s" -- eval-trajectory "$tmp/shifted.txt" "$tmp/cube_gt.txt" --max-dt 0.6
+expect_error eval-trajectory-bad-dt "--max-dt must be positive" -- eval-trajectory "$tmp/cube_est.txt" "$tmp/cube_gt.txt" --max-dt 0
+
 # Routes: a scene graph of two rooms joined by a doorway, and one with a closed door to a third.
 cat >"$tmp/rooms.json" <<'JSON'
 {"format": "lintel-scene-graph", "version": 1, "keyframes": [], "walls": [
