@@ -1,5 +1,6 @@
 // lintel eval SCENE_GRAPH.json GROUND_TRUTH.json [--out metrics.json]: how well a map matches
-// the truth (walls, doors, passages, rooms and the room graph), as a table and as JSON
+// the truth (walls, doors, passages, rooms and the room graph, and the map's trajectory when
+// trajectory.txt and groundtruth.txt lie beside the two files), as a table and as JSON
 // (docs/evaluation.md).
 #include <cstdio>
 
@@ -10,9 +11,11 @@
 #include "lintel/eval/route_metrics.hpp"
 #include "lintel/eval/structure_metrics.hpp"
 #include "lintel/eval/topology_metrics.hpp"
+#include "lintel/eval/trajectory_metrics.hpp"
 #include "lintel/io/ground_truth_json.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/io/scene_graph_json.hpp"
+#include "trajectory_table.hpp"
 
 namespace lintel::cli {
 
@@ -35,6 +38,9 @@ void addEvalCommand(CLI::App& app) {
     const eval::PassageMetrics pm = eval::evaluatePassages(graph, truth, args->options);
     const eval::TopologyMetrics tm = eval::evaluateTopology(graph, truth, args->options);
     const eval::RouteScore routes = eval::evaluateRoutes(graph, truth, tm.room_matches, args->options);
+    const eval::TrajectoryOptions trajectory_options;
+    const eval::MapTrajectoryMetrics trajectory =
+        eval::evaluateMapTrajectory(args->scene_graph, args->ground_truth, trajectory_options);
     std::printf("%-8s %9s %9s %9s %5s %5s %5s\n", "", "precision", "recall", "f1", "tp", "fp", "fn");
     auto row = [](const char* name, const eval::DetectionScore& s) {
       std::printf("%-8s %9.3f %9.3f %9.3f %5d %5d %5d\n", name, s.precision(), s.recall(), s.f1(), s.true_positives,
@@ -67,9 +73,20 @@ void addEvalCommand(CLI::App& app) {
     std::printf("routes: %d of %d connected room pairs found, %d within 20 %% of the truth's length (median ratio %.3f, "
                 "worst error %.3f)\n",
                 routes.found, routes.pairs, routes.within_tolerance, routes.length_ratio_median, routes.length_ratio_max_error);
+    if (trajectory.evaluated()) {
+      std::printf("trajectory: %s against %s, %ld frames lost\n", trajectory.estimated.c_str(),
+                  trajectory.reference.c_str(), trajectory.frames_lost);
+      printTrajectoryTable(trajectory.metrics, trajectory_options);
+    } else {
+      std::printf("trajectory: not evaluated (%s)\n", trajectory.omitted.c_str());
+    }
     if (!args->out.empty()) {
       nlohmann::json j = eval::metricsToJson(m, pm, tm);
       j["routes"] = eval::routesToJson(routes);
+      if (trajectory.evaluated()) {
+        j["trajectory"] = eval::trajectoryToJson(trajectory.metrics);
+        j["trajectory"]["frames_lost"] = trajectory.frames_lost;
+      }
       io::writeJson(args->out, j);
     }
   });

@@ -65,6 +65,24 @@ grep -qF 'connectivity: edges precision' "$tmp/out" || fail "eval printed no con
 for key in '"rooms"' '"connectivity"' '"edge_f1"' '"exact"'; do
   grep -qF "$key" "$tmp/metrics.json" || fail "metrics.json lacks $key"
 done
+# The map's trajectory: on the simulator's own poses it is the truth (ATE 0 over every frame).
+grep -qF 'trajectory: ' "$tmp/out" || fail "eval printed no trajectory line"
+grep -qF '181 associated' "$tmp/out" || fail "eval's trajectory did not associate the 181 frames: $(cat "$tmp/out")"
+for key in '"trajectory"' '"ate_rmse_m"' '"rpe_trans_m"' '"rpe_rot_deg"' '"frames_lost"'; do
+  grep -qF "$key" "$tmp/metrics.json" || fail "metrics.json lacks $key"
+done
+# Without groundtruth.txt beside ground_truth.json the trajectory block is left out, no error.
+mkdir -p "$tmp/gt_only" && cp "$tmp/office/ground_truth.json" "$tmp/gt_only/"
+expect_output eval-no-trajectory "trajectory: not evaluated (no $tmp/gt_only/groundtruth.txt)" -- eval "$tmp/map/scene_graph.json" "$tmp/gt_only/ground_truth.json" --out "$tmp/m_nt.json"
+grep -qF '"trajectory"' "$tmp/m_nt.json" && fail "metrics.json has a trajectory block without groundtruth.txt"
+# frames_lost comes from report.json's tracking block.
+mkdir -p "$tmp/tracked" && cp "$tmp/map/scene_graph.json" "$tmp/map/trajectory.txt" "$tmp/tracked/"
+printf '{"tracking": {"frames_lost": 7}}' >"$tmp/tracked/report.json"
+expect_output eval-frames-lost "7 frames lost" -- eval "$tmp/tracked/scene_graph.json" "$tmp/office/ground_truth.json" --out "$tmp/m_t.json"
+grep -qF '"frames_lost": 7' "$tmp/m_t.json" || fail "metrics.json lacks frames_lost 7"
+printf '{"tracking": {"frames_lost": -1}}' >"$tmp/tracked/report.json"
+expect_error eval-bad-frames-lost "$tmp/tracked/report.json: tracking.frames_lost must be a count, got -1" -- eval "$tmp/tracked/scene_graph.json" "$tmp/office/ground_truth.json"
+
 # eval-trajectory: the corners of a 2 m cube, two opposite ones 0.1 m off along x. The rigid
 # alignment shares the offset out: errors 0.075 m (2 corners) and 0.025 m (6), RMSE 0.0433 m.
 : >"$tmp/cube_gt.txt"; : >"$tmp/cube_est.txt"

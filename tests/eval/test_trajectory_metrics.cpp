@@ -212,6 +212,35 @@ TEST(TrajectoryMetrics, TooFewAssociatedPosesIsADataErrorNamingBothFiles) {
                                      {(dir / "none.txt").string()});
 }
 
+TEST(TrajectoryMetrics, AMapsTrajectoryIsFoundBesideItsFilesOrOmitted) {
+  test::TempDir dir;
+  const auto graph = dir / "map/scene_graph.json", truth = dir / "seq/ground_truth.json";
+  test::writeText(graph, "{}");
+  test::writeText(truth, "{}");
+  MapTrajectoryMetrics m = evaluateMapTrajectory(graph, truth);
+  EXPECT_FALSE(m.evaluated());
+  EXPECT_EQ(m.omitted, "no " + (dir / "map/trajectory.txt").string());
+
+  const std::string line = " 0 0 0 0 0 0 1\n";
+  test::writeText(dir / "map/trajectory.txt", "0" + line + "1" + line + "2" + line);
+  m = evaluateMapTrajectory(graph, truth);
+  EXPECT_EQ(m.omitted, "no " + (dir / "seq/groundtruth.txt").string());
+
+  test::writeText(dir / "seq/groundtruth.txt", "0" + line + "1" + line + "2" + line);
+  m = evaluateMapTrajectory(graph, truth);
+  ASSERT_TRUE(m.evaluated());
+  EXPECT_EQ(m.metrics.associated_poses, 3u);
+  EXPECT_EQ(m.frames_lost, 0);  // no report.json: the map ran on given poses
+
+  test::writeText(dir / "map/report.json", R"({"format": "lintel-map-report", "frames": 3})");
+  EXPECT_EQ(evaluateMapTrajectory(graph, truth).frames_lost, 0);  // no tracking block
+  test::writeText(dir / "map/report.json", R"({"tracking": {"frames_lost": 4}})");
+  EXPECT_EQ(evaluateMapTrajectory(graph, truth).frames_lost, 4);
+  test::writeText(dir / "map/report.json", R"({"tracking": {"frames_lost": 1.5}})");
+  test::expectErrorMentions<ParseError>([&] { evaluateMapTrajectory(graph, truth); },
+                                        {(dir / "map/report.json").string(), "frames_lost", "1.5"});
+}
+
 TEST(TrajectoryMetrics, JsonCarriesTheDocumentedKeys) {
   const auto reference = rising(60);
   const nlohmann::json j = trajectoryToJson(evaluateTrajectory(rising(60, 0.525), reference));

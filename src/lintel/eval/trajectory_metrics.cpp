@@ -11,6 +11,7 @@
 
 #include "lintel/core/error.hpp"
 #include "lintel/eval/matching.hpp"
+#include "lintel/io/json_io.hpp"
 
 namespace lintel::eval {
 
@@ -199,6 +200,44 @@ TrajectoryMetrics evaluateTrajectoryFiles(const std::filesystem::path& estimated
                                           const TrajectoryOptions& options) {
   return evaluateTrajectory(io::readTumTrajectory(estimated), io::readTumTrajectory(reference),
                             options, estimated.string(), reference.string());
+}
+
+namespace {
+
+// report.json's tracking.frames_lost, 0 when the file or the block is absent.
+long framesLost(const std::filesystem::path& report_file) {
+  if (!std::filesystem::exists(report_file)) return 0;
+  const nlohmann::json report = io::readJson(report_file);
+  if (!report.contains("tracking")) return 0;
+  const nlohmann::json& tracking = report["tracking"];
+  if (!tracking.is_object() || !tracking.contains("frames_lost")) {
+    throw ParseError(where(report_file) + ": tracking has no frames_lost");
+  }
+  const nlohmann::json& lost = tracking["frames_lost"];
+  if (!lost.is_number_integer() || lost.get<long>() < 0) {
+    throw ParseError(where(report_file) + ": tracking.frames_lost must be a count, got " +
+                     lost.dump());
+  }
+  return lost.get<long>();
+}
+
+}  // namespace
+
+MapTrajectoryMetrics evaluateMapTrajectory(const std::filesystem::path& scene_graph,
+                                           const std::filesystem::path& ground_truth,
+                                           const TrajectoryOptions& options) {
+  MapTrajectoryMetrics out;
+  out.estimated = scene_graph.parent_path() / "trajectory.txt";
+  out.reference = ground_truth.parent_path() / "groundtruth.txt";
+  for (const auto& file : {out.estimated, out.reference}) {
+    if (!std::filesystem::exists(file)) {
+      out.omitted = "no " + file.string();
+      return out;
+    }
+  }
+  out.metrics = evaluateTrajectoryFiles(out.estimated, out.reference, options);
+  out.frames_lost = framesLost(scene_graph.parent_path() / "report.json");
+  return out;
 }
 
 nlohmann::json trajectoryToJson(const TrajectoryMetrics& m) {

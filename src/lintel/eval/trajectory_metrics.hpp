@@ -64,6 +64,25 @@ TrajectoryMetrics evaluateTrajectoryFiles(const std::filesystem::path& estimated
                                           const std::filesystem::path& reference,
                                           const TrajectoryOptions& options = {});
 
+/// The trajectory part of `lintel eval`: the map's trajectory against the simulator's.
+struct MapTrajectoryMetrics {
+  std::filesystem::path estimated;  ///< trajectory.txt beside the scene graph (lintel map)
+  std::filesystem::path reference;  ///< groundtruth.txt beside the ground truth (simulate)
+  std::string omitted;  ///< why nothing was evaluated (a file is absent); empty when evaluated
+  TrajectoryMetrics metrics;
+  /// report.json's tracking.frames_lost beside the scene graph; 0 when report.json or its
+  /// tracking block is absent (the map ran on given poses: no frame could be lost).
+  long frames_lost = 0;
+  bool evaluated() const { return omitted.empty(); }
+};
+
+/// Evaluates trajectory.txt beside `scene_graph` against groundtruth.txt beside `ground_truth`.
+/// An absent file is no error (`omitted` says which); a malformed one is, as in
+/// evaluateTrajectoryFiles, and so is a tracking.frames_lost that is not a count.
+MapTrajectoryMetrics evaluateMapTrajectory(const std::filesystem::path& scene_graph,
+                                           const std::filesystem::path& ground_truth,
+                                           const TrajectoryOptions& options = {});
+
 /// The metrics under the keys of docs/evaluation.md (ate_rmse_m, rpe_trans_m, rpe_rot_deg, ...).
 nlohmann::json trajectoryToJson(const TrajectoryMetrics& m);
 
