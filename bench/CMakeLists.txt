@@ -18,3 +18,17 @@ find_package(Open3D REQUIRED)
 add_executable(lintel_bench_planes mapping/plane_extraction_bench.cpp)
 target_link_libraries(lintel_bench_planes PRIVATE lintel opencv_rgbd Open3D::Open3D)
 lintel_warnings(lintel_bench_planes)
+
+# Frame-to-frame RGB-D odometry of the peers (OpenCV RgbdOdometry, RgbdICPOdometry, Open3D
+# hybrid) on one dataset, single-threaded: build/bench/lintel_bench_odometry DATASET --out DIR.
+# bench/tracking/tracking_bench.sh runs it over simulated walks and the real clips. With
+# LINTEL_BENCH_WITH_TRACKER (once src/lintel/tracking exists) Lintel's tracker runs beside them.
+option(LINTEL_BENCH_WITH_TRACKER "Also bench Lintel's RgbdTracker (src/lintel/tracking)" OFF)
+find_package(OpenMP REQUIRED)
+add_executable(lintel_bench_odometry tracking/odometry_peers.cpp)
+target_link_libraries(lintel_bench_odometry PRIVATE lintel opencv_rgbd Open3D::Open3D
+                      OpenMP::OpenMP_CXX TBB::tbb)
+if(LINTEL_BENCH_WITH_TRACKER)
+  target_compile_definitions(lintel_bench_odometry PRIVATE LINTEL_BENCH_WITH_TRACKER)
+endif()
+lintel_warnings(lintel_bench_odometry)
