@@ -220,7 +220,8 @@ struct MethodRun {
   std::vector<io::StampedPose> trajectory;
   std::vector<double> ms;      // wall time per pair (the first frame only initialises)
   std::vector<double> cpu_ms;  // this thread's CPU time per pair: what the method costs even
-                               // when other processes share the cores
+                               // when other processes share the cores (work a method hands
+                               // to threads of its own is not in it: read wall time then)
   std::size_t failed = 0;
 
   bool wants(std::size_t frames_seen) const { return max_frames == 0 || frames_seen < max_frames; }

@@ -124,7 +124,7 @@ def load(run, method):
 # Columns: (header, width, format of a row dict). Later columns (map figures on each
 # trajectory, structural factors, loop closure) are one more entry each.
 columns = [
-    ("sequence", 20, lambda r: f"{r['run']:20}"),
+    ("sequence", 22, lambda r: f"{r['run']:22}"),
     ("method", 16, lambda r: f"{r['method']:16}"),
     ("frames", 11, lambda r: f"{r['frames']:>11}"),
     ("ATE RMSE m", 10, lambda r: f"{r['ate']:10.4f}"),
