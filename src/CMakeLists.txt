@@ -123,7 +123,8 @@ lintel_layer(eval
     lintel/eval/passage_metrics.cpp
     lintel/eval/route_metrics.cpp
     lintel/eval/structure_metrics.cpp
-    lintel/eval/topology_metrics.cpp)
+    lintel/eval/topology_metrics.cpp
+    lintel/eval/trajectory_metrics.cpp)
 
 # The one target users link: every layer, and the whole include tree.
 add_library(lintel INTERFACE)

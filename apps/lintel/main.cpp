@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   lintel::cli::addSimulateCommand(app);
   lintel::cli::addMapCommand(app);
   lintel::cli::addEvalCommand(app);
+  lintel::cli::addEvalTrajectoryCommand(app);
   lintel::cli::addRouteCommand(app);
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
