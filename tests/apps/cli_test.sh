@@ -184,7 +184,7 @@ python3 -c 'import json, sys; d = json.load(open(sys.argv[1]))["doors"]; sys.exi
 
 # Parser errors: one line, exit 1, the unknown word named with the closest known one.
 expect_error typo-command "unknown command 'mpa'; did you mean 'map'?" -- mpa "$tmp/office" --out "$tmp/x"
-expect_error unknown-command "unknown command 'frobnicate'; the commands are info, config, demo, simulate, map, eval, route" -- frobnicate
+expect_error unknown-command "unknown command 'frobnicate'; the commands are info, config, demo, simulate, map, eval, eval-trajectory, route" -- frobnicate
 expect_error typo-option "unknown option '--outt' for 'map'; did you mean '--out'?" -- map "$tmp/office" --outt "$tmp/x"
 expect_error typo-option-value "unknown option '--sampel' for 'info'; did you mean '--sample'?" -- info "$data/slambook2" --sampel=3
 expect_error no-command "a command is required; see lintel --help" --
