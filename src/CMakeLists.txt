@@ -61,6 +61,7 @@ lintel_layer(io
     lintel/io/json_fields.cpp
     lintel/io/json_io.cpp
     lintel/io/map_report.cpp
+    lintel/io/output_folder.cpp
     lintel/io/options_yaml.cpp
     lintel/io/ply.cpp
     lintel/io/png_check.cpp
@@ -116,7 +117,8 @@ lintel_layer(pipeline
     lintel/pipeline/config.cpp
     lintel/pipeline/map_dataset.cpp
     lintel/pipeline/scene_graph_builder.cpp
-    lintel/pipeline/structural_pipeline.cpp)
+    lintel/pipeline/structural_pipeline.cpp
+  PRIVATE spdlog::spdlog)
 
 lintel_layer(eval
   SOURCES

@@ -7,6 +7,7 @@ add_executable(lintel_tests
   pipeline/test_config.cpp
   pipeline/test_map_dataset.cpp
   io/test_floorplan_svg.cpp
+  io/test_output_folder.cpp
   io/test_scene_graph_json.cpp
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp

@@ -43,14 +43,23 @@ struct DatasetArgs {
   std::unique_ptr<io::FileSequence> open(const io::DatasetOptions& options) const;
 };
 
+/// Which folders `lintel simulate` may replace: an empty marker (simulate) refuses every
+/// non-empty folder unless forced; "ground_truth.json" (the demo) replaces an earlier dataset.
+struct ReplacePolicy {
+  std::string marker;
+  bool force = false;
+};
+
 /// `lintel simulate` as a function: renders `plan` with the config's camera, walk, sensor and
-/// segmentation sections into `out`, with a progress bar unless quiet.
+/// segmentation sections into `out` (staged, then swapped in whole), with a progress bar
+/// unless quiet.
 sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config, std::uint64_t seed,
-                                const std::string& out, bool quiet);
+                                const std::string& out, bool quiet, const ReplacePolicy& replace);
 
 /// `lintel map` as a function, for the demo: maps the dataset, writes every output into out_dir,
 /// prints the summary lines, returns the scene graph.
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
-                  const std::string& poses_file, bool quiet, bool ablation = false);
+                  const std::string& poses_file, bool quiet, bool ablation = false, bool force = false,
+                  bool strict = false);
 
 }  // namespace lintel::cli

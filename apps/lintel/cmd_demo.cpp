@@ -30,7 +30,7 @@ void addDemoCommand(CLI::App& app) {
     config.walk.duration = args->duration;
     const sim::FloorPlan plan = sim::makePreset("office", 1);
     std::printf("demo: 1/4 simulating %s into %s\n", plan.name.c_str(), args->out.c_str());
-    const auto r = runSimulate(plan, config, 1, args->out, args->quiet);
+    const auto r = runSimulate(plan, config, 1, args->out, args->quiet, {"ground_truth.json"});
     std::printf("demo:     %zu frames, %zu walls, %zu doors, %zu passages, %zu rooms in the ground truth\n",
                 r.frames, r.ground_truth.walls.size(), r.ground_truth.doors.size(),
                 r.ground_truth.passages.size(), r.ground_truth.rooms.size());

@@ -2,9 +2,11 @@
 // and rooms out, as a scene graph with its point support, a Graphviz and a floor-plan picture,
 // the trajectory and a report. The work is pipeline::mapDataset; this file parses and prints.
 #include <cstdio>
+#include <string>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "lintel/io/output_folder.hpp"
 #include "lintel/pipeline/map_dataset.hpp"
 #include "progress.hpp"
 
@@ -18,14 +20,18 @@ struct MapArgs {
   std::string out;
   std::string poses;
   bool ablation = false;
+  bool force = false;
+  bool strict = false;
 };
 
 void printSummary(const pipeline::MapDatasetResult& r, const std::string& out) {
   const io::MapReport& report = r.report;
   const SceneGraph& g = r.graph;
   const io::StageMilliseconds total = report.per_keyframe.count("total") ? report.per_keyframe.at("total") : io::StageMilliseconds{};
-  std::printf("map: %zu frames, %zu keyframes (%zu skipped without depth) in %.1f s; per keyframe median %.1f ms, p99 %.1f ms\n",
-              report.frames, report.keyframes, r.skipped.count(), report.seconds, total.median, total.p99);
+  std::string skipped = std::to_string(r.skipped.no_valid_depth.size()) + " skipped without depth";
+  if (!r.skipped.unreadable.empty()) skipped += ", " + std::to_string(r.skipped.unreadable.size()) + " unreadable";
+  std::printf("map: %zu frames, %zu keyframes (%s) in %.1f s; per keyframe median %.1f ms, p99 %.1f ms\n",
+              report.frames, report.keyframes, skipped.c_str(), report.seconds, total.median, total.p99);
   std::printf("map: %zu walls, %zu grounds, %zu doors, %zu passages, %zu windows, %zu rooms -> %s\n", g.walls.size(),
               g.grounds.size(), g.doors.size(), g.passages.size(), g.windows.size(), g.rooms.size(), out.c_str());
 }
@@ -33,11 +39,15 @@ void printSummary(const pipeline::MapDatasetResult& r, const std::string& out) {
 }  // namespace
 
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
-                  const std::string& poses_file, bool quiet, bool ablation) {
+                  const std::string& poses_file, bool quiet, bool ablation, bool force, bool strict) {
+  // The outputs go to a staging folder first, swapped in when all are written: the folder holds
+  // either the previous map or this one, and an unwritable place is found before the mapping.
+  io::OutputFolder out(out_dir, "report.json", force);
   const auto seq = dataset.open(config.dataset);
   ProgressReporter progress("map", quiet);
-  pipeline::MapDatasetResult result = pipeline::mapDataset(*seq, config, {poses_file, std::ref(progress)});
-  pipeline::writeMapOutputs(out_dir, result, ablation);
+  pipeline::MapDatasetResult result = pipeline::mapDataset(*seq, config, {poses_file, std::ref(progress), strict});
+  pipeline::writeMapOutputs(out.staging(), result, ablation);
+  out.commit();
   printSummary(result, out_dir);
   return std::move(result.graph);
 }
@@ -48,11 +58,14 @@ void addMapCommand(CLI::App& app) {
   args->dataset.add(*cmd);
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--poses", args->poses, "Camera poses (TUM trajectory) over the dataset's own");
+  cmd->add_flag("--force", args->force, "Replace --out even when it is a non-empty folder that holds no earlier map");
+  cmd->add_flag("--strict", args->strict, "Stop at an unreadable frame instead of skipping it");
   cmd->add_flag("--ablation", args->ablation,
                 "Also write ablation/scene_graph.<strategies>.json: passages from subsets of the strategies");
   args->common.add(*cmd);
   cmd->callback([args] {
-    runMap(args->dataset, args->out, args->common.loadConfig(), args->poses, args->common.quiet, args->ablation);
+    runMap(args->dataset, args->out, args->common.loadConfig(), args->poses, args->common.quiet, args->ablation,
+           args->force, args->strict);
   });
 }
 

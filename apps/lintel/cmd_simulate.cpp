@@ -4,6 +4,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "lintel/io/output_folder.hpp"
 #include "lintel/sim/floorplan_json.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
@@ -21,11 +22,13 @@ struct SimulateArgs {
   double duration = -1;
   bool no_noise = false;
   bool imperfect_labels = false;
+  bool force = false;
 };
 }  // namespace
 
 sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config, std::uint64_t seed,
-                                const std::string& out, bool quiet) {
+                                const std::string& out, bool quiet, const ReplacePolicy& replace) {
+  io::OutputFolder folder(out, replace.marker, replace.force);
   sim::SimulateOptions options;
   options.camera = config.camera;
   options.walk = config.walk;
@@ -33,7 +36,9 @@ sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Conf
   options.segmentation = config.segmentation;
   options.seed = seed;
   ProgressReporter progress("simulate", quiet);
-  return sim::simulateSequence(plan, options, out, std::ref(progress));
+  sim::SimulateResult result = sim::simulateSequence(plan, options, folder.staging(), std::ref(progress));
+  folder.commit();
+  return result;
 }
 
 void addSimulateCommand(CLI::App& app) {
@@ -48,6 +53,7 @@ void addSimulateCommand(CLI::App& app) {
   cmd->add_option("--duration", args->duration,
                   "Seconds of walk (0 = the whole tour; default walk.duration)")
       ->check(nonNegativeFinite());
+  cmd->add_flag("--force", args->force, "Replace --out even when it is a non-empty folder");
   cmd->add_flag("--no-noise", args->no_noise, "Exact depth and colour (sensor.enabled = false)");
   cmd->add_flag("--imperfect-labels", args->imperfect_labels, "Segmentation imperfection on (segmentation.enabled)");
   args->common.add(*cmd);
@@ -58,7 +64,7 @@ void addSimulateCommand(CLI::App& app) {
     if (args->duration >= 0) config.walk.duration = args->duration;
     const sim::FloorPlan plan = args->floorplan.empty() ? sim::makePreset(args->preset, args->seed)
                                                         : sim::readFloorPlan(args->floorplan);
-    const auto r = runSimulate(plan, config, args->seed, args->out, args->common.quiet);
+    const auto r = runSimulate(plan, config, args->seed, args->out, args->common.quiet, {"", args->force});
     const auto& gt = r.ground_truth;
     int crossed = 0;
     for (const auto& p : gt.passages) crossed += p.crossed ? 1 : 0;

@@ -234,5 +234,31 @@ open(sys.argv[2], "wb").write(out)
 PY
 expect_error png-idat-dropped "$png: not a readable image: corrupt PNG data (libpng error: " -- info "$tmp/truncated" -q
 
+# Outputs are never a mix of two runs: simulate refuses a non-empty folder unless --force; map
+# replaces its own earlier map as a whole and refuses somebody else's folder.
+expect_error simulate-non-empty "$tmp/office: the folder is not empty; choose an empty folder or pass --force" -- simulate --preset office --seed 3 --out "$tmp/office" -q --duration 0.2
+expect_output simulate-force "7 frames" -- simulate --preset single-room --seed 3 --out "$tmp/resim" -q --duration 0.2 --config "$tmp/small.yaml"
+expect_output simulate-force "7 frames" -- simulate --preset single-room --seed 4 --out "$tmp/resim" -q --duration 0.2 --config "$tmp/small.yaml" --force
+[ -z "$(ls -A "$tmp" | grep lintel-staging)" ] || fail "a staging folder was left behind: $(ls -A "$tmp")"
+mkdir -p "$tmp/photos" && echo precious >"$tmp/photos/cat.txt"
+expect_error map-foreign "$tmp/photos: the folder is not empty and holds no report.json of an earlier run; choose an empty folder or pass --force" -- map "$tmp/resim" --out "$tmp/photos" -q
+[ -f "$tmp/photos/cat.txt" ] || fail "map-foreign touched the folder"
+expect_output map-again "keyframes" -- map "$tmp/resim" --out "$tmp/remap" -q
+echo stale >"$tmp/remap/stale.txt"
+expect_output map-again "keyframes" -- map "$tmp/resim" --out "$tmp/remap" -q
+[ ! -e "$tmp/remap/stale.txt" ] || fail "map-again kept a file of the earlier run beside the new ones"
+expect_error map-unwritable "$tmp/photos/cat.txt: exists and is not a folder" -- map "$tmp/resim" --out "$tmp/photos/cat.txt" -q
+# An unreadable frame is skipped, warned about and named in report.json; --strict stops there.
+cp -r "$tmp/resim" "$tmp/corrupt"
+bad=$(ls "$tmp/corrupt/rgb" | sed -n 3p)
+echo "not a png" >"$tmp/corrupt/rgb/$bad"
+expect_output map-unreadable-frame "1 unreadable" -- map "$tmp/corrupt" --out "$tmp/mcorrupt" -q
+grep -qF "frame 2 skipped: $tmp/corrupt/rgb/$bad" "$tmp/err" || fail "map-unreadable-frame: no warning: $(cat "$tmp/err")"
+grep -qF "rgb/$bad" "$tmp/mcorrupt/report.json" || fail "report.json does not name the unreadable frame"
+expect_error map-strict "$tmp/corrupt/rgb/$bad" -- map "$tmp/corrupt" --out "$tmp/mstrict" --strict -q
+# A simulated folder without ground_truth.json (written last) is half-written.
+cp -r "$tmp/resim" "$tmp/half" && rm "$tmp/half/ground_truth.json"
+expect_error half-written "$tmp/half: a simulated dataset without ground_truth.json" -- info "$tmp/half" -q
+
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]

@@ -500,5 +500,21 @@ TEST(BadInput, FrameWithNoValidDepthIsSkippedAndCounted) {
   EXPECT_EQ(skipped.no_valid_depth[0], "1.100000");
 }
 
+TEST(BadInput, UnreadableFrameIsSkippedAndNamedUnlessStrict) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 3);
+  writeText(dir / "rgb" / "1.100000.png", "not a png at all");  // frame 1's colour image
+  const auto seq = openDataset(dir.path(), DatasetOptions{});
+  std::vector<std::size_t> used;
+  const SkippedFrames skipped =
+      forEachFrame(*seq, {0, 1, 2}, [&](const Frame& f) { used.push_back(f.index); });
+  EXPECT_EQ(used, (std::vector<std::size_t>{0, 2}));
+  ASSERT_EQ(skipped.unreadable.size(), 1u);
+  EXPECT_NE(skipped.unreadable[0].find("1.100000.png"), std::string::npos) << skipped.unreadable[0];
+  EXPECT_EQ(skipped.count(), 1u);
+  expectErrorMentions<ParseError>(
+      [&] { forEachFrame(*seq, {0, 1, 2}, [](const Frame&) {}, {}, /*strict=*/true); }, {"1.100000.png"});
+}
+
 }  // namespace
 }  // namespace lintel::io

@@ -416,6 +416,11 @@ std::unique_ptr<FileSequence> openDataset(const fs::path& path, const DatasetOpt
   if (!isDir(path)) {
     throw IoError(where(path) + (fs::exists(path) ? ": not a folder" : ": dataset folder not found"));
   }
+  // The simulator writes ground_truth.json last: a simulated folder without it is half-written.
+  if (isFile(path / "floorplan.json") && !isFile(path / "ground_truth.json")) {
+    throw DataError(where(path) + ": a simulated dataset without ground_truth.json, which the simulator writes "
+                    "last: its simulation did not finish; simulate it again");
+  }
   SequenceIndex index;
   if (isFile(path / "rgb.txt") || isFile(path / "associations.txt")) {
     index = indexTum(path, options);

@@ -19,7 +19,7 @@ void writeMapReport(const std::filesystem::path& file, const MapReport& r) {
       {"counts", r.counts},
       {"passage_evidence", r.passage_evidence},
       {"gravity", {{"up", {r.up.x(), r.up.y(), r.up.z()}}, {"from_ground", r.up_from_ground}}},
-      {"skipped_frames", {{"no_valid_depth", r.skipped_no_valid_depth}}},
+      {"skipped_frames", {{"no_valid_depth", r.skipped_no_valid_depth}, {"unreadable", r.skipped_unreadable}}},
       {"seconds", r.seconds},
       {"rooms_ms", r.rooms_ms},
       {"per_keyframe", per_keyframe}};

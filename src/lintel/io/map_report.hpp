@@ -31,6 +31,7 @@ struct MapReport {
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   bool up_from_ground = false;  ///< the up direction came from a ground plane (not the prior)
   std::vector<std::string> skipped_no_valid_depth;  ///< names of the frames skipped without valid depth
+  std::vector<std::string> skipped_unreadable;      ///< why each unreadable frame was skipped
   double seconds = 0;   ///< reading and mapping every frame
   double rooms_ms = 0;  ///< the room segmentation of the scene graph
   /// Per-keyframe milliseconds by stage: total, extract, downsample, planes, integrate,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include <spdlog/spdlog.h>
+
 #include "lintel/core/error.hpp"
 #include "lintel/io/floorplan_svg.hpp"
 #include "lintel/io/scene_graph_json.hpp"
@@ -66,6 +68,7 @@ io::MapReport reportOf(const io::FileSequence& seq, const Config& config, const 
   report.up = p.mapper().gravity().up();
   report.up_from_ground = p.mapper().gravity().fromGround();
   report.skipped_no_valid_depth = r.skipped.no_valid_depth;
+  report.skipped_unreadable = r.skipped.unreadable;
   report.seconds = seconds;
   report.rooms_ms = p.roomMilliseconds();
   report.per_keyframe = perKeyframe(p.timings());
@@ -92,7 +95,12 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, c
         result.pipeline->addFrame(frame, poses[frame.index]);
         result.trajectory.push_back({frame.timestamp, poses[frame.index]});
       },
-      options.progress);
+      options.progress, options.strict);
+  if (result.pipeline->keyframes().empty()) {
+    spdlog::warn("{}: nothing was mapped: no frame of {} could be used ({} without valid depth, {} unreadable)",
+                 seq.index().root.string(), seq.size(), result.skipped.no_valid_depth.size(),
+                 result.skipped.unreadable.size());
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.graph = result.pipeline->sceneGraph();
   result.report = reportOf(seq, config, result, seconds);

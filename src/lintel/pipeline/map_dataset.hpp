@@ -25,6 +25,8 @@ struct MapDatasetOptions {
   /// within dataset.max_time_difference); empty: the dataset's own.
   std::filesystem::path poses_file;
   ProgressCallback progress;
+  /// Stop at a frame whose images cannot be read instead of skipping it (io::forEachFrame).
+  bool strict = false;
 };
 
 struct MapDatasetResult {
@@ -36,8 +38,10 @@ struct MapDatasetResult {
   std::unique_ptr<StructuralPipeline> pipeline;
 };
 
-/// Maps every frame of `sequence`. Throws DataError when a frame has no pose (or the trajectory
-/// does not cover it), or when perception.labels is "required" and there are no labels.
+/// Maps every frame of `sequence`. Frames without valid depth, and unreadable frames unless
+/// `strict`, are skipped, counted and named in the report; a run that maps nothing at all says
+/// so in a warning. Throws DataError when a frame has no pose (or the trajectory does not cover
+/// it), or when perception.labels is "required" and there are no labels.
 MapDatasetResult mapDataset(const io::FileSequence& sequence, const Config& config,
                             const MapDatasetOptions& options = {});
 
