@@ -11,6 +11,7 @@
 #include "lintel/io/frame_source.hpp"
 #include "lintel/io/frame_stream.hpp"
 #include "lintel/io/png_check.hpp"
+#include "lintel/io/scene_graph_json.hpp"
 #include "lintel/io/trajectory.hpp"
 #include "tiny_sequences.hpp"
 
@@ -247,6 +248,29 @@ TEST(BadInput, OutOfRangeConfigValueIsNamed) {
   writeText(dir / "c.yaml", "dataset:\n  tum_depth_scale: -1\n");
   expectErrorMentions<ConfigError>([&] { loadConfig(dir / "c.yaml"); },
                                    {"c.yaml", "dataset.tum_depth_scale", "positive"});
+}
+
+// nlohmann throws out_of_range, not parse_error, for a number beyond a double: it was an
+// internal error (exit 2). An integer beyond int wrapped around (4294967297 read as 1).
+TEST(BadInput, JsonNumbersTooLargeAreNamed) {
+  TempDir dir;
+  const std::string graph = R"({"format": "lintel-scene-graph", "version": 1, "keyframes": [],
+    "walls": [], "grounds": [], "doors": [], "passages": [], "windows": [], "rooms": [],
+    "floors": [], "edges": []})";
+  writeText(dir / "sg.json", graph);
+  EXPECT_TRUE(readSceneGraph(dir / "sg.json").walls.empty());
+  std::string huge = graph;
+  huge.replace(huge.find("\"version\": 1"), 12, "\"version\": 1e999");
+  writeText(dir / "huge.json", huge);
+  expectErrorMentions<ParseError>(
+      [&] { readSceneGraph(dir / "huge.json"); },
+      {(dir / "huge.json").string() + ": malformed JSON: number overflow parsing '1e999'"});
+  std::string wrapped = graph;
+  wrapped.replace(wrapped.find("\"version\": 1"), 12, "\"version\": 4294967297");
+  writeText(dir / "wrapped.json", wrapped);
+  expectErrorMentions<ConfigError>(
+      [&] { readSceneGraph(dir / "wrapped.json"); },
+      {"wrapped.json: version: must be an integer from -2147483648 to 2147483647"});
 }
 
 TEST(BadInput, MalformedYaml) {
