@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_util.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/passages/passage_detector.hpp"
@@ -361,6 +362,19 @@ TEST(Route, ALegWithNoWayFallsBackToStraightLines) {
   ASSERT_EQ(r.path.size(), waypoints.size());
   for (std::size_t i = 0; i < waypoints.size(); ++i) EXPECT_EQ(r.path[i], waypoints[i]) << i;
   EXPECT_NEAR(r.length, std::sqrt(5.0) + std::sqrt(20.0) + std::sqrt(5.0), 1e-9);
+}
+
+// A room corner at 1e300 (or rooms 20 km apart) made the grid's size overflow: OpenCV asserted
+// (exit 2). It is an error naming the extent.
+TEST(Route, RoomsTooLargeForTheGridAreAnError) {
+  SceneGraph g = threeRooms();
+  g.rooms[0].polygon[0].y() = 1e300;
+  test::expectErrorMentions<DataError>([&] { planRoute(g, "r0", "r1"); },
+                                       {"route: the rooms on the route span", "1e+300 m"});
+  g = threeRooms();
+  g.rooms[1].polygon[2].x() = 2e4;
+  test::expectErrorMentions<DataError>([&] { planRoute(g, "r0", "r1"); },
+                                       {"route: the rooms on the route span 20001.9 x 5.8 m"});
 }
 
 TEST(Route, ConnectivityIgnoresPassagesWithoutTwoRooms) {
