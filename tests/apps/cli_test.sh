@@ -179,6 +179,20 @@ expect_error png-truncated "$png: not a readable image: truncated PNG: chunk 'ID
 cp "$data/tum_single/depth/1.000000.png" "$png"
 printf '\x55' | dd of="$png" bs=1 seek=50000 conv=notrunc status=none
 expect_error png-bit-flipped "$png: not a readable image: corrupt PNG: chunk 'IDAT' at byte 49257: CRC mismatch" -- info "$tmp/truncated" -q
+# Every chunk intact, one IDAT dropped: the CRCs hold, the image data does not.
+python3 - "$data/tum_single/depth/1.000000.png" "$png" <<'PY'
+import struct, sys
+b = open(sys.argv[1], "rb").read()
+at, out, idats = 8, b[:8], 0
+while at < len(b):
+    n = struct.unpack(">I", b[at:at + 4])[0]
+    idats += b[at + 4:at + 8] == b"IDAT"
+    if idats != 3 or b[at + 4:at + 8] != b"IDAT":
+        out += b[at:at + 12 + n]
+    at += 12 + n
+open(sys.argv[2], "wb").write(out)
+PY
+expect_error png-idat-dropped "$png: not a readable image: corrupt PNG data (libpng error: " -- info "$tmp/truncated" -q
 
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]

@@ -109,6 +109,59 @@ TEST(BadInput, TruncatedAndBitFlippedPngNameTheChunk) {
                                   {"truncated PNG", "before IEND"});
 }
 
+// A PNG of the given chunks, with their lengths and CRCs right.
+std::vector<unsigned char> pngOf(
+    const std::vector<std::pair<std::string, std::vector<unsigned char>>>& chunks) {
+  std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  auto put32 = [&](std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8)
+      out.push_back(static_cast<unsigned char>(v >> shift));
+  };
+  for (const auto& [type, data] : chunks) {
+    put32(static_cast<std::uint32_t>(data.size()));
+    std::vector<unsigned char> body(type.begin(), type.end());
+    body.insert(body.end(), data.begin(), data.end());
+    out.insert(out.end(), body.begin(), body.end());
+    put32(crc32(body.data(), body.size()));
+  }
+  return out;
+}
+
+// Chunks whose CRCs are right but whose image data is not: libpng printed its own line before
+// Lintel's (found by the mutation check). Its words now join Lintel's one message.
+TEST(BadInput, PngWithCorruptImageDataUnderValidCrcs) {
+  TempDir dir;
+  test::writeTinyTum(dir.path(), 2);
+  const auto png = dir / "depth" / "1.105000.png";
+  const std::vector<unsigned char> good = readBytes(png);
+  // The tiny PNG is IHDR (13 bytes at 8), one IDAT (at 33), IEND.
+  const std::vector<unsigned char> ihdr(good.begin() + 16, good.begin() + 29);
+  const std::uint32_t idat_length =
+      (good[33] << 24) | (good[34] << 16) | (good[35] << 8) | good[36];
+  const std::vector<unsigned char> idat(good.begin() + 41, good.begin() + 41 + idat_length);
+  ASSERT_EQ(pngOf({{"IHDR", ihdr}, {"IDAT", idat}, {"IEND", {}}}), good);
+  const auto seq = openDataset(dir.path(), DatasetOptions{});
+
+  const std::vector<unsigned char> half(idat.begin(), idat.begin() + idat.size() / 2);
+  writeBytes(png, pngOf({{"IHDR", ihdr}, {"IDAT", half}, {"IEND", {}}}));
+  expectErrorMentions<ParseError>(
+      [&] { seq->read(1); },
+      {png.string() +
+       ": not a readable image: corrupt PNG data (libpng error: Not enough image data)"});
+  const std::vector<unsigned char> tail(idat.begin() + 2, idat.end());  // the zlib header lost
+  writeBytes(png, pngOf({{"IHDR", ihdr}, {"IDAT", tail}, {"IEND", {}}}));
+  expectErrorMentions<ParseError>(
+      [&] { seq->read(1); },
+      {png.string() +
+       ": not a readable image: corrupt PNG: chunk 'IDAT' at byte 33: the image data "
+       "does not start a zlib stream"});
+  // Data after the end of the zlib stream: libpng warns (a warning line) and decodes.
+  std::vector<unsigned char> extra = idat;
+  extra.insert(extra.end(), {'x', 'y', 'z'});
+  writeBytes(png, pngOf({{"IHDR", ihdr}, {"IDAT", extra}, {"IEND", {}}}));
+  EXPECT_NEAR(seq->read(1).depth.at<float>(5, 7), test::tinyDepth(1, 7, 5), 1e-3);
+}
+
 TEST(BadInput, ColourAndDepthOfDifferentSizes) {
   TempDir dir;
   test::writeTinyTum(dir.path(), 2);

@@ -63,28 +63,9 @@ class PngChecker {
     std::size_t at = kSignature.size();
     bool seen_idat = false;
     for (int index = 0;; ++index) {
-      if (at + 8 > bytes_.size())
-        fail("truncated", "ends at byte " + std::to_string(bytes_.size()) + ", before IEND");
-      const std::uint32_t length = bigEndian32(&bytes_[at]);
-      const unsigned char* type_bytes = &bytes_[at + 4];
-      const std::string type(type_bytes, type_bytes + 4);
-      const std::string chunk = "chunk '" + printable(type) + "' at byte " + std::to_string(at);
-      if (!std::all_of(type.begin(), type.end(),
-                       [](char c) { return isLetter(static_cast<unsigned char>(c)); })) {
-        fail("corrupt", chunk + " has no valid type");
-      }
-      if (length > 0x7FFFFFFFu) fail("corrupt", chunk + " has an impossible length");
-      if (at + 12 + length > bytes_.size())
-        fail("truncated", chunk + " runs past the end of the file");
-      const std::uint32_t stored = bigEndian32(&bytes_[at + 8 + length]);
-      if (crc32(type_bytes, 4 + length) != stored) fail("corrupt", chunk + ": CRC mismatch");
-      if (index == 0 && type != "IHDR") fail("corrupt", "the first chunk is not IHDR");
-      if (type == "IHDR") checkHeader(&bytes_[at + 8], length, chunk, index);
-      if (std::isupper(static_cast<unsigned char>(type[0])) && !kCritical.contains(type)) {
-        fail("corrupt", chunk + " is an unknown critical chunk");
-      }
+      const std::string type = checkChunk(at, index, seen_idat);
       seen_idat = seen_idat || type == "IDAT";
-      at += 12 + length;
+      at += 12 + bigEndian32(&bytes_[at]);
       if (type == "IEND") break;
     }
     if (!seen_idat) fail("corrupt", "no IDAT chunk (no image data)");
@@ -93,11 +74,49 @@ class PngChecker {
  private:
   inline static const std::set<std::string> kCritical = {"IHDR", "PLTE", "IDAT", "IEND"};
 
+  // Checks the chunk at byte `at` (the index-th) and returns its type.
+  std::string checkChunk(std::size_t at, int index, bool seen_idat) const {
+    if (at + 8 > bytes_.size()) {
+      fail("truncated", "ends at byte " + std::to_string(bytes_.size()) + ", before IEND");
+    }
+    const std::uint32_t length = bigEndian32(&bytes_[at]);
+    const unsigned char* type_bytes = &bytes_[at + 4];
+    const std::string type(type_bytes, type_bytes + 4);
+    const std::string chunk = "chunk '" + printable(type) + "' at byte " + std::to_string(at);
+    if (!std::all_of(type.begin(), type.end(),
+                     [](char c) { return isLetter(static_cast<unsigned char>(c)); })) {
+      fail("corrupt", chunk + " has no valid type");
+    }
+    if (length > 0x7FFFFFFFu) fail("corrupt", chunk + " has an impossible length");
+    if (at + 12 + length > bytes_.size()) {
+      fail("truncated", chunk + " runs past the end of the file");
+    }
+    const unsigned char* data = &bytes_[at + 8];
+    if (crc32(type_bytes, 4 + length) != bigEndian32(data + length)) {
+      fail("corrupt", chunk + ": CRC mismatch");
+    }
+    if (index == 0 && type != "IHDR") fail("corrupt", "the first chunk is not IHDR");
+    if (type == "IHDR") checkHeader(data, length, chunk, index);
+    if (type == "IDAT" && !seen_idat && length >= 2 && !isZlibHeader(data[0], data[1])) {
+      fail("corrupt", chunk + ": the image data does not start a zlib stream");
+    }
+    if (std::isupper(static_cast<unsigned char>(type[0])) && !kCritical.contains(type)) {
+      fail("corrupt", chunk + " is an unknown critical chunk");
+    }
+    return type;
+  }
+
+  // RFC 1950: deflate (method 8) with a window of at most 32 KB, and a check of the two bytes.
+  static bool isZlibHeader(unsigned char cmf, unsigned char flg) {
+    return (cmf & 0x0F) == 8 && (cmf >> 4) <= 7 && (cmf * 256 + flg) % 31 == 0;
+  }
+
   void checkHeader(const unsigned char* data, std::uint32_t length, const std::string& chunk,
                    int index) const {
     if (index != 0) fail("corrupt", chunk + ": a second IHDR");
-    if (length != 13)
+    if (length != 13) {
       fail("corrupt", chunk + ": IHDR is " + std::to_string(length) + " bytes, not 13");
+    }
     const std::uint32_t width = bigEndian32(data), height = bigEndian32(data + 4);
     if (width == 0 || height == 0 || width > 0x7FFFFFFFu || height > 0x7FFFFFFFu) {
       fail("corrupt",

@@ -12,8 +12,9 @@ bool hasPngSignature(const std::vector<unsigned char>& bytes);
 
 /// Checks the chunk layout of a PNG file in memory: the signature, IHDR first with a valid size,
 /// bit depth and colour type, every chunk inside the file with a matching CRC, no unknown
-/// critical chunk, at least one IDAT, and IEND. Throws ParseError "file: not a readable image:
-/// corrupt PNG: ..." (or "truncated PNG: ...") naming the chunk and its byte offset.
+/// critical chunk, at least one IDAT (the first starting a zlib stream), and IEND. Throws
+/// ParseError "file: not a readable image: corrupt PNG: ..." (or "truncated PNG: ...") naming
+/// the chunk and its byte offset.
 void checkPngStructure(const std::vector<unsigned char>& bytes, const std::filesystem::path& file);
 
 /// CRC-32 (ISO 3309, as PNG and zlib use) of `size` bytes.
