@@ -61,6 +61,12 @@ expect_error bad-floorplan "$tmp/plan.json: doors: unknown key" -- simulate --fl
 python3 -c 'import json, sys; p = json.load(open(sys.argv[1])); p["rooms"][0]["polygon"][1] = [-1e308, 0]; json.dump(p, open(sys.argv[2], "w"))' \
   "$data/../../docs/floorplan_example.json" "$tmp/huge.json"
 expect_error floorplan-huge-vertex "$tmp/huge.json: rooms[0].polygon[1]: coordinates must be within +/- 10000 m, got [-1e+308, 0]" -- simulate --floorplan "$tmp/huge.json" --out "$tmp/y" --duration 0.2
+# A simulated camera that could not exist: its principal point at 1e308 aborted inside Embree
+# (exit 134), 1e9 frames a second never ended.
+printf 'camera:\n  cx: 1e308\n' >"$tmp/cx.yaml"
+expect_error simulate-impossible-camera "$tmp/cx.yaml:2: camera: not a camera that could exist: cx 1e+308 is off the 640 x 480 image" -- simulate --preset single-room --out "$tmp/y" --duration 0.2 --config "$tmp/cx.yaml"
+printf 'camera:\n  fps: 1e9\n' >"$tmp/fps.yaml"
+expect_error simulate-fps "$tmp/fps.yaml:2: camera.fps must be at most 1000" -- simulate --preset single-room --out "$tmp/y" --duration 0.2 --config "$tmp/fps.yaml"
 [ -f "$tmp/demo/groundtruth.txt" ] || fail "demo wrote no groundtruth.txt"
 [ -z "$(find "$tmp/demo" -name '*.tmp.*')" ] || fail "demo left temporary files"
 

@@ -40,6 +40,29 @@ TEST(Config, OutOfRangeRoomAndPassageKeysAreNamed) {
                                          {"passages.yaml", "dark_max_incidence_deg"});
 }
 
+// A simulated camera whose principal point was 1e308 aborted inside Embree (found by the
+// mutation check): the camera section must describe a camera that could exist.
+TEST(Config, ImpossibleSimulatedCameraIsRefused) {
+  test::TempDir dir;
+  test::writeText(
+      dir / "ok.yaml",
+      "camera:\n  width: 80\n  height: 60\n  fx: 65.6\n  fy: 65.6\n  cx: 39.5\n  cy: 29.5\n");
+  EXPECT_EQ(loadConfig(dir / "ok.yaml").camera.width, 80);
+  test::writeText(dir / "cx.yaml", "camera:\n  cx: 1e308\n");
+  test::expectErrorMentions<ConfigError>(
+      [&] { loadConfig(dir / "cx.yaml"); },
+      {(dir / "cx.yaml").string() +
+       ":2: camera: not a camera that could exist: cx 1e+308 is off the "
+       "640 x 480 image"});
+  test::writeText(dir / "fx.yaml", "sensor:\n  rgb_sigma: 2\ncamera:\n  fx: 1e-9\n");
+  test::expectErrorMentions<ConfigError>(
+      [&] { loadConfig(dir / "fx.yaml"); },
+      {"fx.yaml:4: camera: not a camera that could exist: fx 1e-09"});
+  test::writeText(dir / "fps.yaml", "camera:\n  fps: 1e9\n");
+  test::expectErrorMentions<ConfigError>([&] { loadConfig(dir / "fps.yaml"); },
+                                         {"fps.yaml:2: camera.fps must be at most 1000"});
+}
+
 TEST(Config, DocsAreInSyncWithTheCode) {
   std::ifstream in(test::sourceDir() / "docs" / "config.md");
   ASSERT_TRUE(in) << "docs/config.md missing";
