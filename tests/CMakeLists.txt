@@ -34,3 +34,12 @@ gtest_discover_tests(lintel_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:lintel_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Random mutations of every input format, a short fixed-seed run (about 40 s): no crash, no
+# multi-line error, no library printing its own line. A longer run:
+#   python3 tests/apps/mutate_inputs.py --lintel build/lintel --count 3000 --seed 12
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME cli.mutate_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/mutate_inputs.py
+                 --lintel $<TARGET_FILE:lintel_cli> --count 40 --seed 1 --timeout 60)
+set_tests_properties(cli.mutate_inputs PROPERTIES TIMEOUT 300)

@@ -129,6 +129,7 @@ awk '/^  [a-z0-9]+ \[/ { declared[$1] = 1 }
      / -> / { ends[$1] = 1; ends[$3] = 1 }
      END { for (e in ends) if (!(e in declared)) { print "undeclared " e; bad = 1 }; exit bad }' \
   "$tmp/map/scene_graph.dot" >"$tmp/dot.txt" || fail "scene_graph.dot: $(cat "$tmp/dot.txt")"
+
 printf '# timestamp tx ty tz qx qy qz qw\n1000.0 0 0 0 0 0 0 1\n' >"$tmp/short.txt"
 expect_error poses-uncovered "$tmp/short.txt: no pose within 0.020000 s of frame 1000.033333" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
 expect_error poses-uncovered-range "its 1 poses span 1000.000000 to 1000.000000 s" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
@@ -166,6 +167,7 @@ expect_error seed-negative "--seed: must be an integer >= 0, got '-1'" -- simula
 expect_error out-empty "--out: must not be empty" -- simulate --out "" --duration 0.1
 expect_error sample-negative "--sample: must be an integer >= 0, got '-1'" -- info "$data/slambook2" --sample -1
 [ ! -e "$tmp/x" ] || fail "a refused command wrote $tmp/x"
+
 # Intrinsics: impossible ones are refused; --intrinsics takes precedence over camera.yaml, whose
 # distortion coefficients are accepted (ignored with a warning).
 expect_error intrinsics-off-image "--intrinsics: intrinsics that cannot belong to the images: cx 900 is off the 640 x 480 image" -- info "$data/slambook2" -q --intrinsics 518,519,900,253.5
