@@ -51,3 +51,12 @@ add_test(NAME layers.higher_layer_is_refused
                  ${CMAKE_CURRENT_SOURCE_DIR}/layers/includes_higher_layer.cpp)
 set_tests_properties(layers.higher_layer_is_refused PROPERTIES
                      PASS_REGULAR_EXPRESSION "lintel/passages/passage_options.hpp: No such file")
+
+# Random mutations of every input format, a short fixed-seed run (about 40 s): no crash, no
+# multi-line error, no library printing its own line. A longer run:
+#   python3 tests/apps/mutate_inputs.py --lintel build/lintel --count 3000 --seed 12
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME cli.mutate_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/mutate_inputs.py
+                 --lintel $<TARGET_FILE:lintel_cli> --count 40 --seed 1 --timeout 60)
+set_tests_properties(cli.mutate_inputs PROPERTIES TIMEOUT 300)

@@ -61,6 +61,12 @@ expect_error bad-floorplan "$tmp/plan.json: doors: unknown key" -- simulate --fl
 python3 -c 'import json, sys; p = json.load(open(sys.argv[1])); p["rooms"][0]["polygon"][1] = [-1e308, 0]; json.dump(p, open(sys.argv[2], "w"))' \
   "$data/../../docs/floorplan_example.json" "$tmp/huge.json"
 expect_error floorplan-huge-vertex "$tmp/huge.json: rooms[0].polygon[1]: coordinates must be within +/- 10000 m, got [-1e+308, 0]" -- simulate --floorplan "$tmp/huge.json" --out "$tmp/y" --duration 0.2
+# A simulated camera that could not exist: its principal point at 1e308 aborted inside Embree
+# (exit 134), 1e9 frames a second never ended.
+printf 'camera:\n  cx: 1e308\n' >"$tmp/cx.yaml"
+expect_error simulate-impossible-camera "$tmp/cx.yaml:2: camera: not a camera that could exist: cx 1e+308 is off the 640 x 480 image" -- simulate --preset single-room --out "$tmp/y" --duration 0.2 --config "$tmp/cx.yaml"
+printf 'camera:\n  fps: 1e9\n' >"$tmp/fps.yaml"
+expect_error simulate-fps "$tmp/fps.yaml:2: camera.fps must be at most 1000" -- simulate --preset single-room --out "$tmp/y" --duration 0.2 --config "$tmp/fps.yaml"
 [ -f "$tmp/demo/groundtruth.txt" ] || fail "demo wrote no groundtruth.txt"
 [ -z "$(find "$tmp/demo" -name '*.tmp.*')" ] || fail "demo left temporary files"
 
@@ -163,6 +169,7 @@ awk '/^  [a-z0-9]+ \[/ { declared[$1] = 1 }
      / -> / { ends[$1] = 1; ends[$3] = 1 }
      END { for (e in ends) if (!(e in declared)) { print "undeclared " e; bad = 1 }; exit bad }' \
   "$tmp/map/scene_graph.dot" >"$tmp/dot.txt" || fail "scene_graph.dot: $(cat "$tmp/dot.txt")"
+
 printf '# timestamp tx ty tz qx qy qz qw\n1000.0 0 0 0 0 0 0 1\n' >"$tmp/short.txt"
 expect_error poses-uncovered "$tmp/short.txt: no pose within 0.020000 s of frame 1000.033333" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
 expect_error poses-uncovered-range "its 1 poses span 1000.000000 to 1000.000000 s" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
@@ -200,6 +207,7 @@ expect_error seed-negative "--seed: must be an integer >= 0, got '-1'" -- simula
 expect_error out-empty "--out: must not be empty" -- simulate --out "" --duration 0.1
 expect_error sample-negative "--sample: must be an integer >= 0, got '-1'" -- info "$data/slambook2" --sample -1
 [ ! -e "$tmp/x" ] || fail "a refused command wrote $tmp/x"
+
 # Intrinsics: impossible ones are refused; --intrinsics takes precedence over camera.yaml, whose
 # distortion coefficients are accepted (ignored with a warning).
 expect_error intrinsics-off-image "--intrinsics: intrinsics that cannot belong to the images: cx 900 is off the 640 x 480 image" -- info "$data/slambook2" -q --intrinsics 518,519,900,253.5
