@@ -35,8 +35,10 @@ Mapper::Mapper(const MappingOptions& options) : options_(options), gravity_(opti
 
 void Mapper::integrate(perception::PerceivedPlanes planes, std::size_t kf, const Pose& T_world_cam) {
   const Eigen::Vector3d camera = T_world_cam.translation();
+  // Before the ground is seen, up comes from the camera (and without labels from the planes),
+  // unless the user gave it.
+  if (!planes.semantic || !gravity_.prior()) gravity_.updateFromCamera(T_world_cam);
   if (!planes.semantic) {
-    gravity_.updateFromCamera(T_world_cam);
     gravity_.updateFromPlanes(planes.segments);
     classifyGeometricPlanes(planes.segments, camera, gravity_.up(), options_.vertical_tolerance_deg);
   }
