@@ -97,6 +97,7 @@ lintel_layer(mapping
     lintel/mapping/mapper.cpp
     lintel/mapping/structural_map.cpp
     lintel/mapping/support_grid.cpp
+    lintel/mapping/wall_acceptance.cpp
   PRIVATE spdlog::spdlog)
 
 lintel_layer(passages

@@ -23,6 +23,12 @@ struct MappingOptions {
   double door_min_height = 1.0;
   int door_min_keyframes = 2;
   int wall_min_keyframes = 3;
+  double wall_off_axis_deg = 15.0;
+  double wall_off_axis_min_fill = 0.5;
+  double wall_off_axis_min_area = 1.5;
+  double furniture_min_height = 0.4;
+  double furniture_max_height = 1.3;
+  double furniture_front_depth = 1.0;
 
   void validate() const {
     if (!(keyframe_translation > 0) || !(keyframe_rotation_deg > 0)) {
@@ -39,6 +45,15 @@ struct MappingOptions {
     }
     if (door_min_keyframes < 1 || wall_min_keyframes < 1) {
       throw ConfigError("mapping.door_min_keyframes and wall_min_keyframes must be >= 1");
+    }
+    if (!(wall_off_axis_deg >= 0 && wall_off_axis_deg <= 45)) {
+      throw ConfigError("mapping.wall_off_axis_deg must be in [0, 45]");
+    }
+    if (!(wall_off_axis_min_fill >= 0 && wall_off_axis_min_fill <= 1) || !(wall_off_axis_min_area >= 0)) {
+      throw ConfigError("mapping.wall_off_axis_min_fill must be in [0, 1] and wall_off_axis_min_area >= 0");
+    }
+    if (!(furniture_min_height >= 0) || !(furniture_max_height > furniture_min_height) || !(furniture_front_depth > 0)) {
+      throw ConfigError("mapping.furniture_min_height must be >= 0, below furniture_max_height, and furniture_front_depth positive");
     }
   }
   template <typename V>
@@ -59,6 +74,12 @@ struct MappingOptions {
     v("door_min_height", door_min_height, "m; lower doors are not reported");
     v("door_min_keyframes", door_min_keyframes, "keyframes that must observe a door before it is reported");
     v("wall_min_keyframes", wall_min_keyframes, "keyframes that must observe a wall before it is reported");
+    v("wall_off_axis_deg", wall_off_axis_deg, "deg; a wall more than this off the building's dominant directions (modulo a right angle) ...");
+    v("wall_off_axis_min_fill", wall_off_axis_min_fill, "... is reported only when this share of its extent has support ...");
+    v("wall_off_axis_min_area", wall_off_axis_min_area, "m^2; ... and its extent is at least this large (planes fitted across several surfaces are off-axis and sparse)");
+    v("furniture_min_height", furniture_min_height, "m; a horizontal plane between this ...");
+    v("furniture_max_height", furniture_max_height, "m; ... and this height above a better-supported floor is the top of furniture, not a ground; a vertical plane ending below this height above its floor ...");
+    v("furniture_front_depth", furniture_front_depth, "m; ... within this distance in front of a taller parallel wall is the front of furniture (a cabinet, a counter), not a wall");
   }
 };
 

@@ -153,6 +153,8 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
       ++stats.rejected;
     }
   }
+  up_ = up;
+  decideReported();
   return stats;
 }
 
@@ -334,20 +336,78 @@ int StructuralMap::mergeWalls() {
   return merged;
 }
 
+// Grounds first (a wall's floor is a reported ground), then the walls, by the rules of
+// wall_acceptance.hpp.
+void StructuralMap::decideReported() {
+  reported_grounds_.clear();
+  for (std::size_t i = 0; i < grounds_.size(); ++i) {
+    const MapGround& g = grounds_[i];
+    const bool furniture_top = std::any_of(grounds_.begin(), grounds_.end(), [&](const MapGround& floor) {
+      return floor.grid.cellCount() > g.grid.cellCount() && isFurnitureTop(g.height(), floor.height(), options_);
+    });
+    if (!furniture_top) reported_grounds_.push_back(i);
+  }
+  const std::vector<const MapGround*> floors = floorGrounds();
+  std::vector<std::size_t> seen_enough;
+  std::vector<WallCandidate> candidates;
+  for (std::size_t i = 0; i < walls_.size(); ++i) {
+    if (static_cast<int>(walls_[i].keyframes.size()) < options_.wall_min_keyframes) continue;
+    seen_enough.push_back(i);
+    candidates.push_back(wallCandidate(walls_[i], floors));
+  }
+  reported_walls_.clear();
+  for (std::size_t c : acceptedWalls(candidates, options_)) reported_walls_.push_back(seen_enough[c]);
+}
+
+WallCandidate StructuralMap::wallCandidate(const MapWall& w, const std::vector<const MapGround*>& floors) const {
+  const auto [axis_a, axis_b] = groundAxes(up_);
+  const auto plan = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d(axis_a.dot(p), axis_b.dot(p)); };
+  const Extent2d e = w.extent();
+  WallCandidate c;
+  c.normal = plan(w.plane.n).normalized();
+  c.a = plan(w.at(e.u_min, e.v_min));
+  c.b = plan(w.at(e.u_max, e.v_min));
+  c.bottom = e.v_min;
+  c.top = e.v_max;
+  std::size_t inside = 0;
+  w.grid.forEachCell([&](double u, double v, std::uint32_t) {
+    inside += u >= e.u_min && u <= e.u_max && v >= e.v_min && v <= e.v_max;
+  });
+  c.support_area = static_cast<double>(inside) * w.grid.cell() * w.grid.cell();
+  // The floor it stands on: the highest floor at most a little above its foot (its lowest
+  // stretch may not have been seen); without one, its own foot.
+  constexpr double kFootTolerance = 0.3;
+  c.floor = c.bottom;
+  double best = -std::numeric_limits<double>::infinity();
+  for (const MapGround* g : floors) {
+    if (g->height() <= c.bottom + kFootTolerance && g->height() > best) best = g->height();
+  }
+  if (std::isfinite(best)) c.floor = best;
+  return c;
+}
+
 std::vector<const MapWall*> StructuralMap::reportedWalls() const {
   std::vector<const MapWall*> out;
-  for (const auto& w : walls_) {
-    if (static_cast<int>(w.keyframes.size()) >= options_.wall_min_keyframes) out.push_back(&w);
-  }
+  for (std::size_t i : reported_walls_) out.push_back(&walls_[i]);
+  return out;
+}
+
+bool StructuralMap::wallReported(int id) const {
+  return std::any_of(reported_walls_.begin(), reported_walls_.end(), [&](std::size_t i) { return walls_[i].id == id; });
+}
+
+std::vector<const MapGround*> StructuralMap::reportedGrounds() const {
+  std::vector<const MapGround*> out;
+  for (std::size_t i : reported_grounds_) out.push_back(&grounds_[i]);
   return out;
 }
 
 std::vector<const MapGround*> StructuralMap::floorGrounds() const {
   std::size_t most_cells = 0;
-  for (const auto& g : grounds_) most_cells = std::max(most_cells, g.grid.cellCount());
+  for (const MapGround* g : reportedGrounds()) most_cells = std::max(most_cells, g->grid.cellCount());
   std::vector<const MapGround*> out;
-  for (const auto& g : grounds_) {
-    if (10 * g.grid.cellCount() >= most_cells) out.push_back(&g);
+  for (const MapGround* g : reportedGrounds()) {
+    if (10 * g->grid.cellCount() >= most_cells) out.push_back(g);
   }
   return out;
 }

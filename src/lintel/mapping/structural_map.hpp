@@ -11,6 +11,7 @@
 #include "lintel/core/plane.hpp"
 #include "lintel/mapping/mapping_options.hpp"
 #include "lintel/mapping/support_grid.hpp"
+#include "lintel/mapping/wall_acceptance.hpp"
 #include "lintel/perception/plane_segments.hpp"
 
 namespace lintel::mapping {
@@ -95,10 +96,15 @@ class StructuralMap {
   const std::vector<MapDoor>& doors() const { return doors_; }
   /// Doors seen often enough and large enough to report.
   std::vector<const MapDoor*> reportedDoors() const;
-  /// Walls seen in enough keyframes to report.
+  /// Walls seen in enough keyframes that behave like walls (wall_acceptance.hpp): on the
+  /// building's dominant directions unless strongly supported, not the front of furniture.
+  /// Decided at the end of each integrate().
   std::vector<const MapWall*> reportedWalls() const;
-  /// Grounds with at least a tenth of the largest ground's support: floors a storey or a wall
-  /// can stand on, not a stray floor-like patch.
+  bool wallReported(int id) const;
+  /// Grounds that are not the top of furniture above a better-supported floor.
+  std::vector<const MapGround*> reportedGrounds() const;
+  /// Reported grounds with at least a tenth of the largest ground's support: floors a storey or
+  /// a wall can stand on, not a stray floor-like patch.
   std::vector<const MapGround*> floorGrounds() const;
   /// True when the door's plane agrees with its host wall's (the paper's equation 1), offsets
   /// compared at the door's centre `at`.
@@ -116,12 +122,16 @@ class StructuralMap {
                      const Eigen::Vector3d& up);
   int hostWallOf(const VerticalEntity& door_observation) const;
   int mergeWalls();
+  void decideReported();
+  WallCandidate wallCandidate(const MapWall& wall, const std::vector<const MapGround*>& floors) const;
 
   MappingOptions options_;
   std::vector<MapWall> walls_;
   std::vector<MapGround> grounds_;
   std::vector<MapDoor> doors_;
   std::vector<std::pair<int, int>> wall_merges_;
+  Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ();  ///< the up of the last integrate()
+  std::vector<std::size_t> reported_walls_, reported_grounds_;  ///< indices, by decideReported()
   int next_wall_id_ = 0, next_ground_id_ = 0, next_door_id_ = 0;
 };
 

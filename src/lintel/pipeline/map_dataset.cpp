@@ -123,9 +123,9 @@ io::PointCloud supportCloud(const mapping::StructuralMap& map) {
   };
   for (const auto& w : map.walls()) addVertical(w, SemanticClass::kWall);
   for (const auto* d : map.reportedDoors()) addVertical(*d, SemanticClass::kDoor);
-  for (const auto& g : map.grounds()) {
-    g.grid.forEachCell([&](double u, double v, std::uint32_t) {
-      cloud.points.push_back(g.at(u, v).cast<float>());
+  for (const mapping::MapGround* g : map.reportedGrounds()) {
+    g->grid.forEachCell([&](double u, double v, std::uint32_t) {
+      cloud.points.push_back(g->at(u, v).cast<float>());
       cloud.colors.push_back({150, 150, 150});
       cloud.labels.push_back(static_cast<std::uint16_t>(SemanticClass::kFloor));
     });

@@ -30,7 +30,8 @@ void addWalls(SceneGraph& g, const mapping::StructuralMap& map) {
 }
 
 void addGrounds(SceneGraph& g, const mapping::StructuralMap& map) {
-  for (const auto& gr : map.grounds()) {
+  for (const mapping::MapGround* ground : map.reportedGrounds()) {
+    const mapping::MapGround& gr = *ground;
     const double cell = gr.grid.cell();
     const std::string id = nodeId('g', gr.id);
     g.grounds.push_back({id, gr.plane, gr.height(), static_cast<double>(gr.grid.cellCount()) * cell * cell,
@@ -48,9 +49,7 @@ void addDoors(SceneGraph& g, const StageResults& r) {
     s.width = e.width();
     s.height = e.height();
     s.state = d->closed() ? DoorState::kClosed : DoorState::kOpen;
-    const mapping::MapWall* host = r.map.findWall(d->wall);
-    const bool host_reported = host && static_cast<int>(host->keyframes.size()) >= r.wall_min_keyframes;
-    s.wall = host_reported ? nodeId('w', d->wall) : "";
+    s.wall = r.map.wallReported(d->wall) ? nodeId('w', d->wall) : "";
     s.plane = d->plane;
     s.closed_votes = d->closedVotes();
     s.open_votes = d->openVotes();

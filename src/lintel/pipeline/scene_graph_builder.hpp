@@ -24,7 +24,6 @@ struct KeyframeRecord {
 struct StageResults {
   const std::vector<KeyframeRecord>& keyframes;       ///< in order; k<i> is keyframes[i]
   const mapping::StructuralMap& map;                  ///< walls, grounds, doors
-  int wall_min_keyframes = 1;                         ///< a door's host is named when reported
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();      ///< the mapper's gravity
   const std::vector<passages::Passage>& passages;     ///< q<i> is passages[i]
   const std::vector<passages::Window>& windows;       ///< n<i> is windows[i]

@@ -43,7 +43,7 @@ SceneGraph StructuralPipeline::sceneGraph(const passages::PassageStrategies& str
   const Eigen::Vector3d up = mapper_.gravity().up();
   const topology::MapRooms rooms = topology::segmentMapRooms(map, found, cameras, up, rooms_);
   room_ms_ = rooms.milliseconds;
-  return buildSceneGraph({keyframes_, map, mapper_.options().wall_min_keyframes, up, found, windows, rooms});
+  return buildSceneGraph({keyframes_, map, up, found, windows, rooms});
 }
 
 }  // namespace lintel::pipeline

@@ -263,9 +263,9 @@ std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions
     out[i].lo = i == 0 ? -std::numeric_limits<double>::infinity() : out[i].floor_height - kBelowFloor;
     out[i].hi = i + 1 == out.size() ? std::numeric_limits<double>::infinity() : out[i + 1].floor_height - kBelowFloor;
   }
-  for (const auto& g : map.grounds()) {
+  for (const mapping::MapGround* g : map.reportedGrounds()) {
     for (auto& s : out) {
-      if (s.contains(g.height())) s.grounds.push_back(g.id);
+      if (s.contains(g->height())) s.grounds.push_back(g->id);
     }
   }
   return out;
@@ -281,9 +281,9 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
 
   // Everything the plan must hold: observed floor, walls, the camera path (of this storey).
   std::vector<Eigen::Vector2d> floor, cameras;
-  for (const auto& g : map.grounds()) {
-    if (!storey.grounds.empty() && std::find(storey.grounds.begin(), storey.grounds.end(), g.id) == storey.grounds.end()) continue;
-    g.grid.forEachCell([&](double u, double v, std::uint32_t) { floor.push_back(frame.project(g.at(u, v))); });
+  for (const mapping::MapGround* g : map.reportedGrounds()) {
+    if (!storey.grounds.empty() && std::find(storey.grounds.begin(), storey.grounds.end(), g->id) == storey.grounds.end()) continue;
+    g->grid.forEachCell([&](double u, double v, std::uint32_t) { floor.push_back(frame.project(g->at(u, v))); });
   }
   for (const auto& c : camera_positions) {
     if (storey.contains(up.dot(c))) cameras.push_back(frame.project(c));
