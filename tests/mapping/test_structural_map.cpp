@@ -40,6 +40,22 @@ TEST(SupportGrid, RobustExtentIgnoresStrayCells) {
   EXPECT_NEAR(robust.height(), 2.0, 1e-9);
 }
 
+// A wall glimpsed once with fewer than min_sum points in every column had the extent
+// [1.07e8, -1.07e8] (the search's sentinels), not empty: a single real frame made the room
+// raster 1e9 cells wide and mapping died in an allocation.
+TEST(SupportGrid, RobustExtentIsEmptyWhenNoColumnHasEnoughSupport) {
+  SupportGrid g(0.05);
+  for (double u = 0; u < 1.0; u += 0.05) g.add(u + 0.01, 1.0, 3);
+  const Extent2d none = g.robustExtent(0.0, 10);
+  EXPECT_TRUE(none.empty);
+  EXPECT_EQ(none.width(), 0.0);
+  EXPECT_EQ(none.u_min, 0.0);
+  EXPECT_EQ(none.u_max, 0.0);
+  const Extent2d some = g.robustExtent(0.0, 3);  // and with enough, the extent it has
+  EXPECT_FALSE(some.empty);
+  EXPECT_NEAR(some.u_max, 1.0, 1e-9);
+}
+
 TEST(StructuralMap, OverlappingObservationsBuildOneWall) {
   StructuralMap map(MappingOptions{});
   map.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4}, kUp);

@@ -63,7 +63,7 @@ Eigen::Vector3d VerticalEntity::at(double u_grid, double v_grid) const {
 }
 
 Eigen::Vector3d VerticalEntity::extentCentre() const {
-  const Extent2d e = extent();
+  const Extent2d e = seenExtent();
   return at((e.u_min + e.u_max) / 2, (e.v_min + e.v_max) / 2);
 }
 
@@ -166,7 +166,7 @@ bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t
     const double distance = std::abs(w.plane.signedDistance(s.centroid));
     if (distance >= best_distance) continue;
     const auto [lo, hi] = rangeAlong(s.points, w.axis_u);
-    const Extent2d e = w.extent();
+    const Extent2d e = w.seenExtent();
     if (lo > e.u_max + options_.wall_gap || hi < e.u_min - options_.wall_gap) continue;
     best = &w;
     best_distance = distance;
@@ -294,7 +294,7 @@ int StructuralMap::mergeWalls() {
     for (std::size_t j = i + 1; j < walls_.size();) {
       MapWall& a = walls_[i];
       const MapWall& b = walls_[j];
-      const Extent2d ea = a.extent(), eb = b.extent();
+      const Extent2d ea = a.seenExtent(), eb = b.seenExtent();
       const Eigen::Vector3d cb = b.extentCentre();
       // (Not std::minmax: it returns references, here to temporaries.)
       const double u0 = a.u(b.at(eb.u_min, 0)), u1 = a.u(b.at(eb.u_max, 0));
@@ -337,7 +337,8 @@ int StructuralMap::mergeWalls() {
 std::vector<const MapWall*> StructuralMap::reportedWalls() const {
   std::vector<const MapWall*> out;
   for (const auto& w : walls_) {
-    if (static_cast<int>(w.keyframes.size()) >= options_.wall_min_keyframes) out.push_back(&w);
+    // A wall with no column of enough support has no extent to stand on (a plane glimpsed once).
+    if (static_cast<int>(w.keyframes.size()) >= options_.wall_min_keyframes && !w.extent().empty) out.push_back(&w);
   }
   return out;
 }

@@ -33,13 +33,21 @@ struct VerticalEntity {
   /// peak count and `extent_min_sum` points. Doors use 10 % of the peak, which trims noise
   /// tails from their edges; walls, seen very unevenly along their length, use an absolute
   /// count so that rarely seen stretches still count.
+  /// Empty when no column or row has that support (a wall glimpsed once).
   Extent2d extent() const { return grid.robustExtent(extent_fraction, extent_min_sum); }
+  /// extent(), or where any point was seen when that is empty: what association and merging
+  /// compare, so that a sparsely seen entity still meets the observations that overlap it.
+  Extent2d seenExtent() const {
+    const Extent2d e = extent();
+    return e.empty ? grid.extent() : e;
+  }
   double extent_fraction = 0.1;
   double extent_min_sum = 0;
   /// The world point on the plane whose grid coordinates are (u, v). The grid axis is fixed
   /// while the plane is refitted, so u is measured along axis_u, which may be slightly off
   /// the plane; the point is found on the plane itself.
   Eigen::Vector3d at(double u, double v) const;
+  /// The centre of seenExtent().
   Eigen::Vector3d extentCentre() const;
   /// Adds points seen from the front (the side plane.n points to) or from the back.
   void addPoints(const perception::Points& points, bool back = false);
@@ -95,7 +103,8 @@ class StructuralMap {
   const std::vector<MapDoor>& doors() const { return doors_; }
   /// Doors seen often enough and large enough to report.
   std::vector<const MapDoor*> reportedDoors() const;
-  /// Walls seen in enough keyframes to report.
+  /// Walls seen in enough keyframes to report, and with an extent (some column and row of enough
+  /// support).
   std::vector<const MapWall*> reportedWalls() const;
   /// Grounds with at least a tenth of the largest ground's support: floors a storey or a wall
   /// can stand on, not a stray floor-like patch.

@@ -43,6 +43,7 @@ Extent2d SupportGrid::robustExtent(double fraction, double min_sum) const {
   }
   Extent2d e;
   if (cells_.empty()) return e;
+  // False when no column (row) reaches min_sum: then nothing is supported well enough.
   auto range = [&](const std::unordered_map<std::int32_t, std::uint64_t>& sums, double& lo, double& hi) {
     std::uint64_t peak = 0;
     for (const auto& [i, c] : sums) peak = std::max(peak, c);
@@ -52,12 +53,13 @@ Extent2d SupportGrid::robustExtent(double fraction, double min_sum) const {
         first = std::min(first, i), last = std::max(last, i);
       }
     }
+    if (first > last) return false;
     lo = first * cell_;
     hi = (last + 1) * cell_;
+    return true;
   };
-  range(columns, e.u_min, e.u_max);
-  range(rows, e.v_min, e.v_max);
-  e.empty = false;
+  e.empty = !range(columns, e.u_min, e.u_max) || !range(rows, e.v_min, e.v_max);
+  if (e.empty) e = Extent2d{};
   robust_ = e;
   robust_fraction_ = fraction;
   robust_min_sum_ = min_sum;
