@@ -11,6 +11,7 @@ add_executable(lintel_tests
   io/test_scene_graph_json.cpp
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
+  io/test_rgbd_pair.cpp
   eval/test_passage_metrics.cpp
   eval/test_route_metrics.cpp
   eval/test_structure_metrics.cpp

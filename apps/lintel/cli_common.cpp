@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "lintel/core/error.hpp"
+
 namespace lintel::cli {
 
 CLI::Validator nonNegativeFinite() {
@@ -44,15 +46,33 @@ pipeline::Config CommonArgs::loadConfig() const {
   return config_file.empty() ? pipeline::Config{} : pipeline::loadConfig(config_file);
 }
 
-void DatasetArgs::add(CLI::App& cmd) {
-  cmd.add_option("DATASET", path, "Dataset folder (TUM RGB-D, or 3DMatch / 7-Scenes frames)")
-      ->required();
+void DatasetArgs::add(CLI::App& cmd, bool single_frame) {
+  CLI::Option* dataset =
+      cmd.add_option("DATASET", path, "Dataset folder (TUM RGB-D, or 3DMatch / 7-Scenes frames)");
+  if (!single_frame) dataset->required();
   cmd.add_option("--labels", labels_dir, "Folder of semantic label PNGs, one per frame");
   cmd.add_option("--class-map", class_map, "YAML: label value -> class (wall, floor, door, ...)");
   cmd.add_option("--intrinsics", intrinsics, "fx,fy,cx,cy[,depth_scale] over camera.yaml");
+  if (!single_frame) return;
+  cmd.add_option("--rgb", rgb, "One colour image (with --depth and --intrinsics), instead of DATASET");
+  cmd.add_option("--depth", depth, "Its 16-bit depth image (PNG or PGM)");
+  cmd.add_option("--depth-encoding", depth_encoding,
+                 "How --depth's values are metres: linear (raw / depth_scale), sun-rgbd, nyu-raw")
+      ->capture_default_str();
 }
 
 std::unique_ptr<io::FileSequence> DatasetArgs::open(const io::DatasetOptions& options) const {
+  const bool pair = !rgb.empty() || !depth.empty();
+  if (pair) {
+    if (!path.empty()) throw ConfigError("give DATASET or --rgb/--depth, not both");
+    if (rgb.empty() || depth.empty()) throw ConfigError(rgb.empty() ? "--depth needs --rgb" : "--rgb needs --depth");
+    if (!labels_dir.empty() || !class_map.empty()) {
+      throw ConfigError("--labels and --class-map apply to a dataset, not to --rgb/--depth");
+    }
+    return io::openRgbdPair({rgb, depth, intrinsics, io::parseDepthEncoding(depth_encoding)}, options);
+  }
+  if (path.empty()) throw ConfigError("DATASET is required (or --rgb FILE --depth FILE for a single frame)");
+  if (depth_encoding != "linear") throw ConfigError("--depth-encoding applies to --rgb/--depth only");
   io::DatasetOverrides overrides;
   if (!labels_dir.empty()) overrides.labels_dir = labels_dir;
   if (!class_map.empty()) overrides.class_map = class_map;

@@ -33,13 +33,18 @@ struct CommonArgs {
 };
 
 /// --labels, --class-map, --intrinsics: what the user brings over what lies beside the data.
+/// With `single_frame` (lintel map), --rgb FILE --depth FILE [--depth-encoding E] stand for a
+/// one-frame dataset instead of DATASET.
 struct DatasetArgs {
   std::string path;
   std::string labels_dir;
   std::string class_map;
   std::string intrinsics;
+  std::string rgb, depth;
+  std::string depth_encoding = "linear";
 
-  void add(CLI::App& cmd);
+  void add(CLI::App& cmd, bool single_frame = false);
+  /// Throws ConfigError when neither or both of DATASET and --rgb/--depth are given.
   std::unique_ptr<io::FileSequence> open(const io::DatasetOptions& options) const;
 };
 

@@ -54,8 +54,8 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
 
 void addMapCommand(CLI::App& app) {
   auto args = std::make_shared<MapArgs>();
-  CLI::App* cmd = app.add_subcommand("map", "Map walls, grounds, doors, passages and rooms from a posed RGB-D sequence");
-  args->dataset.add(*cmd);
+  CLI::App* cmd = app.add_subcommand("map", "Map walls, grounds, doors, passages and rooms from a posed RGB-D sequence (or one RGB-D pair)");
+  args->dataset.add(*cmd, /*single_frame=*/true);
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--poses", args->poses, "Camera poses (TUM trajectory) over the dataset's own");
   cmd->add_flag("--force", args->force, "Replace --out even when it is a non-empty folder that holds no earlier map");

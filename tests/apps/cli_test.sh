@@ -77,6 +77,19 @@ expect_output map "keyframes" -- map "$tmp/office" --out "$tmp/map" -q
 for f in scene_graph.json scene_graph.dot floorplan.svg walls.ply trajectory.txt report.json; do
   [ -s "$tmp/map/$f" ] || fail "map wrote no $f"
 done
+# One RGB-D pair, a frame of that walk: mapped alone at the identity pose; what a user gets
+# wrong is one line (no dataset was found for a single pair before --rgb/--depth).
+rgb=$(ls "$tmp/office/rgb" | head -1); depth=$(ls "$tmp/office/depth" | head -1)
+expect_output map-pair "map: 1 frames, 1 keyframes" -- map --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/office/depth/$depth" --intrinsics 131.25,131.25,79.5,59.5,5000 --out "$tmp/pair" -q
+grep -qF "map: 1 walls, 1 grounds" "$tmp/out" || fail "map-pair: not the wall and ground in view: $(cat "$tmp/out")"
+[ -s "$tmp/pair/floorplan.svg" ] || fail "map-pair wrote no floorplan.svg"
+expect_error map-pair-no-intrinsics "--rgb/--depth need --intrinsics fx,fy,cx,cy[,depth_scale]" -- map --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/office/depth/$depth" --out "$tmp/pair2" -q
+expect_error map-pair-missing "$tmp/none.png: file not found (--depth)" -- map --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/none.png" --intrinsics 131.25,131.25,79.5,59.5 --out "$tmp/pair2" -q
+expect_error map-pair-sizes "depth image is 160x120 but colour image $tmp/demo/rgb/" -- map --rgb "$tmp/demo/rgb/$(ls "$tmp/demo/rgb" | head -1)" --depth "$tmp/office/depth/$depth" --intrinsics 131.25,131.25,79.5,59.5 --out "$tmp/pair2" -q
+expect_error map-pair-half "--rgb needs --depth" -- map --rgb "$tmp/office/rgb/$rgb" --intrinsics 131.25,131.25,79.5,59.5 --out "$tmp/pair2" -q
+expect_error map-pair-and-dataset "give DATASET or --rgb/--depth, not both" -- map "$tmp/office" --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/office/depth/$depth" --out "$tmp/pair2" -q
+expect_error map-pair-encoding "unknown depth encoding 'kinect'" -- map --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/office/depth/$depth" --intrinsics 131.25,131.25,79.5,59.5 --depth-encoding kinect --out "$tmp/pair2" -q
+expect_error map-no-dataset "DATASET is required (or --rgb FILE --depth FILE for a single frame)" -- map --out "$tmp/pair2" -q
 expect_output eval "walls" -- eval "$tmp/map/scene_graph.json" "$tmp/office/ground_truth.json" --out "$tmp/metrics.json"
 grep -q '"centroid_error_median_m"' "$tmp/metrics.json" || fail "metrics.json lacks doors.centroid_error_median_m"
 grep -qF 'connectivity: edges precision' "$tmp/out" || fail "eval printed no connectivity line"

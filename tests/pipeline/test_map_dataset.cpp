@@ -15,6 +15,7 @@
 #include "lintel/pipeline/map_dataset.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
+#include "../io/box_room.hpp"
 #include "../test_util.hpp"
 
 namespace lintel::pipeline {
@@ -128,6 +129,32 @@ TEST(MapDataset, OutputsReadBackAsTheSameGraph) {
   for (std::size_t k = 0; k < g.keyframes.size(); ++k) {
     EXPECT_TRUE(back.keyframes[k].T_world_cam.isApprox(g.keyframes[k].T_world_cam, 1e-12));
   }
+}
+
+// One RGB-D pair (lintel map --rgb --depth): the second frame of the box room, looking at a
+// corner 45 degrees from the x wall, mapped alone at the identity pose on the geometric path.
+// Walls need wall_min_keyframes (3) keyframes, which one frame never gave: no wall was mapped.
+TEST(MapDataset, ASinglePairMapsTheWallsAndTheGroundItSees) {
+  test::TempDir dir;
+  test::BoxRoomOptions room;
+  room.camera = CameraIntrinsics::kinectDefault();
+  room.frames = 2;
+  room.camera_height = 0.6;  // level, so the floor is in view only beyond 0.6 / tan(24.6 deg) = 1.3 m
+  room.yaw_rate = 0.25 * M_PI * room.fps;  // frame 1 looks at the corner (x = 2, y = 1.5)
+  test::writeBoxRoomSequence(dir.path(), room);
+  const io::FrameFiles f = io::openDataset(dir.path(), io::DatasetOptions{})->index().frames.at(1);
+  const auto pair = io::openRgbdPair({f.rgb, f.depth, "525,525,319.5,239.5,5000"}, io::DatasetOptions{});
+  const MapDatasetResult map = mapDataset(*pair, Config{});
+  const SceneGraph& g = map.graph;
+  EXPECT_EQ(map.report.path, "geometric");
+  EXPECT_EQ(g.keyframes.size(), 1u);
+  // The camera stands at (0.3, -0.2, 0.6): both walls it sees are 1.7 m away, at right angles.
+  ASSERT_EQ(g.walls.size(), 2u);
+  for (const SgWall& w : g.walls) EXPECT_NEAR(std::abs(w.plane.d), 1.7, 0.05) << w.id;
+  EXPECT_NEAR(std::abs(g.walls[0].plane.n.dot(g.walls[1].plane.n)), 0.0, 0.03);
+  ASSERT_EQ(g.grounds.size(), 1u);
+  EXPECT_NEAR(std::abs(g.grounds[0].plane.d), 0.6, 0.05);
+  EXPECT_EQ(g.rooms.size(), 1u);
 }
 
 }  // namespace

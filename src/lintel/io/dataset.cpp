@@ -350,7 +350,7 @@ void attachLabels(SequenceIndex& index, const DatasetOverrides& overrides) {
 // Image size from the first frame, checked against camera.yaml if that gave one.
 void readImageSize(SequenceIndex& index) {
   const auto& first = index.frames.front();
-  const cv::Mat depth = readDepthImage(first.depth, index.intrinsics.depth_scale);
+  const cv::Mat depth = readDepthImage(first.depth, index.intrinsics.depth_scale, index.depth_encoding);
   if (index.intrinsics.width > 0 &&
       (index.intrinsics.width != depth.cols || index.intrinsics.height != depth.rows)) {
     throw DataError(where(first.depth) + ": image is " + std::to_string(depth.cols) + "x" +
@@ -382,7 +382,7 @@ Frame FileSequence::read(std::size_t i) const {
   frame.name = files.name;
   frame.T_world_cam = files.T_world_cam;
   frame.rgb = readColorImage(files.rgb);
-  frame.depth = readDepthImage(files.depth, index_.intrinsics.depth_scale);
+  frame.depth = readDepthImage(files.depth, index_.intrinsics.depth_scale, index_.depth_encoding);
   auto requireSize = [&](const cv::Mat& image, const fs::path& file, const char* what) {
     if (image.size() != frame.depth.size()) {
       throw DataError(where(file) + ": " + what + " is " + std::to_string(image.cols) + "x" +
@@ -408,6 +408,65 @@ Frame FileSequence::read(std::size_t i) const {
     requireSize(frame.instances, files.instances, "instance image");
   }
   return frame;
+}
+
+std::unique_ptr<FileSequence> openRgbdPair(const RgbdPairFiles& files, const DatasetOptions& options) {
+  options.validate();
+  for (const auto& [file, option] : {std::pair{files.rgb, "--rgb"}, std::pair{files.depth, "--depth"}}) {
+    if (!isFile(file)) {
+      throw IoError(where(file) + (fs::exists(file) ? ": not a file (" : ": file not found (") + option + ")");
+    }
+  }
+  if (files.intrinsics.empty()) {
+    throw ConfigError("--rgb/--depth need --intrinsics fx,fy,cx,cy[,depth_scale]: a single frame carries no "
+                      "calibration");
+  }
+  SequenceIndex index;
+  index.format = "rgbd-pair";
+  index.root = files.rgb;
+  index.depth_encoding = files.depth_encoding;
+  const IntrinsicsSpec spec = parseIntrinsicsOption(files.intrinsics);
+  if (spec.has_depth_scale && files.depth_encoding != DepthEncoding::kLinear) {
+    throw ConfigError(std::string("--intrinsics: a depth scale does not apply to --depth-encoding ") +
+                      toString(files.depth_encoding) + ", whose units are fixed");
+  }
+  index.intrinsics = spec.camera;
+  index.intrinsics.depth_scale = spec.has_depth_scale ? spec.camera.depth_scale : options.pair_depth_scale;
+  index.intrinsics_source = "--intrinsics";
+  index.notes.push_back("one RGB-D pair at the identity pose; intrinsics from --intrinsics");
+  FrameFiles f;
+  f.name = files.rgb.stem().string();
+  f.rgb = files.rgb;
+  f.depth = files.depth;
+  f.T_world_cam = Pose::Identity();
+  index.frames.push_back(f);
+
+  const cv::Mat rgb = readColorImage(f.rgb);
+  const cv::Mat depth = readDepthImage(f.depth, index.intrinsics.depth_scale, index.depth_encoding);
+  if (rgb.size() != depth.size()) {
+    throw DataError(where(f.depth) + ": depth image is " + std::to_string(depth.cols) + "x" +
+                    std::to_string(depth.rows) + " but colour image " + f.rgb.string() + " is " +
+                    std::to_string(rgb.cols) + "x" + std::to_string(rgb.rows));
+  }
+  index.intrinsics.width = depth.cols;
+  index.intrinsics.height = depth.rows;
+  checkIntrinsicsFitImages(index);
+  // A wrong scale or encoding makes a room tens of metres deep or a few centimetres: say so.
+  std::vector<float> valid;
+  for (auto it = depth.begin<float>(); it != depth.end<float>(); ++it) {
+    if (*it > 0.0f) valid.push_back(*it);
+  }
+  if (!valid.empty()) {
+    std::nth_element(valid.begin(), valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2), valid.end());
+    const double median = valid[valid.size() / 2];
+    if (median < 0.7 || median > 8.0) {
+      spdlog::warn("{}: median depth {:.2f} m (depth scale {}, encoding {}): a room is rarely so {}; check the depth "
+                   "scale (--intrinsics' fifth value) or --depth-encoding",
+                   f.depth.string(), median, index.intrinsics.depth_scale, toString(index.depth_encoding),
+                   median < 0.7 ? "shallow" : "deep");
+    }
+  }
+  return std::make_unique<FileSequence>(std::move(index));
 }
 
 std::unique_ptr<FileSequence> openDataset(const fs::path& path, const DatasetOptions& options,

@@ -11,6 +11,7 @@ struct DatasetOptions {
   double tum_depth_scale = 5000.0;
   double frame_folder_depth_scale = 1000.0;
   double frame_folder_fps = 30.0;
+  double pair_depth_scale = 1000.0;
   int info_sample_frames = 100;
 
   /// Throws ConfigError naming the first key whose value is out of range.
@@ -22,6 +23,7 @@ struct DatasetOptions {
     positive("tum_depth_scale", tum_depth_scale);
     positive("frame_folder_depth_scale", frame_folder_depth_scale);
     positive("frame_folder_fps", frame_folder_fps);
+    positive("pair_depth_scale", pair_depth_scale);
     if (info_sample_frames < 0) throw ConfigError("dataset.info_sample_frames must be >= 0");
   }
 
@@ -35,6 +37,8 @@ struct DatasetOptions {
       "raw depth units per metre in 3DMatch / 7-Scenes frame folders (millimetres)");
     v("frame_folder_fps", frame_folder_fps,
       "Hz; frame folders carry no timestamps: frame i is stamped i / fps");
+    v("pair_depth_scale", pair_depth_scale,
+      "raw depth units per metre of `lintel map --rgb --depth` when --intrinsics gives none (millimetres)");
     v("info_sample_frames", info_sample_frames,
       "frames `lintel info` reads for depth statistics, spread evenly (0 = all)");
   }

@@ -12,6 +12,7 @@
 #include "lintel/core/frame.hpp"
 #include "lintel/io/class_map.hpp"
 #include "lintel/io/dataset_options.hpp"
+#include "lintel/io/image_io.hpp"
 
 namespace lintel::io {
 
@@ -50,6 +51,7 @@ struct SequenceIndex {
   CameraIntrinsics intrinsics;
   /// The file or option the intrinsics came from ("--intrinsics", a path); "" for the default.
   std::string intrinsics_source;
+  DepthEncoding depth_encoding = DepthEncoding::kLinear;
   std::optional<ClassMap> class_map;  ///< set iff the frames have label images
   std::vector<FrameFiles> frames;
   std::vector<std::string> notes;  ///< where the intrinsics, labels and poses came from
@@ -79,6 +81,21 @@ struct DatasetOverrides {
   std::optional<std::filesystem::path> class_map;   ///< --class-map FILE
   std::optional<std::string> intrinsics;            ///< --intrinsics fx,fy,cx,cy[,depth_scale]
 };
+
+/// A single RGB-D pair: the colour image `rgb`, the depth image `depth`, and --intrinsics.
+struct RgbdPairFiles {
+  std::filesystem::path rgb, depth;
+  /// fx,fy,cx,cy[,depth_scale] (required: one frame carries no calibration); without a depth
+  /// scale, dataset.pair_depth_scale.
+  std::string intrinsics;
+  DepthEncoding depth_encoding = DepthEncoding::kLinear;
+};
+
+/// A one-frame sequence (format "rgbd-pair") at the identity pose: the map is in the camera's
+/// frame. Throws IoError for a missing file, DataError when the two images differ in size,
+/// ConfigError for missing or impossible intrinsics, ParseError for unreadable images; warns
+/// when the depth's median is implausible for a room (a wrong depth scale or encoding).
+std::unique_ptr<FileSequence> openRgbdPair(const RgbdPairFiles& files, const DatasetOptions& options);
 
 /// Detects the format of `path` (a TUM RGB-D folder, or a 3DMatch / 7-Scenes frame folder, also
 /// one level down) and indexes it. Throws IoError / ParseError / DataError naming the file.

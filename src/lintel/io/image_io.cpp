@@ -119,20 +119,56 @@ cv::Mat readColorImage(const fs::path& file) {
   return image;
 }
 
-cv::Mat readDepthImage(const fs::path& file, double depth_scale) {
+DepthEncoding parseDepthEncoding(const std::string& name) {
+  for (const DepthEncoding e : {DepthEncoding::kLinear, DepthEncoding::kSunRgbd, DepthEncoding::kNyuRaw}) {
+    if (name == toString(e)) return e;
+  }
+  throw ConfigError("unknown depth encoding '" + name + "'; the encodings are linear, sun-rgbd, nyu-raw");
+}
+
+const char* toString(DepthEncoding encoding) {
+  switch (encoding) {
+    case DepthEncoding::kLinear: return "linear";
+    case DepthEncoding::kSunRgbd: return "sun-rgbd";
+    case DepthEncoding::kNyuRaw: return "nyu-raw";
+  }
+  return "linear";
+}
+
+cv::Mat readDepthImage(const fs::path& file, double depth_scale, DepthEncoding encoding) {
   cv::Mat raw = decodeFile(file, cv::IMREAD_UNCHANGED);
   if (raw.type() != CV_16UC1) {
     throw ParseError(where(file) + ": expected a 16-bit single-channel depth image, found " +
                      describe(raw));
   }
   cv::Mat depth(raw.size(), CV_32FC1);
-  const float inv_scale = static_cast<float>(1.0 / depth_scale);
-  for (int r = 0; r < raw.rows; ++r) {
-    const auto* in = raw.ptr<std::uint16_t>(r);
-    float* out = depth.ptr<float>(r);
-    for (int c = 0; c < raw.cols; ++c) {
-      out[c] = (in[c] == 0 || in[c] == 0xFFFF) ? 0.0f : static_cast<float>(in[c]) * inv_scale;
+  auto convert = [&](auto metres) {  // one loop per encoding: the linear one stays as fast
+    for (int r = 0; r < raw.rows; ++r) {
+      const auto* in = raw.ptr<std::uint16_t>(r);
+      float* out = depth.ptr<float>(r);
+      for (int c = 0; c < raw.cols; ++c) out[c] = metres(in[c]);
     }
+  };
+  const float inv_scale = static_cast<float>(1.0 / depth_scale);
+  switch (encoding) {
+    case DepthEncoding::kLinear:
+      convert([inv_scale](std::uint16_t d) {
+        return (d == 0 || d == 0xFFFF) ? 0.0f : static_cast<float>(d) * inv_scale;
+      });
+      break;
+    case DepthEncoding::kSunRgbd:
+      convert([](std::uint16_t d) {
+        const auto mm = static_cast<std::uint16_t>((d >> 3) | (d << 13));
+        return mm == 0 ? 0.0f : static_cast<float>(mm) * 0.001f;
+      });
+      break;
+    case DepthEncoding::kNyuRaw:
+      convert([](std::uint16_t d) {
+        // The PGM is read big-endian, as the format says; NYU wrote it little-endian.
+        const auto k = static_cast<std::uint16_t>((d >> 8) | (d << 8));
+        return k >= 1092 ? 0.0f : static_cast<float>(351.3 / (1092.5 - k));  // 2047: no data
+      });
+      break;
   }
   return depth;
 }

@@ -1,16 +1,33 @@
 #pragma once
 #include <filesystem>
+#include <string>
 
 #include <opencv2/core/mat.hpp>
 
 namespace lintel::io {
 
+/// How a 16-bit depth image's raw values become metres (docs/datasets.md).
+enum class DepthEncoding {
+  kLinear,  ///< raw / depth_scale: TUM, 3DMatch, 7-Scenes, most sensors' PNGs; 0 and 65535 invalid
+  kSunRgbd,  ///< SUN RGB-D: bits rotated, millimetres = (raw >> 3) | (raw << 13); 0 invalid
+  /// NYU Depth V2 raw frames: Kinect disparity in a PGM whose bytes are swapped,
+  /// metres = 351.3 / (1092.5 - d) with d the byte-swapped value; 2047 (no data) invalid
+  kNyuRaw,
+};
+
+/// "linear", "sun-rgbd" or "nyu-raw"; throws ConfigError naming the other words.
+DepthEncoding parseDepthEncoding(const std::string& name);
+/// The name parseDepthEncoding reads.
+const char* toString(DepthEncoding encoding);
+
 /// Reads an 8-bit colour image (BGR). Throws IoError / ParseError naming the file.
 cv::Mat readColorImage(const std::filesystem::path& file);
 
-/// Reads a 16-bit single-channel depth image and converts it to metres (CV_32F). Raw 0 and
-/// 65535 (7-Scenes' "no reading") become 0 = invalid.
-cv::Mat readDepthImage(const std::filesystem::path& file, double depth_scale);
+/// Reads a 16-bit single-channel depth image and converts it to metres (CV_32F). Linear: raw 0
+/// and 65535 (7-Scenes' "no reading") become 0 = invalid, the rest raw / depth_scale; the other
+/// encodings define their own units and ignore depth_scale.
+cv::Mat readDepthImage(const std::filesystem::path& file, double depth_scale,
+                       DepthEncoding encoding = DepthEncoding::kLinear);
 
 /// Reads an 8- or 16-bit single-channel image unchanged (labels, instances) as CV_16U.
 cv::Mat readIndexImage(const std::filesystem::path& file);

@@ -84,8 +84,14 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, c
   }
   const std::vector<Pose> poses = framePoses(seq, options.poses_file, config.dataset.max_time_difference);
   MapDatasetResult result;
+  // A sequence shorter than the keyframes a wall or door needs could never report one (a single
+  // RGB-D pair): there the minimum is the sequence's length.
+  mapping::MappingOptions mapping = config.mapping;
+  const int frames = static_cast<int>(std::max<std::size_t>(1, seq.size()));
+  mapping.wall_min_keyframes = std::min(mapping.wall_min_keyframes, frames);
+  mapping.door_min_keyframes = std::min(mapping.door_min_keyframes, frames);
   result.pipeline = std::make_unique<StructuralPipeline>(
-      seq.intrinsics(), PipelineOptions{config.perception, config.mapping, config.passages, {}, config.rooms});
+      seq.intrinsics(), PipelineOptions{config.perception, mapping, config.passages, {}, config.rooms});
   std::vector<std::size_t> all(seq.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   const auto start = std::chrono::steady_clock::now();
