@@ -242,6 +242,33 @@ TEST(FloorPlanSvg, DrawsEveryLayerWithItsClassAndId) {
   EXPECT_GT(fonts, 10);
 }
 
+// docs/floorplan_svg.md: "`corridor` below" the room id. With the trajectory's start marker
+// just under the centroid (as in the demo), the tag used to move above the id while the id kept
+// its place; now the two move together.
+TEST(FloorPlanSvg, TheCorridorTagStaysUnderTheRoomId) {
+  SceneGraph g;
+  g.rooms.push_back({"r0", {{0, 0}, {10, 0}, {10, 2}, {0, 2}}, {5, 1}, 20, RoomKind::kCorridor, ""});
+  g.keyframes.push_back({"k0", 0, cameraAt({5, 0.75, 1.4})});  // 20 px under the centroid
+  g.keyframes.push_back({"k1", 1, cameraAt({8, 0.75, 1.4})});
+  const std::string svg = floorPlanSvg(g);
+  const std::string num = "(-?[0-9.]+)";
+  // The second <text> of each label is the visible one (the first is its white halo).
+  auto textAt = [&](const std::string& what) {
+    const std::regex text("<text x=\"" + num + "\" y=\"" + num + "\"[^>]*>" + what + "</text>");
+    std::vector<Vector2d> at;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator(); ++it) {
+      at.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+    }
+    return at;
+  };
+  const auto id = textAt("r0"), tag = textAt("corridor");
+  ASSERT_EQ(id.size(), 2u);
+  ASSERT_EQ(tag.size(), 2u);
+  EXPECT_GT(tag[1].y(), id[1].y()) << "the corridor tag is above the id";
+  EXPECT_NEAR(tag[1].x(), id[1].x(), 1e-6);
+  EXPECT_LT(tag[1].y() - id[1].y(), 25.0);  // right under it, not a line further
+}
+
 TEST(FloorPlanSvg, EmptyGraphWritesAValidPicture) {
   test::TempDir dir;
   const SceneGraph empty;

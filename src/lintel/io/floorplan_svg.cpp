@@ -386,30 +386,58 @@ class SvgWriter {
     placed_.push_back({c - Vector2d::Constant(half), c + Vector2d::Constant(half)});
   }
 
-  /// Places a label near `anchor` (pixels) at the first of `offsets` whose box hits no earlier
-  /// label and stays in the drawing; the first offset when none does. Returns where it went.
-  Vector2d label(const Vector2d& anchor, const std::vector<Vector2d>& offsets, const std::string& s,
-             double font_px, bool bold = false) {
-    const Vector2d half(textWidth(s, font_px, bold) / 2 + 2, font_px * 0.62);
+  /// A line of label text: what, its size, bold or not.
+  struct Line {
+    std::string text;
+    double font_px;
+    bool bold = false;
+  };
+
+  /// Places lines of text one under the other near `anchor` (pixels): the first line's centre at
+  /// the first of `offsets` where no line's box hits an earlier label and all stay in the
+  /// drawing (the first offset when none does), each next line just under the one before (the
+  /// boxes' half heights apart). The lines move together, so their order never changes. Returns
+  /// where the first line went.
+  Vector2d labelLines(const Vector2d& anchor, const std::vector<Vector2d>& offsets, const std::vector<Line>& lines) {
     const Box area{pr_.drawing_min, pr_.drawing_max};
-    std::optional<Box> chosen;
+    auto boxesAt = [&](const Vector2d& first) {
+      std::vector<std::pair<Vector2d, Box>> out;
+      Vector2d c = first;
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        const Vector2d half(textWidth(lines[i].text, lines[i].font_px, lines[i].bold) / 2 + 2, lines[i].font_px * 0.62);
+        if (i > 0) c.y() += lines[i - 1].font_px * 0.62 + half.y() + 1;
+        out.push_back({c, Box{c - half, c + half}});
+      }
+      return out;
+    };
+    auto fits = [&](const std::vector<std::pair<Vector2d, Box>>& boxes) {
+      return std::all_of(boxes.begin(), boxes.end(), [&](const auto& cb) {
+        return cb.second.inside(area) &&
+               std::none_of(placed_.begin(), placed_.end(), [&](const Box& p) { return p.overlaps(cb.second); });
+      });
+    };
     Vector2d at = anchor + (offsets.empty() ? Vector2d::Zero() : offsets.front());
     for (const auto& off : offsets) {
-      const Vector2d c = anchor + off;
-      const Box b{c - half, c + half};
-      if (!b.inside(area)) continue;
-      if (std::none_of(placed_.begin(), placed_.end(),
-                       [&](const Box& p) { return p.overlaps(b); })) {
-        chosen = b;
-        at = c;
+      if (fits(boxesAt(anchor + off))) {
+        at = anchor + off;
         break;
       }
     }
-    placed_.push_back(chosen.value_or(Box{at - half, at + half}));
-    out_ << "<g class=\"label\">\n";
-    text(at, s, font_px, bold);
-    out_ << "</g>\n";
+    const auto boxes = boxesAt(at);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      placed_.push_back(boxes[i].second);
+      out_ << "<g class=\"label\">\n";
+      text(boxes[i].first, lines[i].text, lines[i].font_px, lines[i].bold);
+      out_ << "</g>\n";
+    }
     return at;
+  }
+
+  /// Places a label near `anchor` (pixels) at the first of `offsets` whose box hits no earlier
+  /// label and stays in the drawing; the first offset when none does. Returns where it went.
+  Vector2d label(const Vector2d& anchor, const std::vector<Vector2d>& offsets, const std::string& s,
+                 double font_px, bool bold = false) {
+    return labelLines(anchor, offsets, {{s, font_px, bold}});
   }
 
  private:
@@ -469,14 +497,11 @@ void labelRooms(SvgWriter& w, const SceneGraph& g) {
     }
     if (!finite(c)) continue;
     const Vector2d at = w.px(c);
-    std::vector<Vector2d> offs = {{0, 0}, {0, -18}, {0, 18}, {-40, 0}, {40, 0}};
-    const Vector2d id_at = w.label(at, offs, r.id, kRoomFontPx, true);
-    // The kind goes just under (or over) the id wherever the id went: the two boxes' half
-    // heights apart (label() pads boxes to 0.62 of the font size), and a line further.
-    if (r.kind == RoomKind::kCorridor) {
-      const double gap = 0.62 * (kRoomFontPx + kLabelFontPx) + 1;
-      w.label(id_at, {{0, gap}, {0, -gap}, {0, 2 * gap}, {0, -2 * gap}}, "corridor", kLabelFontPx);
-    }
+    const std::vector<Vector2d> offs = {{0, 0}, {0, -18}, {0, 18}, {-40, 0}, {40, 0}, {0, -36}, {0, 36}};
+    // A corridor's kind sits under its id: the two move together, so it never goes above.
+    std::vector<SvgWriter::Line> lines = {{r.id, kRoomFontPx, true}};
+    if (r.kind == RoomKind::kCorridor) lines.push_back({"corridor", kLabelFontPx});
+    w.labelLines(at, offs, lines);
   }
 }
 
