@@ -22,13 +22,14 @@ endif()
 
 # Every dependency is a Debian 12 package installed by scripts/setup; docs/dependencies.md says why.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs rgbd)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d rgbd)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
 
 # Warnings for our own targets only.
 function(lintel_warnings target)

@@ -49,6 +49,14 @@ add_library(lintel
   lintel/sim/scene.cpp
   lintel/sim/simulate.cpp
   lintel/sim/walk.cpp
+  lintel/tracking/dense.cpp
+  lintel/tracking/features.cpp
+  lintel/tracking/frame_checks.cpp
+  lintel/tracking/local_ba.cpp
+  lintel/tracking/map.cpp
+  lintel/tracking/matching.cpp
+  lintel/tracking/pose_refinement.cpp
+  lintel/tracking/rgbd_tracker.cpp
 )
 add_library(lintel::lintel ALIAS lintel)
 target_include_directories(lintel PUBLIC
@@ -56,5 +64,5 @@ target_include_directories(lintel PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lintel
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json
-  PRIVATE spdlog::spdlog yaml-cpp TBB::tbb embree)
+  PRIVATE spdlog::spdlog yaml-cpp TBB::tbb embree opencv_features2d opencv_calib3d Ceres::ceres)
 lintel_warnings(lintel)

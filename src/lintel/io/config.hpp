@@ -11,6 +11,7 @@
 #include "lintel/perception/perception_options.hpp"
 #include "lintel/sim/sim_options.hpp"
 #include "lintel/topology/rooms.hpp"
+#include "lintel/tracking/tracking_options.hpp"
 
 namespace lintel::io {
 
@@ -20,6 +21,7 @@ struct Config {
   mapping::MappingOptions mapping;
   passages::PassageOptions passages;
   topology::RoomOptions rooms;
+  tracking::TrackingOptions tracking;
   sim::CameraOptions camera;
   sim::WalkOptions walk;
   sim::SensorOptions sensor;
@@ -33,6 +35,7 @@ struct Config {
     v("mapping", "Walls, grounds and doors", mapping);
     v("passages", "Passages: traversals, openings and their fusion (docs/passages.md)", passages);
     v("rooms", "Rooms and their connectivity (docs/topology.md)", rooms);
+    v("tracking", "The RGB-D tracker (docs/tracking.md)", tracking);
     v("camera", "Simulated camera", camera);
     v("walk", "Simulated camera walks", walk);
     v("sensor", "Simulated depth and colour noise (Kinect v1-like)", sensor);
