@@ -1,0 +1,66 @@
+#include "lintel/tracking/frame_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lintel::tracking {
+
+namespace {
+
+double median(std::vector<double>& v) {
+  const auto mid = v.begin() + static_cast<long>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+}  // namespace
+
+bool isBlack(const cv::Mat& gray, double max_level) {
+  if (gray.empty()) return true;
+  std::size_t total = 0, bright = 0;
+  for (int v = 0; v < gray.rows; v += 2) {
+    const std::uint8_t* row = gray.ptr<std::uint8_t>(v);
+    for (int u = 0; u < gray.cols; u += 2) {
+      ++total;
+      bright += row[u] >= max_level;
+    }
+  }
+  return bright * 100 < total;
+}
+
+double validDepthFraction(const cv::Mat& depth) {
+  if (depth.empty()) return 0.0;
+  std::size_t total = 0, valid = 0;
+  for (int v = 0; v < depth.rows; v += 4) {
+    const float* row = depth.ptr<float>(v);
+    for (int u = 0; u < depth.cols; u += 4) {
+      ++total;
+      valid += std::isfinite(row[u]) && row[u] > 0.0f;
+    }
+  }
+  return total ? static_cast<double>(valid) / static_cast<double>(total) : 0.0;
+}
+
+DepthRatio depthRatio(const OrganisedCloud& ref, const Pose& T_ref_cam,
+                      const std::vector<Eigen::Vector3d>& points_cam) {
+  DepthRatio out;
+  std::vector<double> logs;
+  logs.reserve(points_cam.size());
+  for (const Eigen::Vector3d& p : points_cam) {
+    const Eigen::Vector3d q = T_ref_cam * p;
+    if (!(q.z() > 0.0)) continue;
+    const Eigen::Vector2d uv = ref.camera().project(q);
+    const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
+    if (u < 0 || v < 0 || u >= ref.width() || v >= ref.height() || !ref.hasPoint(u, v)) continue;
+    logs.push_back(std::log(q.z() / ref.point(u, v).z()));
+  }
+  out.samples = static_cast<int>(logs.size());
+  if (logs.empty()) return out;
+  const double m = median(logs);
+  for (double& l : logs) l = std::abs(l - m);
+  out.median = std::exp(m);
+  out.log_mad = median(logs);
+  return out;
+}
+
+}  // namespace lintel::tracking

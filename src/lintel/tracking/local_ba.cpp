@@ -1,0 +1,100 @@
+#include "lintel/tracking/local_ba.hpp"
+
+#include <array>
+#include <memory>
+
+#include <ceres/ceres.h>
+
+#include "lintel/tracking/factors.hpp"
+
+namespace lintel::tracking {
+
+namespace {
+
+constexpr double kChi2ThreeDof = 7.815;  // 95 % gate of reprojection (2) + depth (1)
+
+struct PoseBlocks {
+  std::array<double, 4> q;  // x, y, z, w (Eigen's storage order)
+  std::array<double, 3> t;
+};
+
+PoseBlocks toBlocks(const Pose& T) {
+  const Eigen::Quaterniond q(T.linear());
+  return {{q.x(), q.y(), q.z(), q.w()}, {T.translation().x(), T.translation().y(), T.translation().z()}};
+}
+
+Pose fromBlocks(const PoseBlocks& b) {
+  return poseFromTranslationQuaternion({b.t[0], b.t[1], b.t[2]},
+                                       Eigen::Quaterniond(b.q[3], b.q[0], b.q[1], b.q[2]));
+}
+
+}  // namespace
+
+BaResult solveBundleAdjustment(const BaProblem& in) {
+  BaResult out;
+  out.poses = in.poses;
+  out.points = in.points;
+  if (in.observations.empty() || in.iterations <= 0) return out;
+
+  std::vector<PoseBlocks> poses;
+  poses.reserve(in.poses.size());
+  for (const Pose& T : in.poses) poses.push_back(toBlocks(T));
+  std::vector<std::array<double, 3>> points;
+  points.reserve(in.points.size());
+  for (const auto& p : in.points) points.push_back({p.x(), p.y(), p.z()});
+
+  ceres::Problem::Options problem_options;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  ceres::EigenQuaternionManifold quaternion_manifold;
+  ceres::HuberLoss huber(std::sqrt(kChi2ThreeDof));
+
+  for (const BaObservation& o : in.observations) {
+    auto* cost = new ceres::AutoDiffCostFunction<ReprojectionDepthFactor, 3, 4, 3, 3>(
+        new ReprojectionDepthFactor(in.camera, o.uv, o.sigma_px, o.depth, o.depth_sigma));
+    problem.AddResidualBlock(cost, &huber, poses[o.keyframe].q.data(), poses[o.keyframe].t.data(),
+                             points[o.point].data());
+  }
+  for (const BaOdometry& e : in.odometry) {
+    auto* cost = new ceres::AutoDiffCostFunction<RelativePoseFactor, 6, 4, 3, 4, 3>(
+        new RelativePoseFactor(e.T_from_to, sqrtInformation(e.information)));
+    problem.AddResidualBlock(cost, nullptr, poses[e.from].q.data(), poses[e.from].t.data(),
+                             poses[e.to].q.data(), poses[e.to].t.data());
+  }
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (!problem.HasParameterBlock(poses[k].q.data())) continue;
+    problem.SetManifold(poses[k].q.data(), &quaternion_manifold);
+    if (in.fixed[k]) {
+      problem.SetParameterBlockConstant(poses[k].q.data());
+      problem.SetParameterBlockConstant(poses[k].t.data());
+    }
+  }
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_SCHUR;
+  options.max_num_iterations = in.iterations;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+
+  out.solved = summary.IsSolutionUsable();
+  out.initial_cost = summary.initial_cost;
+  out.final_cost = summary.final_cost;
+  out.iterations = static_cast<int>(summary.iterations.size());
+  if (!out.solved) return out;
+  for (std::size_t k = 0; k < poses.size(); ++k) out.poses[k] = fromBlocks(poses[k]);
+  for (std::size_t i = 0; i < points.size(); ++i) out.points[i] = {points[i][0], points[i][1], points[i][2]};
+  for (std::size_t i = 0; i < in.observations.size(); ++i) {
+    const BaObservation& o = in.observations[i];
+    const ReprojectionDepthFactor f(in.camera, o.uv, o.sigma_px, o.depth, o.depth_sigma);
+    double r[3];
+    const bool ok = f(poses[o.keyframe].q.data(), poses[o.keyframe].t.data(), points[o.point].data(), r);
+    if (!ok || r[0] * r[0] + r[1] * r[1] + r[2] * r[2] > kChi2ThreeDof) out.outliers.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+}  // namespace lintel::tracking

@@ -1,0 +1,121 @@
+#pragma once
+// Lintel's real-time RGB-D tracker (docs/tracking.md): per frame, ORB features matched against a
+// local map with a constant-velocity prediction, PnP with RANSAC, then a pose refinement that
+// combines the features with point-to-plane ICP against the last keyframe (which carries bare
+// walls) and a weak motion prior; keyframes by the mapper's motion rule; a local bundle
+// adjustment over a sliding window of keyframes in a worker thread, applied deterministically
+// at the next keyframe; loss detection, relocalisation against keyframes and re-initialisation;
+// bad input (out-of-order or duplicated timestamps, no depth, black colour, depth off by a
+// factor, jumps) is warned about, counted and never crashes or yields a silently wrong pose.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "lintel/core/camera.hpp"
+#include "lintel/core/frame.hpp"
+#include "lintel/core/pose.hpp"
+#include "lintel/tracking/tracking_options.hpp"
+
+namespace lintel::tracking {
+
+enum class TrackStatus {
+  kOk,              ///< tracked
+  kLost,            ///< not tracked: T_world_cam is the last good pose, do not map with it
+  kRelocalised,     ///< tracking was lost (or jumped) and found again against an old keyframe
+  kReinitialised,   ///< lost too long: a new map segment starts here at the last good pose
+  kSkipped,         ///< bad input that cannot be tracked at all (timestamps): frame ignored
+};
+
+/// Something about a frame worth a warning; each kind is counted in TrackingStats.
+enum class TrackEvent {
+  kOutOfOrder,          ///< timestamp before the previous frame's: skipped
+  kDuplicateTimestamp,  ///< timestamp equal to the previous frame's: skipped
+  kNoDepth,             ///< (almost) no valid depth: tracked from colour features alone
+  kBlackColour,         ///< colour is black: tracked from depth alone
+  kDepthScale,          ///< depth consistently off the map's by a factor: depth ignored
+  kJump,                ///< the view jumped (implausible motion, or sudden loss on good input)
+};
+
+const char* toString(TrackStatus status);
+const char* toString(TrackEvent event);
+
+struct TrackResult {
+  Pose T_world_cam = Pose::Identity();
+  TrackStatus status = TrackStatus::kOk;
+  bool keyframe = false;  ///< the frame became a keyframe
+  int inliers = 0;        ///< feature matches within the reprojection gate after refinement
+  int dense_matches = 0;  ///< ICP correspondences at the final pose
+  std::vector<TrackEvent> events;
+
+  bool has(TrackEvent e) const;
+  /// The pose can be mapped with (tracked or relocalised; a re-initialisation starts afresh).
+  bool tracked() const { return status == TrackStatus::kOk || status == TrackStatus::kRelocalised; }
+};
+
+struct TrackingStats {
+  std::size_t frames = 0;             ///< frames passed to track()
+  std::size_t keyframes = 0;
+  std::size_t lost_frames = 0;        ///< frames with status kLost
+  std::size_t relocalisations = 0;
+  std::size_t reinitialisations = 0;
+  std::size_t skipped_frames = 0;     ///< status kSkipped
+  std::size_t dense_only_frames = 0;  ///< tracked with too few feature inliers: ICP carried them
+  std::size_t feature_only_frames = 0;  ///< tracked without the dense term (no usable depth)
+  std::size_t bundle_adjustments = 0;
+  // One counter per bad-input event kind.
+  std::size_t out_of_order = 0;
+  std::size_t duplicate_timestamps = 0;
+  std::size_t no_depth = 0;
+  std::size_t black_colour = 0;
+  std::size_t depth_scale = 0;
+  std::size_t jumps = 0;
+
+  std::size_t count(TrackEvent e) const;
+};
+
+/// A keyframe after the back end's refinement.
+struct KeyframePose {
+  int id = 0;  ///< k<id>
+  std::size_t frame_index = 0;
+  double timestamp = 0.0;
+  int segment = 0;  ///< map segment (re-initialisations start new ones)
+  Pose T_world_cam = Pose::Identity();
+};
+
+/// A tracked frame's pose re-expressed on its reference keyframe after refinement.
+struct FramePose {
+  std::size_t frame_index = 0;
+  double timestamp = 0.0;
+  TrackStatus status = TrackStatus::kOk;
+  Pose T_world_cam = Pose::Identity();
+};
+
+class RgbdTracker {
+ public:
+  /// `camera` must be valid (throws ConfigError otherwise); options are validated.
+  RgbdTracker(const CameraIntrinsics& camera, const TrackingOptions& options = {},
+              const Pose& T_world_first = Pose::Identity());
+  ~RgbdTracker();
+  RgbdTracker(const RgbdTracker&) = delete;
+  RgbdTracker& operator=(const RgbdTracker&) = delete;
+
+  /// Tracks one frame: rgb CV_8UC3 BGR (or CV_8UC1 grey, or empty), depth CV_32FC1 metres
+  /// (0 invalid, or empty), timestamp in seconds. Throws DataError only for images of the wrong
+  /// type or size; every other bad input is an event.
+  TrackResult track(const Frame& frame);
+
+  const TrackingStats& stats() const;
+  const TrackingOptions& options() const;
+
+  /// Every keyframe so far, with the back end's refinements (waits for a running adjustment).
+  std::vector<KeyframePose> keyframePoses() const;
+  /// Every frame that was tracked, relocalised or re-initialised, each on its refined
+  /// reference keyframe (waits for a running adjustment).
+  std::vector<FramePose> framePoses() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lintel::tracking
