@@ -33,3 +33,9 @@ gtest_discover_tests(lintel_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:lintel_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Development driver for the tracker (not a test): tracks a dataset folder, writes TUM
+# trajectories and prints ATE / RPE against the dataset's poses.
+add_executable(lintel_track_dataset tracking/track_dataset.cpp)
+target_link_libraries(lintel_track_dataset PRIVATE lintel spdlog::spdlog)
+lintel_warnings(lintel_track_dataset)
