@@ -21,8 +21,12 @@ add_executable(lintel_tests
   sim/test_simulate.cpp
   sim/test_walk.cpp
   topology/test_topology.cpp
+  tracking/test_local_ba.cpp
+  tracking/test_pose_refinement.cpp
+  tracking/test_tracker.cpp
+  tracking/test_tracking_parts.cpp
 )
-target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main opencv_imgcodecs TBB::tbb)
+target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main opencv_imgcodecs TBB::tbb Ceres::ceres)
 target_compile_definitions(lintel_tests PRIVATE
   LINTEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LINTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -84,10 +84,15 @@ std::vector<Eigen::Vector3d> OrganisedCloud::sample(int stride) const {
 }
 
 GreyImage GreyImage::fromGrey(const cv::Mat& gray) {
-  GreyImage g;
-  cv::Mat half;
+  cv::Mat half, value;
   cv::resize(gray, half, cv::Size(gray.cols / 2, gray.rows / 2), 0, 0, cv::INTER_AREA);
-  half.convertTo(g.value_, CV_32F);
+  half.convertTo(value, CV_32F);
+  return fromHalfResolution(value);
+}
+
+GreyImage GreyImage::fromHalfResolution(const cv::Mat& value) {
+  GreyImage g;
+  g.value_ = value;
   // Sobel's 3 x 3 kernel sums 8 times the gradient per pixel.
   cv::Sobel(g.value_, g.gx_, CV_32F, 1, 0, 3, 1.0 / 8.0);
   cv::Sobel(g.value_, g.gy_, CV_32F, 0, 1, 3, 1.0 / 8.0);

@@ -55,6 +55,8 @@ class GreyImage {
  public:
   /// `gray` CV_8UC1 at full resolution.
   static GreyImage fromGrey(const cv::Mat& gray);
+  /// An image already at half resolution (CV_32FC1 grey levels).
+  static GreyImage fromHalfResolution(const cv::Mat& value);
 
   int width() const { return value_.cols; }
   int height() const { return value_.rows; }

@@ -123,6 +123,7 @@ PnpResult solvePnp(const FrameFeatures& frame, const std::vector<Match>& matches
 }
 
 cv::Mat makeThumbnail(const cv::Mat& gray) {
+  if (gray.empty()) return {};
   cv::Mat small, blurred, f;
   cv::resize(gray, small, cv::Size(40, 30), 0, 0, cv::INTER_AREA);
   cv::GaussianBlur(small, blurred, cv::Size(3, 3), 1.0);

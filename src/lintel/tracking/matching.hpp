@@ -43,7 +43,8 @@ PnpResult solvePnp(const FrameFeatures& frame, const std::vector<Match>& matches
                    const TrackerMap& map, const CameraIntrinsics& camera,
                    const TrackingOptions& options);
 
-/// A 40 x 30 blurred, zero-mean, unit-norm thumbnail of a grey image (PTAM's relocaliser idea).
+/// A 40 x 30 blurred, zero-mean, unit-norm thumbnail of a grey image (PTAM's relocaliser idea);
+/// empty for an empty image.
 cv::Mat makeThumbnail(const cv::Mat& gray);
 /// Correlation of two thumbnails, in [-1, 1]; 0 when either is blank.
 double thumbnailSimilarity(const cv::Mat& a, const cv::Mat& b);

@@ -323,7 +323,9 @@ TrackResult RgbdTracker::Impl::initialise(PreparedFrame& in, TrackStatus status)
   TrackResult r;
   r.events = in.events;
   r.T_world_cam = T_world_last;
-  if (!in.has_depth || !in.has_colour || in.features.withDepth() < options.min_inliers) {
+  // Depth is all a keyframe needs: the dense terms track from it, and features join the map
+  // from the next keyframes on.
+  if (!in.has_depth || static_cast<int>(in.cloud->validPoints()) < options.dense_min_points) {
     r.status = TrackStatus::kLost;
     ++stats.lost_frames;
     if (initialised) ++lost_count;
