@@ -32,3 +32,9 @@ if(LINTEL_BENCH_WITH_TRACKER)
   target_compile_definitions(lintel_bench_odometry PRIVATE LINTEL_BENCH_WITH_TRACKER)
 endif()
 lintel_warnings(lintel_bench_odometry)
+
+# Tracking speed per frame on a simulated 640 x 480 sequence (docs/tracking.md):
+#   build/bench/lintel_bench_tracking --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+add_executable(lintel_bench_tracking tracking/bench_tracking.cpp)
+target_link_libraries(lintel_bench_tracking PRIVATE lintel benchmark::benchmark opencv_imgproc)
+lintel_warnings(lintel_bench_tracking)

@@ -177,9 +177,8 @@ class LintelTracker final : public OdometryMethod {
       : tracker_(cam, tracking::TrackingOptions{}, T_world_first) {}
   OdometryStep step(const Frame& frame) override {
     const tracking::TrackResult r = tracker_.track(frame);
-    // When TrackResult reports a lost frame, return it here as ok = false so that the bench
-    // counts it in the failed column.
-    return {r.T_world_cam, true};
+    // Lost, skipped and re-initialised frames (whose pose is a guess) count as failed.
+    return {r.T_world_cam, r.tracked()};
   }
 
  private:

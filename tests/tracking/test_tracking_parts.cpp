@@ -34,18 +34,25 @@ TEST(FrameChecks, ValidDepthFraction) {
 }
 
 TEST(FrameChecks, DepthRatioFindsAConsistentFactorOnly) {
-  cv::Mat depth(120, 160, CV_32FC1, cv::Scalar(2.0f));
-  const OrganisedCloud ref = OrganisedCloud::fromDepth(depth, kCamera, 0.1, 10.0, 0.1);
-  std::vector<Eigen::Vector3d> points;
-  for (int v = 0; v < 120; v += 8) {
-    for (int u = 0; u < 160; u += 8) points.push_back(kCamera.backProject(u, v, 20.0));
+  const cv::Mat wall(120, 160, CV_32FC1, cv::Scalar(2.0f));
+  const OrganisedCloud ref = OrganisedCloud::fromDepth(wall, kCamera, 0.1, 10.0, 0.1);
+  // The frame 0.3 m closer to the wall, its depth in the wrong unit (10 times): the ratio is
+  // measured against the wall seen from the frame's pose, so it is 10 exactly.
+  Pose T_cam_ref = Pose::Identity();
+  T_cam_ref.translation() = Eigen::Vector3d(0.0, 0.0, -0.3);
+  const cv::Mat ten(120, 160, CV_32FC1, cv::Scalar(17.0f));
+  const DepthRatio r = depthRatio(ref, T_cam_ref, ten, kCamera, 2);
+  EXPECT_NEAR(r.median, 10.0, 1e-4);
+  EXPECT_LT(r.log_mad, 1e-6);
+  EXPECT_GT(r.samples, 500);
+  // Depths that disagree in no consistent way (a wrong prediction, not a unit error).
+  cv::Mat scattered(120, 160, CV_32FC1);
+  for (int v = 0; v < 120; ++v) {
+    for (int u = 0; u < 160; ++u) scattered.at<float>(v, u) = (u + v) % 3 == 0 ? 0.5f : (u + v) % 3 == 1 ? 1.7f : 5.0f;
   }
-  const DepthRatio ten = depthRatio(ref, Pose::Identity(), points);
-  EXPECT_NEAR(ten.median, 10.0, 1e-4);
-  EXPECT_LT(ten.log_mad, 1e-6);
-  // Scattered depths (a wrong prediction, not a unit error) have a wide spread.
-  for (std::size_t i = 0; i < points.size(); ++i) points[i] *= (i % 3 == 0 ? 0.05 : i % 3 == 1 ? 0.1 : 0.2);
-  EXPECT_GT(depthRatio(ref, Pose::Identity(), points).log_mad, 0.3);
+  EXPECT_GT(depthRatio(ref, T_cam_ref, scattered, kCamera, 2).log_mad, 0.3);
+  // No depth at all: no samples.
+  EXPECT_EQ(depthRatio(ref, T_cam_ref, cv::Mat(120, 160, CV_32FC1, cv::Scalar(0.0f)), kCamera, 2).samples, 0);
 }
 
 TEST(Features, HammingDistanceCountsBits) {

@@ -150,6 +150,9 @@ int main(int argc, char** argv) {
     std::printf("keyframes %zu  BA %zu  dense-only %zu  feature-only %zu  jumps %zu  no_depth %zu  black %zu  depth_scale %zu\n",
                 s.keyframes, s.bundle_adjustments, s.dense_only_frames, s.feature_only_frames, s.jumps,
                 s.no_depth, s.black_colour, s.depth_scale);
+    const auto& tm = tracker.timings();
+    std::printf("BA solve ms total %.0f max %.1f  wait ms total %.1f max %.1f\n", tm.ba_solve_ms_total,
+                tm.ba_solve_ms_max, tm.ba_wait_ms_total, tm.ba_wait_ms_max);
     const Metrics a = evaluate(realtime, gt, realtime_index);
     const Metrics b = evaluate(refined, gt, refined_index);
     std::printf("realtime ATE %.4f m  RPE(1s) %.4f m %.3f deg  (%d poses)\n", a.ate, a.rpe_t, a.rpe_r_deg, a.n);

@@ -142,7 +142,8 @@ bool associate(const OrganisedCloud& ref, const Pose& T_ref_cam, const Eigen::Ve
   const Eigen::Vector3d q = T_ref_cam * p_cam;
   if (!(q.z() > 0.0)) return false;
   const Eigen::Vector2d uv = ref.camera().project(q);
-  const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
+  // floor(x + 0.5): the nearest cell, and much cheaper than lround in this hot loop.
+  const int u = static_cast<int>(std::floor(uv.x() + 0.5)), v = static_cast<int>(std::floor(uv.y() + 0.5));
   if (u < 0 || v < 0 || u >= ref.width() || v >= ref.height() || !ref.hasNormal(u, v)) return false;
   const Eigen::Vector3d p = ref.point(u, v).cast<double>();
   if ((p - q).squaredNorm() > max_distance * max_distance) return false;

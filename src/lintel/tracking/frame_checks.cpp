@@ -41,18 +41,21 @@ double validDepthFraction(const cv::Mat& depth) {
   return total ? static_cast<double>(valid) / static_cast<double>(total) : 0.0;
 }
 
-DepthRatio depthRatio(const OrganisedCloud& ref, const Pose& T_ref_cam,
-                      const std::vector<Eigen::Vector3d>& points_cam) {
+DepthRatio depthRatio(const OrganisedCloud& ref, const Pose& T_cam_ref, const cv::Mat& depth,
+                      const CameraIntrinsics& camera, int stride) {
   DepthRatio out;
   std::vector<double> logs;
-  logs.reserve(points_cam.size());
-  for (const Eigen::Vector3d& p : points_cam) {
-    const Eigen::Vector3d q = T_ref_cam * p;
-    if (!(q.z() > 0.0)) continue;
-    const Eigen::Vector2d uv = ref.camera().project(q);
-    const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
-    if (u < 0 || v < 0 || u >= ref.width() || v >= ref.height() || !ref.hasPoint(u, v)) continue;
-    logs.push_back(std::log(q.z() / ref.point(u, v).z()));
+  for (int v = 0; v < ref.height(); v += stride) {
+    for (int u = 0; u < ref.width(); u += stride) {
+      if (!ref.hasPoint(u, v)) continue;
+      const Eigen::Vector3d q = T_cam_ref * ref.point(u, v).cast<double>();
+      if (!(q.z() > 0.0)) continue;
+      const Eigen::Vector2d uv = camera.project(q);
+      const int x = static_cast<int>(std::lround(uv.x())), y = static_cast<int>(std::lround(uv.y()));
+      if (x < 0 || y < 0 || x >= depth.cols || y >= depth.rows) continue;
+      const float z = depth.at<float>(y, x);
+      if (std::isfinite(z) && z > 0.0f) logs.push_back(std::log(z / q.z()));
+    }
   }
   out.samples = static_cast<int>(logs.size());
   if (logs.empty()) return out;

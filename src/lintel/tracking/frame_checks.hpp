@@ -14,15 +14,18 @@ bool isBlack(const cv::Mat& gray, double max_level);
 /// Fraction of pixels with a finite depth > 0 (sampled every 4th pixel).
 double validDepthFraction(const cv::Mat& depth);
 
-/// The frame's depth against the reference's, pixel by pixel where the predicted pose
-/// (T_ref_cam) lines them up: the median ratio and how consistent it is (median absolute
-/// deviation of the log ratio). `samples` 0 when nothing lines up.
+/// The frame's raw depth against the reference's geometry: the reference's points, moved into
+/// the frame by the predicted T_cam_ref and projected, against the frame's depth at those
+/// pixels. Independent of the frame's own depth scale (it only reads it), so a depth image in
+/// the wrong unit shows as one consistent ratio; a wrong prediction scatters the ratios instead.
+/// `median` is frame depth over predicted depth; `log_mad` the median absolute deviation of the
+/// log ratios; `samples` 0 when nothing lines up.
 struct DepthRatio {
   double median = 1.0;
   double log_mad = 0.0;
   int samples = 0;
 };
-DepthRatio depthRatio(const OrganisedCloud& ref, const Pose& T_ref_cam,
-                      const std::vector<Eigen::Vector3d>& points_cam);
+DepthRatio depthRatio(const OrganisedCloud& ref, const Pose& T_cam_ref, const cv::Mat& depth,
+                      const CameraIntrinsics& camera, int stride);
 
 }  // namespace lintel::tracking

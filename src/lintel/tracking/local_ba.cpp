@@ -1,6 +1,7 @@
 #include "lintel/tracking/local_ba.hpp"
 
 #include <array>
+#include <chrono>
 #include <memory>
 
 #include <ceres/ceres.h>
@@ -31,6 +32,7 @@ Pose fromBlocks(const PoseBlocks& b) {
 }  // namespace
 
 BaResult solveBundleAdjustment(const BaProblem& in) {
+  const auto start = std::chrono::steady_clock::now();
   BaResult out;
   out.poses = in.poses;
   out.points = in.points;
@@ -84,6 +86,7 @@ BaResult solveBundleAdjustment(const BaProblem& in) {
   out.initial_cost = summary.initial_cost;
   out.final_cost = summary.final_cost;
   out.iterations = static_cast<int>(summary.iterations.size());
+  out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (!out.solved) return out;
   for (std::size_t k = 0; k < poses.size(); ++k) out.poses[k] = fromBlocks(poses[k]);
   for (std::size_t i = 0; i < points.size(); ++i) out.points[i] = {points[i][0], points[i][1], points[i][2]};

@@ -48,6 +48,7 @@ struct BaResult {
   std::vector<int> outliers;               ///< indices into observations, beyond the chi-square gate
   double initial_cost = 0.0, final_cost = 0.0;
   int iterations = 0;
+  double solve_ms = 0.0;  ///< wall time of the solve (varies between runs; never feeds back)
 };
 
 /// Solves the problem with Ceres (Levenberg-Marquardt, dense Schur, Huber loss, one thread, so

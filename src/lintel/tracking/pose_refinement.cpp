@@ -16,7 +16,8 @@ constexpr double kHuberPhotometric = 2.0;  // in sigmas
 // Gain and bias lean towards (1, 0) as if this many grey levels of spread were seen already,
 // so that a patch of nearly uniform grey cannot fit an absurd gain.
 constexpr double kGainPriorLevels = 10.0;
-constexpr double kConvergedStep = 1e-7;
+// A step below 10 micrometres and 10 microradians changes nothing that matters.
+constexpr double kConvergedStep = 1e-5;
 // The first stage's pose is kept when ICP finds at least this share of its correspondences there.
 constexpr double kCoarseKeepRatio = 0.9;
 

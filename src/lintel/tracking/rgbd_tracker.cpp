@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <future>
 #include <optional>
@@ -166,6 +167,7 @@ struct RgbdTracker::Impl {
   FeatureExtractor extractor;
   TrackerMap map;
   TrackingStats stats;
+  TrackingTimings timings;
   Pose T_world_first;
 
   bool initialised = false;
@@ -249,20 +251,14 @@ PreparedFrame RgbdTracker::Impl::prepare(const Frame& f) {
   return in;
 }
 
-// A depth image in the wrong unit (or scale) lines up with the map at a consistent ratio. The
-// check samples the raw depth, since the cloud's range filter would drop such depth entirely.
+// A depth image in the wrong unit (or scale) disagrees with the reference's geometry, seen
+// from the predicted pose, by one consistent factor. The check reads the raw depth: the cloud's
+// range filter would drop such depth entirely.
 void RgbdTracker::Impl::checkDepthScale(PreparedFrame& in, const Pose& T_world_pred) {
-  if (!in.has_depth || reference < 0 || !map.keyframes[reference].cloud) return;
-  const cv::Mat& depth = in.frame->depth;
-  std::vector<Eigen::Vector3d> raw;
-  for (int v = 0; v < depth.rows; v += 8) {
-    for (int u = 0; u < depth.cols; u += 8) {
-      const float z = depth.at<float>(v, u);
-      if (std::isfinite(z) && z > 0.0f) raw.push_back(camera.backProject(u, v, z));
-    }
-  }
+  if (validDepthFraction(in.frame->depth) <= 0.0 || reference < 0 || !map.keyframes[reference].cloud) return;
   const TrackerKeyframe& ref = map.keyframes[reference];
-  const DepthRatio ratio = depthRatio(*ref.cloud, ref.T_world_cam.inverse() * T_world_pred, raw);
+  const DepthRatio ratio = depthRatio(*ref.cloud, T_world_pred.inverse() * ref.T_world_cam,
+                                      in.frame->depth, camera, 4);
   const double tol = options.depth_scale_tolerance;
   if (ratio.samples < kDepthScaleMinSamples || ratio.log_mad > kDepthScaleMaxLogMad) return;
   if (ratio.median <= tol && ratio.median >= 1.0 / tol) return;
@@ -314,9 +310,10 @@ Pose RgbdTracker::Impl::predict(double t) const {
 bool RgbdTracker::Impl::plausible(const Pose& T_new, double t) const {
   const double dt = std::clamp(t - t_last, 1.0 / 30.0, 1.0);
   const Vector6d d = localCoordinates(T_world_last, T_new);
-  // A small allowance on top of the speed limits absorbs jitter at high frame rates.
-  return d.head<3>().norm() <= options.max_speed * dt + 0.02 &&
-         d.tail<3>().norm() <= options.max_angular_speed_deg * kDegToRad * dt + 2.0 * kDegToRad;
+  // An allowance on top of the speed limits absorbs jitter at high frame rates and the
+  // correction of a drifted estimate when features come back into view.
+  return d.head<3>().norm() <= options.max_speed * dt + 0.05 &&
+         d.tail<3>().norm() <= options.max_angular_speed_deg * kDegToRad * dt + 5.0 * kDegToRad;
 }
 
 TrackResult RgbdTracker::Impl::initialise(PreparedFrame& in, TrackStatus status) {
@@ -721,7 +718,16 @@ void RgbdTracker::Impl::startAdjustment(int newest) {
 // that the frame being made a keyframe moves with it.
 Pose RgbdTracker::Impl::applyPendingAdjustment() {
   if (!pending) return Pose::Identity();
+  const auto wait_start = std::chrono::steady_clock::now();
   const BaResult& result = pending->result.get();
+  const double waited = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wait_start).count();
+  // Inline (deferred) adjustments run inside get(): that is solve time, not waiting.
+  if (options.ba_async) {
+    timings.ba_wait_ms_total += waited;
+    timings.ba_wait_ms_max = std::max(timings.ba_wait_ms_max, waited);
+  }
+  timings.ba_solve_ms_total += result.solve_ms;
+  timings.ba_solve_ms_max = std::max(timings.ba_solve_ms_max, result.solve_ms);
   const BaProblem& problem = pending->problem;
   Pose correction = Pose::Identity();
   if (result.solved) {
@@ -790,6 +796,8 @@ RgbdTracker::~RgbdTracker() = default;
 TrackResult RgbdTracker::track(const Frame& frame) { return impl_->track(frame); }
 
 const TrackingStats& RgbdTracker::stats() const { return impl_->stats; }
+
+const TrackingTimings& RgbdTracker::timings() const { return impl_->timings; }
 
 const TrackingOptions& RgbdTracker::options() const { return impl_->options; }
 

@@ -73,6 +73,15 @@ struct TrackingStats {
   std::size_t count(TrackEvent e) const;
 };
 
+/// Wall-clock figures of the back end (they vary between runs and machines and never change
+/// a result; kept apart from TrackingStats, which is deterministic).
+struct TrackingTimings {
+  double ba_solve_ms_total = 0.0;  ///< time the worker spent in bundle adjustments
+  double ba_solve_ms_max = 0.0;
+  double ba_wait_ms_total = 0.0;   ///< time track() waited for an adjustment to finish
+  double ba_wait_ms_max = 0.0;     ///< the longest such wait (0 when the worker always kept up)
+};
+
 /// A keyframe after the back end's refinement.
 struct KeyframePose {
   int id = 0;  ///< k<id>
@@ -105,6 +114,7 @@ class RgbdTracker {
   TrackResult track(const Frame& frame);
 
   const TrackingStats& stats() const;
+  const TrackingTimings& timings() const;
   const TrackingOptions& options() const;
 
   /// Every keyframe so far, with the back end's refinements (waits for a running adjustment).

@@ -32,8 +32,8 @@ struct TrackingOptions {
   double feature_sigma_px = 1.0;
   int dense_stride = 2;
   double icp_max_distance = 0.10;
-  double icp_weight = 0.05;
-  double photometric_weight = 0.1;
+  double icp_weight = 0.3;
+  double photometric_weight = 0.3;
   double photometric_sigma = 6.0;
   double photometric_min_gradient = 2.0;
   int photometric_per_cell = 2;
@@ -41,12 +41,12 @@ struct TrackingOptions {
   double depth_sigma_b = 0.0019;
   double prior_translation_sigma = 0.02;
   double prior_rotation_sigma_deg = 1.5;
-  double dense_min_inlier_ratio = 0.5;
+  double dense_min_inlier_ratio = 0.3;
   int dense_min_points = 300;
   // Keyframes.
   double keyframe_translation = 0.10;
   double keyframe_rotation_deg = 10.0;
-  double keyframe_min_tracked_ratio = 0.5;
+  double keyframe_min_tracked_ratio = 0.7;
   // Back end.
   int ba_window = 6;
   int ba_iterations = 10;
