@@ -52,7 +52,7 @@ endif()
 
 # find_package(Lintel) support for other CMake projects.
 include(CMakePackageConfigHelpers)
-install(TARGETS lintel EXPORT LintelTargets
+install(TARGETS lintel ${LINTEL_LAYER_TARGETS} EXPORT LintelTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY src/lintel DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

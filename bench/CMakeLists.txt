@@ -22,7 +22,7 @@ lintel_warnings(lintel_bench_planes)
 # Frame-to-frame RGB-D odometry of the peers (OpenCV RgbdOdometry, RgbdICPOdometry, Open3D
 # hybrid) on one dataset, single-threaded: build/bench/lintel_bench_odometry DATASET --out DIR.
 # bench/tracking/tracking_bench.sh runs it over simulated walks and the real clips. With
-# LINTEL_BENCH_WITH_TRACKER (once src/lintel/tracking exists) Lintel's tracker runs beside them.
+# LINTEL_BENCH_WITH_TRACKER Lintel's tracker (src/lintel/tracking) runs beside them.
 option(LINTEL_BENCH_WITH_TRACKER "Also bench Lintel's RgbdTracker (src/lintel/tracking)" OFF)
 find_package(OpenMP REQUIRED)
 add_executable(lintel_bench_odometry tracking/odometry_peers.cpp)

@@ -2,9 +2,13 @@ include(GoogleTest)
 add_executable(lintel_tests
   core/test_camera.cpp
   core/test_plane.cpp
+  io/box_room.cpp
   io/test_bad_input.cpp
-  io/test_config.cpp
+  pipeline/test_config.cpp
+  pipeline/test_map_dataset.cpp
   io/test_floorplan_svg.cpp
+  io/test_output_folder.cpp
+  io/test_scene_graph_json.cpp
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
   eval/test_passage_metrics.cpp
@@ -12,6 +16,7 @@ add_executable(lintel_tests
   eval/test_structure_metrics.cpp
   eval/test_topology_metrics.cpp
   eval/test_trajectory_metrics.cpp
+  io/test_scene_graph_versions.cpp
   io/test_writers.cpp
   mapping/test_structural_map.cpp
   passages/test_passages.cpp
@@ -44,3 +49,30 @@ add_test(NAME cli.end_to_end
 add_executable(lintel_track_dataset tracking/track_dataset.cpp)
 target_link_libraries(lintel_track_dataset PRIVATE lintel spdlog::spdlog)
 lintel_warnings(lintel_track_dataset)
+
+# The layers are enforced by the build (src/CMakeLists.txt): compiled as part of the mapping
+# layer, a source sees perception's headers but not those of passages, a layer above it.
+set(mapping_layer_include ${PROJECT_BINARY_DIR}/src/layer_include/mapping)
+add_test(NAME layers.lower_layer_is_visible
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${mapping_layer_include}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layers/includes_lower_layer.cpp)
+add_test(NAME layers.higher_layer_is_refused
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${mapping_layer_include}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layers/includes_higher_layer.cpp)
+set_tests_properties(layers.higher_layer_is_refused PROPERTIES
+                     PASS_REGULAR_EXPRESSION "lintel/passages/passage_options.hpp: No such file")
+# The tracker sees core and nothing else of Lintel's, not even the layers below it.
+add_test(NAME layers.tracking_sees_only_core
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_BINARY_DIR}/src/layer_include/tracking
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layers/tracking_includes_io.cpp)
+set_tests_properties(layers.tracking_sees_only_core PROPERTIES
+                     PASS_REGULAR_EXPRESSION "lintel/io/frame_source.hpp: No such file")
+
+# Random mutations of every input format, a short fixed-seed run (about 40 s): no crash, no
+# multi-line error, no library printing its own line. A longer run:
+#   python3 tests/apps/mutate_inputs.py --lintel build/lintel --count 3000 --seed 12
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME cli.mutate_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/mutate_inputs.py
+                 --lintel $<TARGET_FILE:lintel_cli> --count 40 --seed 1 --timeout 60)
+set_tests_properties(cli.mutate_inputs PROPERTIES TIMEOUT 300)

@@ -7,11 +7,20 @@
 #include <CLI/CLI.hpp>
 
 #include "lintel/core/scene_graph.hpp"
-#include "lintel/io/config.hpp"
+#include "lintel/pipeline/config.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/sim/simulate.hpp"
 
 namespace lintel::cli {
+
+/// Checks for option values that would otherwise be read as something else: CLI11 names the
+/// option in front of the message ("--duration: must be a finite number >= 0, got 'nan'").
+/// A finite number >= 0 (nan and -3 must not fall back to a default).
+CLI::Validator nonNegativeFinite();
+/// Digits only: an unsigned option must not wrap "-1" around to 2^64 - 1.
+CLI::Validator unsignedInteger();
+/// A non-empty text ("" would name the current folder).
+CLI::Validator nonEmpty();
 
 /// --config FILE and --quiet.
 struct CommonArgs {
@@ -20,7 +29,7 @@ struct CommonArgs {
 
   void add(CLI::App& cmd);
   /// The defaults, or the file's values over them.
-  io::Config loadConfig() const;
+  pipeline::Config loadConfig() const;
 };
 
 /// --labels, --class-map, --intrinsics: what the user brings over what lies beside the data.
@@ -34,14 +43,23 @@ struct DatasetArgs {
   std::unique_ptr<io::FileSequence> open(const io::DatasetOptions& options) const;
 };
 
+/// Which folders `lintel simulate` may replace: an empty marker (simulate) refuses every
+/// non-empty folder unless forced; "ground_truth.json" (the demo) replaces an earlier dataset.
+struct ReplacePolicy {
+  std::string marker;
+  bool force = false;
+};
+
 /// `lintel simulate` as a function: renders `plan` with the config's camera, walk, sensor and
-/// segmentation sections into `out`, with a progress bar unless quiet.
-sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& config, std::uint64_t seed,
-                                const std::string& out, bool quiet);
+/// segmentation sections into `out` (staged, then swapped in whole), with a progress bar
+/// unless quiet.
+sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config, std::uint64_t seed,
+                                const std::string& out, bool quiet, const ReplacePolicy& replace);
 
 /// `lintel map` as a function, for the demo: maps the dataset, writes every output into out_dir,
 /// prints the summary lines, returns the scene graph.
-SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const io::Config& config,
-                  const std::string& poses_file, bool quiet, bool ablation = false);
+SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
+                  const std::string& poses_file, bool quiet, bool ablation = false, bool force = false,
+                  bool strict = false);
 
 }  // namespace lintel::cli

@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
-#include "lintel/io/config.hpp"
+#include "lintel/pipeline/config.hpp"
 
 namespace lintel::cli {
 
@@ -18,11 +18,11 @@ void addConfigCommand(CLI::App& app) {
   cmd->add_option("--check", args->check, "Read a config file and print it with the defaults filled in");
   cmd->callback([args] {
     if (!args->check.empty()) {
-      std::fputs(io::dumpConfigYaml(io::loadConfig(args->check)).c_str(), stdout);
+      std::fputs(pipeline::dumpConfigYaml(pipeline::loadConfig(args->check)).c_str(), stdout);
     } else if (args->markdown) {
-      std::fputs(io::configMarkdown().c_str(), stdout);
+      std::fputs(pipeline::configMarkdown().c_str(), stdout);
     } else {
-      std::fputs(io::dumpConfigYaml(io::Config{}).c_str(), stdout);
+      std::fputs(pipeline::dumpConfigYaml(pipeline::Config{}).c_str(), stdout);
     }
   });
 }

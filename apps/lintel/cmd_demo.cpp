@@ -5,7 +5,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "lintel/eval/structure_metrics.hpp"
-#include "lintel/io/config.hpp"
+#include "lintel/pipeline/config.hpp"
 #include "lintel/io/dataset_info.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/sim/presets.hpp"
@@ -26,11 +26,11 @@ void addDemoCommand(CLI::App& app) {
   cmd->add_option("--duration", args->duration, "Seconds of walk (0 = the whole tour)")->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] {
-    io::Config config;
+    pipeline::Config config;
     config.walk.duration = args->duration;
     const sim::FloorPlan plan = sim::makePreset("office", 1);
     std::printf("demo: 1/4 simulating %s into %s\n", plan.name.c_str(), args->out.c_str());
-    const auto r = runSimulate(plan, config, 1, args->out, args->quiet);
+    const auto r = runSimulate(plan, config, 1, args->out, args->quiet, {"ground_truth.json"});
     std::printf("demo:     %zu frames, %zu walls, %zu doors, %zu passages, %zu rooms in the ground truth\n",
                 r.frames, r.ground_truth.walls.size(), r.ground_truth.doors.size(),
                 r.ground_truth.passages.size(), r.ground_truth.rooms.size());

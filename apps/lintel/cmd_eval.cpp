@@ -3,6 +3,7 @@
 // trajectory.txt and groundtruth.txt lie beside the two files), as a table and as JSON
 // (docs/evaluation.md).
 #include <cstdio>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -12,12 +13,22 @@
 #include "lintel/eval/structure_metrics.hpp"
 #include "lintel/eval/topology_metrics.hpp"
 #include "lintel/eval/trajectory_metrics.hpp"
-#include "lintel/io/ground_truth_json.hpp"
+#include "lintel/sim/ground_truth_json.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/io/scene_graph_json.hpp"
 #include "trajectory_table.hpp"
 
 namespace lintel::cli {
+
+namespace {
+// "%.3f", or n/a for a metric with nothing to measure (docs/evaluation.md).
+std::string metric(double value) {
+  if (!eval::isMeasured(value)) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", value);
+  return text;
+}
+}  // namespace
 
 void addEvalCommand(CLI::App& app) {
   struct Args {
@@ -33,7 +44,7 @@ void addEvalCommand(CLI::App& app) {
                   "Ground-truth elements seen in fewer frames do not count in recall")->capture_default_str();
   cmd->callback([args] {
     const SceneGraph graph = io::readSceneGraph(args->scene_graph);
-    const sim::GroundTruth truth = io::readGroundTruth(args->ground_truth);
+    const sim::GroundTruth truth = sim::readGroundTruth(args->ground_truth);
     const eval::StructureMetrics m = eval::evaluateStructure(graph, truth, args->options);
     const eval::PassageMetrics pm = eval::evaluatePassages(graph, truth, args->options);
     const eval::TopologyMetrics tm = eval::evaluateTopology(graph, truth, args->options);
@@ -43,36 +54,48 @@ void addEvalCommand(CLI::App& app) {
         eval::evaluateMapTrajectory(args->scene_graph, args->ground_truth, trajectory_options);
     std::printf("%-8s %9s %9s %9s %5s %5s %5s\n", "", "precision", "recall", "f1", "tp", "fp", "fn");
     auto row = [](const char* name, const eval::DetectionScore& s) {
-      std::printf("%-8s %9.3f %9.3f %9.3f %5d %5d %5d\n", name, s.precision(), s.recall(), s.f1(), s.true_positives,
+      std::printf("%-8s %9s %9s %9s %5d %5d %5d\n", name, metric(s.precision()).c_str(),
+                  metric(s.recall()).c_str(), metric(s.f1()).c_str(), s.true_positives,
                   s.false_positives, s.false_negatives);
     };
     row("walls", m.walls);
     row("doors", m.doors);
     row("passages", pm.passages);
     row("rooms", tm.rooms);
-    std::printf("doors: state accuracy %.3f, median errors: centroid %.3f m, width %.3f m, height %.3f m\n",
-                m.doors.state_accuracy, m.doors.centroid_error_median, m.doors.width_error_median,
-                m.doors.height_error_median);
+    std::printf(
+        "doors: state accuracy %s, median errors: centroid %s m, width %s m, height %s m\n",
+        metric(m.doors.state_accuracy).c_str(), metric(m.doors.centroid_error_median).c_str(),
+        metric(m.doors.width_error_median).c_str(), metric(m.doors.height_error_median).c_str());
     const eval::PassageScore& p = pm.passages;
-    std::printf("passages: recall traversed %.3f (%d/%d), observed untraversed %.3f (%d/%d), traversable accuracy %.3f, "
-                "kind accuracy %.3f (of %d with a kind)\n",
-                p.recallTraversed(), p.found_crossed, p.gt_crossed, p.recallObservedUntraversed(), p.found_uncrossed,
-                p.gt_uncrossed, p.traversable_accuracy, p.kind_accuracy, p.kind_known);
-    std::printf("passages: median errors: centroid %.3f m, width %.3f m (openings %.3f m); matched with traversals %d, "
-                "as openings %d\n",
-                p.centroid_error_median, p.width_error_median, p.width_error_median_opening, p.matched_with_traversals,
-                p.matched_with_opening);
-    std::printf("distractors: %d observed, %d with a false passage (rate %.3f)\n", pm.distractors.count,
-                pm.distractors.false_passages, pm.distractors.falsePassageRate());
-    std::printf("rooms: median IoU %.3f over %d matched\n", tm.rooms.iou_median, tm.rooms.true_positives);
+    std::printf(
+        "passages: recall traversed %s (%d/%d), observed untraversed %s (%d/%d), "
+        "traversable accuracy %s, kind accuracy %s (of %d with a kind)\n",
+        metric(p.recallTraversed()).c_str(), p.found_crossed, p.gt_crossed,
+        metric(p.recallObservedUntraversed()).c_str(), p.found_uncrossed, p.gt_uncrossed,
+        metric(p.traversable_accuracy).c_str(), metric(p.kind_accuracy).c_str(), p.kind_known);
+    std::printf(
+        "passages: median errors: centroid %s m, width %s m (openings %s m); "
+        "matched with traversals %d, as openings %d\n",
+        metric(p.centroid_error_median).c_str(), metric(p.width_error_median).c_str(),
+        metric(p.width_error_median_opening).c_str(), p.matched_with_traversals,
+        p.matched_with_opening);
+    std::printf("distractors: %d observed, %d with a false passage (rate %s)\n",
+                pm.distractors.count, pm.distractors.false_passages,
+                metric(pm.distractors.falsePassageRate()).c_str());
+    std::printf("rooms: median IoU %s over %d matched\n", metric(tm.rooms.iou_median).c_str(),
+                tm.rooms.true_positives);
     const eval::ConnectivityScore& c = tm.connectivity;
-    std::printf("connectivity: edges precision %.3f, recall %.3f, f1 %.3f (tp %d, fp %d, fn %d), exact %s, "
-                "traversable accuracy %.3f\n",
-                c.precision(), c.recall(), c.f1(), c.true_positives, c.false_positives, c.false_negatives,
-                c.exact ? "yes" : "no", c.traversable_accuracy);
-    std::printf("routes: %d of %d connected room pairs found, %d within 20 %% of the truth's length (median ratio %.3f, "
-                "worst error %.3f)\n",
-                routes.found, routes.pairs, routes.within_tolerance, routes.length_ratio_median, routes.length_ratio_max_error);
+    std::printf(
+        "connectivity: edges precision %s, recall %s, f1 %s (tp %d, fp %d, fn %d), exact %s, "
+        "traversable accuracy %s\n",
+        metric(c.precision()).c_str(), metric(c.recall()).c_str(), metric(c.f1()).c_str(),
+        c.true_positives, c.false_positives, c.false_negatives, c.exact ? "yes" : "no",
+        metric(c.traversable_accuracy).c_str());
+    std::printf(
+        "routes: %d of %d connected room pairs found, %d within 20 %% of the truth's length "
+        "(median ratio %s, worst error %s)\n",
+        routes.found, routes.pairs, routes.within_tolerance,
+        metric(routes.length_ratio_median).c_str(), metric(routes.length_ratio_max_error).c_str());
     if (trajectory.evaluated()) {
       std::printf("trajectory: %s against %s, %ld frames lost\n", trajectory.estimated.c_str(),
                   trajectory.reference.c_str(), trajectory.frames_lost);

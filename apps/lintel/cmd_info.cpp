@@ -67,10 +67,11 @@ void addInfoCommand(CLI::App& app) {
   args->dataset.add(*cmd);
   args->common.add(*cmd);
   cmd->add_option("--sample", args->sample,
-                  "Frames read for depth statistics (0 = all; default dataset.info_sample_frames)");
+                  "Frames read for depth statistics (0 = all; default dataset.info_sample_frames)")
+      ->check(unsignedInteger());
   cmd->add_flag("--json", args->json, "Print the summary as JSON");
   cmd->callback([args] {
-    const io::Config config = args->common.loadConfig();
+    const pipeline::Config config = args->common.loadConfig();
     const auto seq = args->dataset.open(config.dataset);
     const int sample = args->sample >= 0 ? args->sample : config.dataset.info_sample_frames;
     ProgressReporter progress("info", args->common.quiet || args->json);

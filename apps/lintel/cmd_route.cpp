@@ -14,12 +14,12 @@ namespace {
 
 std::string describeRoom(const SceneGraph& g, const std::string& id) {
   const SgRoom& r = topology::findRoom(g, id);
-  return r.id + " (" + (r.name.empty() ? r.kind : r.name) + ")";
+  return r.id + " (" + (r.name.empty() ? std::string(toString(r.kind)) : r.name) + ")";
 }
 
 std::string describePassage(const SceneGraph& g, const std::string& id) {
   for (const auto& p : g.passages) {
-    if (p.id == id) return p.id + " (" + p.kind + (p.door ? ", door " + *p.door : "") + (p.traversable ? "" : ", closed") + ")";
+    if (p.id == id) return p.id + " (" + std::string(toString(p.kind)) + (p.door ? ", door " + *p.door : "") + (p.traversable ? "" : ", closed") + ")";
   }
   return id;
 }

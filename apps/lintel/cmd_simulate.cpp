@@ -4,7 +4,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "lintel/io/floorplan_json.hpp"
+#include "lintel/io/output_folder.hpp"
+#include "lintel/sim/floorplan_json.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
 #include "progress.hpp"
@@ -21,11 +22,13 @@ struct SimulateArgs {
   double duration = -1;
   bool no_noise = false;
   bool imperfect_labels = false;
+  bool force = false;
 };
 }  // namespace
 
-sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& config, std::uint64_t seed,
-                                const std::string& out, bool quiet) {
+sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config, std::uint64_t seed,
+                                const std::string& out, bool quiet, const ReplacePolicy& replace) {
+  io::OutputFolder folder(out, replace.marker, replace.force);
   sim::SimulateOptions options;
   options.camera = config.camera;
   options.walk = config.walk;
@@ -33,7 +36,9 @@ sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const io::Config& co
   options.segmentation = config.segmentation;
   options.seed = seed;
   ProgressReporter progress("simulate", quiet);
-  return sim::simulateSequence(plan, options, out, std::ref(progress));
+  sim::SimulateResult result = sim::simulateSequence(plan, options, folder.staging(), std::ref(progress));
+  folder.commit();
+  return result;
 }
 
 void addSimulateCommand(CLI::App& app) {
@@ -41,20 +46,25 @@ void addSimulateCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("simulate", "Render a walk through a building, with exact ground truth");
   cmd->add_option("--preset", args->preset, "office, apartment or single-room")->capture_default_str();
   cmd->add_option("--floorplan", args->floorplan, "A floor-plan JSON (docs/floorplan.md) instead of a preset");
-  cmd->add_option("--seed", args->seed, "Seed of the building, the walk and the noise")->capture_default_str();
-  cmd->add_option("--out", args->out, "Output folder")->required();
-  cmd->add_option("--duration", args->duration, "Seconds of walk (0 = the whole tour; default walk.duration)");
+  cmd->add_option("--seed", args->seed, "Seed of the building, the walk and the noise")
+      ->capture_default_str()
+      ->check(unsignedInteger());
+  cmd->add_option("--out", args->out, "Output folder")->required()->check(nonEmpty());
+  cmd->add_option("--duration", args->duration,
+                  "Seconds of walk (0 = the whole tour; default walk.duration)")
+      ->check(nonNegativeFinite());
+  cmd->add_flag("--force", args->force, "Replace --out even when it is a non-empty folder");
   cmd->add_flag("--no-noise", args->no_noise, "Exact depth and colour (sensor.enabled = false)");
   cmd->add_flag("--imperfect-labels", args->imperfect_labels, "Segmentation imperfection on (segmentation.enabled)");
   args->common.add(*cmd);
   cmd->callback([args] {
-    io::Config config = args->common.loadConfig();
+    pipeline::Config config = args->common.loadConfig();
     if (args->no_noise) config.sensor.enabled = false;
     if (args->imperfect_labels) config.segmentation.enabled = true;
     if (args->duration >= 0) config.walk.duration = args->duration;
     const sim::FloorPlan plan = args->floorplan.empty() ? sim::makePreset(args->preset, args->seed)
-                                                        : io::readFloorPlan(args->floorplan);
-    const auto r = runSimulate(plan, config, args->seed, args->out, args->common.quiet);
+                                                        : sim::readFloorPlan(args->floorplan);
+    const auto r = runSimulate(plan, config, args->seed, args->out, args->common.quiet, {"", args->force});
     const auto& gt = r.ground_truth;
     int crossed = 0;
     for (const auto& p : gt.passages) crossed += p.crossed ? 1 : 0;

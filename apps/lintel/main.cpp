@@ -2,6 +2,8 @@
 // library arrive as lintel::Error and leave as one line on stderr with a non-zero exit.
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <opencv2/core/utils/logger.hpp>
@@ -10,6 +12,15 @@
 
 #include "commands.hpp"
 #include "lintel/core/error.hpp"
+#include "unknown_words.hpp"
+
+namespace {
+// Every error leaves as one line on stderr and exit code 1.
+int fail(const std::string& message) {
+  std::fprintf(stderr, "lintel: error: %s\n", message.c_str());
+  return 1;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   // Library warnings go to stderr; stdout carries only results.
@@ -30,12 +41,23 @@ int main(int argc, char** argv) {
   lintel::cli::addEvalTrajectoryCommand(app);
   lintel::cli::addRouteCommand(app);
   try {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (const auto unknown = lintel::cli::findUnknownWord(app, args)) return fail(*unknown);
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::RequiredError& e) {
+    // With no command at all CLI11 says "A subcommand is required".
+    if (app.get_subcommands().empty()) return fail("a command is required; see lintel --help");
+    return fail(e.what());
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());  // README: one line and exit code 1 for every error
   } catch (const lintel::Error& e) {
-    std::fprintf(stderr, "lintel: error: %s\n", e.what());
-    return 1;
+    return fail(e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lintel: internal error: %s\n", e.what());
     return 2;

@@ -9,8 +9,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include "lintel/core/keyframe_rule.hpp"
+#include "lintel/core/scoped_timer.hpp"
 #include "lintel/mapping/mapper.hpp"
 #include "lintel/mapping/structural_map.hpp"
+#include "lintel/perception/plane_perception.hpp"
 #include "lintel/perception/plane_segments.hpp"
 #include "../common/sim_world.hpp"
 
@@ -46,17 +49,38 @@ void BM_DownsampleAndPlanes(benchmark::State& state) {
   }
 }
 
+// Perception and mapping of keyframes (no passages), with the keyframe rule of the pipeline,
+// timing each keyframe's two stages together.
+struct KeyframeMapper {
+  KeyframeRule rule;
+  perception::PlanePerception perception;
+  mapping::Mapper mapper;
+  std::vector<Pose> keyframes;
+  std::vector<double> milliseconds;
+
+  KeyframeMapper(const mapping::MappingOptions& m)
+      : rule{m.keyframe_translation, m.keyframe_rotation_deg}, perception(world().cam, {}), mapper(m) {}
+  bool add(const Frame& f, const Pose& T_world_cam) {
+    if (!keyframes.empty() && !rule.due(keyframes.back(), T_world_cam)) return false;
+    keyframes.push_back(T_world_cam);
+    double& ms = milliseconds.emplace_back(0.0);
+    ScopedTimer timer(ms);
+    mapper.integrate(perception.perceive(f, T_world_cam, keyframes.size() - 1), keyframes.size() - 1, T_world_cam);
+    return true;
+  }
+};
+
 // The whole keyframe step, on a map that already holds the office.
 void BM_KeyframeStep(benchmark::State& state) {
   const auto& frames = sampleFrames();
   mapping::MappingOptions m;
   m.keyframe_translation = 1e-9;  // every frame a keyframe
-  mapping::Mapper mapper(world().cam, {}, m);
-  for (const auto& f : frames) mapper.addFrame(f, *f.T_world_cam);
+  KeyframeMapper mapper(m);
+  for (const auto& f : frames) mapper.add(f, *f.T_world_cam);
   std::size_t i = 0;
   for (auto _ : state) {
     const Frame& f = frames[i++ % frames.size()];
-    benchmark::DoNotOptimize(mapper.addFrame(f, *f.T_world_cam));
+    benchmark::DoNotOptimize(mapper.add(f, *f.T_world_cam));
   }
 }
 
@@ -80,26 +104,26 @@ void BM_ScalingTo1000Keyframes(benchmark::State& state) {
     mapping::MappingOptions m;
     m.keyframe_translation = 0.05;
     m.keyframe_rotation_deg = 5.0;
-    mapping::Mapper mapper(world().cam, {}, m);
+    KeyframeMapper mapper(m);
     const std::size_t n = world().walk.poses.size();
-    for (std::size_t k = 0; mapper.keyframes().size() < 1000 && k < 4 * n; ++k) {
+    for (std::size_t k = 0; mapper.keyframes.size() < 1000 && k < 4 * n; ++k) {
       const std::size_t i = (k / n) % 2 == 0 ? k % n : n - 1 - k % n;  // there and back
       state.PauseTiming();
       const Frame f = world().frame(i);
       state.ResumeTiming();
-      mapper.addFrame(f, *f.T_world_cam);
+      mapper.add(f, *f.T_world_cam);
     }
     std::vector<double> first, last;
-    const auto& t = mapper.timings();
+    const auto& t = mapper.milliseconds;
     for (std::size_t k = 0; k < t.size(); ++k) {
-      if (k < 100) first.push_back(t[k].total);
-      if (k >= 900 && k < 1000) last.push_back(t[k].total);
+      if (k < 100) first.push_back(t[k]);
+      if (k >= 900 && k < 1000) last.push_back(t[k]);
     }
     state.counters["keyframes"] = static_cast<double>(t.size());
     state.counters["median_ms_kf_0_100"] = median(first);
     state.counters["median_ms_kf_900_1000"] = median(last);
     state.counters["ratio"] = median(first) > 0 ? median(last) / median(first) : 0;
-    state.counters["walls"] = static_cast<double>(mapper.map().walls().size());
+    state.counters["walls"] = static_cast<double>(mapper.mapper.map().walls().size());
     state.counters["peak_rss_MB"] = peakRssMb();
   }
 }

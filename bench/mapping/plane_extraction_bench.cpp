@@ -15,6 +15,8 @@
 #include <opencv2/rgbd/depth.hpp>
 
 #include "lintel/io/frame_source.hpp"
+
+#include "lintel/core/angles.hpp"
 #include "lintel/perception/organized_planes.hpp"
 #include "lintel/perception/plane_segments.hpp"
 
@@ -47,7 +49,7 @@ std::vector<Plane> largePlanes(const std::vector<Plane>& planes, const cv::Mat& 
   std::vector<Plane> out;
   for (const auto& p : planes) {
     bool duplicate = false;
-    for (const auto& q : out) duplicate |= areCoplanar(p, q, 10 * M_PI / 180, 0.05);
+    for (const auto& q : out) duplicate |= areCoplanar(p, q, degToRad(10), 0.05);
     if (!duplicate && pixelSupport(p, depth, cam) >= 0.05) out.push_back(p);
   }
   return out;
@@ -57,7 +59,7 @@ int agreement(const std::vector<Plane>& reference, const std::vector<Plane>& fou
   int n = 0;
   for (const auto& r : reference) {
     bool hit = false;
-    for (const auto& f : found) hit |= areCoplanar(r, f, 10 * M_PI / 180, 0.05);
+    for (const auto& f : found) hit |= areCoplanar(r, f, degToRad(10), 0.05);
     n += hit;
   }
   return n;

@@ -51,25 +51,37 @@ python3 - "$work" "${runs[@]}" <<'PY'
 import json, statistics, sys
 work, runs = sys.argv[1], sys.argv[2:]
 rows = []
+# metrics.json holds null for a metric with nothing to measure (docs/evaluation.md): print n/a,
+# and leave it out of means and medians.
+def fmt(v, width):
+    return f"{'n/a':>{width}}" if v is None else f"{v:{width}.3f}"
+def measured(values):
+    return [v for v in values if v is not None]
+def mean(values):
+    v = measured(values)
+    return statistics.mean(v) if v else None
+def median(values):
+    v = measured(values)
+    return statistics.median(v) if v else None
 print(f"{'run':28} {'wall P':>7} {'wall R':>7} {'wall F1':>7} {'door P':>7} {'door R':>7} {'door F1':>7} {'state':>6} {'c err':>6} {'w err':>6} {'h err':>6} {'doors':>5} {'kf ms':>6} {'p99':>6}")
 for r in runs:
     m = json.load(open(f"{work}/{r}/metrics.json")); rep = json.load(open(f"{work}/{r}/report.json"))
     w, d = m["walls"], m["doors"]; t = rep["per_keyframe"]["total"]
     rows.append((r, w, d, t))
-    print(f"{r:28} {w['precision']:7.3f} {w['recall']:7.3f} {w['f1']:7.3f} {d['precision']:7.3f} {d['recall']:7.3f} {d['f1']:7.3f} "
-          f"{d['state_accuracy']:6.3f} {d['centroid_error_median_m']:6.3f} {d['width_error_median_m']:6.3f} {d['height_error_median_m']:6.3f} "
+    print(f"{r:28} {fmt(w['precision'], 7)} {fmt(w['recall'], 7)} {fmt(w['f1'], 7)} {fmt(d['precision'], 7)} {fmt(d['recall'], 7)} {fmt(d['f1'], 7)} "
+          f"{fmt(d['state_accuracy'], 6)} {fmt(d['centroid_error_median_m'], 6)} {fmt(d['width_error_median_m'], 6)} {fmt(d['height_error_median_m'], 6)} "
           f"{d['true_positives'] + d['false_positives']:5d} {t['median_ms']:6.1f} {t['p99_ms']:6.1f}")
 def pooled(group):
     sel = [x for x in rows if group in x[0]]
     if not sel: return
     tp = sum(x[1]["true_positives"] for x in sel); fp = sum(x[1]["false_positives"] for x in sel); fn = sum(x[1]["false_negatives"] for x in sel)
     dtp = sum(x[2]["true_positives"] for x in sel); dfp = sum(x[2]["false_positives"] for x in sel); dfn = sum(x[2]["false_negatives"] for x in sel)
-    f1 = lambda tp, fp, fn: 2 * tp / (2 * tp + fp + fn) if tp + fp + fn else 1.0
-    med = lambda k: statistics.median(x[2][k] for x in sel)
-    print(f"{'mean F1 ' + group:28} walls F1 {statistics.mean(x[1]['f1'] for x in sel):.3f} (pooled {f1(tp, fp, fn):.3f}), "
-          f"doors F1 {statistics.mean(x[2]['f1'] for x in sel):.3f} (pooled {f1(dtp, dfp, dfn):.3f}), "
-          f"state {statistics.mean(x[2]['state_accuracy'] for x in sel):.3f}, medians of medians: centroid {med('centroid_error_median_m'):.3f} "
-          f"width {med('width_error_median_m'):.3f} height {med('height_error_median_m'):.3f}")
+    f1 = lambda tp, fp, fn: 2 * tp / (2 * tp + fp + fn) if tp + fp + fn else None
+    med = lambda k: median(x[2][k] for x in sel)
+    print(f"{'mean F1 ' + group:28} walls F1 {fmt(mean(x[1]['f1'] for x in sel), 0)} (pooled {fmt(f1(tp, fp, fn), 0)}), "
+          f"doors F1 {fmt(mean(x[2]['f1'] for x in sel), 0)} (pooled {fmt(f1(dtp, dfp, dfn), 0)}), "
+          f"state {fmt(mean(x[2]['state_accuracy'] for x in sel), 0)}, medians of medians: centroid {fmt(med('centroid_error_median_m'), 0)} "
+          f"width {fmt(med('width_error_median_m'), 0)} height {fmt(med('height_error_median_m'), 0)}")
 for g in ("office-", "-perfect", "-imperfect", "single-room"):
     pooled(g)
 PY

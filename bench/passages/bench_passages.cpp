@@ -59,7 +59,7 @@ void BM_RoomSegmentation(benchmark::State& state) {
   const auto& p = mappedOffice();
   for (auto _ : state) benchmark::DoNotOptimize(p.sceneGraph().rooms.size());
   state.counters["rooms"] = static_cast<double>(p.sceneGraph().rooms.size());
-  state.counters["keyframes"] = static_cast<double>(p.mapper().keyframes().size());
+  state.counters["keyframes"] = static_cast<double>(p.keyframes().size());
 }
 
 BENCHMARK(BM_PassageUpdate)->Unit(benchmark::kMillisecond);

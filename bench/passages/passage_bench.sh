@@ -62,6 +62,10 @@ python3 - "$work" "${runs[@]}" <<'PY'
 import json, statistics, sys
 work, runs = sys.argv[1], sys.argv[2:]
 
+# metrics.json holds null for a metric with nothing to measure (docs/evaluation.md): n/a here.
+def fmt(v, width, digits=3):
+    return f"{'n/a':>{width}}" if v is None else f"{v:{width}.{digits}f}"
+
 def load(run, variant=""):
     return json.load(open(f"{work}/{run}/metrics{'.' + variant if variant else ''}.json"))
 
@@ -69,10 +73,10 @@ print(f"{'run':26} {'P':>6} {'R':>6} {'F1':>6} {'R trav':>6} {'R untr':>6} {'tra
 for r in runs:
     m = load(r); p, d = m["passages"], m["distractors"]
     rep = json.load(open(f"{work}/{r}/map/report.json"))["per_keyframe"]
-    print(f"{r:26} {p['precision']:6.3f} {p['recall']:6.3f} {p['f1']:6.3f} {p['recall_traversed']:6.3f} {p['recall_observed_untraversed']:6.3f} "
-          f"{p['traversable_accuracy']:8.3f} {p['centroid_error_median_m']:6.3f} {p['width_error_median_m']:6.3f} {p['width_error_median_opening_m']:6.3f} "
+    print(f"{r:26} {fmt(p['precision'], 6, 3)} {fmt(p['recall'], 6, 3)} {fmt(p['f1'], 6, 3)} {fmt(p['recall_traversed'], 6, 3)} {fmt(p['recall_observed_untraversed'], 6, 3)} "
+          f"{fmt(p['traversable_accuracy'], 8, 3)} {fmt(p['centroid_error_median_m'], 6, 3)} {fmt(p['width_error_median_m'], 6, 3)} {fmt(p['width_error_median_opening_m'], 6, 3)} "
           f"{p['true_positives'] + p['false_positives']:5d} {p['ground_truth_observed']:4d} {d['count']:5d} {d['false_passages']:5d} "
-          f"{m['doors']['f1']:6.3f} {m['walls']['f1']:6.3f} {rep['total']['median_ms']:6.1f} {rep['passages']['median_ms']:7.2f}")
+          f"{fmt(m['doors']['f1'], 6, 3)} {fmt(m['walls']['f1'], 6, 3)} {rep['total']['median_ms']:6.1f} {rep['passages']['median_ms']:7.2f}")
 
 def pooled(group, variant=""):
     sel = [r for r in runs if group(r)]
@@ -86,12 +90,13 @@ def pooled(group, variant=""):
             acc.append((p["traversable_accuracy"], p["true_positives"])); cerr.append(p["centroid_error_median_m"]); werr.append(p["width_error_median_m"])
         if p["matched_with_opening"]: w2.append(p["width_error_median_opening_m"])
         dc += d["count"]; df += d["false_passages"]
-        kk += p.get("kind_known", 0); kc += p.get("kind_accuracy", 0) * p.get("kind_known", 0)
-    P = tp / (tp + fp) if tp + fp else 1.0; R = tp / (tp + fn) if tp + fn else 1.0
-    F = 2 * P * R / (P + R) if P + R else 0.0
-    ta = sum(a * n for a, n in acc) / sum(n for _, n in acc) if acc else 0.0
+        kk += p.get("kind_known", 0); kc += (p.get("kind_accuracy") or 0) * p.get("kind_known", 0)
+    nan = float("nan")  # nothing to measure, as null in metrics.json
+    P = tp / (tp + fp) if tp + fp else nan; R = tp / (tp + fn) if tp + fn else nan
+    F = 2 * tp / (2 * tp + fp + fn) if tp + fp + fn else nan
+    ta = sum(a * n for a, n in acc) / sum(n for _, n in acc) if acc else float("nan")
     med = lambda v: statistics.median(v) if v else float("nan")
-    return dict(n=len(sel), P=P, R=R, F=F, Rt=ft / ct if ct else 1.0, Ru=fu / cu if cu else 1.0, ta=ta, c=med(cerr), w=med(werr),
+    return dict(n=len(sel), P=P, R=R, F=F, Rt=ft / ct if ct else nan, Ru=fu / cu if cu else nan, ta=ta, c=med(cerr), w=med(werr),
                 w2=med(w2), dc=dc, df=df, found=tp + fp, kind=kc / kk if kk else float("nan"), kk=kk)
 
 groups = [("office perfect", lambda r: r.startswith("office-") and r.endswith("-perfect")),
@@ -115,14 +120,14 @@ for r in runs:
     rep = json.load(open(f"{work}/{r}/map/report.json"))
     ef = c["edge_f1"]
     room_rows.append((r, ro, c))
-    print(f"{r:26} {ro['precision']:6.3f} {ro['recall']:6.3f} {ro['f1']:7.3f} {ro['iou_median']:5.2f} {c['edge_precision']:6.3f} {c['edge_recall']:6.3f} {ef:7.3f} {str(c['exact']):>5} "
+    print(f"{r:26} {fmt(ro['precision'], 6, 3)} {fmt(ro['recall'], 6, 3)} {fmt(ro['f1'], 7, 3)} {fmt(ro['iou_median'], 5, 2)} {fmt(c['edge_precision'], 6, 3)} {fmt(c['edge_recall'], 6, 3)} {fmt(ef, 7, 3)} {str(c['exact']):>5} "
           f"{ro['true_positives'] + ro['false_positives']:5d} {ro['ground_truth_observed']:3d} {rep.get('rooms_ms', float('nan')):7.1f}")
 for name, g in groups[:3] + groups[4:]:
     sel = [x for x in room_rows if g(x[0])]
     if not sel: continue
     tp = sum(x[1]["true_positives"] for x in sel); fp = sum(x[1]["false_positives"] for x in sel); fn = sum(x[1]["false_negatives"] for x in sel)
     etp = sum(x[2]["edge_true_positives"] for x in sel); efp = sum(x[2]["edge_false_positives"] for x in sel); efn = sum(x[2]["edge_false_negatives"] for x in sel)
-    f1 = lambda a, b, c: 2 * a / (2 * a + b + c) if a + b + c else 1.0
+    f1 = lambda a, b, c: 2 * a / (2 * a + b + c) if a + b + c else float("nan")
     print(f"{name:26} pooled room F1 {f1(tp, fp, fn):.3f} (tp {tp} fp {fp} fn {fn}), edge F1 {f1(etp, efp, efn):.3f} (tp {etp} fp {efp} fn {efn}), exact {sum(x[2]['exact'] for x in sel)}/{len(sel)}")
 print()
 print("routes between observed rooms the truth connects (issue 6: all found, length within 20 %)")

@@ -42,6 +42,14 @@ expect_error bad-intrinsics "--intrinsics: expected fx,fy,cx,cy[,depth_scale], g
 cmp -s "$tmp/c.yaml" "$tmp/c2.yaml" || fail "config --dump does not read back unchanged"
 printf 'dataset:\n  fps: 3\n' >"$tmp/bad.yaml"
 expect_error bad-config-key "$tmp/bad.yaml:2: unknown key 'dataset.fps'" -- info "$data/slambook2" --config "$tmp/bad.yaml"
+# A duplicate key: the config kept the first value, a class map the last.
+printf 'dataset:\n  tum_depth_scale: 5000\n  tum_depth_scale: 1000\n' >"$tmp/twice.yaml"
+expect_error config-duplicate-key "$tmp/twice.yaml:3: duplicate key 'tum_depth_scale' (first on line 2)" -- config --check "$tmp/twice.yaml"
+cp -r "$data/slambook2" "$tmp/labelled"
+mkdir -p "$tmp/labelled/semantic"
+for f in "$tmp/labelled"/rgb/*.png; do cp "$f" "$tmp/labelled/semantic/"; done
+printf '0: wall\n1: floor\n0: floor\n' >"$tmp/labelled/semantic/class_map.yaml"
+expect_error class-map-duplicate-key "class_map.yaml:3: duplicate key '0' (first on line 1)" -- info "$tmp/labelled" -q
 
 expect_output demo "read back 31 frames" -- demo --out "$tmp/demo" -q --duration 1
 expect_output simulate "31 frames (1.0 s of walk)" -- simulate --preset single-room --seed 4 --out "$tmp/sim" -q --duration 1 --no-noise
@@ -49,6 +57,16 @@ expect_output simulate "31 frames (1.0 s of walk)" -- simulate --preset single-r
 expect_error bad-preset "--preset: unknown preset 'castle'" -- simulate --preset castle --out "$tmp/x"
 printf '{"format": "lintel-floorplan", "version": 1, "walls": [], "doors": []}' >"$tmp/plan.json"
 expect_error bad-floorplan "$tmp/plan.json: doors: unknown key" -- simulate --floorplan "$tmp/plan.json" --out "$tmp/y"
+# A room vertex at -1e308 aborted inside Embree (exit 134): every number of a plan has a range.
+python3 -c 'import json, sys; p = json.load(open(sys.argv[1])); p["rooms"][0]["polygon"][1] = [-1e308, 0]; json.dump(p, open(sys.argv[2], "w"))' \
+  "$data/../../docs/floorplan_example.json" "$tmp/huge.json"
+expect_error floorplan-huge-vertex "$tmp/huge.json: rooms[0].polygon[1]: coordinates must be within +/- 10000 m, got [-1e+308, 0]" -- simulate --floorplan "$tmp/huge.json" --out "$tmp/y" --duration 0.2
+# A simulated camera that could not exist: its principal point at 1e308 aborted inside Embree
+# (exit 134), 1e9 frames a second never ended.
+printf 'camera:\n  cx: 1e308\n' >"$tmp/cx.yaml"
+expect_error simulate-impossible-camera "$tmp/cx.yaml:2: camera: not a camera that could exist: cx 1e+308 is off the 640 x 480 image" -- simulate --preset single-room --out "$tmp/y" --duration 0.2 --config "$tmp/cx.yaml"
+printf 'camera:\n  fps: 1e9\n' >"$tmp/fps.yaml"
+expect_error simulate-fps "$tmp/fps.yaml:2: camera.fps must be at most 1000" -- simulate --preset single-room --out "$tmp/y" --duration 0.2 --config "$tmp/fps.yaml"
 [ -f "$tmp/demo/groundtruth.txt" ] || fail "demo wrote no groundtruth.txt"
 [ -z "$(find "$tmp/demo" -name '*.tmp.*')" ] || fail "demo left temporary files"
 
@@ -126,12 +144,129 @@ grep -q 'class="route"' "$tmp/route.svg" || fail "route.svg has no route"
 expect_error route-unknown "no room 'kitchen' in the scene graph; its rooms are: r0 (office), r1, r2" -- route "$tmp/rooms.json" --from kitchen --to r1
 expect_error route-closed "there is one through closed doors" -- route "$tmp/rooms.json" --from r0 --to r2
 expect_output route-through "q1 (doorway, closed)" -- route "$tmp/rooms.json" --from r0 --to r2 --through-closed-doors
+# Closed in by outer walls, with q1 1 m off its wall w1: nothing cuts w1 for it, so the metric
+# path's leg from q1 finds no cells (that crashed in vector::insert, exit 2); the route falls back
+# to straight lines. With q1 on a wall that does not exist, the reader refuses the file.
+python3 - "$tmp/rooms.json" "$tmp/enclosed.json" "$tmp/dangling.json" <<'PY'
+import json, sys
+g = json.load(open(sys.argv[1]))
+def wall(id, a, b, n):
+    return {"id": id, "plane": [n[0], n[1], 0, -(n[0] * a[0] + n[1] * a[1])], "segment": [[*a, 0], [*b, 0]],
+            "bottom": 0, "top": 2.7, "length": abs(b[0] - a[0]) + abs(b[1] - a[1]), "support_cells": 1, "keyframes": 3}
+g["walls"] += [wall("w2", (0, 0), (12, 0), (0, 1)), wall("w3", (0, 4), (12, 4), (0, 1)),
+               wall("w4", (0, 0), (0, 4), (-1, 0)), wall("w5", (12, 0), (12, 4), (-1, 0))]
+g["passages"][1].update(traversable=True, centroid=[9.0, 2, 1])
+json.dump(g, open(sys.argv[2], "w"))
+g["passages"][1]["wall"] = "w9"
+json.dump(g, open(sys.argv[3], "w"))
+PY
+expect_output route-leg-without-cells "route: 8.00 m along the path (4 points)" -- route "$tmp/enclosed.json" --from r0 --to r2
+expect_output route-leg-without-cells-back "route: 8.00 m along the path (4 points)" -- route "$tmp/enclosed.json" --from r2 --to r0
+expect_error route-dangling-wall "$tmp/dangling.json: passages[1].wall: no wall 'w9' in the graph" -- route "$tmp/dangling.json" --from r0 --to r2
+expect_error eval-dangling-wall "$tmp/dangling.json: passages[1].wall: no wall 'w9' in the graph" -- eval "$tmp/dangling.json" "$tmp/office/ground_truth.json"
+# Every edge of scene_graph.dot names declared nodes (windows and floors were not declared).
+awk '/^  [a-z0-9]+ \[/ { declared[$1] = 1 }
+     / -> / { ends[$1] = 1; ends[$3] = 1 }
+     END { for (e in ends) if (!(e in declared)) { print "undeclared " e; bad = 1 }; exit bad }' \
+  "$tmp/map/scene_graph.dot" >"$tmp/dot.txt" || fail "scene_graph.dot: $(cat "$tmp/dot.txt")"
+
 printf '# timestamp tx ty tz qx qy qz qw\n1000.0 0 0 0 0 0 0 1\n' >"$tmp/short.txt"
 expect_error poses-uncovered "$tmp/short.txt: no pose within 0.020000 s of frame 1000.033333" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
+expect_error poses-uncovered-range "its 1 poses span 1000.000000 to 1000.000000 s" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/short.txt" -q
+printf '# timestamp tx ty tz qx qy qz qw\n' >"$tmp/empty.txt"
+expect_error poses-empty "$tmp/empty.txt: empty trajectory" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/empty.txt" -q
+printf '1000.0 0 0 0 0 0 0 1\n1000.1 0 0 0 0 0 0 1\n1000.0 1 0 0 0 0 0 1\n' >"$tmp/twice.txt"
+expect_error poses-twice "$tmp/twice.txt:3: a second, different pose at timestamp 1000.000000 (first on line 1)" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/twice.txt" -q
 printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"
 expect_error labels-required "perception.labels is 'required' but the dataset has no label images" -- map "$data/slambook2" --out "$tmp/m3" --config "$tmp/labels.yaml" -q
 expect_error no-poses "frame 1.000000 has no pose; pass --poses FILE" -- map "$data/tum_single" --out "$tmp/m4" -q
 expect_error eval-missing "$tmp/none.json: file not found" -- eval "$tmp/none.json" "$tmp/office/ground_truth.json"
+
+# eval: a metric with nothing to measure is n/a (null in metrics.json), not 0 or 1: the rooms
+# graph has no doors and no windows.
+expect_output eval-nothing-to-measure "doors          n/a     0.000     0.000     0     0" -- eval "$tmp/rooms.json" "$tmp/office/ground_truth.json" --out "$tmp/m-none.json"
+grep -qF "doors: state accuracy n/a, median errors: centroid n/a m" "$tmp/out" || fail "eval-nothing-to-measure: $(cat "$tmp/out")"
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1]))["doors"]; sys.exit(not (d["precision"] is None and d["state_accuracy"] is None and d["recall"] == 0.0))' \
+  "$tmp/m-none.json" || fail "eval-nothing-to-measure: metrics.json doors: $(cat "$tmp/m-none.json")"
+
+# Parser errors: one line, exit 1, the unknown word named with the closest known one.
+expect_error typo-command "unknown command 'mpa'; did you mean 'map'?" -- mpa "$tmp/office" --out "$tmp/x"
+expect_error unknown-command "unknown command 'frobnicate'; the commands are info, config, demo, simulate, map, eval, eval-trajectory, route" -- frobnicate
+expect_error typo-option "unknown option '--outt' for 'map'; did you mean '--out'?" -- map "$tmp/office" --outt "$tmp/x"
+expect_error typo-option-value "unknown option '--sampel' for 'info'; did you mean '--sample'?" -- info "$data/slambook2" --sampel=3
+expect_error no-command "a command is required; see lintel --help" --
+expect_error missing-out "--out is required" -- map "$tmp/office"
+expect_error extra-argument "The following argument was not expected: extra" -- info "$data/slambook2" extra
+expect_error not-a-number "--seed" -- simulate --seed abc --out "$tmp/x"
+expect_output help "Usage:" -- map --help
+expect_output help-main "Subcommands:" -- --help
+# Option values that were read as something else.
+expect_error duration-negative "--duration: must be a finite number >= 0, got '-3'" -- simulate --duration -3 --out "$tmp/x"
+expect_error duration-nan "--duration: must be a finite number >= 0, got 'nan'" -- simulate --duration nan --out "$tmp/x"
+expect_error seed-negative "--seed: must be an integer >= 0, got '-1'" -- simulate --seed -1 --out "$tmp/x"
+expect_error out-empty "--out: must not be empty" -- simulate --out "" --duration 0.1
+expect_error sample-negative "--sample: must be an integer >= 0, got '-1'" -- info "$data/slambook2" --sample -1
+[ ! -e "$tmp/x" ] || fail "a refused command wrote $tmp/x"
+
+# Intrinsics: impossible ones are refused; --intrinsics takes precedence over camera.yaml, whose
+# distortion coefficients are accepted (ignored with a warning).
+expect_error intrinsics-off-image "--intrinsics: intrinsics that cannot belong to the images: cx 900 is off the 640 x 480 image" -- info "$data/slambook2" -q --intrinsics 518,519,900,253.5
+expect_error intrinsics-tiny-focal "--intrinsics: intrinsics that cannot belong to the images: fx 1e-09 gives a field of view of 180 degrees" -- info "$data/slambook2" -q --intrinsics 1e-9,519,325.5,253.5
+cp -r "$data/slambook2" "$tmp/calibrated"
+printf 'fx: 518.0\nfy: 519.0\ncx: 325.5\ncy: 253.5\ndepth_scale: 1000\ndistortion_model: plumb_bob\ndistortion: [0.26, -0.95, -0.005, 0.003, 1.16]\n' >"$tmp/calibrated/camera.yaml"
+expect_output distortion "fx 518.000  fy 519.000" -- info "$tmp/calibrated" -q
+grep -qF "camera.yaml: distortion coefficients ignored: Lintel takes the images as rectified" "$tmp/err" || fail "distortion: no warning: $(cat "$tmp/err")"
+printf 'fx: 500\nfy: 500\ncx: 320\ncy: 240\nfocal: 3\n' >"$tmp/calibrated/camera.yaml"
+expect_output intrinsics-over-camera-yaml "fx 600.000  fy 601.000  cx 320.000  cy 240.000  depth scale 1000" -- info "$tmp/calibrated" -q --intrinsics 600,601,320,240,1000
+
+# A truncated and a bit-flipped PNG: Lintel's line only (libpng printed its own beside it).
+cp -r "$data/tum_single" "$tmp/truncated"
+png="$tmp/truncated/depth/1.000000.png"
+head -c 60000 "$data/tum_single/depth/1.000000.png" >"$png"
+expect_error png-truncated "$png: not a readable image: truncated PNG: chunk 'IDAT' at byte 57461 runs past the end of the file" -- info "$tmp/truncated" -q
+cp "$data/tum_single/depth/1.000000.png" "$png"
+printf '\x55' | dd of="$png" bs=1 seek=50000 conv=notrunc status=none
+expect_error png-bit-flipped "$png: not a readable image: corrupt PNG: chunk 'IDAT' at byte 49257: CRC mismatch" -- info "$tmp/truncated" -q
+# Every chunk intact, one IDAT dropped: the CRCs hold, the image data does not.
+python3 - "$data/tum_single/depth/1.000000.png" "$png" <<'PY'
+import struct, sys
+b = open(sys.argv[1], "rb").read()
+at, out, idats = 8, b[:8], 0
+while at < len(b):
+    n = struct.unpack(">I", b[at:at + 4])[0]
+    idats += b[at + 4:at + 8] == b"IDAT"
+    if idats != 3 or b[at + 4:at + 8] != b"IDAT":
+        out += b[at:at + 12 + n]
+    at += 12 + n
+open(sys.argv[2], "wb").write(out)
+PY
+expect_error png-idat-dropped "$png: not a readable image: corrupt PNG data (libpng error: " -- info "$tmp/truncated" -q
+
+# Outputs are never a mix of two runs: simulate refuses a non-empty folder unless --force; map
+# replaces its own earlier map as a whole and refuses somebody else's folder.
+expect_error simulate-non-empty "$tmp/office: the folder is not empty; choose an empty folder or pass --force" -- simulate --preset office --seed 3 --out "$tmp/office" -q --duration 0.2
+expect_output simulate-force "7 frames" -- simulate --preset single-room --seed 3 --out "$tmp/resim" -q --duration 0.2 --config "$tmp/small.yaml"
+expect_output simulate-force "7 frames" -- simulate --preset single-room --seed 4 --out "$tmp/resim" -q --duration 0.2 --config "$tmp/small.yaml" --force
+[ -z "$(ls -A "$tmp" | grep lintel-staging)" ] || fail "a staging folder was left behind: $(ls -A "$tmp")"
+mkdir -p "$tmp/photos" && echo precious >"$tmp/photos/cat.txt"
+expect_error map-foreign "$tmp/photos: the folder is not empty and holds no report.json of an earlier run; choose an empty folder or pass --force" -- map "$tmp/resim" --out "$tmp/photos" -q
+[ -f "$tmp/photos/cat.txt" ] || fail "map-foreign touched the folder"
+expect_output map-again "keyframes" -- map "$tmp/resim" --out "$tmp/remap" -q
+echo stale >"$tmp/remap/stale.txt"
+expect_output map-again "keyframes" -- map "$tmp/resim" --out "$tmp/remap" -q
+[ ! -e "$tmp/remap/stale.txt" ] || fail "map-again kept a file of the earlier run beside the new ones"
+expect_error map-unwritable "$tmp/photos/cat.txt: exists and is not a folder" -- map "$tmp/resim" --out "$tmp/photos/cat.txt" -q
+# An unreadable frame is skipped, warned about and named in report.json; --strict stops there.
+cp -r "$tmp/resim" "$tmp/corrupt"
+bad=$(ls "$tmp/corrupt/rgb" | sed -n 3p)
+echo "not a png" >"$tmp/corrupt/rgb/$bad"
+expect_output map-unreadable-frame "1 unreadable" -- map "$tmp/corrupt" --out "$tmp/mcorrupt" -q
+grep -qF "frame 2 skipped: $tmp/corrupt/rgb/$bad" "$tmp/err" || fail "map-unreadable-frame: no warning: $(cat "$tmp/err")"
+grep -qF "rgb/$bad" "$tmp/mcorrupt/report.json" || fail "report.json does not name the unreadable frame"
+expect_error map-strict "$tmp/corrupt/rgb/$bad" -- map "$tmp/corrupt" --out "$tmp/mstrict" --strict -q
+# A simulated folder without ground_truth.json (written last) is half-written.
+cp -r "$tmp/resim" "$tmp/half" && rm "$tmp/half/ground_truth.json"
+expect_error half-written "$tmp/half: a simulated dataset without ground_truth.json" -- info "$tmp/half" -q
 
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]

@@ -42,7 +42,7 @@ SgPassage passage(const std::string& id, Eigen::Vector3d centroid, double width 
   p.centroid = centroid;
   p.width = width;
   p.height = 2.0;
-  p.kind = "doorway";
+  p.kind = PassageKind::kDoorway;
   p.traversable = traversable;
   p.wall = "w0";
   return p;
@@ -136,8 +136,8 @@ TEST(PassageMetrics, KindAccuracyOverPassagesWithAKind) {
   PassageScore s = evaluatePassages(g, passageTruth()).passages;
   EXPECT_EQ(s.kind_known, 3);
   EXPECT_DOUBLE_EQ(s.kind_accuracy, 2.0 / 3.0);
-  g.passages[1].kind = "archway";  // now right
-  g.passages[2].kind = "unknown";  // no kind claimed: left out
+  g.passages[1].kind = PassageKind::kArchway;  // now right
+  g.passages[2].kind = PassageKind::kUnknown;  // no kind claimed: left out
   s = evaluatePassages(g, passageTruth()).passages;
   EXPECT_EQ(s.kind_known, 2);
   EXPECT_DOUBLE_EQ(s.kind_accuracy, 1.0);
@@ -187,15 +187,44 @@ TEST(PassageMetrics, TooFarHorizontallyIsNotAMatch) {
   EXPECT_EQ(evaluatePassages(g, gt, wide).passages.true_positives, 1);
 }
 
-TEST(PassageMetrics, EmptyDenominatorsFollowTheDetectionScoreConvention) {
+// A metric with nothing to measure is not measured (n/a, null), never 0 or 1: it printed 0.000
+// kind accuracy over no passage beside 1.000 precision of an empty set.
+TEST(PassageMetrics, NothingToMeasureIsNotMeasured) {
   const PassageMetrics m = evaluatePassages(SceneGraph{}, walls());
-  EXPECT_DOUBLE_EQ(m.passages.precision(), 1.0);
-  EXPECT_DOUBLE_EQ(m.passages.recall(), 1.0);
-  EXPECT_DOUBLE_EQ(m.passages.recallTraversed(), 1.0);
-  EXPECT_DOUBLE_EQ(m.passages.recallObservedUntraversed(), 1.0);
-  EXPECT_DOUBLE_EQ(m.passages.traversable_accuracy, 0.0);
+  const PassageScore& s = m.passages;
+  for (double v :
+       {s.precision(), s.recall(), s.f1(), s.recallTraversed(), s.recallObservedUntraversed(),
+        s.traversable_accuracy, s.kind_accuracy, s.centroid_error_median, s.width_error_median,
+        s.width_error_median_opening, m.distractors.falsePassageRate()}) {
+    EXPECT_FALSE(isMeasured(v)) << v;
+  }
   EXPECT_EQ(m.distractors.count, 0);
-  EXPECT_DOUBLE_EQ(m.distractors.falsePassageRate(), 0.0);
+  const nlohmann::json j = metricsToJson(StructureMetrics{}, m);
+  for (const char* key :
+       {"precision", "recall", "f1", "recall_traversed", "recall_observed_untraversed",
+        "traversable_accuracy", "kind_accuracy", "centroid_error_median_m", "width_error_median_m",
+        "width_error_median_opening_m"}) {
+    EXPECT_TRUE(j["passages"][key].is_null()) << key << " = " << j["passages"][key];
+  }
+  EXPECT_EQ(j["passages"]["kind_known"], 0);
+  EXPECT_TRUE(j["distractors"]["false_passage_rate"].is_null());
+
+  // Truth but no detection: recall 0 and F1 0; precision still has nothing to measure.
+  sim::GroundTruth gt = walls();
+  gt.passages.push_back(gtPassage("q0", "doorway", {2, 0, 1.0}, 0.9, "w0", true, 100));
+  const PassageScore missed = evaluatePassages(SceneGraph{}, gt).passages;
+  EXPECT_FALSE(isMeasured(missed.precision()));
+  EXPECT_EQ(missed.recall(), 0.0);
+  EXPECT_EQ(missed.f1(), 0.0);
+  EXPECT_EQ(missed.recallTraversed(), 0.0);
+  EXPECT_FALSE(isMeasured(missed.recallObservedUntraversed()));
+  // A detection of nothing: precision 0 and F1 0; recall has nothing to measure.
+  SceneGraph g;
+  g.passages.push_back(passage("p0", {2, 0, 1}));
+  const PassageScore false_only = evaluatePassages(g, walls()).passages;
+  EXPECT_EQ(false_only.precision(), 0.0);
+  EXPECT_FALSE(isMeasured(false_only.recall()));
+  EXPECT_EQ(false_only.f1(), 0.0);
 }
 
 // Distractors: a poster (x1 near it: false), a whiteboard on the y-wall (x2 beyond its end along
@@ -262,7 +291,7 @@ TEST(PassageMetrics, JsonKeysBesideTheStructureMetrics) {
     EXPECT_TRUE(p.contains(key)) << key;
   }
   EXPECT_EQ(j["distractors"]["count"], 0);
-  EXPECT_EQ(j["distractors"]["false_passage_rate"], 0.0);
+  EXPECT_TRUE(j["distractors"]["false_passage_rate"].is_null());  // no distractors
   EXPECT_EQ(j["matches"]["passages"].size(), 4u);
   const nlohmann::json& matches = j["matches"]["passages"];
   EXPECT_NE(std::find(matches.begin(), matches.end(), nlohmann::json({"q0", "q0"})), matches.end());
@@ -270,6 +299,11 @@ TEST(PassageMetrics, JsonKeysBesideTheStructureMetrics) {
 
 TEST(SceneGraphJson, PassageEvidenceRoundTripsAndDefaults) {
   SceneGraph g;
+  g.walls.push_back({"w0", Plane::fromPointNormal({0, 0, 0}, {0, 1, 0}), {}, 0, 2.7, 6, 1, 1});
+  SgDoor door;  // the reader wants the passages' wall and door in the graph
+  door.id = "d0";
+  door.state = DoorState::kOpen;
+  g.doors.push_back(door);
   g.passages.push_back(passage("q0", {2, 0, 1}));
   g.passages[0].traversals = 3;
   g.passages[0].door = "d0";

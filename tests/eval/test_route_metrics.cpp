@@ -14,7 +14,7 @@ sim::GroundTruth threeRooms(bool second_door_closed) {
   gt.walls.push_back({"w3", 4, {8, 0, 8, 4}, {1, 0, 0, -8}, 2.7, 0.12, 100});
   for (int i = 0; i < 3; ++i) {
     const double x0 = 4.0 * i;
-    gt.rooms.push_back({"r" + std::to_string(i), "room " + std::to_string(i), "room",
+    gt.rooms.push_back({"r" + std::to_string(i), "room " + std::to_string(i), RoomKind::kRoom,
                         {{x0, 0}, {x0 + 4, 0}, {x0 + 4, 4}, {x0, 4}}, 16.0, 100});
   }
   sim::GtPassage q0;

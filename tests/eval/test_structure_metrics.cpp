@@ -20,7 +20,7 @@ sim::GroundTruth truth() {
   d.centroid = {2.0, 0.0, 1.0};
   d.width = 0.9;
   d.height = 2.0;
-  d.state = "closed";
+  d.state = DoorState::kClosed;
   d.leaf_plane = {0, 1, 0, 0};
   d.observed_frames = 50;
   gt.doors.push_back(d);
@@ -45,7 +45,7 @@ SceneGraph perfectGraph() {
   d.centroid = {2.05, 0.02, 1.0};
   d.width = 0.95;
   d.height = 2.02;
-  d.state = "closed";
+  d.state = DoorState::kClosed;
   d.wall = "w0";
   d.plane = Plane::fromPointNormal(d.centroid, {0, -1, 0});
   g.doors.push_back(d);
@@ -71,7 +71,7 @@ TEST(StructureMetrics, PiecesDuplicatesAndMisses) {
   g.walls.push_back(wall("w6", {0.5, 0.05, 0}, {2.0, 0.05, 0}, {0, 1, 0}));     // duplicate of w0
   g.walls.push_back(wall("w7", {1, 2, 0}, {1, 3, 0}, {1, 0, 0}));               // nothing there
   g.walls.erase(g.walls.begin() + 1);                                          // w1 missed
-  g.doors[0].state = "open";
+  g.doors[0].state = DoorState::kOpen;
   const StructureMetrics m = evaluateStructure(g, truth());
   EXPECT_EQ(m.walls.true_positives, 2);
   EXPECT_EQ(m.walls.false_positives, 2);
@@ -89,13 +89,13 @@ TEST(StructureMetrics, OneMapWallAlongCollinearGtWallsFindsEach) {
   gt.walls.push_back({"w3", 4, {3, 0, 7, 0}, {0, 1, 0, 0}, 2.7, 0.12, 100});
   gt.walls.push_back({"w4", 5, {3, 0, 3, 4}, {1, 0, 0, -3}, 2.7, 0.12, 100});  // the stem of the T
   sim::GtDoor d;
-  d.id = "o0", d.wall = "w3", d.centroid = {5.0, 0.0, 1.0}, d.width = 0.9, d.height = 2.0, d.state = "closed";
+  d.id = "o0", d.wall = "w3", d.centroid = {5.0, 0.0, 1.0}, d.width = 0.9, d.height = 2.0, d.state = DoorState::kClosed;
   d.leaf_plane = {0, 1, 0, 0}, d.observed_frames = 50;
   gt.doors.push_back(d);
   SceneGraph g;
   g.walls.push_back(wall("w9", {0.1, 0.06, 0}, {6.9, 0.06, 0}, {0, 1, 0}));
   SgDoor door;
-  door.id = "d0", door.centroid = {5.0, 0.02, 1.0}, door.width = 0.9, door.height = 2.0, door.state = "closed";
+  door.id = "d0", door.centroid = {5.0, 0.02, 1.0}, door.width = 0.9, door.height = 2.0, door.state = DoorState::kClosed;
   door.wall = "w9", door.plane = Plane::fromPointNormal(door.centroid, {0, 1, 0});
   g.doors.push_back(door);
   const StructureMetrics m = evaluateStructure(g, gt);
@@ -125,10 +125,34 @@ TEST(StructureMetrics, DoorOnTheWrongWallOrTooFarIsNotAMatch) {
   EXPECT_TRUE(j["walls"].contains("f1"));
 }
 
+// Without detected doors there is no precision, state accuracy or error to speak of: n/a in the
+// table, null in metrics.json (it printed 0.000 state accuracy beside 1.000 precision).
+TEST(StructureMetrics, DoorsWithNothingToMeasure) {
+  SceneGraph g = perfectGraph();
+  g.doors.clear();
+  const StructureMetrics m = evaluateStructure(g, truth());
+  EXPECT_FALSE(isMeasured(m.doors.precision()));
+  EXPECT_EQ(m.doors.recall(), 0.0);
+  EXPECT_EQ(m.doors.f1(), 0.0);
+  for (double v : {m.doors.state_accuracy, m.doors.centroid_error_median,
+                   m.doors.width_error_median, m.doors.height_error_median}) {
+    EXPECT_FALSE(isMeasured(v)) << v;
+  }
+  const nlohmann::json j = metricsToJson(m);
+  for (const char* key : {"precision", "state_accuracy", "centroid_error_median_m",
+                          "width_error_median_m", "height_error_median_m"}) {
+    EXPECT_TRUE(j["doors"][key].is_null()) << key;
+  }
+  EXPECT_EQ(j["doors"]["recall"], 0.0);
+  EXPECT_EQ(j["walls"]["precision"], 1.0);
+  EXPECT_TRUE(std::isnan(kNotMeasured));
+  EXPECT_EQ(metricJson(0.25), 0.25);
+}
+
 TEST(SceneGraph, JsonRoundTripAndLookups) {
   SceneGraph g = perfectGraph();
   g.keyframes.push_back({"k0", 12.5, Pose::Identity()});
-  g.edges.push_back({"d0", "w0", "door_in_wall"});
+  g.edges.push_back({"d0", "w0", Relation::kDoorInWall});
   test::TempDir dir;
   io::writeSceneGraph(dir / "sg.json", g);
   const SceneGraph back = io::readSceneGraph(dir / "sg.json");
@@ -137,7 +161,7 @@ TEST(SceneGraph, JsonRoundTripAndLookups) {
   EXPECT_TRUE(back.hasNode("w1"));
   EXPECT_FALSE(back.hasNode("w9"));
   EXPECT_EQ(back.findWall("w9"), nullptr);
-  EXPECT_EQ(back.getDoor("d0").state, "closed");
+  EXPECT_EQ(back.getDoor("d0").state, DoorState::kClosed);
   test::expectErrorMentions<DataError>([&] { back.getWall("w9"); }, {"w9"});
   nlohmann::json bad = io::sceneGraphToJson(g);
   bad["doors"][0]["state"] = "ajar";

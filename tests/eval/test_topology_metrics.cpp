@@ -71,7 +71,7 @@ sim::GtRoom gtRoom(const std::string& id, Ring polygon, int observed) {
   sim::GtRoom r;
   r.id = id;
   r.name = id;
-  r.kind = "room";
+  r.kind = RoomKind::kRoom;
   r.polygon = std::move(polygon);
   r.observed_frames = observed;
   return r;
@@ -81,7 +81,7 @@ SgRoom room(const std::string& id, Ring polygon) {
   SgRoom r;
   r.id = id;
   r.polygon = std::move(polygon);
-  r.kind = "room";
+  r.kind = RoomKind::kRoom;
   return r;
 }
 
@@ -159,11 +159,11 @@ struct GraphBuilder {
   GraphBuilder& passage(const std::vector<std::string>& rooms, bool traversable = true) {
     SgPassage p;
     p.id = nodeId('q', static_cast<int>(g.passages.size()));
-    p.kind = "doorway";
+    p.kind = PassageKind::kDoorway;
     p.traversable = traversable;
     p.wall = "w0";
     g.passages.push_back(p);
-    for (const auto& r : rooms) g.edges.push_back({p.id, r, "joins"});
+    for (const auto& r : rooms) g.edges.push_back({p.id, r, Relation::kJoins});
     return *this;
   }
   GraphBuilder& join(int a, int b, bool traversable = true) {
@@ -178,7 +178,7 @@ struct GraphBuilder {
 TEST(TopologyMetrics, ThePerfectRoomGraphIsExactWithParallelPassagesCollapsed) {
   GraphBuilder b;
   b.truthEdges();
-  b.g.edges.push_back({"k0", "r0", "observes"});  // other relations are not room-graph edges
+  b.g.edges.push_back({"k0", "r0", Relation::kObserves});  // other relations are not room-graph edges
   const ConnectivityScore c = evaluateTopology(b.g, rowTruth()).connectivity;
   EXPECT_EQ(c.detected_edges, 4);     // five passages, four room pairs
   EXPECT_EQ(c.gt_edges_observed, 3);  // r3-r4 touches a barely seen room
@@ -273,20 +273,26 @@ TEST(TopologyMetrics, TraversableWhenAnyPassageOfThePairIs) {
   EXPECT_TRUE(c.exact);  // exactness is about the graph, not the flags
 
   sim::GroundTruth gt = rowTruth();
-  EXPECT_EQ(evaluateTopology(SceneGraph{}, gt).connectivity.traversable_accuracy, 0.0);
+  EXPECT_FALSE(isMeasured(evaluateTopology(SceneGraph{}, gt).connectivity.traversable_accuracy));
 }
 
-TEST(TopologyMetrics, EmptyInputsFollowTheDetectionScoreConvention) {
+TEST(TopologyMetrics, EmptyInputsAreNotMeasured) {
   const TopologyMetrics m = evaluateTopology(SceneGraph{}, sim::GroundTruth{});
-  EXPECT_EQ(m.rooms.precision(), 1.0);
-  EXPECT_EQ(m.rooms.recall(), 1.0);
-  EXPECT_EQ(m.connectivity.precision(), 1.0);
-  EXPECT_EQ(m.connectivity.recall(), 1.0);
+  for (double v : {m.rooms.precision(), m.rooms.recall(), m.rooms.f1(), m.rooms.iou_median,
+                   m.connectivity.precision(), m.connectivity.recall(), m.connectivity.f1(),
+                   m.connectivity.traversable_accuracy}) {
+    EXPECT_FALSE(isMeasured(v)) << v;
+  }
+  const nlohmann::json j = metricsToJson(StructureMetrics{}, PassageMetrics{}, m);
+  EXPECT_TRUE(j["rooms"]["precision"].is_null());
+  EXPECT_TRUE(j["rooms"]["iou_median"].is_null());
+  EXPECT_TRUE(j["connectivity"]["edge_recall"].is_null());
   EXPECT_TRUE(m.connectivity.exact);
   const TopologyMetrics missed = evaluateTopology(SceneGraph{}, rowTruth());
   EXPECT_EQ(missed.rooms.recall(), 0.0);
   EXPECT_EQ(missed.connectivity.recall(), 0.0);
   EXPECT_EQ(missed.connectivity.f1(), 0.0);
+  EXPECT_FALSE(isMeasured(missed.connectivity.precision()));  // nothing detected
   EXPECT_FALSE(missed.connectivity.exact);
 }
 
@@ -296,7 +302,7 @@ TEST(TopologyMetrics, InconsistentRoomGraphsAreDataErrors) {
   test::expectErrorMentions<DataError>([&] { evaluateTopology(unknown_room.g, rowTruth()); },
                                        {"q0", "r7"});
   GraphBuilder unknown_passage;
-  unknown_passage.g.edges.push_back({"q9", "r0", "joins"});
+  unknown_passage.g.edges.push_back({"q9", "r0", Relation::kJoins});
   test::expectErrorMentions<DataError>([&] { evaluateTopology(unknown_passage.g, rowTruth()); },
                                        {"q9"});
   GraphBuilder three;

@@ -47,14 +47,14 @@ SceneGraph smallBuilding() {
   closed.centroid = {4, 0, 1};
   closed.width = 0.9;
   closed.height = 2;
-  closed.state = "closed";
+  closed.state = DoorState::kClosed;
   closed.wall = "w0";
   closed.plane = Plane{Vector3d(0, 1, 0), 0.0};
   g.doors.push_back(closed);
   SgDoor open = closed;
   open.id = "d1";
   open.centroid = {5.55, 1.0, 1};  // the leaf spans x 5.1 .. 6.0 at y = 1
-  open.state = "open";
+  open.state = DoorState::kOpen;
   open.wall = "w1";
   open.plane = Plane{Vector3d(0, 1, 0), -1.0};
   g.doors.push_back(open);
@@ -68,7 +68,7 @@ SceneGraph smallBuilding() {
   doorway.centroid = {6, 1.45, 1};
   doorway.width = 0.9;
   doorway.height = 2;
-  doorway.kind = "doorway";
+  doorway.kind = PassageKind::kDoorway;
   doorway.traversable = true;
   doorway.wall = "w1";
   doorway.door = "d1";
@@ -84,7 +84,7 @@ SceneGraph smallBuilding() {
   arch.id = "q2";
   arch.centroid = {1.5, 0, 1.1};
   arch.width = 1.0;
-  arch.kind = "archway";
+  arch.kind = PassageKind::kArchway;
   arch.wall = "w0";
   arch.door.reset();
   g.passages.push_back(arch);
@@ -94,7 +94,7 @@ SceneGraph smallBuilding() {
   g.passages.push_back(lost);
   g.windows.push_back({"n0", Vector3d(2.9, 0, 1.5), 0.8, 1.2, "w0"});
   g.windows.push_back({"n9", Vector3d(2.9, 2, 1.5), 0.8, 1.2, "w99"});
-  g.rooms.push_back({"r0", {{0, 0}, {6, 0}, {6, 4}, {0, 4}}, {3, 2}, 24, "room", ""});
+  g.rooms.push_back({"r0", {{0, 0}, {6, 0}, {6, 4}, {0, 4}}, {3, 2}, 24, RoomKind::kRoom, ""});
   for (int i = 0; i < 3; ++i)
     g.keyframes.push_back({nodeId('k', i), 1.0 * i, cameraAt({1.0 + 2 * i, 2, 1.4})});
   return g;
@@ -266,13 +266,13 @@ TEST(FloorPlanSvg, DegenerateNodesDoNotBreakThePicture) {
   g.walls.push_back(dot);
   SgDoor d;
   d.id = "d0";
-  d.state = "open";
+  d.state = DoorState::kOpen;
   d.width = 0.8;
   d.wall = "w0";
   d.plane = Plane{Vector3d::UnitZ(), 0.0};  // no horizontal direction in it
   g.doors.push_back(d);
-  g.passages.push_back({"q0", Vector3d::Zero(), 0.0, 0.0, "?", true, "w0", "d7", 0, 0, false});
-  g.rooms.push_back({"r0", {{0, 0}, {1, 0}}, {0, 0}, 0, "room", ""});  // two corners: no polygon
+  g.passages.push_back({"q0", Vector3d::Zero(), 0.0, 0.0, PassageKind::kUnknown, true, "w0", "d7", 0, 0, false});
+  g.rooms.push_back({"r0", {{0, 0}, {1, 0}}, {0, 0}, 0, RoomKind::kRoom, ""});  // two corners: no polygon
   const std::string svg = floorPlanSvg(g);
   EXPECT_EQ(tagBalance(svg), "");
   EXPECT_EQ(svg.find("id=\"d0\""), std::string::npos);

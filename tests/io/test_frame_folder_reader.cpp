@@ -11,12 +11,12 @@ using test::TempDir;
 TEST(FrameFolderReader, ReadsFramesPosesAndIntrinsicsFromParent) {
   TempDir dir;
   test::writeTinyFrameFolder(dir / "rgbd-frames", 3);
-  test::writeText(dir / "camera-intrinsics.txt", "585 0 320\n0 585 240\n0 0 1\n");
+  test::writeText(dir / "camera-intrinsics.txt", "7 0 3.5\n0 7 2.5\n0 0 1\n");
   // The 7-Scenes layout: the dataset folder holds camera-intrinsics.txt and one frames folder.
   const auto seq = openDataset(dir.path(), DatasetOptions{});
   EXPECT_EQ(seq->format(), "frame-folder");
   ASSERT_EQ(seq->size(), 3u);
-  EXPECT_DOUBLE_EQ(seq->intrinsics().fx, 585.0);
+  EXPECT_DOUBLE_EQ(seq->intrinsics().fx, 7.0);
   EXPECT_DOUBLE_EQ(seq->intrinsics().depth_scale, 1000.0);
   EXPECT_TRUE(seq->hasPoses());
   const Frame f = seq->read(2);
@@ -28,7 +28,7 @@ TEST(FrameFolderReader, ReadsFramesPosesAndIntrinsicsFromParent) {
   // The SUN3D layout: the frames folder itself, intrinsics in its parent.
   const auto direct = openDataset(dir / "rgbd-frames", DatasetOptions{});
   EXPECT_EQ(direct->size(), 3u);
-  EXPECT_DOUBLE_EQ(direct->intrinsics().cx, 320.0);
+  EXPECT_DOUBLE_EQ(direct->intrinsics().cx, 3.5);
 }
 
 TEST(FrameFolderReader, SeveralFrameFoldersIsAnErrorNamingThem) {

@@ -2,7 +2,7 @@
 
 #include "lintel/core/error.hpp"
 #include "lintel/io/frame_source.hpp"
-#include "lintel/sim/box_room.hpp"
+#include "box_room.hpp"
 #include "tiny_sequences.hpp"
 
 namespace lintel::io {
@@ -59,9 +59,9 @@ TEST(TumReader, UsesAssociationsFileWhenPresent) {
 
 TEST(TumReader, LabelsAndIntrinsicsFromBesideTheData) {
   TempDir dir;
-  sim::BoxRoomOptions room;
+  test::BoxRoomOptions room;
   room.frames = 3;
-  sim::writeBoxRoomSequence(dir.path(), room);
+  test::writeBoxRoomSequence(dir.path(), room);
   const auto seq = openDataset(dir.path(), DatasetOptions{});
   ASSERT_EQ(seq->size(), 3u);
   EXPECT_TRUE(seq->hasLabels());
@@ -91,9 +91,9 @@ TEST(TumReader, LabelsAndIntrinsicsFromBesideTheData) {
 
 TEST(TumReader, CommandLineOverridesIntrinsicsAndLabels) {
   TempDir dir;
-  sim::BoxRoomOptions room;
+  test::BoxRoomOptions room;
   room.frames = 2;
-  sim::writeBoxRoomSequence(dir.path(), room);
+  test::writeBoxRoomSequence(dir.path(), room);
   // A user's own labels: value 7 means wall, everything else other.
   test::writeText(dir / "mine" / "class_map.yaml", "7: wall\n");
   for (const auto& e : std::filesystem::directory_iterator(dir / "semantic")) {

@@ -128,5 +128,25 @@ TEST(Gravity, GroundOverridesAWrongPriorAndSaysSo) {
   EXPECT_THROW(Gravity("up"), ConfigError);
 }
 
+TEST(Gravity, WithoutAPriorUpComesFromTheUprightCameraThenTheGroundWithoutWarning) {
+  // SUN3D-like world: up is -y, the camera's optical y points down the world's +y.
+  Gravity g("auto");
+  EXPECT_FALSE(g.prior().has_value());
+  Pose T_world_cam = Pose::Identity();  // optical frame = world frame: camera up (-y_cam) is world -y
+  g.updateFromCamera(T_world_cam);
+  EXPECT_NEAR(g.up().y(), -1.0, 1e-12);
+  PlaneSegment floor;
+  floor.cls = SemanticClass::kFloor;
+  floor.plane = Plane{Eigen::Vector3d(0, 1, 0), -1.4};  // y = 1.4, below the camera
+  floor.centroid = {0, 1.4, 2};
+  floor.points.assign(100, Eigen::Vector3f(0, 1.4f, 2));
+  EXPECT_FALSE(g.update({floor}, Eigen::Vector3d::Zero()).has_value());  // nothing contradicted
+  EXPECT_NEAR(g.up().y(), -1.0, 1e-12);
+  EXPECT_TRUE(g.fromGround());
+  // A prior the data agrees with is not warned about either.
+  Gravity agreed("-y");
+  EXPECT_FALSE(agreed.update({floor}, Eigen::Vector3d::Zero()).has_value());
+}
+
 }  // namespace
 }  // namespace lintel::mapping

@@ -387,7 +387,7 @@ TEST(PassageDetector, AWalkThroughTheDoorwayFusesTraversalAndOpening) {
   EXPECT_EQ(p.traversals, 1);
   EXPECT_TRUE(p.opening);
   EXPECT_TRUE(p.traversable);
-  EXPECT_EQ(p.kind, "doorway");
+  EXPECT_EQ(p.kind, PassageKind::kDoorway);
   EXPECT_EQ(p.door, -1);
   EXPECT_NEAR(p.centroid.x(), 0.65, 0.05);
   EXPECT_NEAR(p.centroid.y(), 2.0, 0.02);
@@ -443,7 +443,7 @@ TEST(PassageDetector, TraversalsAloneGiveAnUnknownPassageOfDefaultSize) {
   walkThroughTheDoorway(map, detector);
   const auto passages = detector.passages(map);
   ASSERT_EQ(passages.size(), 1u);
-  EXPECT_EQ(passages[0].kind, "unknown");
+  EXPECT_EQ(passages[0].kind, PassageKind::kUnknown);
   EXPECT_FALSE(passages[0].opening);
   EXPECT_NEAR(passages[0].width, 1.5, 1e-9);
   EXPECT_NEAR(passages[0].height, 2.0, 1e-9);

@@ -1,8 +1,10 @@
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "lintel/core/error.hpp"
-#include "lintel/io/floorplan_json.hpp"
+#include "lintel/sim/floorplan_json.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/sim/presets.hpp"
 #include "../test_util.hpp"
@@ -22,27 +24,27 @@ json planWithDoorway() {
   o.width = 1.0;
   o.height = 2.1;
   plan.openings.push_back(o);
-  return io::floorPlanToJson(plan);
+  return sim::floorPlanToJson(plan);
 }
 
 template <typename E>
 void expectPlanError(const json& j, const std::vector<std::string>& parts) {
   test::TempDir dir;
   io::writeJson(dir / "plan.json", j);
-  test::expectErrorMentions<E>([&] { io::readFloorPlan(dir / "plan.json"); }, parts);
+  test::expectErrorMentions<E>([&] { sim::readFloorPlan(dir / "plan.json"); }, parts);
 }
 
 TEST(FloorPlan, JsonRoundTrip) {
   const FloorPlan plan = makePreset("office", 4);
   test::TempDir dir;
-  io::writeFloorPlan(dir / "f.json", plan);
-  const FloorPlan back = io::readFloorPlan(dir / "f.json");
-  EXPECT_EQ(io::floorPlanToJson(back), io::floorPlanToJson(plan));
+  sim::writeFloorPlan(dir / "f.json", plan);
+  const FloorPlan back = sim::readFloorPlan(dir / "f.json");
+  EXPECT_EQ(sim::floorPlanToJson(back), sim::floorPlanToJson(plan));
   EXPECT_EQ(back.openings.size(), plan.openings.size());
 }
 
 TEST(FloorPlan, DocumentedExampleReads) {
-  const FloorPlan plan = io::readFloorPlan(test::sourceDir() / "docs" / "floorplan_example.json");
+  const FloorPlan plan = sim::readFloorPlan(test::sourceDir() / "docs" / "floorplan_example.json");
   EXPECT_EQ(plan.rooms.size(), 2u);
   EXPECT_GE(plan.openings.size(), 4u);
 }
@@ -84,6 +86,67 @@ TEST(FloorPlan, UnknownKeysAndReferences) {
   json m = planWithDoorway();
   m["openings"][0]["kind"] = "hatch";
   expectPlanError<ConfigError>(m, {"openings[0].kind", "hatch"});
+}
+
+// The index of the first element of `array` whose `key` is `value`.
+std::size_t firstWith(const json& j, const char* array, const char* key, const char* value) {
+  for (std::size_t i = 0; i < j[array].size(); ++i) {
+    if (j[array][i].value(key, "") == value) return i;
+  }
+  ADD_FAILURE() << "no " << array << " with " << key << " = " << value;
+  return 0;
+}
+
+// Every number is finite and in range, refused with its JSON path (a room vertex at -1e308
+// aborted the simulator inside Embree).
+TEST(FloorPlan, NumbersOutOfRangeAreNamedByTheirPath) {
+  const json good = sim::floorPlanToJson(makePreset("office", 4));
+  const std::string door =
+      "openings[" + std::to_string(firstWith(good, "openings", "kind", "door")) + "]";
+  const std::string window =
+      "openings[" + std::to_string(firstWith(good, "openings", "kind", "window")) + "]";
+  const std::string arch =
+      "openings[" + std::to_string(firstWith(good, "openings", "kind", "archway")) + "]";
+  ASSERT_FALSE(good["objects"].empty());
+  ASSERT_FALSE(good["decals"].empty());
+  struct Case {
+    std::string path;  // JSON path of the number
+    double value;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"rooms[0].polygon[1]", -1e308,
+       "rooms[0].polygon[1]: coordinates must be within +/- 10000 m"},
+      {"walls[1].x0", 2e4, "walls[1].x0: must be >= -10000 and <= 10000, got 20000"},
+      {"walls[1].y1", -1e5, "walls[1].y1: must be >= -10000 and <= 10000, got -100000"},
+      {"walls[1].thickness", 0, "walls[1].thickness: must be > 0 and <= 100, got 0"},
+      {"walls[1].height", 1e9, "walls[1].height: must be > 0 and <= 100, got 1e+09"},
+      {"storeys[0].elevation", 1e300, "storeys[0].elevation: must be >= -10000 and <= 10000"},
+      {"storeys[0].ceiling_height", -2.7, "storeys[0].ceiling_height: must be > 0 and <= 100"},
+      {door + ".offset", -1e300, door + ".offset: must be >= -10000 and <= 10000"},
+      {door + ".width", -0.9, door + ".width: must be > 0 and <= 100, got -0.9"},
+      {door + ".height", 0, door + ".height: must be > 0 and <= 100, got 0"},
+      {door + ".leaf.angle_deg", 1e6, door + ".leaf.angle_deg: must be >= -360 and <= 360"},
+      {window + ".sill", -1, window + ".sill: must be >= 0 and <= 100, got -1"},
+      {arch + ".spring_height", 1e200, arch + ".spring_height: must be >= 0 and <= 100"},
+      {"objects[0].center[1]", 1e12, "objects[0].center[1]: must be >= -10000 and <= 10000"},
+      {"objects[0].size[2]", 0, "objects[0].size[2]: must be > 0 and <= 100, got 0"},
+      {"objects[0].yaw_deg", -1e9, "objects[0].yaw_deg: must be >= -360 and <= 360"},
+      {"decals[0].offset", 1e7, "decals[0].offset: must be >= -10000 and <= 10000"},
+      {"decals[0].bottom", -3, "decals[0].bottom: must be >= 0 and <= 100, got -3"},
+      {"decals[0].width", 1e300, "decals[0].width: must be > 0 and <= 100"},
+  };
+  for (const Case& c : cases) {
+    json bad = good;
+    // "a[1].b.c[2]" -> the JSON pointer /a/1/b/c/2
+    std::string pointer = "/" + c.path;
+    for (char& ch : pointer) ch = (ch == '.' || ch == '[') ? '/' : ch;
+    pointer.erase(std::remove(pointer.begin(), pointer.end(), ']'), pointer.end());
+    if (c.path.find("polygon") != std::string::npos) pointer += "/0";  // the point's x
+    bad[json::json_pointer(pointer)] = c.value;
+    SCOPED_TRACE(c.path);
+    expectPlanError<ConfigError>(bad, {"plan.json: " + c.message});
+  }
 }
 
 TEST(FloorPlan, EveryPresetOpeningLiesWithinItsWall) {

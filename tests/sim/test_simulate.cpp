@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lintel/io/frame_source.hpp"
-#include "lintel/io/ground_truth_json.hpp"
+#include "lintel/sim/ground_truth_json.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
 #include "../test_util.hpp"
@@ -69,9 +69,9 @@ TEST(Simulate, GroundTruthRoundTripsAndDescribesThePlan) {
   test::TempDir dir;
   const FloorPlan plan = makePreset("office", 3);
   simulateSequence(plan, tinyOptions(3), dir.path());
-  const GroundTruth gt = io::readGroundTruth(dir / "ground_truth.json");
+  const GroundTruth gt = sim::readGroundTruth(dir / "ground_truth.json");
   const nlohmann::json original = nlohmann::json::parse(std::ifstream(dir / "ground_truth.json"));
-  EXPECT_EQ(io::groundTruthToJson(gt), original);
+  EXPECT_EQ(sim::groundTruthToJson(gt), original);
   EXPECT_EQ(original["format"], "lintel-ground-truth");
   EXPECT_EQ(gt.walls.size(), plan.walls.size());
   std::size_t passages = 0, windows = 0, doors = 0;
@@ -90,13 +90,13 @@ TEST(Simulate, GroundTruthRoundTripsAndDescribesThePlan) {
   }
   // The corridor is the only elongated room.
   int corridors = 0;
-  for (const auto& r : gt.rooms) corridors += r.kind == "corridor";
+  for (const auto& r : gt.rooms) corridors += r.kind == RoomKind::kCorridor;
   EXPECT_EQ(corridors, 1);
   // Closed doors lie in their wall's plane; open ones do not.
   for (const auto& d : gt.doors) {
     const auto& w = *std::find_if(gt.walls.begin(), gt.walls.end(), [&](const GtWall& x) { return x.id == d.wall; });
     const double dist = std::abs(w.plane[0] * d.centroid.x() + w.plane[1] * d.centroid.y() + w.plane[3]);
-    if (d.state == "closed") EXPECT_LT(dist, 1e-9) << d.id;
+    if (d.state == DoorState::kClosed) EXPECT_LT(dist, 1e-9) << d.id;
     else EXPECT_GT(dist, 0.3) << d.id;
   }
 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_util.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/passages/passage_detector.hpp"
@@ -64,7 +65,7 @@ struct TwoRooms {
     p.centroid = {4, 1.5, 1.0};
     p.width = 1.0;
     p.height = 2.0;
-    p.kind = "doorway";
+    p.kind = PassageKind::kDoorway;
     passages.push_back(p);
   }
   int wallAt(double x) const {
@@ -82,7 +83,7 @@ TEST(Rooms, AWallWithADoorwaySplitsTwoRoomsAndThePassageJoinsThem) {
   ASSERT_EQ(seg.rooms.size(), 2u);
   for (const Room& r : seg.rooms) {
     EXPECT_NEAR(r.area, 12.0, 1.5);  // 4 x 3 m, less the walls' half thickness
-    EXPECT_EQ(r.kind, "room");
+    EXPECT_EQ(r.kind, RoomKind::kRoom);
     EXPECT_GE(r.polygon.size(), 4u);
   }
   const bool left_first = seg.rooms[0].centroid.x() < 4;
@@ -111,9 +112,9 @@ TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
   // 8 x 3 m: a corridor when rooms this elongated count as corridors, a room otherwise.
   RoomOptions options;
   options.corridor_aspect = 2.0;
-  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, "corridor");
+  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, RoomKind::kCorridor);
   options.corridor_aspect = 3.5;
-  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, "room");
+  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, RoomKind::kRoom);
 }
 
 TEST(Rooms, ACameraIsJoinedToTheFloorItSawAhead) {
@@ -228,31 +229,16 @@ TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
   EXPECT_NE(above.passage_rooms[0][0], above.passage_rooms[0][1]);
   EXPECT_EQ(segmentRooms(map, {}, cameras, kUp, RoomOptions{}).rooms.size(), 3u);  // both at once: x = 2 and 4 cut
 
-  // In the scene graph: a floor per storey holding its rooms, room ids running on, the passage
-  // joining the two first-floor rooms.
-  SceneGraph g;
-  for (const auto& w : map.walls()) {
-    SgWall sw;
-    sw.id = nodeId('w', w.id);
-    g.walls.push_back(sw);
-  }
-  SgPassage q;
-  q.id = "q0";
-  g.passages.push_back(q);
-  addRooms(g, map, {door}, cameras, kUp, RoomOptions{});
-  ASSERT_EQ(g.floors.size(), 2u);
-  EXPECT_EQ(g.floors[0].id, "f0");
-  EXPECT_NEAR(g.floors[1].height, 3.0, 0.02);
-  ASSERT_EQ(g.rooms.size(), 4u);
-  std::map<std::string, std::string> floor_of;
-  std::vector<std::string> joined;
-  for (const auto& e : g.edges) {
-    if (e.relation == "floor_has_room") floor_of[e.to] = e.from;
-    if (e.relation == "joins") joined.push_back(e.to);
-  }
-  EXPECT_EQ(floor_of, (std::map<std::string, std::string>{{"r0", "f0"}, {"r1", "f0"}, {"r2", "f1"}, {"r3", "f1"}}));
-  std::sort(joined.begin(), joined.end());
-  EXPECT_EQ(joined, (std::vector<std::string>{"r2", "r3"}));
+  // The whole map: a storey per well-supported ground, each with its rooms, the passage joining
+  // the two first-floor rooms only.
+  const MapRooms all = segmentMapRooms(map, {door}, cameras, kUp, RoomOptions{});
+  ASSERT_TRUE(all.has_floors);
+  ASSERT_EQ(all.storeys.size(), 2u);
+  EXPECT_NEAR(all.storeys[1].storey.floor_height, 3.0, 0.02);
+  EXPECT_EQ(all.storeys[0].segmentation.rooms.size(), 2u);
+  EXPECT_EQ(all.storeys[1].segmentation.rooms.size(), 2u);
+  EXPECT_EQ(all.storeys[0].segmentation.passage_rooms[0], (std::array<int, 2>{-1, -1}));
+  EXPECT_EQ(all.storeys[1].segmentation.passage_rooms[0], above.passage_rooms[0]);
   // Grounds nearer than storey_min_height are one storey.
   RoomOptions tall;
   tall.storey_min_height = 3.5;
@@ -290,14 +276,14 @@ SceneGraph threeRooms() {
   for (int i = 0; i < 3; ++i) {
     const double x0 = 4.0 * i;
     g.rooms.push_back({"r" + std::to_string(i), {{x0 + 0.1, 0.1}, {x0 + 3.9, 0.1}, {x0 + 3.9, 3.9}, {x0 + 0.1, 3.9}},
-                       {x0 + 2, 2}, 14.4, "room", i == 2 ? "lab" : ""});
+                       {x0 + 2, 2}, 14.4, RoomKind::kRoom, i == 2 ? "lab" : ""});
   }
   SgPassage q0;
-  q0.id = "q0", q0.centroid = {4, 3, 1}, q0.width = 1.0, q0.height = 2.0, q0.kind = "doorway", q0.traversable = true, q0.wall = "w2";
+  q0.id = "q0", q0.centroid = {4, 3, 1}, q0.width = 1.0, q0.height = 2.0, q0.kind = PassageKind::kDoorway, q0.traversable = true, q0.wall = "w2";
   SgPassage q1 = q0;
   q1.id = "q1", q1.centroid = {8, 1, 1}, q1.traversable = false, q1.wall = "w3", q1.door = "d0";
   g.passages = {q0, q1};
-  g.edges = {{"q0", "r0", "joins"}, {"q0", "r1", "joins"}, {"q1", "r1", "joins"}, {"q1", "r2", "joins"}};
+  g.edges = {{"q0", "r0", Relation::kJoins}, {"q0", "r1", Relation::kJoins}, {"q1", "r1", Relation::kJoins}, {"q1", "r2", Relation::kJoins}};
   return g;
 }
 
@@ -343,9 +329,42 @@ TEST(Route, AClosedDoorBlocksUnlessAllowedAndRoomsGoByName) {
   }
 }
 
+// q1's host wall is not in the graph, so nothing cuts the wall x = 8 for it: the leg from q1 to
+// r2 finds no cells at either clearance (it crashed in vector::insert) and the route falls back
+// to straight lines through the waypoints. The rooms are inset to 0.4 m off the walls, so that,
+// grown by 0.3 m, they do not reach past the outer walls (a way around the end of x = 8).
+TEST(Route, ALegWithNoWayFallsBackToStraightLines) {
+  SceneGraph g = threeRooms();
+  g.passages[1].wall = "w9";
+  for (auto& room : g.rooms) {
+    for (auto& p : room.polygon) p = room.centroid + (p - room.centroid) * (1.6 / 1.9);
+  }
+  RouteOptions through;
+  through.through_closed_doors = true;
+  const Route r = planRoute(g, "r0", "lab", through);
+  ASSERT_TRUE(r.found);
+  const std::vector<Eigen::Vector2d> waypoints{{2, 2}, {4, 3}, {8, 1}, {10, 2}};
+  ASSERT_EQ(r.path.size(), waypoints.size());
+  for (std::size_t i = 0; i < waypoints.size(); ++i) EXPECT_EQ(r.path[i], waypoints[i]) << i;
+  EXPECT_NEAR(r.length, std::sqrt(5.0) + std::sqrt(20.0) + std::sqrt(5.0), 1e-9);
+}
+
+// A room corner at 1e300 (or rooms 20 km apart) made the grid's size overflow: OpenCV asserted
+// (exit 2). It is an error naming the extent.
+TEST(Route, RoomsTooLargeForTheGridAreAnError) {
+  SceneGraph g = threeRooms();
+  g.rooms[0].polygon[0].y() = 1e300;
+  test::expectErrorMentions<DataError>([&] { planRoute(g, "r0", "r1"); },
+                                       {"route: the rooms on the route span", "1e+300 m"});
+  g = threeRooms();
+  g.rooms[1].polygon[2].x() = 2e4;
+  test::expectErrorMentions<DataError>([&] { planRoute(g, "r0", "r1"); },
+                                       {"route: the rooms on the route span 20001.9 x 5.8 m"});
+}
+
 TEST(Route, ConnectivityIgnoresPassagesWithoutTwoRooms) {
   SceneGraph g = threeRooms();
-  g.edges.push_back({"q2", "r0", "joins"});  // a passage to the outside: one room only
+  g.edges.push_back({"q2", "r0", Relation::kJoins});  // a passage to the outside: one room only
   SgPassage q2 = g.passages[0];
   q2.id = "q2";
   g.passages.push_back(q2);

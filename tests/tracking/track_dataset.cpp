@@ -11,9 +11,9 @@
 #include <Eigen/Geometry>
 #include <spdlog/spdlog.h>
 
-#include "lintel/io/config.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/io/trajectory.hpp"
+#include "lintel/pipeline/config.hpp"
 #include "lintel/tracking/rgbd_tracker.hpp"
 
 namespace {
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--debug")) spdlog::set_level(spdlog::level::debug);
   }
   try {
-    const io::Config config = config_file.empty() ? io::Config{} : io::loadConfig(config_file);
+    const pipeline::Config config = config_file.empty() ? pipeline::Config{} : pipeline::loadConfig(config_file);
     const auto seq = io::openDataset(argv[1], config.dataset);
     const std::size_t n = max_frames ? std::min(max_frames, seq->size()) : seq->size();
     std::vector<std::optional<Pose>> gt(n);

@@ -1,4 +1,6 @@
 #pragma once
+#include <string>
+
 #include <Eigen/Core>
 
 namespace lintel {
@@ -18,6 +20,14 @@ struct CameraIntrinsics {
 
   /// True when focal lengths and depth scale are positive and finite.
   bool isValid() const;
+
+  /// Why these intrinsics cannot belong to a width x height image, or "" when they can: the
+  /// principal point must lie on the image (-0.5 <= cx <= width - 0.5, the same for cy) and the
+  /// field of view must be between kMinFovDeg and kMaxFovDeg both ways (fx between 0.044 and
+  /// 5.7 times the width). Anything else maps nothing, or a fan of rays, without a warning.
+  std::string implausibility() const;
+  static constexpr double kMinFovDeg = 10.0;
+  static constexpr double kMaxFovDeg = 170.0;
 
   /// The 3D point in the camera frame seen at pixel (u, v) with depth z (metres).
   Eigen::Vector3d backProject(double u, double v, double z) const {

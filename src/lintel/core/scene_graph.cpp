@@ -1,8 +1,9 @@
 #include "lintel/core/scene_graph.hpp"
 
-#include <cmath>
-
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
 
 #include "lintel/core/error.hpp"
 
@@ -13,6 +14,12 @@ template <typename T>
 const T* findById(const std::vector<T>& nodes, const std::string& id) {
   const auto it = std::find_if(nodes.begin(), nodes.end(), [&](const T& n) { return n.id == id; });
   return it == nodes.end() ? nullptr : &*it;
+}
+
+template <typename T>
+const T& orThrow(const T* node, const std::string& id, const char* kind) {
+  if (node) return *node;
+  throw DataError("scene graph: no " + std::string(kind) + " '" + id + "'");
 }
 }  // namespace
 
@@ -34,22 +41,25 @@ Eigen::Vector3d SceneGraph::up() const {
 }
 
 bool SceneGraph::hasNode(const std::string& id) const {
-  return findById(keyframes, id) || findById(walls, id) || findById(grounds, id) || findById(doors, id) ||
-         findById(passages, id) || findById(windows, id) || findById(rooms, id) || findById(floors, id);
+  return findKeyframe(id) || findWall(id) || findGround(id) || findDoor(id) || findPassage(id) || findWindow(id) ||
+         findRoom(id) || findFloor(id);
 }
 
+const SgKeyframe* SceneGraph::findKeyframe(const std::string& id) const { return findById(keyframes, id); }
 const SgWall* SceneGraph::findWall(const std::string& id) const { return findById(walls, id); }
-
-const SgWall& SceneGraph::getWall(const std::string& id) const {
-  if (const SgWall* w = findWall(id)) return *w;
-  throw DataError("scene graph: no wall '" + id + "'");
-}
-
+const SgGround* SceneGraph::findGround(const std::string& id) const { return findById(grounds, id); }
 const SgDoor* SceneGraph::findDoor(const std::string& id) const { return findById(doors, id); }
-
-const SgDoor& SceneGraph::getDoor(const std::string& id) const {
-  if (const SgDoor* d = findDoor(id)) return *d;
-  throw DataError("scene graph: no door '" + id + "'");
-}
+const SgPassage* SceneGraph::findPassage(const std::string& id) const { return findById(passages, id); }
+const SgWindow* SceneGraph::findWindow(const std::string& id) const { return findById(windows, id); }
+const SgRoom* SceneGraph::findRoom(const std::string& id) const { return findById(rooms, id); }
+const SgFloor* SceneGraph::findFloor(const std::string& id) const { return findById(floors, id); }
+const SgKeyframe& SceneGraph::getKeyframe(const std::string& id) const { return orThrow(findKeyframe(id), id, "keyframe"); }
+const SgWall& SceneGraph::getWall(const std::string& id) const { return orThrow(findWall(id), id, "wall"); }
+const SgGround& SceneGraph::getGround(const std::string& id) const { return orThrow(findGround(id), id, "ground"); }
+const SgDoor& SceneGraph::getDoor(const std::string& id) const { return orThrow(findDoor(id), id, "door"); }
+const SgPassage& SceneGraph::getPassage(const std::string& id) const { return orThrow(findPassage(id), id, "passage"); }
+const SgWindow& SceneGraph::getWindow(const std::string& id) const { return orThrow(findWindow(id), id, "window"); }
+const SgRoom& SceneGraph::getRoom(const std::string& id) const { return orThrow(findRoom(id), id, "room"); }
+const SgFloor& SceneGraph::getFloor(const std::string& id) const { return orThrow(findFloor(id), id, "floor"); }
 
 }  // namespace lintel

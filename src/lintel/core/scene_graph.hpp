@@ -7,12 +7,14 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "lintel/core/plane.hpp"
 #include "lintel/core/pose.hpp"
+#include "lintel/core/vocabulary.hpp"
 
 namespace lintel {
 
@@ -30,6 +32,7 @@ struct SgWall {
   double length = 0;
   int support_cells = 0;
   int keyframes = 0;
+  double thickness = 0;  ///< distance between its two faces; 0 until both were seen
 };
 
 struct SgGround {
@@ -44,7 +47,7 @@ struct SgDoor {
   std::string id;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double width = 0, height = 0;
-  std::string state;  ///< "closed" or "open"
+  DoorState state = DoorState::kClosed;
   std::string wall;   ///< host wall id ("" when none)
   Plane plane;
   int closed_votes = 0, open_votes = 0;  ///< votes weighted by the points of each view
@@ -55,7 +58,7 @@ struct SgPassage {
   std::string id;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double width = 0, height = 0;
-  std::string kind;  ///< doorway, archway, unknown
+  PassageKind kind = PassageKind::kUnknown;
   bool traversable = false;
   std::string wall;
   std::optional<std::string> door;
@@ -76,7 +79,7 @@ struct SgRoom {
   std::vector<Eigen::Vector2d> polygon;
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   double area = 0;
-  std::string kind;  ///< room or corridor
+  RoomKind kind = RoomKind::kRoom;
   std::string name;  ///< empty unless a person named it (lintel route accepts names)
 };
 
@@ -89,7 +92,8 @@ struct SgFloor {
 inline std::string nodeId(char layer, int index) { return std::string(1, layer) + std::to_string(index); }
 
 struct SgEdge {
-  std::string from, to, relation;  ///< relation: door_in_wall, observes, passage_in_wall, joins, ...
+  std::string from, to;
+  Relation relation = Relation::kObserves;
 };
 
 struct SceneGraph {
@@ -108,11 +112,26 @@ struct SceneGraph {
   /// World up: `gravity_up` when known, else the first ground's normal turned towards the mean
   /// keyframe position (the cameras are above the floor), else +z.
   Eigen::Vector3d up() const;
+  /// True when any node has this id.
   bool hasNode(const std::string& id) const;
+  /// The node with this id, or null.
+  const SgKeyframe* findKeyframe(const std::string& id) const;
   const SgWall* findWall(const std::string& id) const;
-  const SgWall& getWall(const std::string& id) const;
+  const SgGround* findGround(const std::string& id) const;
   const SgDoor* findDoor(const std::string& id) const;
+  const SgPassage* findPassage(const std::string& id) const;
+  const SgWindow* findWindow(const std::string& id) const;
+  const SgRoom* findRoom(const std::string& id) const;
+  const SgFloor* findFloor(const std::string& id) const;
+  /// The node with this id; throws DataError naming the id and its kind when there is none.
+  const SgKeyframe& getKeyframe(const std::string& id) const;
+  const SgWall& getWall(const std::string& id) const;
+  const SgGround& getGround(const std::string& id) const;
   const SgDoor& getDoor(const std::string& id) const;
+  const SgPassage& getPassage(const std::string& id) const;
+  const SgWindow& getWindow(const std::string& id) const;
+  const SgRoom& getRoom(const std::string& id) const;
+  const SgFloor& getFloor(const std::string& id) const;
 };
 
 }  // namespace lintel

@@ -2,6 +2,7 @@
 // Helpers shared by the evaluators: greedy one-to-one matching and medians.
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -32,9 +33,14 @@ inline std::vector<std::pair<std::size_t, std::size_t>> greedyAssign(std::vector
   return out;
 }
 
-/// The median of `v`, 0 when empty (read it with its count).
+/// num / den; NaN (not measured, see kNotMeasured) when there is nothing to count: den == 0.
+inline double ratio(int num, int den) {
+  return den ? static_cast<double>(num) / den : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// The median of `v`; NaN (not measured) when empty.
 inline double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);

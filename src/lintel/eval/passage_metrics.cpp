@@ -14,10 +14,6 @@ namespace lintel::eval {
 
 namespace {
 
-double ratio(int num, int den, double if_empty) {
-  return den ? static_cast<double>(num) / den : if_empty;
-}
-
 // Distance in the horizontal plane (world up is +z in the ground truth).
 double horizontalDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a - b).head<2>().norm();
@@ -85,13 +81,13 @@ std::vector<Footprint> distractorFootprints(const sim::GroundTruth& truth, int m
 
 }  // namespace
 
-double PassageScore::recallTraversed() const { return ratio(found_crossed, gt_crossed, 1.0); }
+double PassageScore::recallTraversed() const { return ratio(found_crossed, gt_crossed); }
 
 double PassageScore::recallObservedUntraversed() const {
-  return ratio(found_uncrossed, gt_uncrossed, 1.0);
+  return ratio(found_uncrossed, gt_uncrossed);
 }
 
-double DistractorScore::falsePassageRate() const { return ratio(false_passages, count, 0.0); }
+double DistractorScore::falsePassageRate() const { return ratio(false_passages, count); }
 
 PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth& truth,
                                 const EvalOptions& o) {
@@ -129,9 +125,9 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
     ++(g.crossed ? s.found_crossed : s.found_uncrossed);
     traversable_correct += d.traversable == g.traversable;
     // Only kinds the openings decided: a door's passage is a doorway by construction.
-    if (d.kind != "unknown" && !d.door) {
+    if (d.kind != PassageKind::kUnknown && !d.door) {
       ++s.kind_known;
-      kind_correct += d.kind == (g.kind == "archway" ? "archway" : "doorway");
+      kind_correct += d.kind == (g.kind == "archway" ? PassageKind::kArchway : PassageKind::kDoorway);
     }
     centroid_errors.push_back((d.centroid - g.centroid).norm());
     width_errors.push_back(std::abs(d.width - g.width));
@@ -142,8 +138,8 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
   s.false_positives =
       static_cast<int>(graph.passages.size()) - s.true_positives - matched_unobserved;
   s.false_negatives = s.gt_observed - s.true_positives;
-  s.traversable_accuracy = ratio(traversable_correct, s.true_positives, 0.0);
-  s.kind_accuracy = ratio(kind_correct, s.kind_known, 0.0);
+  s.traversable_accuracy = ratio(traversable_correct, s.true_positives);
+  s.kind_accuracy = ratio(kind_correct, s.kind_known);
   s.centroid_error_median = median(centroid_errors);
   s.width_error_median = median(width_errors);
   s.width_error_median_opening = median(width_errors_opening);
@@ -165,9 +161,9 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
 nlohmann::json metricsToJson(const StructureMetrics& structure, const PassageMetrics& pm) {
   nlohmann::json j = metricsToJson(structure);
   const PassageScore& s = pm.passages;
-  j["passages"] = {{"precision", s.precision()},
-                   {"recall", s.recall()},
-                   {"f1", s.f1()},
+  j["passages"] = {{"precision", metricJson(s.precision())},
+                   {"recall", metricJson(s.recall())},
+                   {"f1", metricJson(s.f1())},
                    {"true_positives", s.true_positives},
                    {"false_positives", s.false_positives},
                    {"false_negatives", s.false_negatives},
@@ -176,19 +172,19 @@ nlohmann::json metricsToJson(const StructureMetrics& structure, const PassageMet
                    {"ground_truth_uncrossed", s.gt_uncrossed},
                    {"found_crossed", s.found_crossed},
                    {"found_uncrossed", s.found_uncrossed},
-                   {"recall_traversed", s.recallTraversed()},
-                   {"recall_observed_untraversed", s.recallObservedUntraversed()},
-                   {"traversable_accuracy", s.traversable_accuracy},
+                   {"recall_traversed", metricJson(s.recallTraversed())},
+                   {"recall_observed_untraversed", metricJson(s.recallObservedUntraversed())},
+                   {"traversable_accuracy", metricJson(s.traversable_accuracy)},
                    {"kind_known", s.kind_known},
-                   {"kind_accuracy", s.kind_accuracy},
-                   {"centroid_error_median_m", s.centroid_error_median},
-                   {"width_error_median_m", s.width_error_median},
-                   {"width_error_median_opening_m", s.width_error_median_opening},
+                   {"kind_accuracy", metricJson(s.kind_accuracy)},
+                   {"centroid_error_median_m", metricJson(s.centroid_error_median)},
+                   {"width_error_median_m", metricJson(s.width_error_median)},
+                   {"width_error_median_opening_m", metricJson(s.width_error_median_opening)},
                    {"matched_with_traversals", s.matched_with_traversals},
                    {"matched_with_opening", s.matched_with_opening}};
   j["distractors"] = {{"count", pm.distractors.count},
                       {"false_passages", pm.distractors.false_passages},
-                      {"false_passage_rate", pm.distractors.falsePassageRate()}};
+                      {"false_passage_rate", metricJson(pm.distractors.falsePassageRate())}};
   j["matches"]["passages"] = pm.passage_matches;
   return j;
 }

@@ -15,27 +15,27 @@
 namespace lintel::eval {
 
 /// Passage detection: true positives are detections matched to observed GT passages. Every
-/// ratio below whose denominator is zero is 1.0 for recalls (as DetectionScore) and 0.0 for
-/// accuracies and medians (as DoorScore).
+/// ratio below whose denominator is zero, and every median of nothing, is not measured
+/// (kNotMeasured, as in DetectionScore and DoorScore).
 struct PassageScore : DetectionScore {
   int gt_observed = 0;                    ///< observed GT passages (visible or crossed)
   int gt_crossed = 0;                     ///< ... of them crossed by the walk
   int found_crossed = 0;                  ///< ... of those matched
   int gt_uncrossed = 0;                   ///< observed GT passages the walk did not cross
   int found_uncrossed = 0;                ///< ... of those matched
-  double traversable_accuracy = 0;        ///< true positives whose traversable flag is right
+  double traversable_accuracy = kNotMeasured;  ///< true positives whose traversable flag is right
   int kind_known = 0;                     ///< true positives without a door whose kind is not unknown
-  double kind_accuracy = 0;               ///< ... whose kind is right: archway for an archway,
+  double kind_accuracy = kNotMeasured;    ///< ... whose kind is right: archway for an archway,
                                           ///< doorway for a doorway or a door (open or closed)
-  double centroid_error_median = 0;       ///< 3D, over true positives
-  double width_error_median = 0;          ///< over true positives
-  double width_error_median_opening = 0;  ///< over true positives found as openings (strategy II)
+  double centroid_error_median = kNotMeasured;       ///< 3D, over true positives
+  double width_error_median = kNotMeasured;          ///< over true positives
+  double width_error_median_opening = kNotMeasured;  ///< over those found as openings (strategy II)
   int matched_with_traversals = 0;  ///< true positives supported by wall crossings (strategy I)
   int matched_with_opening = 0;     ///< true positives found as geometric openings (strategy II)
 
-  /// Matched crossed GT passages / observed crossed GT passages (1.0 when there are none).
+  /// Matched crossed GT passages / observed crossed GT passages (not measured without any).
   double recallTraversed() const;
-  /// Matched uncrossed GT passages / observed uncrossed GT passages (1.0 when there are none).
+  /// Matched uncrossed GT passages / observed uncrossed GT passages (not measured without any).
   double recallObservedUntraversed() const;
 };
 
@@ -43,7 +43,7 @@ struct PassageScore : DetectionScore {
 struct DistractorScore {
   int count = 0;           ///< observed cabinets, shelves, posters, whiteboards and windows
   int false_passages = 0;  ///< of them, how many have an unmatched detection within reach
-  /// false_passages / count (0.0 when there are no distractors).
+  /// false_passages / count (not measured without distractors).
   double falsePassageRate() const;
 };
 

@@ -50,14 +50,15 @@ SceneGraph truthSceneGraph(const sim::GroundTruth& truth) {
     s.centroid = p.centroid;
     s.width = p.width;
     s.height = p.height;
-    s.kind = p.kind;
+    // The truth's kinds: doorway, archway, open door, closed door (a door's passage is a doorway).
+    s.kind = p.kind == "archway" ? PassageKind::kArchway : PassageKind::kDoorway;
     s.traversable = p.traversable;
     s.wall = p.wall;
     s.door = p.door;
   }
   for (const auto& e : truth.connectivity) {
-    g.edges.push_back({e.passage, e.from, "joins"});
-    g.edges.push_back({e.passage, e.to, "joins"});
+    g.edges.push_back({e.passage, e.from, Relation::kJoins});
+    g.edges.push_back({e.passage, e.to, Relation::kJoins});
   }
   return g;
 }
@@ -84,23 +85,28 @@ RouteScore evaluateRoutes(const SceneGraph& graph, const sim::GroundTruth& truth
       const topology::Route route = topology::planRoute(graph, a->second, b->second);
       if (!route.found) continue;
       ++score.found;
-      const double ratio = truth_route.length > 0 ? route.length / truth_route.length : 1.0;
-      ratios.push_back(ratio);
-      score.within_tolerance += std::abs(ratio - 1.0) <= kLengthTolerance;
-      score.length_ratio_max_error = std::max(score.length_ratio_max_error, std::abs(ratio - 1.0));
+      const double length_ratio = truth_route.length > 0 ? route.length / truth_route.length : 1.0;
+      ratios.push_back(length_ratio);
+      score.within_tolerance += std::abs(length_ratio - 1.0) <= kLengthTolerance;
     }
   }
   score.length_ratio_median = median(ratios);
+  for (const double r : ratios) {
+    const double error = std::abs(r - 1.0);
+    score.length_ratio_max_error = isMeasured(score.length_ratio_max_error)
+                                       ? std::max(score.length_ratio_max_error, error)
+                                       : error;
+  }
   return score;
 }
 
 nlohmann::json routesToJson(const RouteScore& s) {
   return {{"pairs", s.pairs},
           {"found", s.found},
-          {"found_fraction", s.pairs ? static_cast<double>(s.found) / s.pairs : 1.0},
+          {"found_fraction", metricJson(ratio(s.found, s.pairs))},
           {"within_20_percent", s.within_tolerance},
-          {"length_ratio_median", s.length_ratio_median},
-          {"length_ratio_max_error", s.length_ratio_max_error}};
+          {"length_ratio_median", metricJson(s.length_ratio_median)},
+          {"length_ratio_max_error", metricJson(s.length_ratio_max_error)}};
 }
 
 }  // namespace lintel::eval

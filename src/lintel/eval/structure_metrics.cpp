@@ -6,13 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/eval/matching.hpp"
 
 namespace lintel::eval {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 // Where a detected wall's bottom segment lies along a GT wall: its coordinates s0, s1 along
 // the GT segment from its first end point.
@@ -27,7 +27,7 @@ std::pair<double, double> alongGt(const SgWall& d, const sim::GtWall& g) {
 // meets it (a T-junction), but it is one plane, and a map rightly keeps it as one wall.
 bool sameLine(const sim::GtWall& a, const sim::GtWall& b) {
   const Eigen::Vector3d na(a.plane[0], a.plane[1], a.plane[2]), nb(b.plane[0], b.plane[1], b.plane[2]);
-  if (std::abs(na.dot(nb)) < std::cos(1.0 * kDeg)) return false;
+  if (std::abs(na.dot(nb)) < std::cos(degToRad(1.0))) return false;
   const Eigen::Vector3d pb(b.segment[0], b.segment[1], 0.0);
   return std::abs(na.dot(pb) + a.plane[3]) < 0.02 && std::abs(a.thickness - b.thickness) < 0.01;
 }
@@ -81,17 +81,22 @@ WallFit wallFit(const SgWall& d, const sim::GtWall& g, const std::vector<std::pa
 
 }  // namespace
 
+nlohmann::json metricJson(double metric) {
+  return isMeasured(metric) ? nlohmann::json(metric) : nlohmann::json(nullptr);
+}
+
 double DetectionScore::precision() const {
-  const int n = true_positives + false_positives;
-  return n ? static_cast<double>(true_positives) / n : 1.0;
+  return ratio(true_positives, true_positives + false_positives);
 }
 double DetectionScore::recall() const {
   const int found = found_in_truth >= 0 ? found_in_truth : true_positives;
-  const int n = found + false_negatives;
-  return n ? static_cast<double>(found) / n : 1.0;
+  return ratio(found, found + false_negatives);
 }
 double DetectionScore::f1() const {
   const double p = precision(), r = recall();
+  if (!isMeasured(p) && !isMeasured(r)) return kNotMeasured;
+  // Detections where the truth has none, or truth of which nothing was detected: no overlap.
+  if (!isMeasured(p) || !isMeasured(r)) return 0.0;
   return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
 }
 
@@ -121,7 +126,7 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
     std::size_t best = truth.walls.size();
     for (std::size_t j = 0; j < truth.walls.size(); ++j) {
       const WallFit f = wallFit(d, truth.walls[j], lines[j]);
-      if (f.angle < o.wall_angle_deg * kDeg && f.distance < o.wall_distance && f.overlap_fraction >= o.wall_min_overlap &&
+      if (f.angle < degToRad(o.wall_angle_deg) && f.distance < o.wall_distance && f.overlap_fraction >= o.wall_min_overlap &&
           f.distance - f.overlap_fraction < best_cost) {
         best_cost = f.distance - f.overlap_fraction;
         best = j;
@@ -183,7 +188,7 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
       const double distance = (d.centroid - g.centroid).norm();
       const Eigen::Vector3d n(g.leaf_plane[0], g.leaf_plane[1], g.leaf_plane[2]);
       const double angle = std::acos(std::clamp(std::abs(n.dot(d.plane.n)), 0.0, 1.0));
-      if (distance < o.door_distance && angle < o.door_angle_deg * kDeg) door_candidates.push_back({distance, i, j});
+      if (distance < o.door_distance && angle < degToRad(o.door_angle_deg)) door_candidates.push_back({distance, i, j});
     }
   }
   std::vector<double> centroid_errors, width_errors, height_errors;
@@ -204,7 +209,7 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
   }
   m.doors.false_positives = static_cast<int>(graph.doors.size()) - m.doors.true_positives - door_matched_unobserved;
   m.doors.false_negatives = m.gt_doors_observed - m.doors.true_positives;
-  m.doors.state_accuracy = m.doors.true_positives ? static_cast<double>(state_correct) / m.doors.true_positives : 0.0;
+  m.doors.state_accuracy = ratio(state_correct, m.doors.true_positives);
   m.doors.centroid_error_median = median(centroid_errors);
   m.doors.width_error_median = median(width_errors);
   m.doors.height_error_median = median(height_errors);
@@ -213,8 +218,11 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
 
 nlohmann::json metricsToJson(const StructureMetrics& m) {
   auto score = [](const DetectionScore& s) {
-    return nlohmann::json{{"precision", s.precision()}, {"recall", s.recall()}, {"f1", s.f1()},
-                          {"true_positives", s.true_positives}, {"false_positives", s.false_positives},
+    return nlohmann::json{{"precision", metricJson(s.precision())},
+                          {"recall", metricJson(s.recall())},
+                          {"f1", metricJson(s.f1())},
+                          {"true_positives", s.true_positives},
+                          {"false_positives", s.false_positives},
                           {"false_negatives", s.false_negatives}};
   };
   nlohmann::json j = {{"format", "lintel-metrics"}, {"version", 1}};
@@ -222,10 +230,10 @@ nlohmann::json metricsToJson(const StructureMetrics& m) {
   j["walls"]["ground_truth_observed"] = m.gt_walls_observed;
   j["doors"] = score(m.doors);
   j["doors"]["ground_truth_observed"] = m.gt_doors_observed;
-  j["doors"]["state_accuracy"] = m.doors.state_accuracy;
-  j["doors"]["centroid_error_median_m"] = m.doors.centroid_error_median;
-  j["doors"]["width_error_median_m"] = m.doors.width_error_median;
-  j["doors"]["height_error_median_m"] = m.doors.height_error_median;
+  j["doors"]["state_accuracy"] = metricJson(m.doors.state_accuracy);
+  j["doors"]["centroid_error_median_m"] = metricJson(m.doors.centroid_error_median);
+  j["doors"]["width_error_median_m"] = metricJson(m.doors.width_error_median);
+  j["doors"]["height_error_median_m"] = metricJson(m.doors.height_error_median);
   j["matches"] = {{"walls", m.wall_matches}, {"doors", m.door_matches}};
   return j;
 }

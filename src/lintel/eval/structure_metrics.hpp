@@ -1,5 +1,7 @@
 #pragma once
 // Scores a scene graph against the simulator's ground truth (docs/evaluation.md).
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,19 +24,33 @@ struct EvalOptions {
   double room_min_iou = 0.5;         ///< a detected room matches a GT room at this polygon IoU
 };
 
+/// The value of a metric with nothing to measure: a ratio over zero elements (precision without
+/// detections, recall without ground truth, an accuracy over no matches) or a median of nothing.
+/// NaN, so that it is never mistaken for a score: `lintel eval` prints n/a, metrics.json holds
+/// null (docs/evaluation.md). Test with isMeasured().
+inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+inline bool isMeasured(double metric) { return !std::isnan(metric); }
+/// A metric as JSON: the number, or null when not measured.
+nlohmann::json metricJson(double metric);
+
 struct DetectionScore {
   int true_positives = 0, false_positives = 0, false_negatives = 0;
   /// Ground-truth elements found, when several detections may share one (wall pieces); -1 when
   /// matching is one-to-one and it equals true_positives.
   int found_in_truth = -1;
+  /// Not measured without detections.
   double precision() const;
+  /// Not measured without ground truth.
   double recall() const;
+  /// Not measured when neither is; 0 when only one is (detections of nothing, or nothing found).
   double f1() const;
 };
 
+/// Ratios and medians over the true positives: not measured when there are none.
 struct DoorScore : DetectionScore {
-  double state_accuracy = 0;
-  double centroid_error_median = 0, width_error_median = 0, height_error_median = 0;
+  double state_accuracy = kNotMeasured;
+  double centroid_error_median = kNotMeasured, width_error_median = kNotMeasured,
+         height_error_median = kNotMeasured;
 };
 
 struct StructureMetrics {

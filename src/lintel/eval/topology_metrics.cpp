@@ -18,10 +18,6 @@ namespace {
 
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
-double ratio(int num, int den, double if_empty) {
-  return den ? static_cast<double>(num) / den : if_empty;
-}
-
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
@@ -107,7 +103,7 @@ PairEdges detectedRoomPairs(const SceneGraph& graph) {
   const auto passage_index = indexById(graph.passages);
   std::vector<std::set<std::size_t>> joined(graph.passages.size());
   for (const SgEdge& e : graph.edges) {
-    if (e.relation != "joins") continue;
+    if (e.relation != Relation::kJoins) continue;
     const auto p = passage_index.find(e.from);
     if (p == passage_index.end()) {
       throw DataError("scene graph: a joins edge starts at '" + e.from + "', which is no passage");
@@ -259,7 +255,7 @@ TopologyMetrics evaluateTopology(const SceneGraph& graph, const sim::GroundTruth
     traversable_correct += traversable == it->second;
   }
   cs.false_negatives = cs.gt_edges_observed - cs.true_positives;
-  cs.traversable_accuracy = ratio(traversable_correct, cs.true_positives, 0.0);
+  cs.traversable_accuracy = ratio(traversable_correct, cs.true_positives);
   cs.exact = cs.false_positives == 0 && cs.false_negatives == 0 && rs.false_negatives == 0;
   return m;
 }
@@ -268,25 +264,25 @@ nlohmann::json metricsToJson(const StructureMetrics& structure, const PassageMet
                              const TopologyMetrics& t) {
   nlohmann::json j = metricsToJson(structure, passages);
   const RoomScore& r = t.rooms;
-  j["rooms"] = {{"precision", r.precision()},
-                {"recall", r.recall()},
-                {"f1", r.f1()},
+  j["rooms"] = {{"precision", metricJson(r.precision())},
+                {"recall", metricJson(r.recall())},
+                {"f1", metricJson(r.f1())},
                 {"true_positives", r.true_positives},
                 {"false_positives", r.false_positives},
                 {"false_negatives", r.false_negatives},
                 {"ground_truth_observed", r.gt_observed},
-                {"iou_median", r.iou_median}};
+                {"iou_median", metricJson(r.iou_median)}};
   const ConnectivityScore& c = t.connectivity;
-  j["connectivity"] = {{"edge_precision", c.precision()},
-                       {"edge_recall", c.recall()},
-                       {"edge_f1", c.f1()},
+  j["connectivity"] = {{"edge_precision", metricJson(c.precision())},
+                       {"edge_recall", metricJson(c.recall())},
+                       {"edge_f1", metricJson(c.f1())},
                        {"exact", c.exact},
                        {"edge_true_positives", c.true_positives},
                        {"edge_false_positives", c.false_positives},
                        {"edge_false_negatives", c.false_negatives},
                        {"detected_edges", c.detected_edges},
                        {"ground_truth_edges_observed", c.gt_edges_observed},
-                       {"edge_traversable_accuracy", c.traversable_accuracy}};
+                       {"edge_traversable_accuracy", metricJson(c.traversable_accuracy)}};
   j["matches"]["rooms"] = t.room_matches;
   return j;
 }

@@ -24,7 +24,7 @@ double polygonIoU(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen
 /// observed GT rooms; a detection matched to an unobserved GT room is neither TP nor FP.
 struct RoomScore : DetectionScore {
   int gt_observed = 0;    ///< GT rooms with observed_frames >= options.min_observed_frames
-  double iou_median = 0;  ///< over true positives (0.0 when there are none)
+  double iou_median = kNotMeasured;  ///< over true positives (not measured without any)
 };
 
 /// The room graph: undirected room-pair edges, parallel passages collapsed into one edge.
@@ -35,7 +35,7 @@ struct ConnectivityScore : DetectionScore {
   int detected_edges = 0;           ///< room pairs in the scene graph (after collapsing)
   int gt_edges_observed = 0;        ///< GT room pairs between two observed GT rooms
   bool exact = false;               ///< no FP, no FN edge and every observed GT room matched
-  double traversable_accuracy = 0;  ///< true positives whose traversable flag is right
+  double traversable_accuracy = kNotMeasured;  ///< true positives whose traversable flag is right
 };
 
 struct TopologyMetrics {

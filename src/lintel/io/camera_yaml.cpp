@@ -12,19 +12,60 @@
 namespace lintel::io {
 namespace fs = std::filesystem;
 
-IntrinsicsSpec readCameraYaml(const fs::path& file) {
+namespace {
+
+YAML::Node loadCameraYaml(const fs::path& file) {
   const YAML::Node root = loadYamlFile(file);
   if (!root.IsMap()) throw ConfigError(where(file) + ": expected a map of intrinsics keys");
-  static const std::set<std::string> kKnown = {"fx", "fy", "cx", "cy", "width", "height",
-                                               "depth_scale"};
+  return root;
+}
+
+double readDepthScale(const fs::path& file, const YAML::Node& root) {
+  const double scale = yamlScalar<double>(file, root["depth_scale"], "depth_scale", "a number");
+  if (!(scale > 0))
+    throw ConfigError(yamlWhere(file, root["depth_scale"]) + ": depth_scale must be positive");
+  return scale;
+}
+
+// Calibration tools write distortion coefficients (and a model name): read and checked, to be
+// ignored (Lintel assumes rectified images).
+std::vector<double> readDistortion(const fs::path& file, const YAML::Node& root) {
+  if (root["distortion_model"]) {
+    yamlScalar<std::string>(file, root["distortion_model"], "distortion_model", "a model name");
+  }
+  const YAML::Node d = root["distortion"];
+  if (!d) return {};
+  if (!d.IsSequence()) {
+    throw ConfigError(yamlWhere(file, d) + ": key 'distortion' must be a list of coefficients");
+  }
+  std::vector<double> coefficients;
+  for (const auto& k : d)
+    coefficients.push_back(yamlScalar<double>(file, k, "distortion", "a number"));
+  return coefficients;
+}
+
+}  // namespace
+
+std::optional<double> readCameraYamlDepthScale(const fs::path& file) {
+  const YAML::Node root = loadCameraYaml(file);
+  if (!root["depth_scale"]) return std::nullopt;
+  return readDepthScale(file, root);
+}
+
+IntrinsicsSpec readCameraYaml(const fs::path& file) {
+  const YAML::Node root = loadCameraYaml(file);
+  static const std::set<std::string> kKnown = {
+      "fx", "fy", "cx", "cy", "width", "height", "depth_scale", "distortion", "distortion_model"};
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
     if (!kKnown.contains(key)) {
       throw ConfigError(yamlWhere(file, kv.first) + ": unknown key '" + key +
-                        "' (known: fx, fy, cx, cy, width, height, depth_scale)");
+                        "' (known: fx, fy, cx, cy, width, height, depth_scale, distortion, "
+                        "distortion_model)");
     }
   }
   IntrinsicsSpec spec;
+  spec.distortion = readDistortion(file, root);
   auto required = [&](const char* key) {
     if (!root[key]) throw ConfigError(where(file) + ": missing required key '" + key + "'");
     return yamlScalar<double>(file, root[key], key, "a number");
@@ -42,7 +83,7 @@ IntrinsicsSpec readCameraYaml(const fs::path& file) {
     spec.has_size = true;
   }
   if (root["depth_scale"]) {
-    spec.camera.depth_scale = yamlScalar<double>(file, root["depth_scale"], "depth_scale", "a number");
+    spec.camera.depth_scale = readDepthScale(file, root);
     spec.has_depth_scale = true;
   }
   if (!spec.camera.isValid()) {

@@ -1,5 +1,6 @@
 #include "lintel/io/class_map.hpp"
 
+#include <map>
 #include <sstream>
 
 #include "lintel/core/error.hpp"
@@ -35,6 +36,7 @@ ClassMap readClassMap(const std::filesystem::path& file) {
     throw ConfigError(where(file) + ": expected a map 'label value: class name'");
   }
   ClassMap map;
+  std::map<int, std::size_t> label_line;  // "1" and "01" are one label: a duplicate too
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     int label = -1;
@@ -48,6 +50,11 @@ ClassMap readClassMap(const std::filesystem::path& file) {
     if (label < 0 || label > 65535) {
       throw ConfigError(yamlWhere(file, kv.first) + ": key '" + key +
                         "' is not a label value (an integer 0..65535)");
+    }
+    const std::size_t line = static_cast<std::size_t>(kv.first.Mark().line + 1);
+    if (const auto [it, added] = label_line.emplace(label, line); !added) {
+      throw ConfigError(where(file, line) + ": label value " + std::to_string(label) +
+                        " given twice (first on line " + std::to_string(it->second) + ")");
     }
     const auto name = yamlScalar<std::string>(file, kv.second, key, "a class name");
     const auto cls = semanticClassFromName(name);

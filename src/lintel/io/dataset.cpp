@@ -4,6 +4,8 @@
 #include <map>
 #include <set>
 
+#include <spdlog/spdlog.h>
+
 #include "lintel/core/error.hpp"
 #include "lintel/io/camera_yaml.hpp"
 #include "lintel/io/frame_source.hpp"
@@ -194,8 +196,22 @@ std::optional<fs::path> findFrameFolder(const fs::path& root) {
   return candidates.front();
 }
 
+// K from the first camera-intrinsics.txt beside the frames, or the Kinect default.
+void readFrameFolderIntrinsics(SequenceIndex& index, const fs::path& frames_dir) {
+  for (const fs::path& dir : {frames_dir, index.root, frames_dir.parent_path()}) {
+    const fs::path k = dir / "camera-intrinsics.txt";
+    if (isFile(k)) {
+      index.intrinsics = readIntrinsicsMatrixFile(k);
+      index.intrinsics_source = k.string();
+      index.notes.push_back("intrinsics from " + k.string());
+      return;
+    }
+  }
+  index.notes.push_back("no camera-intrinsics.txt: Kinect default intrinsics");
+}
+
 SequenceIndex indexFrameFolder(const fs::path& root, const fs::path& frames_dir,
-                               const DatasetOptions& options) {
+                               const DatasetOptions& options, const DatasetOverrides& overrides) {
   SequenceIndex index;
   index.format = "frame-folder";
   index.root = root;
@@ -229,17 +245,8 @@ SequenceIndex indexFrameFolder(const fs::path& root, const fs::path& frames_dir,
   if (with_pose > 0) index.notes.push_back("poses from frame-*.pose.txt");
 
   index.intrinsics = defaultIntrinsics(options.frame_folder_depth_scale);
-  bool found_intrinsics = false;
-  for (const fs::path& dir : {frames_dir, root, frames_dir.parent_path()}) {
-    const fs::path k = dir / "camera-intrinsics.txt";
-    if (isFile(k)) {
-      index.intrinsics = readIntrinsicsMatrixFile(k);
-      index.notes.push_back("intrinsics from " + k.string());
-      found_intrinsics = true;
-      break;
-    }
-  }
-  if (!found_intrinsics) index.notes.push_back("no camera-intrinsics.txt: Kinect default intrinsics");
+  // --intrinsics takes precedence: the file beside the data is not even read.
+  if (!overrides.intrinsics) readFrameFolderIntrinsics(index, frames_dir);
   index.intrinsics.depth_scale = options.frame_folder_depth_scale;
   return index;
 }
@@ -256,17 +263,43 @@ void applyIntrinsicsSpec(const IntrinsicsSpec& spec, CameraIntrinsics& cam) {
   cam.depth_scale = spec.has_depth_scale ? spec.camera.depth_scale : scale;
 }
 
+// --intrinsics over camera.yaml over what the format gave. With --intrinsics, camera.yaml is read
+// only for a depth scale the option leaves out.
 void resolveIntrinsics(SequenceIndex& index, const DatasetOverrides& overrides) {
   const fs::path yaml = index.root / "camera.yaml";
+  if (overrides.intrinsics) {
+    const IntrinsicsSpec given = parseIntrinsicsOption(*overrides.intrinsics);
+    applyIntrinsicsSpec(given, index.intrinsics);
+    index.intrinsics_source = "--intrinsics";
+    index.notes.push_back("intrinsics from --intrinsics");
+    if (given.has_depth_scale || !isFile(yaml)) return;
+    if (const auto scale = readCameraYamlDepthScale(yaml)) {
+      index.intrinsics.depth_scale = *scale;
+      index.notes.push_back("depth scale from " + yaml.string());
+    }
+    return;
+  }
   if (isFile(yaml)) {
-    applyIntrinsicsSpec(readCameraYaml(yaml), index.intrinsics);
+    const IntrinsicsSpec spec = readCameraYaml(yaml);
+    if (spec.hasDistortion()) {
+      spdlog::warn("{}: distortion coefficients ignored: Lintel takes the images as rectified",
+                   yaml.string());
+    }
+    applyIntrinsicsSpec(spec, index.intrinsics);
+    index.intrinsics_source = yaml.string();
     index.notes.push_back("intrinsics from " + yaml.string());
   } else if (index.format == "tum") {
     index.notes.push_back("no camera.yaml: Kinect default intrinsics (fx = fy = 525)");
   }
-  if (overrides.intrinsics) {
-    applyIntrinsicsSpec(parseIntrinsicsOption(*overrides.intrinsics), index.intrinsics);
-    index.notes.push_back("intrinsics from --intrinsics");
+}
+
+// Given intrinsics must fit the images (the Kinect default is the user's to replace).
+void checkIntrinsicsFitImages(const SequenceIndex& index) {
+  if (index.intrinsics_source.empty()) return;
+  const std::string problem = index.intrinsics.implausibility();
+  if (!problem.empty()) {
+    throw ConfigError(index.intrinsics_source +
+                      ": intrinsics that cannot belong to the images: " + problem);
   }
 }
 
@@ -379,14 +412,20 @@ Frame FileSequence::read(std::size_t i) const {
 
 std::unique_ptr<FileSequence> openDataset(const fs::path& path, const DatasetOptions& options,
                                           const DatasetOverrides& overrides) {
+  options.validate();
   if (!isDir(path)) {
     throw IoError(where(path) + (fs::exists(path) ? ": not a folder" : ": dataset folder not found"));
+  }
+  // The simulator writes ground_truth.json last: a simulated folder without it is half-written.
+  if (isFile(path / "floorplan.json") && !isFile(path / "ground_truth.json")) {
+    throw DataError(where(path) + ": a simulated dataset without ground_truth.json, which the simulator writes "
+                    "last: its simulation did not finish; simulate it again");
   }
   SequenceIndex index;
   if (isFile(path / "rgb.txt") || isFile(path / "associations.txt")) {
     index = indexTum(path, options);
   } else if (auto frames_dir = findFrameFolder(path)) {
-    index = indexFrameFolder(path, *frames_dir, options);
+    index = indexFrameFolder(path, *frames_dir, options, overrides);
   } else {
     throw DataError(where(path) + ": no dataset found (expected rgb.txt + depth.txt of TUM RGB-D, "
                     "or frame-XXXXXX.color.png files of 3DMatch / 7-Scenes)");
@@ -395,6 +434,7 @@ std::unique_ptr<FileSequence> openDataset(const fs::path& path, const DatasetOpt
   resolveIntrinsics(index, overrides);
   attachLabels(index, overrides);
   readImageSize(index);
+  checkIntrinsicsFitImages(index);
   return std::make_unique<FileSequence>(std::move(index));
 }
 

@@ -45,7 +45,7 @@ DatasetSummary summarizeDataset(const FileSequence& source, std::size_t sample_f
           }
         }
       },
-      progress);
+      progress, /*strict=*/true);  // a summary names the first unreadable frame as the error
   pixels = static_cast<std::uint64_t>(indices.size()) * s.intrinsics.width * s.intrinsics.height;
   s.sampled_frames = indices.size();
   s.frames_without_depth = skipped.count();

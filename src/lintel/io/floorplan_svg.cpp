@@ -161,9 +161,7 @@ std::optional<Leaf> openLeaf(const SceneGraph& g, const SgDoor& d, const SvgProj
 
 // --- what is drawn, and where ---------------------------------------------------------------
 
-std::string passageKind(const SgPassage& q) {
-  return q.kind == "doorway" || q.kind == "archway" ? q.kind : "unknown";
-}
+std::string passageKind(const SgPassage& q) { return std::string(toString(q.kind)); }
 
 /// The threshold line's pattern tells the kinds apart without colour: doorway solid, archway
 /// dashed, unknown dotted.
@@ -174,8 +172,8 @@ std::string thresholdDash(const std::string& kind) {
 
 const char* passageColour(const SgPassage& q) {
   if (!q.traversable) return kBlockedColour;
-  if (q.kind == "doorway") return kDoorwayColour;
-  if (q.kind == "archway") return kArchwayColour;
+  if (q.kind == PassageKind::kDoorway) return kDoorwayColour;
+  if (q.kind == PassageKind::kArchway) return kArchwayColour;
   return kUnknownColour;
 }
 
@@ -201,9 +199,9 @@ std::vector<LegendItem> legendItems(const SceneGraph& g, const SvgOptions& o) {
   if (any(g.passages, [](const SgPassage& q) { return !q.traversable; })) {
     items.push_back({"blocked", "not traversable"});
   }
-  if (any(g.doors, [](const SgDoor& d) { return d.state == "closed"; }))
+  if (any(g.doors, [](const SgDoor& d) { return d.state == DoorState::kClosed; }))
     items.push_back({"door-closed", "closed door"});
-  if (any(g.doors, [](const SgDoor& d) { return d.state != "closed"; }))
+  if (any(g.doors, [](const SgDoor& d) { return d.state != DoorState::kClosed; }))
     items.push_back({"door-open", "open door (leaf, swing)"});
   if (o.trajectory && !g.keyframes.empty())
     items.push_back({"trajectory", "camera path (dot: start)"});
@@ -451,8 +449,8 @@ void drawRooms(SvgWriter& w, const SceneGraph& g) {
     if (px.size() < 3) continue;
     const char* colour = kRoomPalette[i % kRoomPalette.size()];
     w.out() << "<g id=\"" << escapeXml(r.id) << "\" class=\"room"
-            << (r.kind == "corridor" ? " corridor" : "") << "\">\n"
-            << title(r.id, (r.kind.empty() ? "room" : r.kind) + ", " + area(r.area));
+            << (r.kind == RoomKind::kCorridor ? " corridor" : "") << "\">\n"
+            << title(r.id, std::string(toString(r.kind)) + ", " + area(r.area));
     w.polygon(px, std::string("fill=\"") + colour + "\" fill-opacity=\"0.6\" stroke=\"" + colour +
                       "\" stroke-width=\"1.5\"");
     w.out() << "</g>\n";
@@ -475,7 +473,7 @@ void labelRooms(SvgWriter& w, const SceneGraph& g) {
     const Vector2d id_at = w.label(at, offs, r.id, kRoomFontPx, true);
     // The kind goes just under (or over) the id wherever the id went: the two boxes' half
     // heights apart (label() pads boxes to 0.62 of the font size), and a line further.
-    if (r.kind == "corridor") {
+    if (r.kind == RoomKind::kCorridor) {
       const double gap = 0.62 * (kRoomFontPx + kLabelFontPx) + 1;
       w.label(id_at, {{0, gap}, {0, -gap}, {0, 2 * gap}, {0, -2 * gap}}, "corridor", kLabelFontPx);
     }
@@ -550,9 +548,9 @@ void drawDoors(SvgWriter& w, const SceneGraph& g, const SvgProjection& pr, doubl
   w.out() << "<g id=\"doors\">\n";
   for (const SgDoor& d : g.doors) {
     if (!(d.width > 0)) continue;
-    const std::string what = "door " + d.state + ", " + metres(d.width) + " wide" +
+    const std::string what = "door " + std::string(toString(d.state)) + ", " + metres(d.width) + " wide" +
                              (d.wall.empty() ? "" : ", wall " + d.wall);
-    if (d.state == "closed") {
+    if (d.state == DoorState::kClosed) {
       const auto host = hostLine(g, d.wall, pr);
       std::pair<Vector2d, Vector2d> span;
       if (host) {

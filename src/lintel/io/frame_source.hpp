@@ -48,6 +48,8 @@ struct SequenceIndex {
   std::string format;
   std::filesystem::path root;
   CameraIntrinsics intrinsics;
+  /// The file or option the intrinsics came from ("--intrinsics", a path); "" for the default.
+  std::string intrinsics_source;
   std::optional<ClassMap> class_map;  ///< set iff the frames have label images
   std::vector<FrameFiles> frames;
   std::vector<std::string> notes;  ///< where the intrinsics, labels and poses came from

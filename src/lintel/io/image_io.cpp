@@ -1,19 +1,87 @@
 #include "lintel/io/image_io.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+#include <unistd.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "lintel/core/error.hpp"
 #include "lintel/io/atomic_write.hpp"
+#include "lintel/io/png_check.hpp"
 
 namespace lintel::io {
 namespace fs = std::filesystem;
 
 namespace {
+
+// libpng, inside OpenCV, prints "libpng error: ..." and "libpng warning: ..." on stderr, and
+// OpenCV offers no way to set its callbacks. checkPngStructure turns truncated and corrupt files
+// away before; what it cannot see (compressed data that is wrong under valid CRCs) still reaches
+// libpng, so stderr is captured around the decode and what libpng said joins Lintel's message.
+// Decodes are serialised: fd 2 is the process's.
+class StderrCapture {
+ public:
+  StderrCapture() : lock_(mutex()), file_(std::tmpfile()) {
+    std::fflush(stderr);
+    saved_ = file_ ? ::dup(STDERR_FILENO) : -1;
+    if (saved_ >= 0 && ::dup2(::fileno(file_), STDERR_FILENO) < 0) restore();
+  }
+  ~StderrCapture() {
+    restore();
+    if (file_) std::fclose(file_);
+  }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+  /// Restores stderr and returns what was written to it, its lines joined by "; ".
+  std::string finish() {
+    restore();
+    if (!file_) return "";
+    std::string text, line;
+    std::rewind(file_);
+    for (int c; (c = std::fgetc(file_)) != EOF;) {
+      if (c != '\n') {
+        line.push_back(static_cast<char>(c));
+        continue;
+      }
+      if (!line.empty()) text += (text.empty() ? "" : "; ") + line;
+      line.clear();
+    }
+    if (!line.empty()) text += (text.empty() ? "" : "; ") + line;
+    return text;
+  }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  void restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+    saved_ = -1;
+  }
+  std::lock_guard<std::mutex> lock_;
+  std::FILE* file_;
+  int saved_ = -1;
+};
+
+cv::Mat imdecodeOrEmpty(const std::vector<unsigned char>& bytes, int flags) {
+  try {
+    return bytes.empty() ? cv::Mat() : cv::imdecode(bytes, flags);
+  } catch (const cv::Exception&) {
+    return {};
+  }
+}
+
 // Decoding from memory lets us tell "missing" from "corrupt" and keeps OpenCV's own messages out.
 cv::Mat decodeFile(const fs::path& file, int flags) {
   std::error_code ec;
@@ -22,13 +90,21 @@ cv::Mat decodeFile(const fs::path& file, int flags) {
   if (!in) throw IoError(where(file) + ": cannot open image");
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
                                    std::istreambuf_iterator<char>());
-  cv::Mat image;
-  try {
-    if (!bytes.empty()) image = cv::imdecode(bytes, flags);
-  } catch (const cv::Exception&) {
-    image.release();
+  if (!hasPngSignature(bytes)) {
+    cv::Mat image = imdecodeOrEmpty(bytes, flags);
+    if (image.empty())
+      throw ParseError(where(file) + ": not a readable image (corrupt or truncated)");
+    return image;
   }
-  if (image.empty()) throw ParseError(where(file) + ": not a readable image (corrupt or truncated)");
+  checkPngStructure(bytes, file);
+  StderrCapture capture;
+  cv::Mat image = imdecodeOrEmpty(bytes, flags);
+  const std::string libpng_said = capture.finish();
+  if (image.empty()) {
+    throw ParseError(where(file) + ": not a readable image: corrupt PNG data" +
+                     (libpng_said.empty() ? "" : " (" + libpng_said + ")"));
+  }
+  if (!libpng_said.empty()) spdlog::warn("{}: {}", where(file), libpng_said);
   return image;
 }
 

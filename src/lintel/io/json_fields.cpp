@@ -1,6 +1,8 @@
 #include "lintel/io/json_fields.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace lintel::io {
 
@@ -37,7 +39,13 @@ int JsonFields::integer(const std::string& key, int fallback) const {
   used_.insert(key);
   if (!has(key)) return fallback;
   const auto& v = object_.at(key);
-  if (!v.is_number_integer()) fail(key, "must be an integer");
+  // get<int>() would wrap 4294967297 around to 1 without a word.
+  constexpr auto kMax = std::numeric_limits<int>::max(), kMin = std::numeric_limits<int>::min();
+  const bool fits =
+      v.is_number_unsigned()
+          ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMax)
+          : v.is_number_integer() && v.get<std::int64_t>() >= kMin && v.get<std::int64_t>() <= kMax;
+  if (!fits) fail(key, "must be an integer from -2147483648 to 2147483647");
   return v.get<int>();
 }
 

@@ -53,6 +53,15 @@ class JsonFields {
   mutable std::set<std::string> used_;
 };
 
+/// A word of a closed vocabulary (core/vocabulary.hpp) under `key`, read with `parse`; any other
+/// word is an error listing the `allowed` ones.
+template <typename E, typename Parse>
+E vocabularyWord(const JsonFields& f, const std::string& key, Parse parse, const char* allowed) {
+  const std::string word = f.text(key);
+  if (const std::optional<E> value = parse(word)) return *value;
+  f.fail(key, "must be " + std::string(allowed) + ", got \"" + word + "\"");
+}
+
 /// Calls read(fields) for every object of the required array `key` of `parent`, each with its
 /// JSON path ("walls[3]"), then rejects the keys read did not ask for.
 template <typename Fn>

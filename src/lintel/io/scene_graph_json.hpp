@@ -8,7 +8,8 @@
 namespace lintel::io {
 
 inline constexpr const char* kSceneGraphFormat = "lintel-scene-graph";
-inline constexpr int kSceneGraphVersion = 1;
+/// Version 2 added walls[].thickness; version 1 files are still read (thickness 0).
+inline constexpr int kSceneGraphVersion = 2;
 
 nlohmann::json sceneGraphToJson(const SceneGraph& graph);
 /// Reads scene_graph.json (docs/scene_graph.md); errors name the file and JSON path.

@@ -1,8 +1,10 @@
 #include "lintel/io/trajectory.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 #include "lintel/core/error.hpp"
 #include "lintel/io/atomic_write.hpp"
@@ -16,22 +18,81 @@ constexpr double kQuaternionNormTolerance = 1e-3;
 constexpr double kRotationTolerance = 1e-3;
 }  // namespace
 
+namespace {
+
+// One trajectory line as written: the timestamp and the seven pose values.
+struct PoseLine {
+  std::array<double, 8> values;
+  std::size_t line;
+  double timestamp() const { return values[0]; }
+};
+
+// Two different poses at one timestamp leave the frame's pose to chance: an error naming both
+// lines. A line repeated exactly is harmless and read once.
+std::vector<PoseLine> dropRepeatedLines(std::vector<PoseLine> lines, const fs::path& file) {
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.timestamp() < b.timestamp(); });
+  std::vector<PoseLine> out;
+  for (const PoseLine& l : lines) {
+    if (!out.empty() && out.back().timestamp() == l.timestamp()) {
+      if (out.back().values == l.values) continue;
+      const auto [first, second] = std::minmax(out.back().line, l.line);
+      std::ostringstream msg;
+      msg << std::fixed << std::setprecision(6) << where(file, second)
+          << ": a second, different pose at timestamp " << l.timestamp() << " (first on line "
+          << first << ")";
+      throw ParseError(msg.str());
+    }
+    out.push_back(l);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<StampedPose> readTumTrajectory(const fs::path& file) {
-  std::vector<StampedPose> poses;
+  std::vector<PoseLine> lines;
   for (const auto& line : readTokenLines(file)) {
     expectTokenCount(line, 8, file, "timestamp tx ty tz qx qy qz qw");
-    double v[8];
-    for (int i = 0; i < 8; ++i) v[i] = parseFiniteDouble(line.tokens[i], file, line.number, "value");
-    const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+    PoseLine l{{}, line.number};
+    for (int i = 0; i < 8; ++i) {
+      l.values[i] = parseFiniteDouble(line.tokens[i], file, line.number, "value");
+    }
+    const Eigen::Quaterniond q(l.values[7], l.values[4], l.values[5], l.values[6]);
     if (std::abs(q.norm() - 1.0) > kQuaternionNormTolerance) {
       std::ostringstream msg;
       msg << where(file, line.number) << ": quaternion is not unit (norm " << q.norm() << ")";
       throw ParseError(msg.str());
     }
+    lines.push_back(l);
+  }
+  std::vector<StampedPose> poses;
+  for (const PoseLine& l : dropRepeatedLines(std::move(lines), file)) {
+    const auto& v = l.values;
+    const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     poses.push_back({v[0], poseFromTranslationQuaternion({v[1], v[2], v[3]}, q)});
   }
-  std::stable_sort(poses.begin(), poses.end(),
-                   [](const auto& a, const auto& b) { return a.timestamp < b.timestamp; });
+  return poses;
+}
+
+std::vector<Pose> posesForFrames(const fs::path& file, const std::vector<FrameFiles>& frames,
+                                 double max_dt) {
+  const std::vector<StampedPose> trajectory = readTumTrajectory(file);
+  if (trajectory.empty()) throw DataError(where(file) + ": empty trajectory (no poses)");
+  std::vector<Pose> poses;
+  for (const FrameFiles& f : frames) {
+    const long k = nearestPoseIndex(trajectory, f.timestamp, max_dt);
+    if (k < 0) {
+      std::ostringstream msg;
+      msg << std::fixed << std::setprecision(6) << where(file) << ": no pose within " << max_dt
+          << " s of frame " << f.name << " (timestamp " << f.timestamp
+          << "), the first frame the trajectory does not cover; its " << trajectory.size()
+          << " poses span " << trajectory.front().timestamp << " to " << trajectory.back().timestamp
+          << " s";
+      throw DataError(msg.str());
+    }
+    poses.push_back(trajectory[static_cast<std::size_t>(k)].T_world_cam);
+  }
   return poses;
 }
 

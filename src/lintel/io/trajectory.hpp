@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "lintel/core/pose.hpp"
+#include "lintel/io/frame_source.hpp"
 
 namespace lintel::io {
 
@@ -12,8 +13,9 @@ struct StampedPose {
   Pose T_world_cam = Pose::Identity();
 };
 
-/// Reads a TUM trajectory. Malformed lines, non-finite numbers and non-unit quaternions
-/// (|q| off 1 by more than 1e-3) are ParseErrors naming file and line.
+/// Reads a TUM trajectory, sorted by timestamp. Malformed lines, non-finite numbers, non-unit
+/// quaternions (|q| off 1 by more than 1e-3) and two different poses at one timestamp are
+/// ParseErrors naming file and line(s); a line repeated exactly is read once.
 std::vector<StampedPose> readTumTrajectory(const std::filesystem::path& file);
 
 /// Writes a TUM trajectory atomically.
@@ -22,6 +24,12 @@ void writeTumTrajectory(const std::filesystem::path& file, const std::vector<Sta
 /// Reads a 3DMatch / 7-Scenes pose file (4 x 4 camera-to-world, row-major). Throws ParseError
 /// for malformed, non-finite or non-rigid matrices.
 Pose readPoseMatrixFile(const std::filesystem::path& file);
+
+/// The pose of every frame from the TUM trajectory `file`: the one nearest in time, within
+/// `max_dt` seconds. Throws DataError naming the file when the trajectory is empty, and for the
+/// first frame it does not cover (with the trajectory's time range).
+std::vector<Pose> posesForFrames(const std::filesystem::path& file,
+                                 const std::vector<FrameFiles>& frames, double max_dt);
 
 /// Index of the pose whose timestamp is nearest to `t` within `max_dt` seconds, or -1.
 /// `poses` must be sorted by timestamp.

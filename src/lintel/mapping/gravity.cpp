@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/core/error.hpp"
 
 namespace lintel::mapping {
@@ -16,19 +17,21 @@ Eigen::Vector3d axisFromName(const std::string& name) {
   throw ConfigError("gravity prior '" + name + "' is not one of +x -x +y -y +z -z");
 }
 
-Gravity::Gravity(const std::string& prior) : prior_(axisFromName(prior)), up_(prior_) {}
+Gravity::Gravity(const std::string& prior)
+    : prior_(prior == "auto" ? std::nullopt : std::optional<Eigen::Vector3d>(axisFromName(prior))),
+      up_(prior_.value_or(Eigen::Vector3d::UnitZ())) {}
 
 void Gravity::updateFromCamera(const Pose& T_world_cam) {
   if (from_ground_) return;
   camera_sum_ += -T_world_cam.linear().col(1);
   const Eigen::Vector3d camera_up = camera_sum_.normalized();
-  up_ = camera_up.dot(prior_) > std::cos(45.0 * M_PI / 180.0) ? prior_ : camera_up;
+  up_ = prior_ && camera_up.dot(*prior_) > std::cos(degToRad(45.0)) ? *prior_ : camera_up;
 }
 
 void Gravity::updateFromPlanes(const std::vector<perception::PlaneSegment>& segments) {
   if (from_ground_ || segments.empty()) return;
   const Eigen::Vector3d guess = plane_sum_.norm() > 0 ? plane_sum_.normalized() : up_;
-  const double cos_parallel = std::cos(10.0 * M_PI / 180.0), sin_perpendicular = std::sin(10.0 * M_PI / 180.0);
+  const double cos_parallel = std::cos(degToRad(10.0)), sin_perpendicular = std::sin(degToRad(10.0));
   auto score = [&](const Eigen::Vector3d& c) {
     double total = 0;
     for (const auto& s : segments) {
@@ -41,7 +44,7 @@ void Gravity::updateFromPlanes(const std::vector<perception::PlaneSegment>& segm
   double best_score = score(guess);
   for (const auto& s : segments) {
     Eigen::Vector3d n = s.plane.n.dot(guess) < 0 ? Eigen::Vector3d(-s.plane.n) : s.plane.n;
-    if (n.dot(up_) < std::cos(40.0 * M_PI / 180.0)) continue;
+    if (n.dot(up_) < std::cos(degToRad(40.0))) continue;
     const double sc = score(n);
     if (sc > best_score) best = n, best_score = sc;
   }
@@ -63,11 +66,12 @@ std::optional<std::string> Gravity::update(const std::vector<perception::PlaneSe
   const bool first = !from_ground_;
   up_ = sum_.normalized();
   from_ground_ = true;
-  const double disagreement = std::acos(std::clamp(up_.dot(prior_), -1.0, 1.0)) * 180.0 / M_PI;
-  if (first && disagreement > 30.0) {
+  if (!first || !prior_) return std::nullopt;  // only a prior the user gave can be contradicted
+  const double disagreement = radToDeg(std::acos(std::clamp(up_.dot(*prior_), -1.0, 1.0)));
+  if (disagreement > 30.0) {
     std::ostringstream msg;
     msg << "gravity: the ground's normal (" << up_.x() << ", " << up_.y() << ", " << up_.z() << ") is "
-        << disagreement << " degrees from the prior; using the ground (set mapping.gravity_prior)";
+        << disagreement << " degrees from mapping.gravity_prior; using the ground";
     return msg.str();
   }
   return std::nullopt;

@@ -9,7 +9,7 @@ namespace lintel::mapping {
 struct MappingOptions {
   double keyframe_translation = 0.10;
   double keyframe_rotation_deg = 10.0;
-  std::string gravity_prior = "+z";
+  std::string gravity_prior = "auto";
   double vertical_tolerance_deg = 15.0;
   double wall_angle_deg = 10.0;
   double wall_offset = 0.15;
@@ -28,10 +28,12 @@ struct MappingOptions {
     if (!(keyframe_translation > 0) || !(keyframe_rotation_deg > 0)) {
       throw ConfigError("mapping.keyframe_translation and keyframe_rotation_deg must be positive");
     }
-    static const char* kPriors[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+    static const char* kPriors[] = {"auto", "+x", "-x", "+y", "-y", "+z", "-z"};
     bool known = false;
     for (const char* p : kPriors) known |= gravity_prior == p;
-    if (!known) throw ConfigError("mapping.gravity_prior must be one of +x -x +y -y +z -z, got '" + gravity_prior + "'");
+    if (!known) {
+      throw ConfigError("mapping.gravity_prior must be one of auto +x -x +y -y +z -z, got '" + gravity_prior + "'");
+    }
     if (!(support_cell > 0) || !(wall_offset > 0) || !(wall_gap >= 0) || !(door_tau_d > 0)) {
       throw ConfigError("mapping distances must be positive");
     }
@@ -43,7 +45,7 @@ struct MappingOptions {
   void visit(V&& v) {
     v("keyframe_translation", keyframe_translation, "m; a frame becomes a keyframe after this much motion");
     v("keyframe_rotation_deg", keyframe_rotation_deg, "deg; ... or after this much rotation");
-    v("gravity_prior", gravity_prior, "world up assumed until the ground is seen (+z; SUN3D / 7-Scenes: -y)");
+    v("gravity_prior", gravity_prior, "world up until the ground is seen: auto (from the data: the camera held upright, then the planes and the ground), or an axis +x -x +y -y +z -z that you know; only a given axis that the ground contradicts is warned about");
     v("vertical_tolerance_deg", vertical_tolerance_deg, "deg; walls and doors are planes within this of vertical, grounds within this of horizontal");
     v("wall_angle_deg", wall_angle_deg, "deg; an observed plane joins a map wall within this angle ...");
     v("wall_offset", wall_offset, "m; ... and this distance (at the observation's centroid) ...");

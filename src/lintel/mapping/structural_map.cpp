@@ -4,9 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "lintel/core/angles.hpp"
+
 namespace lintel::mapping {
 
-constexpr double kDeg = M_PI / 180.0;
 
 namespace {
 
@@ -96,7 +97,7 @@ void VerticalEntity::refit() {
   // Keep the grid axis in the plane: when the fit has turned it by more than a degree, move
   // every cell into a fresh grid along the new axis.
   const Eigen::Vector3d a = up.cross(plane.n).normalized();
-  if (a.dot(axis_u) < std::cos(1.0 * kDeg)) {
+  if (a.dot(axis_u) < std::cos(degToRad(1.0))) {
     SupportGrid rebased(grid.cell());
     grid.forEachCell([&](double u, double v, std::uint32_t count) { rebased.add(a.dot(at(u, v)), v, count); });
     grid = std::move(rebased);
@@ -128,8 +129,8 @@ const MapWall* StructuralMap::findWall(int id) const {
 IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSegment>& segments, std::size_t kf,
                                           const Eigen::Vector3d& camera, const Eigen::Vector3d& up) {
   IntegrationStats stats;
-  const double sin_vertical = std::sin(options_.vertical_tolerance_deg * kDeg);
-  const double cos_horizontal = std::cos(options_.vertical_tolerance_deg * kDeg);
+  const double sin_vertical = std::sin(degToRad(options_.vertical_tolerance_deg));
+  const double cos_horizontal = std::cos(degToRad(options_.vertical_tolerance_deg));
   // Walls first: doors look for their host among them.
   for (const auto& s : segments) {
     const double tilt = std::abs(s.plane.n.dot(up));
@@ -161,7 +162,7 @@ bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t
   MapWall* best = nullptr;
   double best_distance = options_.wall_offset;
   for (auto& w : walls_) {
-    if (angleBetween(w.plane, observed) >= options_.wall_angle_deg * kDeg) continue;
+    if (angleBetween(w.plane, observed) >= degToRad(options_.wall_angle_deg)) continue;
     const double distance = std::abs(w.plane.signedDistance(s.centroid));
     if (distance >= best_distance) continue;
     const auto [lo, hi] = rangeAlong(s.points, w.axis_u);
@@ -212,7 +213,7 @@ void StructuralMap::integrateGround(const perception::PlaneSegment& s, std::size
 bool StructuralMap::doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at, const MapWall& wall) const {
   // Offsets are compared at the door: compared at the world origin, a fraction of a degree of
   // normal error on a door 13 m away already exceeds tau_d.
-  return areCoplanar(wall.plane, door, options_.door_tau_theta_deg * kDeg, options_.door_tau_d, at);
+  return areCoplanar(wall.plane, door, degToRad(options_.door_tau_theta_deg), options_.door_tau_d, at);
 }
 
 int StructuralMap::hostWallOf(const VerticalEntity& door) const {
@@ -228,7 +229,7 @@ int StructuralMap::hostWallOf(const VerticalEntity& door) const {
     // A host is longer than its door: this keeps out the jambs of the opening, narrow wall
     // pieces that an open leaf is coplanar with.
     if (w.extent().width() < std::max(1.0, door.extent().width() + 0.3)) continue;
-    const bool parallel = angleBetween(w.plane, door.plane) < 2 * options_.door_tau_theta_deg * kDeg;
+    const bool parallel = angleBetween(w.plane, door.plane) < 2 * degToRad(options_.door_tau_theta_deg);
     if (parallel && !doorCoplanarWithWall(door.plane, door.extentCentre(), w)) continue;
     const Extent2d we = w.extent();
     for (double u : {de.u_min, de.u_max}) {
@@ -253,7 +254,7 @@ void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t
   MapDoor* door = nullptr;
   double best = std::numeric_limits<double>::infinity();
   for (auto& d : doors_) {
-    if (angleBetween(d.plane, observed.plane) > 25 * kDeg) continue;
+    if (angleBetween(d.plane, observed.plane) > degToRad(25)) continue;
     if (std::abs(d.plane.signedDistance(centre)) > options_.door_tau_d) continue;
     Eigen::Vector3d gap = d.extentCentre() - centre;
     gap -= gap.dot(up) * up;
@@ -298,7 +299,7 @@ int StructuralMap::mergeWalls() {
       // (Not std::minmax: it returns references, here to temporaries.)
       const double u0 = a.u(b.at(eb.u_min, 0)), u1 = a.u(b.at(eb.u_max, 0));
       const double lo = std::min(u0, u1), hi = std::max(u0, u1);
-      const bool same = angleBetween(a.plane, b.plane) < options_.wall_angle_deg * kDeg &&
+      const bool same = angleBetween(a.plane, b.plane) < degToRad(options_.wall_angle_deg) &&
                         std::abs(a.plane.signedDistance(cb)) < options_.wall_offset &&
                         lo < ea.u_max + options_.wall_gap && hi > ea.u_min - options_.wall_gap;
       if (!same) {

@@ -84,7 +84,7 @@ struct IntegrationStats {
 
 class StructuralMap {
  public:
-  explicit StructuralMap(const MappingOptions& options) : options_(options) {}
+  explicit StructuralMap(const MappingOptions& options) : options_(options) { options_.validate(); }
 
   /// Adds the planes of keyframe `kf` seen from `camera` (world position) under world `up`.
   IntegrationStats integrate(const std::vector<perception::PlaneSegment>& segments, std::size_t kf,

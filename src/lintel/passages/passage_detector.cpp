@@ -1,27 +1,26 @@
 #include "lintel/passages/passage_detector.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <tuple>
 #include <utility>
 
+#include "lintel/core/angles.hpp"
+#include "lintel/core/scoped_timer.hpp"
+
 namespace lintel::passages {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
-
-constexpr double kCollinearAngle = 10.0 * M_PI / 180.0;  // walls on one line: normals within this ...
+constexpr double kCollinearAngle = degToRad(10.0);  // walls on one line: normals within this ...
 constexpr double kCollinearOffset = 0.15;                // ... and planes within this at the crossing
 constexpr int kSolidCrossingRays = 20;  // solid rays around a crossing that make it implausible
 
 // A passage under construction: an interval along its wall (evidence-grid u) and heights.
 struct Candidate {
   double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;
-  std::string kind = "unknown";
+  PassageKind kind = PassageKind::kUnknown;
   int door = -1;
   bool door_closed = false;
   bool opening = false;
@@ -134,50 +133,53 @@ double PassageDetector::groundHeight(const mapping::StructuralMap& map, const ma
 PassageTiming PassageDetector::addKeyframe(std::size_t kf, const Frame& frame, const Pose& T_world_cam,
                                            const mapping::StructuralMap& map) {
   PassageTiming timing;
-  const auto start = Clock::now();
+  {
+    ScopedTimer total(timing.total);
+    update(kf, frame, T_world_cam, map, timing);
+  }
+  return timing;
+}
+
+void PassageDetector::update(std::size_t kf, const Frame& frame, const Pose& T_world_cam,
+                             const mapping::StructuralMap& map, PassageTiming& timing) {
   replayMerges(map);
   const Eigen::Vector3d camera = T_world_cam.translation();
-
-  auto t = Clock::now();
-  for (const auto& w : map.walls()) {
-    auto [it, created] = evidence_.try_emplace(w.id, w.plane, w.axis_u, w.up, options_.evidence_cell);
-    if (!created) it->second.setPlane(w.plane);
-    traversals_.observe(w.id, w.plane, camera, kf);
+  {
+    ScopedTimer timer(timing.traversal);
+    for (const auto& w : map.walls()) {
+      auto [it, created] = evidence_.try_emplace(w.id, w.plane, w.axis_u, w.up, options_.evidence_cell);
+      if (!created) it->second.setPlane(w.plane);
+      traversals_.observe(w.id, w.plane, camera, kf);
+    }
   }
-  timing.traversal = msSince(t);
+  if (!strategies_.openings) return;
 
-  if (!strategies_.openings) {
-    timing.total = msSince(start);
-    return timing;
-  }
-  t = Clock::now();
-  std::vector<RayTarget> targets;
   std::vector<int> target_walls;
-  for (const auto& w : map.walls()) {
-    // Walls seen once may be clutter; they earn evidence from their second keyframe on.
-    if (w.keyframes.size() < 2) continue;
-    mapping::Extent2d window = evidenceExtent(w);
-    if (window.empty) continue;
-    window.u_min -= 0.1, window.u_max += 0.1;
-    const double ground = groundHeight(map, w);
-    window.v_min = std::min(window.v_min, ground) - 0.05;
-    window.v_max += 0.05;
-    targets.push_back({&evidence_.at(w.id), w.thickness / 2, window, ground});
-    target_walls.push_back(w.id);
+  {
+    ScopedTimer timer(timing.rays);
+    std::vector<RayTarget> targets;
+    for (const auto& w : map.walls()) {
+      // Walls seen once may be clutter; they earn evidence from their second keyframe on.
+      if (w.keyframes.size() < 2) continue;
+      mapping::Extent2d window = evidenceExtent(w);
+      if (window.empty) continue;
+      window.u_min -= 0.1, window.u_max += 0.1;
+      const double ground = groundHeight(map, w);
+      window.v_min = std::min(window.v_min, ground) - 0.05;
+      window.v_max += 0.05;
+      targets.push_back({&evidence_.at(w.id), w.thickness / 2, window, ground});
+      target_walls.push_back(w.id);
+    }
+    castRays(frame.depth, camera_, T_world_cam, targets, options_);
   }
-  castRays(frame.depth, camera_, T_world_cam, targets, options_);
-  timing.rays = msSince(t);
 
   // Openings of the walls this keyframe looked at, judged on everything seen so far.
-  t = Clock::now();
+  ScopedTimer timer(timing.openings);
   for (const int id : target_walls) {
     const mapping::MapWall& w = *map.findWall(id);
     if (w.plane.signedDistance(camera) == 0 || std::abs(w.plane.signedDistance(camera)) > options_.ray_max_range) continue;
     openings_[id] = findOpenings(evidence_.at(id), evidenceExtent(w), groundHeight(map, w), options_);
   }
-  timing.openings = msSince(t);
-  timing.total = msSince(start);
-  return timing;
 }
 
 namespace {
@@ -210,7 +212,7 @@ std::vector<Candidate> doorCandidates(const WallEvidence& ev, const mapping::Map
     Candidate c;
     c.door = d->id;
     c.door_closed = d->closed();
-    c.kind = "doorway";
+    c.kind = PassageKind::kDoorway;
     c.v_lo = ground;
     c.v_hi = ground + de.height();
     if (c.door_closed) {
@@ -261,7 +263,7 @@ void addOpenings(std::vector<Candidate>& found, const std::vector<Opening>& open
     c.u_lo = o.extent.u_min, c.u_hi = o.extent.u_max;
     c.v_lo = ground, c.v_hi = o.extent.v_max;
     // A doorway or an archway by the shape of its top; unknown when the top was not seen.
-    c.kind = o.top == TopShape::kArched ? "archway" : o.top == TopShape::kFlat ? "doorway" : "unknown";
+    c.kind = o.top == TopShape::kArched ? PassageKind::kArchway : o.top == TopShape::kFlat ? PassageKind::kDoorway : PassageKind::kUnknown;
     c.opening = true;
     found.push_back(c);
   }
@@ -395,34 +397,6 @@ PassageStats PassageDetector::stats() const {
     }
   }
   return s;
-}
-
-void PassageDetector::addTo(SceneGraph& graph, const mapping::StructuralMap& map,
-                            const std::vector<Passage>& found) const {
-  int next = 0;
-  for (const Passage& p : found) {
-    SgPassage s;
-    s.id = nodeId('q', next++);
-    s.centroid = p.centroid;
-    s.width = p.width;
-    s.height = p.height;
-    s.kind = p.kind;
-    s.traversable = p.traversable;
-    s.wall = nodeId('w', p.wall);
-    if (p.door >= 0 && graph.findDoor(nodeId('d', p.door))) s.door = nodeId('d', p.door);
-    s.confidence = p.confidence;
-    s.traversals = p.traversals;
-    s.opening = p.opening;
-    graph.passages.push_back(s);
-    graph.edges.push_back({s.id, s.wall, "passage_in_wall"});
-    if (s.door) graph.edges.push_back({s.id, *s.door, "passage_door"});
-  }
-  next = 0;
-  for (const Window& w : windows(map)) {
-    SgWindow s{nodeId('n', next++), w.centroid, w.width, w.height, nodeId('w', w.wall)};
-    graph.windows.push_back(s);
-    graph.edges.push_back({s.id, s.wall, "window_in_wall"});
-  }
 }
 
 }  // namespace lintel::passages

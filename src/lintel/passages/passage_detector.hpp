@@ -34,7 +34,7 @@ struct Passage {
   int wall = -1;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< world
   double width = 0, height = 0;
-  std::string kind;  ///< doorway, archway or unknown
+  PassageKind kind = PassageKind::kUnknown;
   bool traversable = true;
   int door = -1;        ///< map door id, -1 when none
   int traversals = 0;   ///< confirmed camera crossings (strategy I)
@@ -68,17 +68,12 @@ class PassageDetector {
   std::vector<Passage> passages(const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
   std::vector<Window> windows(const mapping::StructuralMap& map) const;
   PassageStats stats() const;
-  /// Adds passages (ids q<i> in the order of passages()), windows and their relations
-  /// (passage_in_wall, passage_door, window_in_wall) to `graph`, whose walls and doors came
-  /// from the same map.
-  void addTo(SceneGraph& graph, const mapping::StructuralMap& map) const { addTo(graph, map, passages(map)); }
-  /// The same with passages already found (by passages(), for example of an ablation).
-  void addTo(SceneGraph& graph, const mapping::StructuralMap& map, const std::vector<Passage>& found) const;
-
   const std::map<int, WallEvidence>& evidence() const { return evidence_; }
   const PassageStrategies& strategies() const { return strategies_; }
 
  private:
+  void update(std::size_t kf, const Frame& frame, const Pose& T_world_cam, const mapping::StructuralMap& map,
+              PassageTiming& timing);
   void replayMerges(const mapping::StructuralMap& map);
   mapping::Extent2d evidenceExtent(const mapping::MapWall& wall) const;
   double groundHeight(const mapping::StructuralMap& map, const mapping::MapWall& wall) const;

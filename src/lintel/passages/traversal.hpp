@@ -24,7 +24,7 @@ struct Crossing {
 
 class TraversalTracker {
  public:
-  explicit TraversalTracker(const PassageOptions& options) : options_(options) {}
+  explicit TraversalTracker(const PassageOptions& options) : options_(options) { options_.validate(); }
 
   /// The camera at `camera` in keyframe `kf`, against wall `wall` with plane `plane`. Call for
   /// every wall, keyframes in order.

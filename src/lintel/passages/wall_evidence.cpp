@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lintel/core/angles.hpp"
+
 namespace lintel::passages {
 
 namespace {
@@ -78,7 +80,7 @@ std::size_t castRays(const cv::Mat& depth, const CameraIntrinsics& camera, const
   if (prepared.empty()) return 0;
   std::size_t recorded = 0;
   const int stride = options.ray_pixel_stride;
-  const double dark_min_cos = std::cos(options.dark_max_incidence_deg * M_PI / 180.0);
+  const double dark_min_cos = std::cos(degToRad(options.dark_max_incidence_deg));
   for (int y = stride / 2; y < depth.rows; y += stride) {
     const float* row = depth.ptr<float>(y);
     for (int x = stride / 2; x < depth.cols; x += stride) {

@@ -1,5 +1,6 @@
 #include "lintel/perception/organized_planes.hpp"
 
+#include "lintel/core/angles.hpp"
 #include "lintel/core/plane_accumulator.hpp"
 
 #include <algorithm>
@@ -61,7 +62,7 @@ std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const Cam
     if (cells[i].planar) order.push_back(i);
   }
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return cells[a].rms < cells[b].rms; });
-  const double cos_angle = std::cos(o.max_angle_deg * M_PI / 180.0);
+  const double cos_angle = std::cos(degToRad(o.max_angle_deg));
   struct Region {
     PlaneAccumulator moments;
     std::vector<std::size_t> cells;

@@ -1,37 +1,49 @@
 #include "lintel/pipeline/structural_pipeline.hpp"
 
+#include "lintel/core/scoped_timer.hpp"
+
 namespace lintel::pipeline {
 
 StructuralPipeline::StructuralPipeline(const CameraIntrinsics& camera, const PipelineOptions& options)
-    : mapper_(camera, options.perception, options.mapping),
+    : keyframe_rule_{options.mapping.keyframe_translation, options.mapping.keyframe_rotation_deg},
+      perception_(camera, options.perception),
+      mapper_(options.mapping),
       passages_(camera, options.passages, options.strategies),
-      rooms_(options.rooms) {}
+      rooms_(options.rooms) {
+  rooms_.validate();
+}
 
 bool StructuralPipeline::addFrame(const Frame& frame, const Pose& T_world_cam) {
-  if (!mapper_.addFrame(frame, T_world_cam)) return false;
-  const std::size_t kf = mapper_.keyframes().size() - 1;
-  PipelineTiming t;
-  t.mapping = mapper_.timings().back();
-  t.passages = passages_.addKeyframe(kf, frame, T_world_cam, mapper_.map());
-  t.total = t.mapping.total + t.passages.total;
-  timings_.push_back(t);
+  if (!keyframes_.empty() && !keyframe_rule_.due(keyframes_.back().T_world_cam, T_world_cam)) return false;
+  const std::size_t kf = keyframes_.size();
+  keyframes_.push_back({frame.timestamp, T_world_cam});
+  PipelineTiming& t = timings_.emplace_back();
+  {
+    ScopedTimer total(t.total);
+    perception::PerceivedPlanes planes = perception_.perceive(frame, T_world_cam, kf);
+    t.perception = planes.timing;
+    {
+      ScopedTimer timer(t.mapping);
+      mapper_.integrate(std::move(planes), kf, T_world_cam);
+    }
+    t.passages = passages_.addKeyframe(kf, frame, T_world_cam, mapper_.map());
+    // The back end's slot (issues 13-14): keyframe-level optimisation of poses and structure.
+  }
   return true;
 }
 
 SceneGraph StructuralPipeline::sceneGraph() const { return sceneGraph(passages_.strategies()); }
 
 SceneGraph StructuralPipeline::sceneGraph(const passages::PassageStrategies& strategies) const {
-  SceneGraph g = mapper_.sceneGraph();
-  const std::vector<passages::Passage> found = passages_.passages(mapper_.map(), strategies);
-  passages_.addTo(g, mapper_.map(), found);
-  return withTopology(std::move(g), found);
-}
-
-SceneGraph StructuralPipeline::withTopology(SceneGraph g, const std::vector<passages::Passage>& found) const {
+  const mapping::StructuralMap& map = mapper_.map();
+  const std::vector<passages::Passage> found = passages_.passages(map, strategies);
+  const std::vector<passages::Window> windows = passages_.windows(map);
   std::vector<Eigen::Vector3d> cameras;
-  for (const auto& k : mapper_.keyframes()) cameras.push_back(k.T_world_cam.translation());
-  room_ms_ = topology::addRooms(g, mapper_.map(), found, cameras, mapper_.gravity().up(), rooms_);
-  return g;
+  for (const auto& k : keyframes_) cameras.push_back(k.T_world_cam.translation());
+  const Eigen::Vector3d up = mapper_.gravity().up();
+  const topology::MapRooms rooms = topology::segmentMapRooms(map, found, cameras, up, rooms_);
+  room_ms_ = rooms.milliseconds;
+  return buildSceneGraph({keyframes_, map, mapper_.options().wall_min_keyframes, up, found, windows, rooms});
 }
 
 }  // namespace lintel::pipeline

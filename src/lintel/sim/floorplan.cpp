@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/core/error.hpp"
 
 namespace lintel::sim {
@@ -21,7 +22,7 @@ double Opening::springHeight() const {
 LeafPlacement leafPlacement(const Wall& w, const Opening& o) {
   const Eigen::Vector2d t = w.direction(), n = w.normal();
   const bool open = o.leaf.state == DoorState::kOpen;
-  const double angle = open ? o.leaf.angle_deg * M_PI / 180.0 : 0.0;
+  const double angle = open ? degToRad(o.leaf.angle_deg) : 0.0;
   const double u_hinge = o.leaf.hinge_at_end ? o.offset + o.width / 2 : o.offset - o.width / 2;
   const Eigen::Vector2d along = o.leaf.hinge_at_end ? Eigen::Vector2d(-t) : t;
   LeafPlacement leaf;

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "lintel/core/vocabulary.hpp"
+
 namespace lintel::sim {
 
 struct Storey {
@@ -36,7 +38,6 @@ struct Wall {
 };
 
 enum class OpeningKind { kDoor, kDoorway, kArchway, kWindow };
-enum class DoorState { kClosed, kOpen };
 
 /// A door leaf hinged at one side of its opening.
 struct DoorLeaf {

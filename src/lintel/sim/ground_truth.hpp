@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "lintel/core/vocabulary.hpp"
+
 namespace lintel::sim {
 
 struct GtWall {
@@ -26,7 +28,7 @@ struct GtDoor {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< of the leaf
   Eigen::Vector3d opening_centroid = Eigen::Vector3d::Zero();
   double width = 0, height = 0;
-  std::string state;  ///< "closed" or "open"
+  DoorState state = DoorState::kClosed;
   double angle_deg = 0;
   std::array<double, 4> leaf_plane{};
   int observed_frames = 0;
@@ -66,7 +68,8 @@ struct GtObject {
 };
 
 struct GtRoom {
-  std::string id, name, kind;  ///< kind: "room" or "corridor"
+  std::string id, name;
+  RoomKind kind = RoomKind::kRoom;
   std::vector<Eigen::Vector2d> polygon;
   double area = 0;
   int observed_frames = 0;

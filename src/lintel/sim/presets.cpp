@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/sim/random.hpp"
 
@@ -81,7 +82,7 @@ struct Builder {
     b.center = wall.at(offset) + side * (wall.thickness / 2 + depth / 2 + 0.01) * wall.normal();
     b.size = {width, depth, height};
     const Eigen::Vector2d t = wall.direction();
-    b.yaw_deg = std::atan2(t.y(), t.x()) * 180.0 / M_PI;
+    b.yaw_deg = radToDeg(std::atan2(t.y(), t.x()));
     plan.objects.push_back(b);
   }
   void decal(std::size_t w, int side, double offset, const std::string& kind, double bottom,

@@ -7,6 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/sim/random.hpp"
 
 namespace lintel::sim {
@@ -91,6 +92,8 @@ Eigen::Vector3f albedoAt(const Surface& s, const Eigen::Vector3f& p, const Eigen
 Renderer::Renderer(const Scene& scene, const CameraIntrinsics& camera, const SensorOptions& sensor,
                    const SegmentationOptions& segmentation, std::uint64_t seed)
     : scene_(scene), camera_(camera), sensor_(sensor), segmentation_(segmentation), seed_(seed) {
+  sensor_.validate();
+  segmentation_.validate();
   // Invert the normal CDF by bisection once; 4096 levels resolve the tails to about 3.5 sigma.
   normal_quantiles_.resize(4096);
   for (int i = 0; i < 4096; ++i) {
@@ -158,7 +161,7 @@ void Renderer::applyDepthNoise(std::size_t frame, RenderedFrame& out) const {
   const cv::Mat& exact = out.exact_depth;
   const cv::Mat& cosine = out.incidence_cosine;
   const int W = camera_.width, H = camera_.height;
-  const float cos_grazing = static_cast<float>(std::cos(sensor_.grazing_angle_deg * M_PI / 180.0));
+  const float cos_grazing = static_cast<float>(std::cos(degToRad(sensor_.grazing_angle_deg)));
   const double bf = sensor_.baseline * camera_.fx;
   const std::uint64_t frame_key = hashKey(seed_, frame) << 20;
   tbb::parallel_for(tbb::blocked_range<int>(0, H, 16), [&](const tbb::blocked_range<int>& rows) {

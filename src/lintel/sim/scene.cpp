@@ -6,6 +6,7 @@
 
 #include <embree3/rtcore.h>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/core/error.hpp"
 
 namespace lintel::sim {
@@ -159,7 +160,7 @@ void addObject(BoxBuilder& b, const FloorPlan& plan, std::size_t i) {
                                                                 : rgb(150, 110, 70);
   const std::uint32_t s = b.surface({SemanticClass::kFurniture, instance_id::object(i), m, tint(base, i)});
   const double elevation = plan.storeys[obj.storey].elevation;
-  b.add({obj.center.x(), obj.center.y(), elevation + obj.size.z() / 2}, yawAxes(obj.yaw_deg * M_PI / 180.0),
+  b.add({obj.center.x(), obj.center.y(), elevation + obj.size.z() / 2}, yawAxes(degToRad(obj.yaw_deg)),
         obj.size / 2, s);
 }
 

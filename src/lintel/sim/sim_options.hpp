@@ -3,6 +3,7 @@
 // config section (docs/config.md); `lintel simulate --no-noise` turns the sensor terms off.
 #include <string>
 
+#include "lintel/core/camera.hpp"
 #include "lintel/core/error.hpp"
 
 namespace lintel::sim {
@@ -20,6 +21,13 @@ struct CameraOptions {
     if (width < 8 || height < 8) throw ConfigError("camera.width and camera.height must be >= 8");
     if (!(fx > 0) || !(fy > 0)) throw ConfigError("camera.fx and camera.fy must be positive");
     if (!(fps > 0)) throw ConfigError("camera.fps must be positive");
+    // The camera must be one that could exist, by the rule for datasets' intrinsics: a principal
+    // point at 1e308 aborted the ray caster inside Embree, and fps 1e9 made a walk that never ends.
+    CameraIntrinsics k;
+    k.width = width, k.height = height, k.fx = fx, k.fy = fy, k.cx = cx, k.cy = cy;
+    const std::string problem = k.implausibility();
+    if (!problem.empty()) throw ConfigError("camera: not a camera that could exist: " + problem);
+    if (fps > 1000.0) throw ConfigError("camera.fps must be at most 1000");
   }
   template <typename V>
   void visit(V&& v) {

@@ -9,13 +9,9 @@
 #include <tbb/concurrent_queue.h>
 #include <tbb/parallel_for.h>
 
-#include "lintel/io/atomic_write.hpp"
-#include "lintel/io/camera_yaml.hpp"
-#include "lintel/io/class_map.hpp"
-#include "lintel/io/floorplan_json.hpp"
-#include "lintel/io/ground_truth_json.hpp"
-#include "lintel/io/image_io.hpp"
-#include "lintel/io/trajectory.hpp"
+#include "lintel/io/tum_writer.hpp"
+#include "lintel/sim/floorplan_json.hpp"
+#include "lintel/sim/ground_truth_json.hpp"
 #include "lintel/sim/renderer.hpp"
 #include "lintel/sim/scene.hpp"
 
@@ -84,11 +80,6 @@ bool openingVisible(const FloorPlan& plan, const Opening& o, const Scene& scene,
   return false;
 }
 
-std::string stampName(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6f", t);
-  return buf;
-}
 
 }  // namespace
 
@@ -135,7 +126,7 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
       d.opening_centroid = centre;
       d.width = o.width;
       d.height = o.height;
-      d.state = o.leaf.state == DoorState::kOpen ? "open" : "closed";
+      d.state = o.leaf.state;
       d.angle_deg = o.leaf.state == DoorState::kOpen ? o.leaf.angle_deg : 0.0;
       const LeafPlacement leaf = leafPlacement(w, o);
       const Eigen::Vector2d lc = leaf.center(), dir = leaf.direction;
@@ -173,14 +164,15 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
     const bool corridor = std::max(ext.x(), ext.y()) > 2.5 * std::min(ext.x(), ext.y());
     int inside = 0;
     for (const auto& pose : walk.poses) inside += pointInPolygon(r.polygon, pose.translation().head<2>()) ? 1 : 0;
-    gt.rooms.push_back({r.id, r.name, corridor ? "corridor" : "room", r.polygon, polygonArea(r.polygon), inside});
+    gt.rooms.push_back({r.id, r.name, corridor ? RoomKind::kCorridor : RoomKind::kRoom, r.polygon, polygonArea(r.polygon), inside});
   }
   return gt;
 }
 
-SimulateResult simulateSequence(const FloorPlan& plan, const SimulateOptions& options, const fs::path& out,
-                                const ProgressCallback& progress) {
+SimulateResult renderSequence(const FloorPlan& plan, const SimulateOptions& options, io::FrameSink& sink,
+                              const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
+  options.camera.validate();
   const CameraIntrinsics cam = intrinsicsOf(options.camera);
   const Scene scene(plan);
   WalkOptions walk_options = options.walk;
@@ -189,7 +181,6 @@ SimulateResult simulateSequence(const FloorPlan& plan, const SimulateOptions& op
   checkWalk(walk, scene.boxes(), scene.surfaces());
   const Renderer renderer(scene, cam, options.sensor, options.segmentation, options.seed);
 
-  for (const char* sub : {"rgb", "depth", "semantic", "instance"}) io::createDirectories(out / sub);
   const std::size_t n = walk.poses.size();
   std::vector<std::atomic<int>> observed(kMaxInstance);
   std::vector<std::atomic<int>> opening_visible(plan.openings.size());
@@ -221,11 +212,12 @@ SimulateResult simulateSequence(const FloorPlan& plan, const SimulateOptions& op
         opening_visible[k].fetch_add(1, std::memory_order_relaxed);
       }
     }
-    const std::string name = stampName(timestamp0 + walk.timestamps[i]) + ".png";
-    io::writePng(out / "rgb" / name, f.rgb, options.png_compression);
-    io::writePng(out / "depth" / name, io::depthToRaw16(f.depth, cam.depth_scale), options.png_compression);
-    io::writePng(out / "semantic" / name, f.labels, options.png_compression);
-    io::writePng(out / "instance" / name, f.instances, options.png_compression);
+    Frame frame;
+    frame.index = i;
+    frame.timestamp = timestamp0 + walk.timestamps[i];
+    frame.rgb = f.rgb, frame.depth = f.depth, frame.labels = f.labels, frame.instances = f.instances;
+    frame.T_world_cam = walk.poses[i];
+    sink.write(frame);
     pool.push(std::move(buffer));
     const std::size_t finished = ++done;
     if (progress) {
@@ -234,24 +226,7 @@ SimulateResult simulateSequence(const FloorPlan& plan, const SimulateOptions& op
     }
   });
 
-  std::ostringstream rgb, depth, assoc;
-  rgb << "# color images\n# timestamp filename\n";
-  depth << "# depth maps (16-bit PNG, 5000 per metre)\n# timestamp filename\n";
-  std::vector<io::StampedPose> poses;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string t = stampName(timestamp0 + walk.timestamps[i]);
-    rgb << t << " rgb/" << t << ".png\n";
-    depth << t << " depth/" << t << ".png\n";
-    assoc << t << " rgb/" << t << ".png " << t << " depth/" << t << ".png\n";
-    poses.push_back({timestamp0 + walk.timestamps[i], walk.poses[i]});
-  }
-  io::writeTextAtomically(out / "rgb.txt", rgb.str());
-  io::writeTextAtomically(out / "depth.txt", depth.str());
-  io::writeTextAtomically(out / "associations.txt", assoc.str());
-  io::writeTumTrajectory(out / "groundtruth.txt", poses);
-  io::writeCameraYaml(out / "camera.yaml", cam);
-  io::writeIdentityClassMap(out / "semantic" / "class_map.yaml");
-  io::writeFloorPlan(out / "floorplan.json", plan);
+  sink.finish();
 
   SimulateResult result;
   result.frames = n;
@@ -266,7 +241,17 @@ SimulateResult simulateSequence(const FloorPlan& plan, const SimulateOptions& op
     for (auto& w : gt.windows) if (w.id == id) w.visible_frames = opening_visible[k];
     for (auto& p : gt.passages) if (p.id == "q" + std::to_string(k)) p.visible_frames = opening_visible[k];
   }
-  io::writeGroundTruth(out / "ground_truth.json", gt);
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+SimulateResult simulateSequence(const FloorPlan& plan, const SimulateOptions& options, const fs::path& out,
+                                const ProgressCallback& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  io::TumFolderWriter folder(out, intrinsicsOf(options.camera), options.png_compression);
+  SimulateResult result = renderSequence(plan, options, folder, progress);
+  writeFloorPlan(out / "floorplan.json", plan);
+  writeGroundTruth(out / "ground_truth.json", result.ground_truth);
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -6,6 +6,7 @@
 
 #include "lintel/core/camera.hpp"
 #include "lintel/core/progress.hpp"
+#include "lintel/io/frame_sink.hpp"
 #include "lintel/sim/floorplan.hpp"
 #include "lintel/sim/ground_truth.hpp"
 #include "lintel/sim/sim_options.hpp"
@@ -32,7 +33,14 @@ struct SimulateResult {
 
 CameraIntrinsics intrinsicsOf(const CameraOptions& camera);
 
-/// Writes the sequence into `out` (created if needed). Throws DataError when the walk would run
+/// Renders the walk's frames into `sink` (labels, instance ids and the true pose with each frame)
+/// and returns the ground truth. Throws DataError when the walk would run into something
+/// (checkWalk).
+SimulateResult renderSequence(const FloorPlan& plan, const SimulateOptions& options, io::FrameSink& sink,
+                              const ProgressCallback& progress = {});
+
+/// Writes the sequence into `out` (created if needed) as a TUM RGB-D folder
+/// (io::TumFolderWriter), then floorplan.json and, last, ground_truth.json. Throws DataError when the walk would run
 /// into something (checkWalk), IoError when the folder cannot be written.
 SimulateResult simulateSequence(const FloorPlan& plan, const SimulateOptions& options,
                                 const std::filesystem::path& out, const ProgressCallback& progress = {});

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/sim/random.hpp"
 
@@ -68,7 +69,7 @@ class TourBuilder {
     turnBy(delta);
   }
   void turnBy(double delta) {
-    const double rate = options_.turn_rate_deg * M_PI / 180.0;
+    const double rate = degToRad(options_.turn_rate_deg);
     segments_.push_back({pos_, pos_, yaw_, yaw_ + delta, Profile(std::abs(delta), rate, kTurnRamp), true, 0.0});
     yaw_ += delta;
   }
@@ -178,8 +179,8 @@ class TourPlanner {
 
   void sweep() {
     const double yaw0 = tour_.yaw();
-    tour_.turnBy(kSweepDeg * M_PI / 180.0);
-    tour_.turnBy(-2 * kSweepDeg * M_PI / 180.0);
+    tour_.turnBy(degToRad(kSweepDeg));
+    tour_.turnBy(-2 * degToRad(kSweepDeg));
     tour_.turnTo(yaw0);
   }
 
@@ -267,6 +268,7 @@ Pose cameraPose(const Eigen::Vector3d& position, double yaw, double pitch, doubl
 
 Walk planWalk(const FloorPlan& plan, const WalkOptions& options, double fps, std::uint64_t seed,
               std::size_t start_room) {
+  options.validate();
   if (plan.rooms.empty()) throw DataError("the floor plan has no rooms to walk through");
   if (start_room >= plan.rooms.size()) throw DataError("walk: no room " + std::to_string(start_room));
   const Eigen::Vector2d start = centroid(plan.rooms[start_room].polygon);
@@ -278,7 +280,6 @@ Walk planWalk(const FloorPlan& plan, const WalkOptions& options, double fps, std
   const double phase_yaw = rng.uniform(0, 2 * M_PI), phase_pitch = rng.uniform(0, 2 * M_PI);
   const double phase_bob = rng.uniform(0, 2 * M_PI), phase_roll = rng.uniform(0, 2 * M_PI);
   const double elevation = plan.storeys[plan.rooms[start_room].storey].elevation;
-  const double deg = M_PI / 180.0;
 
   double total = 0;
   for (const auto& s : tour.segments()) total += s.duration();
@@ -303,9 +304,9 @@ Walk planWalk(const FloorPlan& plan, const WalkOptions& options, double fps, std
       if (s.turn) yaw = s.yaw_from + f * (s.yaw_to - s.yaw_from);
       else p = s.from + f * (s.to - s.from);
     }
-    yaw += options.yaw_sway_deg * deg * (0.7 * std::sin(2 * M_PI * 0.23 * t + phase_yaw) + 0.3 * std::sin(2 * M_PI * 0.61 * t));
-    const double pitch = -options.pitch_down_deg * deg + options.pitch_sway_deg * deg * std::sin(2 * M_PI * 0.17 * t + phase_pitch);
-    const double roll = 1.0 * deg * std::sin(2 * M_PI * 0.29 * t + phase_roll);
+    yaw += degToRad(options.yaw_sway_deg) * (0.7 * std::sin(2 * M_PI * 0.23 * t + phase_yaw) + 0.3 * std::sin(2 * M_PI * 0.61 * t));
+    const double pitch = -degToRad(options.pitch_down_deg) + degToRad(options.pitch_sway_deg) * std::sin(2 * M_PI * 0.17 * t + phase_pitch);
+    const double roll = degToRad(1.0) * std::sin(2 * M_PI * 0.29 * t + phase_roll);
     const double z = elevation + options.camera_height + 0.02 * std::sin(2 * M_PI * 1.7 * t + phase_bob);
     walk.timestamps.push_back(t);
     walk.poses.push_back(cameraPose({p.x(), p.y(), z}, yaw, pitch, roll));

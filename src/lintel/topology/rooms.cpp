@@ -237,7 +237,7 @@ std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, co
   room.centroid = r.point(m.m10 / m.m00 + 0.5, m.m01 / m.m00 + 0.5);
   room.area = shape->area;
   const bool elongated = shape->short_side > 0 && shape->long_side / shape->short_side >= options.corridor_aspect;
-  room.kind = elongated ? "corridor" : "room";
+  room.kind = elongated ? RoomKind::kCorridor : RoomKind::kRoom;
   room.walls = boundingWalls(labels, label, r, walls);
   return room;
 }
@@ -337,35 +337,18 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   return out;
 }
 
-double addRooms(SceneGraph& g, const mapping::StructuralMap& map, const std::vector<passages::Passage>& found,
-                const std::vector<Eigen::Vector3d>& cameras, const Eigen::Vector3d& up, const RoomOptions& options) {
+MapRooms segmentMapRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& found,
+                         const std::vector<Eigen::Vector3d>& cameras, const Eigen::Vector3d& up,
+                         const RoomOptions& options) {
+  MapRooms out;
   std::vector<Storey> levels = storeys(map, options);
-  const bool floors = !levels.empty();
-  if (!floors) levels.emplace_back();
-  double ms = 0;
-  int next_room = 0;
-  for (std::size_t f = 0; f < levels.size(); ++f) {
-    const RoomSegmentation rooms = segmentRooms(map, found, cameras, up, options, levels[f]);
-    ms += rooms.milliseconds;
-    const std::string floor_id = nodeId('f', static_cast<int>(f));
-    if (floors) g.floors.push_back({floor_id, levels[f].floor_height});
-    const int first_room = next_room;
-    for (const auto& r : rooms.rooms) {
-      SgRoom s{nodeId('r', first_room + r.id), r.polygon, r.centroid, r.area, r.kind, ""};
-      g.rooms.push_back(s);
-      ++next_room;
-      if (floors) g.edges.push_back({floor_id, s.id, "floor_has_room"});
-      for (int w : r.walls) {
-        if (g.findWall(nodeId('w', w))) g.edges.push_back({s.id, nodeId('w', w), "room_bounded_by"});
-      }
-    }
-    for (std::size_t i = 0; i < found.size() && i < g.passages.size(); ++i) {
-      for (int room : rooms.passage_rooms[i]) {
-        if (room >= 0) g.edges.push_back({g.passages[i].id, nodeId('r', first_room + room), "joins"});
-      }
-    }
+  out.has_floors = !levels.empty();
+  if (!out.has_floors) levels.emplace_back();
+  for (const Storey& level : levels) {
+    StoreyRooms& s = out.storeys.emplace_back(StoreyRooms{level, segmentRooms(map, found, cameras, up, options, level)});
+    out.milliseconds += s.segmentation.milliseconds;
   }
-  return ms;
+  return out;
 }
 
 }  // namespace lintel::topology

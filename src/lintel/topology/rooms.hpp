@@ -16,55 +16,16 @@
 #include "lintel/core/scene_graph.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/passages/passage_detector.hpp"
+#include "lintel/topology/room_options.hpp"
 
 namespace lintel::topology {
-
-/// Room segmentation (config section `rooms`).
-struct RoomOptions {
-  double cell = 0.1;
-  double min_wall_thickness = 0.1;
-  double camera_radius = 0.3;
-  double camera_floor_reach = 3.0;
-  double close_radius = 0.3;
-  double grow_distance = 0.3;
-  double min_room_area = 1.5;
-  double min_room_width = 0.8;
-  double corridor_aspect = 2.5;
-  double side_probe = 0.6;
-  double polygon_tolerance = 0.1;
-  double storey_min_height = 2.0;
-
-  void validate() const {
-    if (!(cell > 0) || !(min_wall_thickness > 0) || camera_radius < 0 || camera_floor_reach < 0 || close_radius < 0 || grow_distance < 0 ||
-        min_room_area < 0 || min_room_width < 0 || !(corridor_aspect >= 1) || !(side_probe > 0) || polygon_tolerance < 0 ||
-        !(storey_min_height > 0)) {
-      throw ConfigError(
-          "rooms: cell, min_wall_thickness, side_probe and storey_min_height must be positive, corridor_aspect >= 1, the rest >= 0");
-    }
-  }
-  template <typename V>
-  void visit(V&& v) {
-    v("cell", cell, "m; cell of the free-space grid on the ground");
-    v("min_wall_thickness", min_wall_thickness, "m; walls are drawn at least this thick as barriers");
-    v("camera_radius", camera_radius, "m; the disc around each keyframe's camera is free space");
-    v("camera_floor_reach", camera_floor_reach, "m; a camera with no observed floor under its disc is joined to the nearest observed floor within this (it saw the floor ahead, not below)");
-    v("close_radius", close_radius, "m; holes in the observed floor up to this size (under furniture) are closed");
-    v("grow_distance", grow_distance, "m; rooms grow this far into unobserved cells, never across a barrier");
-    v("min_room_area", min_room_area, "m^2; smaller regions are not rooms");
-    v("min_room_width", min_room_width, "m; regions narrower than this (their minimum-area rectangle's short side) are not rooms: slivers between a wall and a stray plane, or floor seen past a wall's end");
-    v("corridor_aspect", corridor_aspect, "a room whose bounding rectangle is this elongated is a corridor");
-    v("side_probe", side_probe, "m; a passage's rooms are looked up this far either side of its wall");
-    v("polygon_tolerance", polygon_tolerance, "m; room outlines are simplified to this tolerance");
-    v("storey_min_height", storey_min_height, "m; a well-supported ground this far or more above a storey's floor starts a new storey (each is segmented on its own); nearer ones (a step, a landing) belong to it");
-  }
-};
 
 struct Room {
   int id = 0;
   std::vector<Eigen::Vector2d> polygon;  ///< outline in the plan frame (see PlanFrame)
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   double area = 0;
-  std::string kind;  ///< room or corridor
+  RoomKind kind = RoomKind::kRoom;
   std::vector<int> walls;  ///< map walls along its outline
 };
 
@@ -104,13 +65,25 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
                               const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
                               const RoomOptions& options, const Storey& storey = {});
 
-/// Adds the rooms of every storey to `graph` (whose walls and passages came from `map` and
-/// `passages`, passage q<i> being passages[i]): one floor node per storey (f0, f1, ... lowest
-/// first) with `floor_has_room` edges, rooms r0, r1, ... numbered on across storeys with
-/// `room_bounded_by` edges, and `joins` from each passage to the rooms on its sides. Without a
-/// ground, rooms come from the camera path alone and no floor holds them. Returns the
-/// milliseconds the segmentation took.
-double addRooms(SceneGraph& graph, const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
-                const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up, const RoomOptions& options);
+/// The rooms of one storey.
+struct StoreyRooms {
+  Storey storey;
+  RoomSegmentation segmentation;
+};
+
+/// The rooms of the whole map: one entry per storey, lowest first (storeys()); without a ground,
+/// one entry over everything, whose rooms come from the camera path alone (`has_floors` false:
+/// no floor holds them).
+struct MapRooms {
+  std::vector<StoreyRooms> storeys;
+  bool has_floors = false;
+  double milliseconds = 0;  ///< the segmentations, all storeys
+};
+
+/// Segments every storey of `map` (segmentRooms); passage_rooms of each storey follow the order
+/// of `passages`.
+MapRooms segmentMapRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
+                         const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
+                         const RoomOptions& options);
 
 }  // namespace lintel::topology

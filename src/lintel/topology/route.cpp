@@ -8,6 +8,7 @@
 #include <optional>
 #include <queue>
 #include <set>
+#include <sstream>
 
 #include <opencv2/imgproc.hpp>
 
@@ -19,7 +20,7 @@ namespace lintel::topology {
 std::vector<RoomEdge> roomConnectivity(const SceneGraph& graph) {
   std::map<std::string, std::vector<std::string>> joins;
   for (const auto& e : graph.edges) {
-    if (e.relation == "joins") joins[e.from].push_back(e.to);
+    if (e.relation == Relation::kJoins) joins[e.from].push_back(e.to);
   }
   std::vector<RoomEdge> out;
   for (const auto& p : graph.passages) {
@@ -102,6 +103,18 @@ struct Grid {
   }
 };
 
+// The grid spans the route's rooms; rooms kilometres wide (or a corner at 1e300) would overflow
+// its size or the memory of A* (12 bytes a cell), so they are an error naming the extent.
+void requireGridFits(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double cell) {
+  constexpr double kMaxCells = 2.5e7;  // 250 m x 250 m at 5 cm
+  const Eigen::Vector2d size = hi - lo;
+  if (size.allFinite() && (size.x() / cell) * (size.y() / cell) <= kMaxCells) return;
+  std::ostringstream msg;
+  msg << "route: the rooms on the route span " << size.x() << " x " << size.y()
+      << " m, more than a grid of " << cell << " m cells can hold (" << kMaxCells << " cells)";
+  throw DataError(msg.str());
+}
+
 // Walkable space: the route's rooms (grown a little: room outlines stop short of walls), minus
 // the walls grown by the clearance, plus a corridor through each passage on the route.
 Grid walkable(const SceneGraph& g, const PlanFrame& plan, const RoomPath& route, const RouteOptions& o, double clearance) {
@@ -115,6 +128,7 @@ Grid walkable(const SceneGraph& g, const PlanFrame& plan, const RoomPath& route,
     lo = lo.cwiseMin(r->centroid), hi = hi.cwiseMax(r->centroid);
   }
   lo -= Eigen::Vector2d(1, 1), hi += Eigen::Vector2d(1, 1);
+  requireGridFits(lo, hi, o.cell);
   grid.x0 = lo.x(), grid.y0 = lo.y();
   const int cols = static_cast<int>(std::ceil((hi.x() - lo.x()) / o.cell)), rows = static_cast<int>(std::ceil((hi.y() - lo.y()) / o.cell));
   cv::Mat inside = cv::Mat::zeros(rows, cols, CV_8U);
@@ -242,7 +256,11 @@ std::vector<Eigen::Vector2d> metricPath(const SceneGraph& g, const PlanFrame& pl
         break;
       }
       const auto leg = aStar(grid, *a, *b);
-      ok = !leg.empty();
+      if (leg.empty()) {
+        ok = false;  // no way at this clearance: try the next fallback
+        break;
+      }
+      // Consecutive legs share their end cell; keep it once.
       cells.insert(cells.end(), leg.begin() + (cells.empty() ? 0 : 1), leg.end());
     }
     if (!ok) continue;

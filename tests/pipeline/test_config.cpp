@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "lintel/io/config.hpp"
+#include "lintel/pipeline/config.hpp"
 #include "../test_util.hpp"
 
-namespace lintel::io {
+namespace lintel::pipeline {
 namespace {
 
 TEST(Config, DumpReadsBackAsTheSameValues) {
@@ -26,7 +26,7 @@ TEST(Config, PartialFileKeepsOtherDefaults) {
   test::writeText(dir / "c.yaml", "dataset:\n  frame_folder_fps: 15\n");
   const Config c = loadConfig(dir / "c.yaml");
   EXPECT_DOUBLE_EQ(c.dataset.frame_folder_fps, 15.0);
-  EXPECT_DOUBLE_EQ(c.dataset.tum_depth_scale, DatasetOptions{}.tum_depth_scale);
+  EXPECT_DOUBLE_EQ(c.dataset.tum_depth_scale, io::DatasetOptions{}.tum_depth_scale);
   test::writeText(dir / "empty.yaml", "");
   EXPECT_DOUBLE_EQ(loadConfig(dir / "empty.yaml").dataset.max_time_difference, 0.02);
 }
@@ -40,6 +40,29 @@ TEST(Config, OutOfRangeRoomAndPassageKeysAreNamed) {
                                          {"passages.yaml", "dark_max_incidence_deg"});
 }
 
+// A simulated camera whose principal point was 1e308 aborted inside Embree (found by the
+// mutation check): the camera section must describe a camera that could exist.
+TEST(Config, ImpossibleSimulatedCameraIsRefused) {
+  test::TempDir dir;
+  test::writeText(
+      dir / "ok.yaml",
+      "camera:\n  width: 80\n  height: 60\n  fx: 65.6\n  fy: 65.6\n  cx: 39.5\n  cy: 29.5\n");
+  EXPECT_EQ(loadConfig(dir / "ok.yaml").camera.width, 80);
+  test::writeText(dir / "cx.yaml", "camera:\n  cx: 1e308\n");
+  test::expectErrorMentions<ConfigError>(
+      [&] { loadConfig(dir / "cx.yaml"); },
+      {(dir / "cx.yaml").string() +
+       ":2: camera: not a camera that could exist: cx 1e+308 is off the "
+       "640 x 480 image"});
+  test::writeText(dir / "fx.yaml", "sensor:\n  rgb_sigma: 2\ncamera:\n  fx: 1e-9\n");
+  test::expectErrorMentions<ConfigError>(
+      [&] { loadConfig(dir / "fx.yaml"); },
+      {"fx.yaml:4: camera: not a camera that could exist: fx 1e-09"});
+  test::writeText(dir / "fps.yaml", "camera:\n  fps: 1e9\n");
+  test::expectErrorMentions<ConfigError>([&] { loadConfig(dir / "fps.yaml"); },
+                                         {"fps.yaml:2: camera.fps must be at most 1000"});
+}
+
 TEST(Config, DocsAreInSyncWithTheCode) {
   std::ifstream in(test::sourceDir() / "docs" / "config.md");
   ASSERT_TRUE(in) << "docs/config.md missing";
@@ -50,4 +73,4 @@ TEST(Config, DocsAreInSyncWithTheCode) {
 }
 
 }  // namespace
-}  // namespace lintel::io
+}  // namespace lintel::pipeline

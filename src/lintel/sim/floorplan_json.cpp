@@ -1,21 +1,69 @@
-#include "lintel/io/floorplan_json.hpp"
+#include "lintel/sim/floorplan_json.hpp"
 
 #include <map>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "lintel/io/json_fields.hpp"
 #include "lintel/io/json_io.hpp"
 
-namespace lintel::io {
+namespace lintel::sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
-using namespace lintel::sim;
+using io::JsonFields;
+using io::forEachObject;
 
 namespace {
 
 constexpr const char* kFormat = "lintel-floorplan";
 constexpr int kVersion = 1;
+
+// Ranges of every number in a plan (docs/floorplan.md): a building, not a continent. Beyond
+// them the simulator's ray caster fails (a vertex at -1e308 aborted inside Embree).
+struct Range {
+  double lo, hi;
+  bool lo_open;  // lo itself is out of range
+};
+constexpr double kMaxCoordinate = 1e4;                                // m
+constexpr Range kCoordinate{-kMaxCoordinate, kMaxCoordinate, false};  // x, y, elevation, offsets
+constexpr Range kSize{0.0, 100.0, true};       // m: thicknesses, heights, widths, object sizes
+constexpr Range kHeight{0.0, 100.0, false};    // m above the floor: sills, spring heights, bottoms
+constexpr Range kAngle{-360.0, 360.0, false};  // degrees: yaw, leaf angle
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+double checkRange(const JsonFields& f, const std::string& key, double v, Range r) {
+  if ((r.lo_open ? v <= r.lo : v < r.lo) || v > r.hi) {
+    f.fail(key, "must be " + std::string(r.lo_open ? "> " : ">= ") + number(r.lo) +
+                    " and <= " + number(r.hi) + ", got " + number(v));
+  }
+  return v;
+}
+double ranged(const JsonFields& f, const std::string& key, Range r) {
+  return checkRange(f, key, f.number(key), r);
+}
+double ranged(const JsonFields& f, const std::string& key, double fallback, Range r) {
+  return checkRange(f, key, f.number(key, fallback), r);
+}
+
+// [x, y] points, each coordinate within range; a bad one is named ("rooms[2].polygon[1]").
+std::vector<Eigen::Vector2d> points(const JsonFields& f, const std::string& key) {
+  std::vector<Eigen::Vector2d> out = f.points2d(key);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const Eigen::Vector2d& p = out[k];
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      f.fail(key + "[" + std::to_string(k) + "]", "coordinates must be within +/- " +
+                                                      number(kMaxCoordinate) + " m, got [" +
+                                                      number(p.x()) + ", " + number(p.y()) + "]");
+    }
+  }
+  return out;
+}
 
 std::string item(const char* array, std::size_t i) {
   return std::string(array) + "[" + std::to_string(i) + "]";
@@ -55,7 +103,7 @@ DoorLeaf leafFrom(const json& j, const std::string& path, const fs::path& file) 
   const std::string state = f.text("state");
   if (state != "open" && state != "closed") f.fail("state", "must be \"open\" or \"closed\"");
   leaf.state = state == "open" ? DoorState::kOpen : DoorState::kClosed;
-  leaf.angle_deg = f.number("angle_deg", leaf.state == DoorState::kOpen ? 90.0 : 0.0);
+  leaf.angle_deg = ranged(f, "angle_deg", leaf.state == DoorState::kOpen ? 90.0 : 0.0, kAngle);
   const std::string hinge = f.text("hinge", "start");
   if (hinge != "start" && hinge != "end") f.fail("hinge", "must be \"start\" or \"end\"");
   leaf.hinge_at_end = hinge == "end";
@@ -65,7 +113,7 @@ DoorLeaf leafFrom(const json& j, const std::string& path, const fs::path& file) 
 }
 
 std::vector<Eigen::Vector2d> ringFrom(const JsonFields& f) {
-  std::vector<Eigen::Vector2d> ring = f.points2d("polygon");
+  std::vector<Eigen::Vector2d> ring = points(f, "polygon");
   if (ring.size() < 4 || !ring.front().isApprox(ring.back(), 1e-9)) {
     f.fail("polygon", "not closed: the last point must repeat the first (at least 3 corners)");
   }
@@ -89,8 +137,8 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
     JsonFields f(js[i], item("storeys", i), file);
     Storey s;
     s.id = f.text("id");
-    s.elevation = f.number("elevation", 0.0);
-    s.ceiling_height = f.number("ceiling_height", 2.7);
+    s.elevation = ranged(f, "elevation", 0.0, kCoordinate);
+    s.ceiling_height = ranged(f, "ceiling_height", 2.7, kSize);
     storeys.add(f, s.id, plan.storeys.size());
     plan.storeys.push_back(s);
     f.rejectUnknownKeys();
@@ -105,11 +153,11 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
     JsonFields f(jw[i], item("walls", i), file);
     Wall w;
     w.id = f.text("id");
-    w.start = {f.number("x0"), f.number("y0")};
-    w.end = {f.number("x1"), f.number("y1")};
-    w.thickness = f.number("thickness", 0.12);
+    w.start = {ranged(f, "x0", kCoordinate), ranged(f, "y0", kCoordinate)};
+    w.end = {ranged(f, "x1", kCoordinate), ranged(f, "y1", kCoordinate)};
+    w.thickness = ranged(f, "thickness", 0.12, kSize);
     w.storey = storeyOf(f);
-    w.height = f.number("height", plan.storeys[w.storey].ceiling_height);
+    w.height = ranged(f, "height", plan.storeys[w.storey].ceiling_height, kSize);
     walls.add(f, w.id, plan.walls.size());
     plan.walls.push_back(w);
     f.rejectUnknownKeys();
@@ -122,11 +170,11 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
     o.id = f.text("id");
     o.wall = walls.find(f, "wall", f.text("wall"));
     o.kind = kindFrom(f);
-    o.offset = f.number("offset");
-    o.width = f.number("width");
-    o.height = f.number("height");
-    if (o.kind == OpeningKind::kWindow) o.sill = f.number("sill");
-    if (o.kind == OpeningKind::kArchway) o.spring_height = f.number("spring_height", 0.0);
+    o.offset = ranged(f, "offset", kCoordinate);
+    o.width = ranged(f, "width", kSize);
+    o.height = ranged(f, "height", kSize);
+    if (o.kind == OpeningKind::kWindow) o.sill = ranged(f, "sill", kHeight);
+    if (o.kind == OpeningKind::kArchway) o.spring_height = ranged(f, "spring_height", 0.0, kHeight);
     if (o.kind == OpeningKind::kDoor) o.leaf = leafFrom(f.object("leaf"), f.pathOf("leaf"), file);
     plan.openings.push_back(o);
     f.rejectUnknownKeys();
@@ -156,10 +204,12 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
     }
     if (!known) f.fail("class", "unknown object class '" + cls + "' (cabinet, shelf, table)");
     const auto c = f.numbers("center", 2);
-    b.center = {c[0], c[1]};
+    b.center = {checkRange(f, "center[0]", c[0], kCoordinate),
+                checkRange(f, "center[1]", c[1], kCoordinate)};
     const auto s = f.numbers("size", 3);
-    b.size = {s[0], s[1], s[2]};
-    b.yaw_deg = f.number("yaw_deg", 0.0);
+    b.size = {checkRange(f, "size[0]", s[0], kSize), checkRange(f, "size[1]", s[1], kSize),
+              checkRange(f, "size[2]", s[2], kSize)};
+    b.yaw_deg = ranged(f, "yaw_deg", 0.0, kAngle);
     b.storey = storeyOf(f);
     plan.objects.push_back(b);
     f.rejectUnknownKeys();
@@ -173,10 +223,10 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
     d.kind = f.text("kind", "poster");
     d.wall = walls.find(f, "wall", f.text("wall"));
     d.side = sideFrom(f, "side", "left");
-    d.offset = f.number("offset");
-    d.bottom = f.number("bottom");
-    d.width = f.number("width");
-    d.height = f.number("height");
+    d.offset = ranged(f, "offset", kCoordinate);
+    d.bottom = ranged(f, "bottom", kHeight);
+    d.width = ranged(f, "width", kSize);
+    d.height = ranged(f, "height", kSize);
     plan.decals.push_back(d);
     f.rejectUnknownKeys();
   }
@@ -189,7 +239,7 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
   return plan;
 }
 
-FloorPlan readFloorPlan(const fs::path& file) { return floorPlanFromJson(readJson(file), file); }
+FloorPlan readFloorPlan(const fs::path& file) { return floorPlanFromJson(io::readJson(file), file); }
 
 json floorPlanToJson(const FloorPlan& plan) {
   auto side = [](int s) { return s > 0 ? "left" : "right"; };
@@ -242,7 +292,7 @@ json floorPlanToJson(const FloorPlan& plan) {
 }
 
 void writeFloorPlan(const fs::path& file, const FloorPlan& plan) {
-  writeJson(file, floorPlanToJson(plan));
+  io::writeJson(file, floorPlanToJson(plan));
 }
 
-}  // namespace lintel::io
+}  // namespace lintel::sim

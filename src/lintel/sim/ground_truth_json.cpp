@@ -1,14 +1,15 @@
-#include "lintel/io/ground_truth_json.hpp"
+#include "lintel/sim/ground_truth_json.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include "lintel/io/json_fields.hpp"
 #include "lintel/io/json_io.hpp"
 
-namespace lintel::io {
+namespace lintel::sim {
 namespace fs = std::filesystem;
 using nlohmann::json;
-using namespace lintel::sim;
+using io::JsonFields;
+using io::forEachObject;
 
 namespace {
 
@@ -42,7 +43,7 @@ json groundTruthToJson(const GroundTruth& gt) {
   for (const auto& d : gt.doors) {
     j["doors"].push_back({{"id", d.id}, {"instance", d.instance}, {"wall", d.wall}, {"centroid", vec(d.centroid)},
                           {"opening_centroid", vec(d.opening_centroid)}, {"width", d.width}, {"height", d.height},
-                          {"state", d.state}, {"angle_deg", d.angle_deg}, {"leaf_plane", arr(d.leaf_plane)},
+                          {"state", std::string(toString(d.state))}, {"angle_deg", d.angle_deg}, {"leaf_plane", arr(d.leaf_plane)},
                           {"observed_frames", d.observed_frames}});
   }
   j["passages"] = json::array();
@@ -68,7 +69,7 @@ json groundTruthToJson(const GroundTruth& gt) {
   for (const auto& r : gt.rooms) {
     json poly = json::array();
     for (const auto& p : r.polygon) poly.push_back({p.x(), p.y()});
-    j["rooms"].push_back({{"id", r.id}, {"name", r.name}, {"kind", r.kind}, {"polygon", poly}, {"area", r.area},
+    j["rooms"].push_back({{"id", r.id}, {"name", r.name}, {"kind", std::string(toString(r.kind))}, {"polygon", poly}, {"area", r.area},
                           {"observed_frames", r.observed_frames}});
   }
   j["connectivity"] = json::array();
@@ -98,7 +99,7 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
     d.opening_centroid = f.vector3("opening_centroid");
     d.width = f.number("width");
     d.height = f.number("height");
-    d.state = f.text("state");
+    d.state = io::vocabularyWord<DoorState>(f, "state", parseDoorState, "\"open\" or \"closed\"");
     d.angle_deg = f.number("angle_deg");
     d.leaf_plane = readArr<4>(f, "leaf_plane");
     d.observed_frames = f.integer("observed_frames", 0);
@@ -143,7 +144,7 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
     GtRoom r;
     r.id = f.text("id");
     r.name = f.text("name");
-    r.kind = f.text("kind");
+    r.kind = io::vocabularyWord<RoomKind>(f, "kind", parseRoomKind, "room or corridor");
     r.polygon = f.points2d("polygon");
     r.area = f.number("area");
     r.observed_frames = f.integer("observed_frames", 0);
@@ -156,8 +157,8 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
   return gt;
 }
 
-GroundTruth readGroundTruth(const fs::path& file) { return groundTruthFromJson(readJson(file), file); }
+GroundTruth readGroundTruth(const fs::path& file) { return groundTruthFromJson(io::readJson(file), file); }
 
-void writeGroundTruth(const fs::path& file, const GroundTruth& gt) { writeJson(file, groundTruthToJson(gt)); }
+void writeGroundTruth(const fs::path& file, const GroundTruth& gt) { io::writeJson(file, groundTruthToJson(gt)); }
 
-}  // namespace lintel::io
+}  // namespace lintel::sim

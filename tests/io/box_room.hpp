@@ -1,11 +1,12 @@
 #pragma once
 // A tiny analytic scene (the inside of a box-shaped room) rendered without a ray-casting
-// library: a fixture generator for tests and a first demo. The full simulator is sim/ proper.
+// library: a fixture for the reader tests, whose depth and labels are known exactly. The full
+// simulator is src/lintel/sim.
 #include <filesystem>
 
 #include "lintel/core/camera.hpp"
 
-namespace lintel::sim {
+namespace lintel::test {
 
 struct BoxRoomOptions {
   double length = 4.0;  ///< along world x, metres
@@ -18,8 +19,9 @@ struct BoxRoomOptions {
   CameraIntrinsics camera{160, 120, 131.25, 131.25, 79.5, 59.5, 5000.0};
 };
 
-/// Writes a TUM RGB-D sequence of the box room into `dir`: rgb/, depth/, semantic/ (Lintel class
-/// ids, with class_map.yaml), rgb.txt, depth.txt, groundtruth.txt and camera.yaml.
+/// Writes a TUM RGB-D sequence of the box room into `dir` through io::TumFolderWriter: rgb/,
+/// depth/, semantic/ (Lintel class ids, with class_map.yaml), the lists, groundtruth.txt and
+/// camera.yaml.
 void writeBoxRoomSequence(const std::filesystem::path& dir, const BoxRoomOptions& options = {});
 
-}  // namespace lintel::sim
+}  // namespace lintel::test

@@ -1,21 +1,15 @@
-#include "lintel/sim/box_room.hpp"
+#include "box_room.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <sstream>
 
 #include <opencv2/core.hpp>
 
 #include "lintel/core/pose.hpp"
 #include "lintel/core/semantic.hpp"
-#include "lintel/io/atomic_write.hpp"
-#include "lintel/io/camera_yaml.hpp"
-#include "lintel/io/class_map.hpp"
-#include "lintel/io/image_io.hpp"
-#include "lintel/io/trajectory.hpp"
+#include "lintel/io/tum_writer.hpp"
 
-namespace lintel::sim {
+namespace lintel::test {
 namespace fs = std::filesystem;
 
 namespace {
@@ -61,10 +55,7 @@ void writeBoxRoomSequence(const fs::path& dir, const BoxRoomOptions& opt) {
   const CameraIntrinsics& cam = opt.camera;
   const Eigen::Vector3d lo(-opt.length / 2, -opt.width / 2, 0.0);
   const Eigen::Vector3d hi(opt.length / 2, opt.width / 2, opt.height);
-  std::ostringstream rgb_list, depth_list;
-  rgb_list << "# timestamp filename\n";
-  depth_list << "# timestamp filename\n";
-  std::vector<io::StampedPose> poses;
+  io::TumFolderWriter folder(dir, cam);
   for (int k = 0; k < opt.frames; ++k) {
     const double t = 1.0 + k / opt.fps;
     const Pose T_world_cam = levelCamera({0.3, -0.2, opt.camera_height}, opt.yaw_rate * k / opt.fps);
@@ -85,20 +76,14 @@ void writeBoxRoomSequence(const fs::path& dir, const BoxRoomOptions& opt) {
         labels.at<unsigned char>(v, u) = static_cast<unsigned char>(faceClass(hit.face));
       }
     }
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "%.6f", t);
-    io::writePng(dir / "rgb" / (std::string(stamp) + ".png"), rgb);
-    io::writePng(dir / "depth" / (std::string(stamp) + ".png"), io::depthToRaw16(depth, cam.depth_scale));
-    io::writePng(dir / "semantic" / (std::string(stamp) + ".png"), labels);
-    rgb_list << stamp << " rgb/" << stamp << ".png\n";
-    depth_list << stamp << " depth/" << stamp << ".png\n";
-    poses.push_back({t, T_world_cam});
+    Frame frame;
+    frame.index = static_cast<std::size_t>(k);
+    frame.timestamp = t;
+    frame.rgb = rgb, frame.depth = depth, frame.labels = labels;
+    frame.T_world_cam = T_world_cam;
+    folder.write(frame);
   }
-  io::writeTextAtomically(dir / "rgb.txt", rgb_list.str());
-  io::writeTextAtomically(dir / "depth.txt", depth_list.str());
-  io::writeTumTrajectory(dir / "groundtruth.txt", poses);
-  io::writeCameraYaml(dir / "camera.yaml", cam);
-  io::writeIdentityClassMap(dir / "semantic" / "class_map.yaml");
+  folder.finish();
 }
 
-}  // namespace lintel::sim
+}  // namespace lintel::test

@@ -1,0 +1,35 @@
+#pragma once
+// The closed vocabularies of the scene graph (and of the simulator's plans and ground truth),
+// as enums in code and as the words of docs/scene_graph.md in files.
+#include <optional>
+#include <string_view>
+
+namespace lintel {
+
+/// The closed vocabularies of the graph, written as the words of docs/scene_graph.md.
+enum class DoorState { kClosed, kOpen };
+enum class PassageKind { kDoorway, kArchway, kUnknown };
+enum class RoomKind { kRoom, kCorridor };
+enum class Relation {
+  kObserves,       ///< keyframe -> wall, ground or door
+  kDoorInWall,     ///< door -> its host wall
+  kPassageInWall,  ///< passage -> its wall
+  kPassageDoor,    ///< passage -> the door in it
+  kWindowInWall,   ///< window -> its wall
+  kJoins,          ///< passage -> each room on its sides
+  kRoomBoundedBy,  ///< room -> a wall along its outline
+  kFloorHasRoom,   ///< floor -> room
+};
+
+/// The word a value is written as ("closed", "archway", "corridor", "passage_in_wall", ...).
+std::string_view toString(DoorState state);
+std::string_view toString(PassageKind kind);
+std::string_view toString(RoomKind kind);
+std::string_view toString(Relation relation);
+/// The value a word names, or nullopt when it names none.
+std::optional<DoorState> parseDoorState(std::string_view word);
+std::optional<PassageKind> parsePassageKind(std::string_view word);
+std::optional<RoomKind> parseRoomKind(std::string_view word);
+std::optional<Relation> parseRelation(std::string_view word);
+
+}  // namespace lintel

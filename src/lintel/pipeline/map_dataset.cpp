@@ -1,0 +1,156 @@
+#include "lintel/pipeline/map_dataset.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include <spdlog/spdlog.h>
+
+#include "lintel/core/error.hpp"
+#include "lintel/io/floorplan_svg.hpp"
+#include "lintel/io/scene_graph_json.hpp"
+
+namespace lintel::pipeline {
+namespace fs = std::filesystem;
+
+std::vector<Pose> framePoses(const io::FileSequence& seq, const fs::path& poses_file, double max_dt) {
+  std::vector<Pose> poses;
+  const auto& frames = seq.index().frames;
+  if (!poses_file.empty()) return io::posesForFrames(poses_file, frames, max_dt);
+  for (const auto& f : frames) {
+    if (!f.T_world_cam) {
+      throw DataError(seq.index().root.string() + ": frame " + f.name +
+                      " has no pose; pass --poses FILE (a TUM trajectory from any SLAM system)");
+    }
+    poses.push_back(*f.T_world_cam);
+  }
+  return poses;
+}
+
+namespace {
+
+// Nearest-rank percentile of milliseconds (q in [0, 1]).
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+std::map<std::string, io::StageMilliseconds> perKeyframe(const std::vector<PipelineTiming>& timings) {
+  std::map<std::string, std::vector<double>> ms;
+  for (const auto& t : timings) {
+    ms["total"].push_back(t.total);
+    ms["extract"].push_back(t.perception.extract);
+    ms["downsample"].push_back(t.perception.downsample);
+    ms["planes"].push_back(t.perception.planes);
+    ms["integrate"].push_back(t.mapping);
+    ms["passages"].push_back(t.passages.total);
+    ms["passage_rays"].push_back(t.passages.rays);
+  }
+  std::map<std::string, io::StageMilliseconds> out;
+  for (const auto& [stage, values] : ms) out[stage] = {percentile(values, 0.5), percentile(values, 0.99)};
+  return out;
+}
+
+io::MapReport reportOf(const io::FileSequence& seq, const Config& config, const MapDatasetResult& r, double seconds) {
+  const SceneGraph& g = r.graph;
+  const StructuralPipeline& p = *r.pipeline;
+  const passages::PassageStats stats = p.passages().stats();
+  io::MapReport report;
+  report.dataset = seq.index().root.string();
+  report.frames = seq.size();
+  report.keyframes = g.keyframes.size();
+  report.path = seq.hasLabels() && config.perception.labels != "off" ? "semantic" : "geometric";
+  report.counts = {{"walls", g.walls.size()},       {"grounds", g.grounds.size()},  {"doors", g.doors.size()},
+                   {"passages", g.passages.size()}, {"windows", g.windows.size()}, {"rooms", g.rooms.size()}};
+  report.passage_evidence = {{"crossings", stats.crossings},       {"openings", stats.openings},
+                             {"windows", stats.windows},           {"deferred_openings", stats.deferred},
+                             {"rejected_openings", stats.rejected}};
+  report.up = p.mapper().gravity().up();
+  report.up_from_ground = p.mapper().gravity().fromGround();
+  report.skipped_no_valid_depth = r.skipped.no_valid_depth;
+  report.skipped_unreadable = r.skipped.unreadable;
+  report.seconds = seconds;
+  report.rooms_ms = p.roomMilliseconds();
+  report.per_keyframe = perKeyframe(p.timings());
+  return report;
+}
+
+}  // namespace
+
+MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, const MapDatasetOptions& options) {
+  if (config.perception.labels == "required" && !seq.hasLabels()) {
+    throw DataError(seq.index().root.string() + ": perception.labels is 'required' but the dataset has no label images "
+                    "(pass --labels DIR and --class-map FILE)");
+  }
+  const std::vector<Pose> poses = framePoses(seq, options.poses_file, config.dataset.max_time_difference);
+  MapDatasetResult result;
+  result.pipeline = std::make_unique<StructuralPipeline>(
+      seq.intrinsics(), PipelineOptions{config.perception, config.mapping, config.passages, {}, config.rooms});
+  std::vector<std::size_t> all(seq.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  const auto start = std::chrono::steady_clock::now();
+  result.skipped = io::forEachFrame(
+      seq, all,
+      [&](const Frame& frame) {
+        result.pipeline->addFrame(frame, poses[frame.index]);
+        result.trajectory.push_back({frame.timestamp, poses[frame.index]});
+      },
+      options.progress, options.strict);
+  if (result.pipeline->keyframes().empty()) {
+    spdlog::warn("{}: nothing was mapped: no frame of {} could be used ({} without valid depth, {} unreadable)",
+                 seq.index().root.string(), seq.size(), result.skipped.no_valid_depth.size(),
+                 result.skipped.unreadable.size());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.graph = result.pipeline->sceneGraph();
+  result.report = reportOf(seq, config, result, seconds);
+  return result;
+}
+
+io::PointCloud supportCloud(const mapping::StructuralMap& map) {
+  io::PointCloud cloud;
+  auto colour = [](int id, int layer) {
+    const unsigned h = static_cast<unsigned>(id * 2654435761u + static_cast<unsigned>(layer) * 97u);
+    return std::array<std::uint8_t, 3>{static_cast<std::uint8_t>(60 + h % 180), static_cast<std::uint8_t>(60 + (h >> 8) % 180),
+                                       static_cast<std::uint8_t>(60 + (h >> 16) % 180)};
+  };
+  auto addVertical = [&](const mapping::VerticalEntity& e, SemanticClass cls) {
+    e.grid.forEachCell([&](double u, double v, std::uint32_t) {
+      cloud.points.push_back(e.at(u, v).cast<float>());
+      cloud.colors.push_back(colour(e.id, static_cast<int>(cls)));
+      cloud.labels.push_back(static_cast<std::uint16_t>(cls));
+    });
+  };
+  for (const auto& w : map.walls()) addVertical(w, SemanticClass::kWall);
+  for (const auto* d : map.reportedDoors()) addVertical(*d, SemanticClass::kDoor);
+  for (const auto& g : map.grounds()) {
+    g.grid.forEachCell([&](double u, double v, std::uint32_t) {
+      cloud.points.push_back(g.at(u, v).cast<float>());
+      cloud.colors.push_back({150, 150, 150});
+      cloud.labels.push_back(static_cast<std::uint16_t>(SemanticClass::kFloor));
+    });
+  }
+  return cloud;
+}
+
+void writeMapOutputs(const fs::path& out, const MapDatasetResult& result, bool ablation) {
+  io::writeSceneGraph(out / "scene_graph.json", result.graph);
+  io::writeSceneGraphDot(out / "scene_graph.dot", result.graph);
+  io::writeFloorPlanSvg(out / "floorplan.svg", result.graph, {});
+  io::writePly(out / "walls.ply", supportCloud(result.pipeline->mapper().map()));
+  io::writeTumTrajectory(out / "trajectory.txt", result.trajectory);
+  if (ablation) {
+    const std::pair<const char*, passages::PassageStrategies> variants[] = {
+        {"doors_only", {false, false, true}},
+        {"traversals_only", {true, false, false}},
+        {"openings_only", {false, true, false}},
+        {"traversals_openings", {true, true, false}}};
+    for (const auto& [name, strategies] : variants) {
+      io::writeSceneGraph(out / "ablation" / (std::string("scene_graph.") + name + ".json"),
+                          result.pipeline->sceneGraph(strategies));
+    }
+  }
+  io::writeMapReport(out / "report.json", result.report);
+}
+
+}  // namespace lintel::pipeline

@@ -1,0 +1,60 @@
+#pragma once
+// "Map a dataset" as a library call: every frame of a sequence through the structural pipeline
+// at its pose (the dataset's own or a trajectory from any SLAM system), then the scene graph and
+// the report; writeMapOutputs() puts them on disk as `lintel map` does (docs/scene_graph.md,
+// docs/report.md).
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lintel/core/progress.hpp"
+#include "lintel/core/scene_graph.hpp"
+#include "lintel/io/frame_source.hpp"
+#include "lintel/io/frame_stream.hpp"
+#include "lintel/io/map_report.hpp"
+#include "lintel/io/ply.hpp"
+#include "lintel/io/trajectory.hpp"
+#include "lintel/pipeline/config.hpp"
+#include "lintel/pipeline/structural_pipeline.hpp"
+
+namespace lintel::pipeline {
+
+struct MapDatasetOptions {
+  /// A TUM trajectory to map at instead of the dataset's poses (matched by nearest timestamp
+  /// within dataset.max_time_difference); empty: the dataset's own.
+  std::filesystem::path poses_file;
+  ProgressCallback progress;
+  /// Stop at a frame whose images cannot be read instead of skipping it (io::forEachFrame).
+  bool strict = false;
+};
+
+struct MapDatasetResult {
+  SceneGraph graph;
+  io::MapReport report;
+  std::vector<io::StampedPose> trajectory;  ///< the pose of every mapped frame
+  io::SkippedFrames skipped;
+  /// The pipeline after the last frame: its map, passage evidence and ablations.
+  std::unique_ptr<StructuralPipeline> pipeline;
+};
+
+/// Maps every frame of `sequence`. Frames without valid depth, and unreadable frames unless
+/// `strict`, are skipped, counted and named in the report; a run that maps nothing at all says
+/// so in a warning. Throws DataError when a frame has no pose (or the trajectory does not cover
+/// it), or when perception.labels is "required" and there are no labels.
+MapDatasetResult mapDataset(const io::FileSequence& sequence, const Config& config,
+                            const MapDatasetOptions& options = {});
+
+/// The pose of every frame of `sequence`: from `poses_file` (nearest timestamp within `max_dt`)
+/// or from the sequence itself. A frame without one is a DataError naming it.
+std::vector<Pose> framePoses(const io::FileSequence& sequence, const std::filesystem::path& poses_file, double max_dt);
+
+/// Support cells of every wall, door and ground as coloured, labelled points (walls.ply).
+io::PointCloud supportCloud(const mapping::StructuralMap& map);
+
+/// Writes scene_graph.json, scene_graph.dot, floorplan.svg, walls.ply, trajectory.txt and
+/// report.json into `out`; with `ablation`, also ablation/scene_graph.<strategies>.json, the
+/// passages of each subset of the strategies (docs/passages.md).
+void writeMapOutputs(const std::filesystem::path& out, const MapDatasetResult& result, bool ablation = false);
+
+}  // namespace lintel::pipeline
