@@ -29,8 +29,12 @@ add_executable(lintel_tests
   sim/test_simulate.cpp
   sim/test_walk.cpp
   topology/test_topology.cpp
+  tracking/test_local_ba.cpp
+  tracking/test_pose_refinement.cpp
+  tracking/test_tracker.cpp
+  tracking/test_tracking_parts.cpp
 )
-target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main opencv_imgcodecs TBB::tbb)
+target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main opencv_imgcodecs TBB::tbb Ceres::ceres)
 target_compile_definitions(lintel_tests PRIVATE
   LINTEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LINTEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -41,6 +45,12 @@ gtest_discover_tests(lintel_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:lintel_cli>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Development driver for the tracker (not a test): tracks a dataset folder, writes TUM
+# trajectories and prints ATE / RPE against the dataset's poses.
+add_executable(lintel_track_dataset tracking/track_dataset.cpp)
+target_link_libraries(lintel_track_dataset PRIVATE lintel spdlog::spdlog)
+lintel_warnings(lintel_track_dataset)
 
 # The layers are enforced by the build (src/CMakeLists.txt): compiled as part of the mapping
 # layer, a source sees perception's headers but not those of passages, a layer above it.
@@ -53,6 +63,12 @@ add_test(NAME layers.higher_layer_is_refused
                  ${CMAKE_CURRENT_SOURCE_DIR}/layers/includes_higher_layer.cpp)
 set_tests_properties(layers.higher_layer_is_refused PROPERTIES
                      PASS_REGULAR_EXPRESSION "lintel/passages/passage_options.hpp: No such file")
+# The tracker sees core and nothing else of Lintel's, not even the layers below it.
+add_test(NAME layers.tracking_sees_only_core
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_BINARY_DIR}/src/layer_include/tracking
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layers/tracking_includes_io.cpp)
+set_tests_properties(layers.tracking_sees_only_core PROPERTIES
+                     PASS_REGULAR_EXPRESSION "lintel/io/frame_source.hpp: No such file")
 
 # Random mutations of every input format, a short fixed-seed run (about 40 s): no crash, no
 # multi-line error, no library printing its own line. A longer run:

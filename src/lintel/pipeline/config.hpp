@@ -14,6 +14,7 @@
 #include "lintel/perception/perception_options.hpp"
 #include "lintel/sim/sim_options.hpp"
 #include "lintel/topology/room_options.hpp"
+#include "lintel/tracking/tracking_options.hpp"
 
 namespace lintel::pipeline {
 
@@ -23,6 +24,7 @@ struct Config {
   mapping::MappingOptions mapping;
   passages::PassageOptions passages;
   topology::RoomOptions rooms;
+  tracking::TrackingOptions tracking;
   sim::CameraOptions camera;
   sim::WalkOptions walk;
   sim::SensorOptions sensor;
