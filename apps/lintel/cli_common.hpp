@@ -65,6 +65,6 @@ sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Conf
 /// prints the summary lines, returns the scene graph.
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
                   const std::string& poses_file, bool quiet, bool ablation = false, bool force = false,
-                  bool strict = false);
+                  bool strict = false, bool track = false);
 
 }  // namespace lintel::cli

@@ -22,6 +22,7 @@ struct MapArgs {
   bool ablation = false;
   bool force = false;
   bool strict = false;
+  bool track = false;
 };
 
 void printSummary(const pipeline::MapDatasetResult& r, const std::string& out) {
@@ -32,6 +33,13 @@ void printSummary(const pipeline::MapDatasetResult& r, const std::string& out) {
   if (!r.skipped.unreadable.empty()) skipped += ", " + std::to_string(r.skipped.unreadable.size()) + " unreadable";
   std::printf("map: %zu frames, %zu keyframes (%s) in %.1f s; per keyframe median %.1f ms, p99 %.1f ms\n",
               report.frames, report.keyframes, skipped.c_str(), report.seconds, total.median, total.p99);
+  if (report.tracking) {
+    const auto& c = report.tracking->counts;
+    std::printf("map: poses from Lintel's tracker: %zu of %zu frames tracked (%zu lost, %zu relocalised), %zu tracker "
+                "keyframes; %.1f ms per frame (median)\n",
+                c.at("tracked"), c.at("frames"), c.at("frames_lost"), c.at("relocalisations"), c.at("keyframes"),
+                report.tracking->ms.at("per_frame_median"));
+  }
   std::printf("map: %zu walls, %zu grounds, %zu doors, %zu passages, %zu windows, %zu rooms -> %s\n", g.walls.size(),
               g.grounds.size(), g.doors.size(), g.passages.size(), g.windows.size(), g.rooms.size(), out.c_str());
 }
@@ -39,13 +47,13 @@ void printSummary(const pipeline::MapDatasetResult& r, const std::string& out) {
 }  // namespace
 
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
-                  const std::string& poses_file, bool quiet, bool ablation, bool force, bool strict) {
+                  const std::string& poses_file, bool quiet, bool ablation, bool force, bool strict, bool track) {
   // The outputs go to a staging folder first, swapped in when all are written: the folder holds
   // either the previous map or this one, and an unwritable place is found before the mapping.
   io::OutputFolder out(out_dir, "report.json", force);
   const auto seq = dataset.open(config.dataset);
   ProgressReporter progress("map", quiet);
-  pipeline::MapDatasetResult result = pipeline::mapDataset(*seq, config, {poses_file, std::ref(progress), strict});
+  pipeline::MapDatasetResult result = pipeline::mapDataset(*seq, config, {poses_file, track, std::ref(progress), strict});
   pipeline::writeMapOutputs(out.staging(), result, ablation);
   out.commit();
   printSummary(result, out_dir);
@@ -58,6 +66,8 @@ void addMapCommand(CLI::App& app) {
   args->dataset.add(*cmd, /*single_frame=*/true);
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--poses", args->poses, "Camera poses (TUM trajectory) over the dataset's own");
+  cmd->add_flag("--track", args->track,
+                "Track with Lintel's own RGB-D tracker even when the dataset has poses (it does when it has none)");
   cmd->add_flag("--force", args->force, "Replace --out even when it is a non-empty folder that holds no earlier map");
   cmd->add_flag("--strict", args->strict, "Stop at an unreadable frame instead of skipping it");
   cmd->add_flag("--ablation", args->ablation,
@@ -65,7 +75,7 @@ void addMapCommand(CLI::App& app) {
   args->common.add(*cmd);
   cmd->callback([args] {
     runMap(args->dataset, args->out, args->common.loadConfig(), args->poses, args->common.quiet, args->ablation,
-           args->force, args->strict);
+           args->force, args->strict, args->track);
   });
 }
 

@@ -113,6 +113,19 @@ expect_output eval-frames-lost "7 frames lost" -- eval "$tmp/tracked/scene_graph
 grep -qF '"frames_lost": 7' "$tmp/m_t.json" || fail "metrics.json lacks frames_lost 7"
 printf '{"tracking": {"frames_lost": -1}}' >"$tmp/tracked/report.json"
 expect_error eval-bad-frames-lost "$tmp/tracked/report.json: tracking.frames_lost must be a count, got -1" -- eval "$tmp/tracked/scene_graph.json" "$tmp/office/ground_truth.json"
+# Lintel's own tracker: with --track on the walk, and by itself on a copy without poses; a map
+# on given poses has no tracking block; --track and --poses together are refused.
+# (At 160 x 120 the tracker loses a few frames: they are counted, and left out of the map.)
+expect_output map-track "poses from Lintel's tracker: " -- map "$tmp/office" --track --out "$tmp/tmap" -q
+grep -qF '"frames_lost": ' "$tmp/tmap/report.json" || fail "map --track: report.json lacks tracking.frames_lost"
+grep -qF '"tracking"' "$tmp/map/report.json" && fail "a map on the dataset's poses has a tracking block"
+expect_output eval-tracked " frames lost" -- eval "$tmp/tmap/scene_graph.json" "$tmp/office/ground_truth.json"
+mkdir -p "$tmp/noposes"
+for entry in rgb depth semantic rgb.txt depth.txt camera.yaml; do ln -s "$tmp/office/$entry" "$tmp/noposes/$entry"; done
+expect_output map-no-poses "poses from Lintel's tracker" -- map "$tmp/noposes" --out "$tmp/npmap" -q
+python3 -c 'import json, sys; n = sum(1 for l in open(sys.argv[1]) if not l.startswith("#")); sys.exit(n != json.load(open(sys.argv[2]))["tracking"]["tracked"] or n < 100)' \
+  "$tmp/npmap/trajectory.txt" "$tmp/npmap/report.json" || fail "map without poses: trajectory.txt does not hold every tracked frame"
+expect_error map-track-and-poses "--track and --poses exclude each other" -- map "$tmp/office" --track --poses "$tmp/office/groundtruth.txt" --out "$tmp/x" -q
 
 # eval-trajectory: the corners of a 2 m cube, two opposite ones 0.1 m off along x. The rigid
 # alignment shares the offset out: errors 0.075 m (2 corners) and 0.025 m (6), RMSE 0.0433 m.
@@ -192,7 +205,8 @@ printf '1000.0 0 0 0 0 0 0 1\n1000.1 0 0 0 0 0 0 1\n1000.0 1 0 0 0 0 0 1\n' >"$t
 expect_error poses-twice "$tmp/twice.txt:3: a second, different pose at timestamp 1000.000000 (first on line 1)" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/twice.txt" -q
 printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"
 expect_error labels-required "perception.labels is 'required' but the dataset has no label images" -- map "$data/slambook2" --out "$tmp/m3" --config "$tmp/labels.yaml" -q
-expect_error no-poses "frame 1.000000 has no pose; pass --poses FILE" -- map "$data/tum_single" --out "$tmp/m4" -q
+# A dataset without poses is tracked (it was an error before Lintel had a tracker).
+expect_output no-poses "poses from Lintel's tracker: 1 of 1 frames tracked" -- map "$data/tum_single" --out "$tmp/m4" -q
 expect_error eval-missing "$tmp/none.json: file not found" -- eval "$tmp/none.json" "$tmp/office/ground_truth.json"
 
 # eval: a metric with nothing to measure is n/a (null in metrics.json), not 0 or 1: the rooms

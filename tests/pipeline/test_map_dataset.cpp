@@ -10,6 +10,7 @@
 #include "lintel/core/keyframe_rule.hpp"
 #include "lintel/eval/passage_metrics.hpp"
 #include "lintel/eval/structure_metrics.hpp"
+#include "lintel/eval/trajectory_metrics.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/io/scene_graph_json.hpp"
 #include "lintel/pipeline/map_dataset.hpp"
@@ -129,6 +130,50 @@ TEST(MapDataset, OutputsReadBackAsTheSameGraph) {
   for (std::size_t k = 0; k < g.keyframes.size(); ++k) {
     EXPECT_TRUE(back.keyframes[k].T_world_cam.isApprox(g.keyframes[k].T_world_cam, 1e-12));
   }
+}
+
+// Lintel's own tracker in place of the true poses (issue 13), on the same walk: with --track the
+// dataset's first pose only anchors the world, so the map compares with the truth; without any
+// pose in the dataset the tracker runs by itself, in the first camera's frame.
+TEST(MapDataset, TheTrackerMapsTheWalkAsTheTruePosesDo) {
+  const MappedWalk& w = officeWalk();
+  std::vector<io::StampedPose> truth;
+  for (const auto& f : w.sequence->index().frames) truth.push_back({f.timestamp, *f.T_world_cam});
+
+  MapDatasetOptions track;
+  track.track = true;
+  const MapDatasetResult tracked = mapDataset(*w.sequence, Config{}, track);
+  EXPECT_EQ(tracked.pose_source, PoseSource::kTracker);
+  ASSERT_TRUE(tracked.report.tracking.has_value());
+  EXPECT_EQ(tracked.report.tracking->counts.at("frames_lost"), 0u);
+  EXPECT_EQ(tracked.trajectory.size(), w.sequence->size());
+  EXPECT_LT(eval::evaluateTrajectory(tracked.trajectory, truth).ate_rmse, 0.03);
+  const eval::StructureMetrics s = eval::evaluateStructure(tracked.graph, w.truth.ground_truth);
+  // Within one wall of the map on the true poses, and nothing false.
+  const eval::StructureMetrics on_truth = eval::evaluateStructure(w.map.graph, w.truth.ground_truth);
+  EXPECT_EQ(s.walls.false_positives, 0);
+  EXPECT_GE(s.walls.true_positives, on_truth.walls.true_positives - 1);
+  EXPECT_EQ(s.doors.true_positives, 1);
+  EXPECT_DOUBLE_EQ(s.doors.state_accuracy, 1.0);
+
+  // The same frames with no trajectory beside them.
+  test::TempDir bare;
+  for (const char* entry : {"rgb", "depth", "semantic", "rgb.txt", "depth.txt", "camera.yaml"}) {
+    if (std::filesystem::exists(w.dir.path() / entry)) {
+      std::filesystem::create_symlink(w.dir.path() / entry, bare.path() / entry);
+    }
+  }
+  Config config;
+  const auto seq = io::openDataset(bare.path(), config.dataset);
+  const MapDatasetResult own = mapDataset(*seq, config);
+  EXPECT_EQ(own.pose_source, PoseSource::kTracker);
+  EXPECT_LT(eval::evaluateTrajectory(own.trajectory, truth).ate_rmse, 0.03);  // after alignment
+  EXPECT_EQ(own.graph.walls.size(), tracked.graph.walls.size());
+  EXPECT_EQ(own.graph.doors.size(), tracked.graph.doors.size());
+  // A trajectory and --track together are refused.
+  MapDatasetOptions both = track;
+  both.poses_file = w.dir.path() / "groundtruth.txt";
+  EXPECT_THROW(mapDataset(*w.sequence, Config{}, both), ConfigError);
 }
 
 // One RGB-D pair (lintel map --rgb --depth): the second frame of the box room, looking at a

@@ -9,7 +9,7 @@ namespace lintel::io {
 void writeMapReport(const std::filesystem::path& file, const MapReport& r) {
   nlohmann::json per_keyframe = nlohmann::json::object();
   for (const auto& [stage, ms] : r.per_keyframe) per_keyframe[stage] = {{"median_ms", ms.median}, {"p99_ms", ms.p99}};
-  const nlohmann::json report = {
+  nlohmann::json report = {
       {"format", kMapReportFormat},
       {"version", kMapReportVersion},
       {"dataset", r.dataset},
@@ -23,6 +23,12 @@ void writeMapReport(const std::filesystem::path& file, const MapReport& r) {
       {"seconds", r.seconds},
       {"rooms_ms", r.rooms_ms},
       {"per_keyframe", per_keyframe}};
+  if (r.tracking) {
+    nlohmann::json tracking(r.tracking->counts);
+    tracking["events"] = r.tracking->events;
+    tracking["ms"] = r.tracking->ms;
+    report["tracking"] = tracking;
+  }
   writeJson(file, report);
 }
 

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,19 @@ inline constexpr int kMapReportVersion = 1;
 /// Median and 99th percentile of one stage's milliseconds over the keyframes.
 struct StageMilliseconds {
   double median = 0, p99 = 0;
+};
+
+/// What Lintel's tracker did, when it made the poses (docs/report.md, docs/tracking.md). Plain
+/// maps, so that io does not depend on the tracking layer.
+struct TrackingSummary {
+  /// frames, tracked, frames_lost, keyframes, relocalisations, reinitialisations, skipped,
+  /// dense_only_frames, feature_only_frames, bundle_adjustments.
+  std::map<std::string, std::size_t> counts;
+  /// One count per bad-input event kind: out_of_order, duplicate_timestamp, no_depth, ...
+  std::map<std::string, std::size_t> events;
+  /// Milliseconds: per_frame_median, per_frame_p99 (track() alone), ba_solve_total,
+  /// ba_solve_max, ba_wait_total, ba_wait_max.
+  std::map<std::string, double> ms;
 };
 
 struct MapReport {
@@ -37,6 +51,8 @@ struct MapReport {
   /// Per-keyframe milliseconds by stage: total, extract, downsample, planes, integrate,
   /// passages, passage_rays.
   std::map<std::string, StageMilliseconds> per_keyframe;
+  /// Present only when Lintel's tracker made the poses (a run on given poses writes no key).
+  std::optional<TrackingSummary> tracking;
 };
 
 /// Writes `report` as JSON, atomically.

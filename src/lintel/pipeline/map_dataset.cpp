@@ -2,15 +2,26 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
 #include "lintel/core/error.hpp"
 #include "lintel/io/floorplan_svg.hpp"
 #include "lintel/io/scene_graph_json.hpp"
+#include "lintel/tracking/rgbd_tracker.hpp"
 
 namespace lintel::pipeline {
 namespace fs = std::filesystem;
+
+const char* toString(PoseSource source) {
+  switch (source) {
+    case PoseSource::kDataset: return "dataset";
+    case PoseSource::kTrajectory: return "trajectory";
+    case PoseSource::kTracker: return "tracker";
+  }
+  return "?";
+}
 
 std::vector<Pose> framePoses(const io::FileSequence& seq, const fs::path& poses_file, double max_dt) {
   std::vector<Pose> poses;
@@ -77,13 +88,101 @@ io::MapReport reportOf(const io::FileSequence& seq, const Config& config, const 
 
 }  // namespace
 
+namespace {
+
+PoseSource choosePoseSource(const io::FileSequence& seq, const MapDatasetOptions& options) {
+  if (options.track && !options.poses_file.empty()) {
+    throw ConfigError("--track and --poses exclude each other: the tracker makes the poses that --poses would give");
+  }
+  if (!options.poses_file.empty()) return PoseSource::kTrajectory;
+  const auto& frames = seq.index().frames;
+  const bool none_posed = std::none_of(frames.begin(), frames.end(), [](const auto& f) { return f.T_world_cam.has_value(); });
+  return options.track || none_posed ? PoseSource::kTracker : PoseSource::kDataset;
+}
+
+std::vector<std::size_t> allIndices(const io::FileSequence& seq) {
+  std::vector<std::size_t> all(seq.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return all;
+}
+
+// Every frame through the pipeline at its given pose.
+void mapAtPoses(const io::FileSequence& seq, const Config& config, const MapDatasetOptions& options,
+                MapDatasetResult& result) {
+  const std::vector<Pose> poses = framePoses(seq, options.poses_file, config.dataset.max_time_difference);
+  result.skipped = io::forEachFrame(
+      seq, allIndices(seq),
+      [&](const Frame& frame) {
+        result.pipeline->addFrame(frame, poses[frame.index]);
+        result.trajectory.push_back({frame.timestamp, poses[frame.index]});
+      },
+      options.progress, options.strict);
+}
+
+io::TrackingSummary trackingSummary(const tracking::RgbdTracker& tracker, const std::vector<double>& track_ms,
+                                    std::size_t tracked) {
+  const tracking::TrackingStats& s = tracker.stats();
+  const tracking::TrackingTimings& t = tracker.timings();
+  io::TrackingSummary out;
+  out.counts = {{"frames", s.frames},
+                {"tracked", tracked},
+                {"frames_lost", s.frames - tracked},
+                {"keyframes", s.keyframes},
+                {"relocalisations", s.relocalisations},
+                {"reinitialisations", s.reinitialisations},
+                {"skipped", s.skipped_frames},
+                {"dense_only_frames", s.dense_only_frames},
+                {"feature_only_frames", s.feature_only_frames},
+                {"bundle_adjustments", s.bundle_adjustments}};
+  using tracking::TrackEvent;
+  for (TrackEvent e : {TrackEvent::kOutOfOrder, TrackEvent::kDuplicateTimestamp, TrackEvent::kNoDepth,
+                       TrackEvent::kBlackColour, TrackEvent::kDepthScale, TrackEvent::kJump}) {
+    out.events[tracking::toString(e)] = s.count(e);
+  }
+  out.ms = {{"per_frame_median", percentile(track_ms, 0.5)}, {"per_frame_p99", percentile(track_ms, 0.99)},
+            {"ba_solve_total", t.ba_solve_ms_total},          {"ba_solve_max", t.ba_solve_ms_max},
+            {"ba_wait_total", t.ba_wait_ms_total},            {"ba_wait_max", t.ba_wait_ms_max}};
+  return out;
+}
+
+// Every frame through the tracker, then the pipeline at the tracked pose; lost frames are not
+// mapped (their pose is a guess).
+io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config, const MapDatasetOptions& options,
+                               MapDatasetResult& result) {
+  const auto& frames = seq.index().frames;
+  const Pose T_world_first = !frames.empty() && frames.front().T_world_cam ? *frames.front().T_world_cam : Pose::Identity();
+  tracking::RgbdTracker tracker(seq.intrinsics(), config.tracking, T_world_first);
+  std::vector<double> track_ms;
+  std::size_t tracked = 0;
+  result.skipped = io::forEachFrame(
+      seq, allIndices(seq),
+      [&](const Frame& frame) {
+        const auto start = std::chrono::steady_clock::now();
+        const tracking::TrackResult r = tracker.track(frame);
+        track_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        if (!r.tracked()) return;
+        ++tracked;
+        result.pipeline->addFrame(frame, r.T_world_cam);
+        result.trajectory.push_back({frame.timestamp, r.T_world_cam});
+      },
+      options.progress, options.strict);
+  const io::TrackingSummary summary = trackingSummary(tracker, track_ms, tracked);
+  if (const std::size_t lost = summary.counts.at("frames_lost")) {
+    spdlog::warn("{}: the tracker lost {} of {} frames; they were not mapped (report.json, tracking)",
+                 seq.index().root.string(), lost, summary.counts.at("frames"));
+  }
+  return summary;
+}
+
+}  // namespace
+
 MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, const MapDatasetOptions& options) {
   if (config.perception.labels == "required" && !seq.hasLabels()) {
     throw DataError(seq.index().root.string() + ": perception.labels is 'required' but the dataset has no label images "
                     "(pass --labels DIR and --class-map FILE)");
   }
-  const std::vector<Pose> poses = framePoses(seq, options.poses_file, config.dataset.max_time_difference);
   MapDatasetResult result;
+  result.pose_source = choosePoseSource(seq, options);
   // A sequence shorter than the keyframes a wall or door needs could never report one (a single
   // RGB-D pair): there the minimum is the sequence's length.
   mapping::MappingOptions mapping = config.mapping;
@@ -92,16 +191,13 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, c
   mapping.door_min_keyframes = std::min(mapping.door_min_keyframes, frames);
   result.pipeline = std::make_unique<StructuralPipeline>(
       seq.intrinsics(), PipelineOptions{config.perception, mapping, config.passages, {}, config.rooms});
-  std::vector<std::size_t> all(seq.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   const auto start = std::chrono::steady_clock::now();
-  result.skipped = io::forEachFrame(
-      seq, all,
-      [&](const Frame& frame) {
-        result.pipeline->addFrame(frame, poses[frame.index]);
-        result.trajectory.push_back({frame.timestamp, poses[frame.index]});
-      },
-      options.progress, options.strict);
+  std::optional<io::TrackingSummary> tracking;
+  if (result.pose_source == PoseSource::kTracker) {
+    tracking = mapTracked(seq, config, options, result);
+  } else {
+    mapAtPoses(seq, config, options, result);
+  }
   if (result.pipeline->keyframes().empty()) {
     spdlog::warn("{}: nothing was mapped: no frame of {} could be used ({} without valid depth, {} unreadable)",
                  seq.index().root.string(), seq.size(), result.skipped.no_valid_depth.size(),
@@ -110,6 +206,7 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, c
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.graph = result.pipeline->sceneGraph();
   result.report = reportOf(seq, config, result, seconds);
+  result.report.tracking = tracking;
   return result;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // "Map a dataset" as a library call: every frame of a sequence through the structural pipeline
-// at its pose (the dataset's own or a trajectory from any SLAM system), then the scene graph and
-// the report; writeMapOutputs() puts them on disk as `lintel map` does (docs/scene_graph.md,
+// at its pose (the dataset's own, a trajectory from any SLAM system, or Lintel's own tracker
+// when the dataset has none), then the scene graph and the report; writeMapOutputs() puts them on disk as `lintel map` does (docs/scene_graph.md,
 // docs/report.md).
 #include <filesystem>
 #include <memory>
@@ -20,10 +20,22 @@
 
 namespace lintel::pipeline {
 
+/// Where the poses a dataset is mapped at come from.
+enum class PoseSource {
+  kDataset,     ///< the dataset's own (groundtruth.txt, frame pose files)
+  kTrajectory,  ///< a TUM trajectory file from another SLAM system (--poses)
+  kTracker,     ///< Lintel's RGB-D tracker (docs/tracking.md)
+};
+const char* toString(PoseSource source);
+
 struct MapDatasetOptions {
   /// A TUM trajectory to map at instead of the dataset's poses (matched by nearest timestamp
-  /// within dataset.max_time_difference); empty: the dataset's own.
+  /// within dataset.max_time_difference); empty: the dataset's own, or the tracker's when the
+  /// dataset has none.
   std::filesystem::path poses_file;
+  /// Track with Lintel's tracker even when the dataset has poses (they then only anchor its
+  /// world frame at the first frame). Excludes poses_file.
+  bool track = false;
   ProgressCallback progress;
   /// Stop at a frame whose images cannot be read instead of skipping it (io::forEachFrame).
   bool strict = false;
@@ -32,7 +44,8 @@ struct MapDatasetOptions {
 struct MapDatasetResult {
   SceneGraph graph;
   io::MapReport report;
-  std::vector<io::StampedPose> trajectory;  ///< the pose of every mapped frame
+  PoseSource pose_source = PoseSource::kDataset;
+  std::vector<io::StampedPose> trajectory;  ///< the pose of every mapped frame (tracked frames only, when tracking)
   io::SkippedFrames skipped;
   /// The pipeline after the last frame: its map, passage evidence and ablations.
   std::unique_ptr<StructuralPipeline> pipeline;
@@ -40,13 +53,18 @@ struct MapDatasetResult {
 
 /// Maps every frame of `sequence`. Frames without valid depth, and unreadable frames unless
 /// `strict`, are skipped, counted and named in the report; a run that maps nothing at all says
-/// so in a warning. Throws DataError when a frame has no pose (or the trajectory does not cover
-/// it), or when perception.labels is "required" and there are no labels.
+/// so in a warning. Poses: `options.poses_file`, else the dataset's, else (no frame has one, or
+/// `options.track`) the tracker's, whose world frame is the first frame's dataset pose when it
+/// has one (so that the map compares with a ground truth) and the first camera's otherwise;
+/// frames the tracker loses are not mapped. Throws DataError when only some frames have a pose
+/// (or the trajectory does not cover one), or when perception.labels is "required" and there are
+/// no labels; ConfigError for track with a poses_file.
 MapDatasetResult mapDataset(const io::FileSequence& sequence, const Config& config,
                             const MapDatasetOptions& options = {});
 
 /// The pose of every frame of `sequence`: from `poses_file` (nearest timestamp within `max_dt`)
 /// or from the sequence itself. A frame without one is a DataError naming it.
+/// (Used when the poses do not come from the tracker.)
 std::vector<Pose> framePoses(const io::FileSequence& sequence, const std::filesystem::path& poses_file, double max_dt);
 
 /// Support cells of every wall, door and ground as coloured, labelled points (walls.ply).
