@@ -63,9 +63,12 @@ void addEvalCommand(CLI::App& app) {
     row("passages", pm.passages);
     row("rooms", tm.rooms);
     std::printf(
-        "doors: state accuracy %s, median errors: centroid %s m, width %s m, height %s m\n",
+        "doors: state accuracy %s, median errors: centroid %s m, width %s m, height %s m "
+        "(open doors: width %s m, height %s m)\n",
         metric(m.doors.state_accuracy).c_str(), metric(m.doors.centroid_error_median).c_str(),
-        metric(m.doors.width_error_median).c_str(), metric(m.doors.height_error_median).c_str());
+        metric(m.doors.width_error_median).c_str(), metric(m.doors.height_error_median).c_str(),
+        metric(m.doors.open_width_error_median).c_str(),
+        metric(m.doors.open_height_error_median).c_str());
     const eval::PassageScore& p = pm.passages;
     std::printf(
         "passages: recall traversed %s (%d/%d), observed untraversed %s (%d/%d), "
@@ -74,10 +77,13 @@ void addEvalCommand(CLI::App& app) {
         metric(p.recallObservedUntraversed()).c_str(), p.found_uncrossed, p.gt_uncrossed,
         metric(p.traversable_accuracy).c_str(), metric(p.kind_accuracy).c_str(), p.kind_known);
     std::printf(
-        "passages: median errors: centroid %s m, width %s m (openings %s m); "
-        "matched with traversals %d, as openings %d\n",
+        "passages: median errors: centroid %s m, width %s m (openings %s m), height %s m; "
+        "through open doors: width %s m, height %s m; matched with traversals %d, as openings "
+        "%d\n",
         metric(p.centroid_error_median).c_str(), metric(p.width_error_median).c_str(),
-        metric(p.width_error_median_opening).c_str(), p.matched_with_traversals,
+        metric(p.width_error_median_opening).c_str(), metric(p.height_error_median).c_str(),
+        metric(p.open_door_width_error_median).c_str(),
+        metric(p.open_door_height_error_median).c_str(), p.matched_with_traversals,
         p.matched_with_opening);
     std::printf("distractors: %d observed, %d with a false passage (rate %s)\n",
                 pm.distractors.count, pm.distractors.false_passages,

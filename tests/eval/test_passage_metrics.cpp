@@ -129,6 +129,32 @@ TEST(PassageMetrics, TraversabilityErrorsAndEvidence) {
   EXPECT_EQ(s.matched_with_opening, 1);
 }
 
+TEST(PassageMetrics, PerPassageExtentsAndOpenDoorErrors) {
+  sim::GroundTruth gt = passageTruth();
+  gt.passages[4].visible_frames = 50;  // q4, an open door, now observed
+  SceneGraph g = passageGraph();
+  g.passages[4] = passage("q4", {8.1, 0.0, 0.6}, 0.65);  // its leaf seen in part
+  g.passages[4].height = 1.2;
+  g.passages[1].height = 2.3;
+  const PassageMetrics m = evaluatePassages(g, gt);
+  ASSERT_EQ(m.passages.true_positives, 4);
+  ASSERT_EQ(m.passage_extents.size(), 4u);
+  // Heights: q0 2.0 / 2.0, q1 2.3 / 2.0, q2 2.0 / 2.0, q4 1.2 / 2.0.
+  EXPECT_NEAR(m.passages.height_error_median, 0.15, 1e-12);
+  EXPECT_NEAR(m.passages.open_door_width_error_median, 0.25, 1e-12);
+  EXPECT_NEAR(m.passages.open_door_height_error_median, 0.8, 1e-12);
+  const auto it = std::find_if(m.passage_extents.begin(), m.passage_extents.end(),
+                               [](const ExtentMatch& e) { return e.detected == "q4"; });
+  ASSERT_NE(it, m.passage_extents.end());
+  EXPECT_EQ(it->truth_kind, "open door");
+  EXPECT_NEAR(it->widthError(), 0.25, 1e-12);
+  const nlohmann::json j = metricsToJson(StructureMetrics{}, m);
+  EXPECT_NEAR(j["passages"]["open_door_height_error_median_m"].get<double>(), 0.8, 1e-12);
+  EXPECT_EQ(j["passages"]["extents"].size(), 4u);
+  EXPECT_TRUE(metricsToJson(StructureMetrics{}, evaluatePassages(passageGraph(), passageTruth()))["passages"]
+                  ["open_door_width_error_median_m"].is_null());
+}
+
 TEST(PassageMetrics, KindAccuracyOverPassagesWithAKind) {
   // Every detection says doorway and has no door: right for the doorway q0 and the closed door
   // q2, wrong for the archway q1.

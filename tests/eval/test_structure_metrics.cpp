@@ -64,6 +64,47 @@ TEST(StructureMetrics, PerfectMapScoresOne) {
   EXPECT_NEAR(m.doors.height_error_median, 0.02, 1e-12);
 }
 
+// A median over every door hides the one open door whose leaf was seen in part: each true
+// positive's extent is listed beside its truth, and open doors get medians of their own.
+TEST(StructureMetrics, PerDoorExtentErrorsAndOpenDoorMedians) {
+  sim::GroundTruth gt = truth();
+  sim::GtDoor open = gt.doors[0];
+  open.id = "o1", open.centroid = {4.0, 0.45, 1.0}, open.state = DoorState::kOpen;
+  open.leaf_plane = {1, 0, 0, -4.0};
+  gt.doors.push_back(open);
+  SceneGraph g = perfectGraph();
+  SgDoor leaf = g.doors[0];
+  leaf.id = "d1", leaf.centroid = {4.0, 0.6, 1.3}, leaf.width = 0.65, leaf.height = 1.2;
+  leaf.state = DoorState::kOpen, leaf.plane = Plane::fromPointNormal(leaf.centroid, {1, 0, 0});
+  g.doors.push_back(leaf);
+  const StructureMetrics m = evaluateStructure(g, gt);
+  ASSERT_EQ(m.doors.true_positives, 2);
+  ASSERT_EQ(m.door_extents.size(), 2u);
+  const ExtentMatch& e = m.door_extents[0].detected == "d1" ? m.door_extents[0] : m.door_extents[1];
+  EXPECT_EQ(e.truth, "o1");
+  EXPECT_EQ(e.truth_kind, "open");
+  EXPECT_NEAR(e.widthError(), 0.25, 1e-12);
+  EXPECT_NEAR(e.heightError(), 0.8, 1e-12);
+  EXPECT_NEAR(e.centroid_error, std::hypot(0.15, 0.3), 1e-12);
+  EXPECT_NEAR(m.doors.open_width_error_median, 0.25, 1e-12);
+  EXPECT_NEAR(m.doors.open_height_error_median, 0.8, 1e-12);
+  EXPECT_NEAR(m.doors.width_error_median, (0.05 + 0.25) / 2, 1e-12);
+  const nlohmann::json j = metricsToJson(m);
+  EXPECT_NEAR(j["doors"]["open_height_error_median_m"].get<double>(), 0.8, 1e-12);
+  ASSERT_EQ(j["doors"]["extents"].size(), 2u);
+  for (const auto& x : j["doors"]["extents"]) {
+    if (x["detected"] != "d1") continue;
+    EXPECT_EQ(x["truth"], "o1");
+    EXPECT_EQ(x["truth_state"], "open");
+    EXPECT_NEAR(x["width_error_m"].get<double>(), 0.25, 1e-12);
+    EXPECT_NEAR(x["truth_height_m"].get<double>(), 2.0, 1e-12);
+  }
+  // Without an open door among the matches, the open medians are not measured.
+  const StructureMetrics closed_only = evaluateStructure(perfectGraph(), truth());
+  EXPECT_FALSE(isMeasured(closed_only.doors.open_width_error_median));
+  EXPECT_TRUE(metricsToJson(closed_only)["doors"]["open_width_error_median_m"].is_null());
+}
+
 TEST(StructureMetrics, PiecesDuplicatesAndMisses) {
   SceneGraph g = perfectGraph();
   g.walls[0] = wall("w0", {0.2, 0.06, 0}, {2.5, 0.06, 0}, {0, 1, 0});

@@ -110,7 +110,8 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
     }
   }
   std::vector<bool> detection_matched(graph.passages.size(), false);
-  std::vector<double> centroid_errors, width_errors, width_errors_opening;
+  std::vector<double> centroid_errors, width_errors, width_errors_opening, height_errors, open_door_width_errors,
+      open_door_height_errors;
   int traversable_correct = 0, matched_unobserved = 0, kind_correct = 0;
   for (auto [i, j] : greedyAssign(std::move(candidates))) {
     const SgPassage& d = graph.passages[i];
@@ -132,6 +133,12 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
     centroid_errors.push_back((d.centroid - g.centroid).norm());
     width_errors.push_back(std::abs(d.width - g.width));
     if (d.opening) width_errors_opening.push_back(width_errors.back());
+    height_errors.push_back(std::abs(d.height - g.height));
+    if (g.kind == "open door") {
+      open_door_width_errors.push_back(width_errors.back());
+      open_door_height_errors.push_back(height_errors.back());
+    }
+    m.passage_extents.push_back({d.id, g.id, g.kind, d.width, g.width, d.height, g.height, centroid_errors.back()});
     s.matched_with_traversals += d.traversals > 0;
     s.matched_with_opening += d.opening;
   }
@@ -143,6 +150,9 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
   s.centroid_error_median = median(centroid_errors);
   s.width_error_median = median(width_errors);
   s.width_error_median_opening = median(width_errors_opening);
+  s.height_error_median = median(height_errors);
+  s.open_door_width_error_median = median(open_door_width_errors);
+  s.open_door_height_error_median = median(open_door_height_errors);
 
   // A distractor counts once however many unmatched detections sit near it.
   for (const Footprint& f : distractorFootprints(truth, o.min_observed_frames)) {
@@ -180,11 +190,15 @@ nlohmann::json metricsToJson(const StructureMetrics& structure, const PassageMet
                    {"centroid_error_median_m", metricJson(s.centroid_error_median)},
                    {"width_error_median_m", metricJson(s.width_error_median)},
                    {"width_error_median_opening_m", metricJson(s.width_error_median_opening)},
+                   {"height_error_median_m", metricJson(s.height_error_median)},
+                   {"open_door_width_error_median_m", metricJson(s.open_door_width_error_median)},
+                   {"open_door_height_error_median_m", metricJson(s.open_door_height_error_median)},
                    {"matched_with_traversals", s.matched_with_traversals},
                    {"matched_with_opening", s.matched_with_opening}};
   j["distractors"] = {{"count", pm.distractors.count},
                       {"false_passages", pm.distractors.false_passages},
                       {"false_passage_rate", metricJson(pm.distractors.falsePassageRate())}};
+  j["passages"]["extents"] = extentsJson(pm.passage_extents, "truth_kind");
   j["matches"]["passages"] = pm.passage_matches;
   return j;
 }

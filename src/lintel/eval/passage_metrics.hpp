@@ -30,6 +30,9 @@ struct PassageScore : DetectionScore {
   double centroid_error_median = kNotMeasured;       ///< 3D, over true positives
   double width_error_median = kNotMeasured;          ///< over true positives
   double width_error_median_opening = kNotMeasured;  ///< over those found as openings (strategy II)
+  double height_error_median = kNotMeasured;         ///< over true positives
+  /// Width and height medians over true positives whose GT passage is an open door.
+  double open_door_width_error_median = kNotMeasured, open_door_height_error_median = kNotMeasured;
   int matched_with_traversals = 0;  ///< true positives supported by wall crossings (strategy I)
   int matched_with_opening = 0;     ///< true positives found as geometric openings (strategy II)
 
@@ -51,6 +54,7 @@ struct PassageMetrics {
   PassageScore passages;
   DistractorScore distractors;
   std::vector<std::pair<std::string, std::string>> passage_matches;  ///< detected id, GT id
+  std::vector<ExtentMatch> passage_extents;  ///< every true positive, in the order matched
 };
 
 /// Matches detected passages to GT passages one-to-one, greedily by horizontal centroid

@@ -191,7 +191,7 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
       if (distance < o.door_distance && angle < degToRad(o.door_angle_deg)) door_candidates.push_back({distance, i, j});
     }
   }
-  std::vector<double> centroid_errors, width_errors, height_errors;
+  std::vector<double> centroid_errors, width_errors, height_errors, open_width_errors, open_height_errors;
   int state_correct = 0, door_matched_unobserved = 0;
   for (auto [i, j] : greedyAssign(door_candidates)) {
     const SgDoor& d = graph.doors[i];
@@ -206,6 +206,12 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
     centroid_errors.push_back((d.centroid - g.centroid).norm());
     width_errors.push_back(std::abs(d.width - g.width));
     height_errors.push_back(std::abs(d.height - g.height));
+    if (g.state == DoorState::kOpen) {
+      open_width_errors.push_back(width_errors.back());
+      open_height_errors.push_back(height_errors.back());
+    }
+    m.door_extents.push_back({d.id, g.id, std::string(toString(g.state)), d.width, g.width, d.height, g.height,
+                              centroid_errors.back()});
   }
   m.doors.false_positives = static_cast<int>(graph.doors.size()) - m.doors.true_positives - door_matched_unobserved;
   m.doors.false_negatives = m.gt_doors_observed - m.doors.true_positives;
@@ -213,7 +219,26 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
   m.doors.centroid_error_median = median(centroid_errors);
   m.doors.width_error_median = median(width_errors);
   m.doors.height_error_median = median(height_errors);
+  m.doors.open_width_error_median = median(open_width_errors);
+  m.doors.open_height_error_median = median(open_height_errors);
   return m;
+}
+
+nlohmann::json extentsJson(const std::vector<ExtentMatch>& extents, const char* kind_key) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ExtentMatch& e : extents) {
+    out.push_back({{"detected", e.detected},
+                   {"truth", e.truth},
+                   {kind_key, e.truth_kind},
+                   {"width_m", e.width},
+                   {"truth_width_m", e.truth_width},
+                   {"width_error_m", e.widthError()},
+                   {"height_m", e.height},
+                   {"truth_height_m", e.truth_height},
+                   {"height_error_m", e.heightError()},
+                   {"centroid_error_m", e.centroid_error}});
+  }
+  return out;
 }
 
 nlohmann::json metricsToJson(const StructureMetrics& m) {
@@ -234,6 +259,9 @@ nlohmann::json metricsToJson(const StructureMetrics& m) {
   j["doors"]["centroid_error_median_m"] = metricJson(m.doors.centroid_error_median);
   j["doors"]["width_error_median_m"] = metricJson(m.doors.width_error_median);
   j["doors"]["height_error_median_m"] = metricJson(m.doors.height_error_median);
+  j["doors"]["open_width_error_median_m"] = metricJson(m.doors.open_width_error_median);
+  j["doors"]["open_height_error_median_m"] = metricJson(m.doors.open_height_error_median);
+  j["doors"]["extents"] = extentsJson(m.door_extents, "truth_state");
   j["matches"] = {{"walls", m.wall_matches}, {"doors", m.door_matches}};
   return j;
 }

@@ -46,11 +46,24 @@ struct DetectionScore {
   double f1() const;
 };
 
+/// The extent of one true positive (door or passage) beside its ground truth, for per-element
+/// errors: a median hides the one open door whose leaf was seen in part.
+struct ExtentMatch {
+  std::string detected, truth;
+  std::string truth_kind;  ///< doors: the GT state (open, closed); passages: the GT kind
+  double width = 0, truth_width = 0, height = 0, truth_height = 0;
+  double centroid_error = 0;  ///< 3D distance of the centroids, metres
+  double widthError() const { return std::abs(width - truth_width); }
+  double heightError() const { return std::abs(height - truth_height); }
+};
+
 /// Ratios and medians over the true positives: not measured when there are none.
 struct DoorScore : DetectionScore {
   double state_accuracy = kNotMeasured;
   double centroid_error_median = kNotMeasured, width_error_median = kNotMeasured,
          height_error_median = kNotMeasured;
+  /// The same medians over true positives whose GT door is open.
+  double open_width_error_median = kNotMeasured, open_height_error_median = kNotMeasured;
 };
 
 struct StructureMetrics {
@@ -59,10 +72,15 @@ struct StructureMetrics {
   int gt_walls_observed = 0, gt_doors_observed = 0;
   std::vector<std::pair<std::string, std::string>> wall_matches;  ///< detected id, GT id
   std::vector<std::pair<std::string, std::string>> door_matches;
+  std::vector<ExtentMatch> door_extents;  ///< every true-positive door, in the order matched
 };
 
 StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTruth& truth,
                                    const EvalOptions& options = {});
+
+/// Per-element extents as a JSON array (docs/evaluation.md, doors.extents); the GT kind or state
+/// goes under `kind_key`.
+nlohmann::json extentsJson(const std::vector<ExtentMatch>& extents, const char* kind_key);
 
 /// The metrics under the keys of docs/evaluation.md (walls.precision, doors.f1, ...).
 nlohmann::json metricsToJson(const StructureMetrics& m);
