@@ -101,6 +101,7 @@ lintel_layer(mapping
 
 lintel_layer(passages
   SOURCES
+    lintel/passages/door_extent.cpp
     lintel/passages/openings.cpp
     lintel/passages/passage_detector.cpp
     lintel/passages/traversal.cpp

@@ -19,6 +19,7 @@ add_executable(lintel_tests
   io/test_scene_graph_versions.cpp
   io/test_writers.cpp
   mapping/test_structural_map.cpp
+  passages/test_door_extent.cpp
   passages/test_passages.cpp
   perception/test_organized_planes.cpp
   perception/test_plane_segments.cpp

@@ -362,14 +362,28 @@ perception::PlaneSegment closedDoorSegment() {
   return s;
 }
 
+// An open leaf hinged on the doorway's west jamb (x = 0.2), swung 90 degrees to the north and
+// seen in part: only y in [2.35, 2.9] (of 2.0 to 2.9) and z in [0.8, 2.0] (of 0 to 2.0), as a
+// camera close to it sees a leaf whose lower part furniture hides.
+perception::PlaneSegment partlySeenOpenLeaf() {
+  perception::PlaneSegment s;
+  s.cls = SemanticClass::kDoor;
+  for (double y = 2.37; y <= 2.89; y += 0.04) {
+    for (double z = 0.82; z <= 1.99; z += 0.04) s.points.push_back(Eigen::Vector3f(0.2f, static_cast<float>(y), static_cast<float>(z)));
+  }
+  s.plane = Plane{Eigen::Vector3d(1, 0, 0), -0.2};
+  s.centroid = Eigen::Vector3d(0.2, 2.63, 1.4);
+  return s;
+}
+
 void walkThroughTheDoorway(mapping::StructuralMap& map, PassageDetector& detector, double x = 0.65,
-                           bool closed_door = false) {
+                           const std::vector<perception::PlaneSegment>& doors = {}) {
   std::vector<Eigen::Vector3d> path{{-1.0, -1.5, 1.4}, {-0.6, -1.5, 1.4}, {-0.2, -1.5, 1.4}};
   for (double y = -1.5; y <= 3.5; y += 0.2) path.emplace_back(x, y, 1.4);
   for (std::size_t kf = 0; kf < path.size(); ++kf) {
     const Pose T = lookingNorth(path[kf]);
     std::vector<perception::PlaneSegment> seen{wallSegment()};
-    if (closed_door) seen.push_back(closedDoorSegment());
+    seen.insert(seen.end(), doors.begin(), doors.end());
     if (path[kf].y() < 1.8) map.integrate(seen, kf, T.translation(), kUp);
     Frame frame;
     frame.depth = renderDepth(T);
@@ -419,7 +433,7 @@ TEST(PassageDetector, ACrossingThroughAClosedDoorIsKeptDespiteTheSolidRays) {
   // traversable; the opening's doorway stays as it is.
   mapping::StructuralMap map{mapping::MappingOptions{}};
   PassageDetector detector(kCamera, PassageOptions{});
-  walkThroughTheDoorway(map, detector, 1.8, true);
+  walkThroughTheDoorway(map, detector, 1.8, {closedDoorSegment()});
   ASSERT_EQ(map.reportedDoors().size(), 1u);
   ASSERT_TRUE(map.reportedDoors()[0]->closed());
   const auto passages = detector.passages(map);
@@ -433,6 +447,36 @@ TEST(PassageDetector, ACrossingThroughAClosedDoorIsKeptDespiteTheSolidRays) {
   EXPECT_EQ(opening.traversals, 0);
   EXPECT_TRUE(opening.opening);
   EXPECT_NEAR(opening.centroid.x(), 0.65, 0.05);
+}
+
+// Issue 11: a passage through an open door took its width and height from the part of the leaf
+// that was seen (0.55 x 1.2 m here), though the rays saw the doorway around it whole (0.9 x
+// 2.0 m). The leaf hangs on the jamb, stands on the floor, and fills the opening it swung from.
+TEST(PassageDetector, AnOpenDoorSeenInPartTakesTheExtentOfItsOpening) {
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  PassageDetector detector(kCamera, PassageOptions{});
+  walkThroughTheDoorway(map, detector, 0.65, {partlySeenOpenLeaf()});
+  ASSERT_EQ(map.reportedDoors().size(), 1u);
+  ASSERT_FALSE(map.reportedDoors()[0]->closed());
+  const auto passages = detector.passages(map);
+  ASSERT_EQ(passages.size(), 1u);
+  const Passage& p = passages[0];
+  EXPECT_GE(p.door, 0);
+  EXPECT_TRUE(p.opening);
+  EXPECT_EQ(p.traversals, 1);
+  EXPECT_NEAR(p.width, 0.9, 0.1);
+  EXPECT_NEAR(p.height, 2.0, 0.1);
+  EXPECT_NEAR(p.centroid.x(), 0.65, 0.05);
+  const auto doors = detector.doorExtents(map);
+  ASSERT_EQ(doors.size(), 1u);
+  const DoorExtent& d = doors[0];
+  EXPECT_TRUE(d.hinge_on_wall);
+  EXPECT_NEAR(d.hinge.x(), 0.2, 0.03);  // on the jamb, in the wall's plane (no thickness here)
+  EXPECT_NEAR(d.hinge.y(), 2.0, 0.03);
+  EXPECT_NEAR(d.width, 0.9, 0.1);
+  EXPECT_NEAR(d.height, 2.0, 0.1);
+  EXPECT_NEAR(d.centroid.y(), 2.45, 0.06);  // the leaf's middle, from the hinge to its free edge
+  EXPECT_NEAR(d.centroid.z(), 1.0, 0.06);
 }
 
 TEST(PassageDetector, TraversalsAloneGiveAnUnknownPassageOfDefaultSize) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tuple>
 #include <utility>
 
 #include "lintel/core/angles.hpp"
@@ -39,18 +38,6 @@ double confidenceOf(const Candidate& c) {
   if (c.opening) doubt *= 0.4;
   for (int i = 0; i < std::min(c.traversals, 3); ++i) doubt *= i == 0 ? 0.5 : 0.8;
   return 1.0 - doubt;
-}
-
-// See-through cells of `e` in a u / v window: which side of a hinge an open door's opening lies.
-int seeThroughCells(const WallEvidence& e, double u0, double u1, double v0, double v1) {
-  int n = 0;
-  for (int iu = e.index(std::min(u0, u1)); iu <= e.index(std::max(u0, u1)); ++iu) {
-    for (int iv = e.index(v0); iv <= e.index(v1); ++iv) {
-      const CellEvidence* c = e.find(iu, iv);
-      if (c && c->see_through > c->solid) ++n;
-    }
-  }
-  return n;
 }
 
 // True when the rays saw solid wall around (u, v), clearly more often than through it: a
@@ -184,43 +171,19 @@ void PassageDetector::update(std::size_t kf, const Frame& frame, const Pose& T_w
 
 namespace {
 
-// The doorway an open leaf leaves: a leaf turns about its hinge, the edge nearest the wall, so
-// the opening runs the leaf's width from the hinge to the side the rays see through. Without
-// such evidence, towards where the free edge projects (right for leaves opened under 90 degrees).
-std::pair<double, double> openLeafInterval(const WallEvidence& ev, const mapping::MapWall& wall,
-                                           const Eigen::Vector3d& a, const Eigen::Vector3d& b, double width,
-                                           double ground) {
-  const bool a_hinge = std::abs(wall.plane.signedDistance(a)) < std::abs(wall.plane.signedDistance(b));
-  const double hinge = ev.u(a_hinge ? a : b), free_edge = ev.u(a_hinge ? b : a);
-  const double v0 = ground + 0.3, v1 = ground + 1.8;
-  const int plus = seeThroughCells(ev, hinge, hinge + width, v0, v1);
-  const int minus = seeThroughCells(ev, hinge - width, hinge, v0, v1);
-  double dir = free_edge >= hinge ? 1.0 : -1.0;
-  if (std::max(plus, minus) >= 2 * std::min(plus, minus) + 5) dir = plus > minus ? 1.0 : -1.0;
-  return {std::min(hinge, hinge + dir * width), std::max(hinge, hinge + dir * width)};
-}
-
-// Doors hosted by the wall: a closed one blocks its doorway, an open one leaves it free.
-std::vector<Candidate> doorCandidates(const WallEvidence& ev, const mapping::MapWall& wall,
-                                      const std::vector<const mapping::MapDoor*>& doors, double ground) {
+// Doors hosted by the wall, at their extents: a closed one blocks its doorway, an open one
+// leaves it free.
+std::vector<Candidate> doorCandidates(const std::vector<DoorExtent>& doors, int wall, double ground) {
   std::vector<Candidate> found;
-  for (const mapping::MapDoor* d : doors) {
-    if (d->wall != wall.id) continue;
-    const mapping::Extent2d de = d->extent();
-    const double v_mid = (de.v_min + de.v_max) / 2;
-    const Eigen::Vector3d a = d->at(de.u_min, v_mid), b = d->at(de.u_max, v_mid);
+  for (const DoorExtent& d : doors) {
+    if (d.wall != wall) continue;
     Candidate c;
-    c.door = d->id;
-    c.door_closed = d->closed();
+    c.door = d.door;
+    c.door_closed = d.closed;
     c.kind = PassageKind::kDoorway;
+    c.u_lo = d.u_lo, c.u_hi = d.u_hi;
     c.v_lo = ground;
-    c.v_hi = ground + de.height();
-    if (c.door_closed) {
-      c.u_lo = std::min(ev.u(a), ev.u(b));
-      c.u_hi = c.u_lo + de.width();
-    } else {
-      std::tie(c.u_lo, c.u_hi) = openLeafInterval(ev, wall, a, b, de.width(), ground);
-    }
+    c.v_hi = ground + d.height;
     found.push_back(c);
   }
   return found;
@@ -332,18 +295,33 @@ std::vector<Eigen::Vector2d> PassageDetector::crossingsOf(const mapping::Structu
   return out;
 }
 
+std::vector<DoorExtent> PassageDetector::doorExtents(const mapping::StructuralMap& map,
+                                                     const PassageStrategies& strategies) const {
+  static const std::vector<Opening> kNone;
+  std::vector<DoorExtent> out;
+  for (const mapping::MapDoor* d : map.reportedDoors()) {
+    const mapping::MapWall* wall = map.findWall(d->wall);
+    if (!wall) continue;
+    const auto ev = evidence_.find(wall->id);
+    if (ev == evidence_.end()) continue;
+    const auto op = openings_.find(wall->id);
+    const std::vector<Opening>& openings = strategies.openings && op != openings_.end() ? op->second : kNone;
+    out.push_back(measureDoor(*d, *wall, ev->second, openings, groundHeight(map, *wall)));
+  }
+  return out;
+}
+
 std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map,
                                                const PassageStrategies& strategies) const {
   std::vector<Passage> out;
-  const auto doors = map.reportedDoors();
+  const std::vector<DoorExtent> doors = strategies.doors ? doorExtents(map, strategies) : std::vector<DoorExtent>{};
   for (const mapping::MapWall* wall : map.reportedWalls()) {
     const auto ev_it = evidence_.find(wall->id);
     if (ev_it == evidence_.end()) continue;
     const WallEvidence& ev = ev_it->second;
     const double ground = groundHeight(map, *wall);
 
-    std::vector<Candidate> found;
-    if (strategies.doors) found = doorCandidates(ev, *wall, doors, ground);
+    std::vector<Candidate> found = doorCandidates(doors, wall->id, ground);
     if (strategies.openings) {
       if (const auto op = openings_.find(wall->id); op != openings_.end()) addOpenings(found, op->second, ground, options_);
     }

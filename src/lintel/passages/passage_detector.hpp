@@ -13,6 +13,7 @@
 #include "lintel/core/frame.hpp"
 #include "lintel/core/scene_graph.hpp"
 #include "lintel/mapping/structural_map.hpp"
+#include "lintel/passages/door_extent.hpp"
 #include "lintel/passages/openings.hpp"
 #include "lintel/passages/passage_options.hpp"
 #include "lintel/passages/traversal.hpp"
@@ -67,6 +68,10 @@ class PassageDetector {
   std::vector<Passage> passages(const mapping::StructuralMap& map) const { return passages(map, strategies_); }
   std::vector<Passage> passages(const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
   std::vector<Window> windows(const mapping::StructuralMap& map) const;
+  /// The extent of every reported door on a wall with evidence, from its leaf, its wall and the
+  /// openings in it (measureDoor); openings count only when `strategies` allows them.
+  std::vector<DoorExtent> doorExtents(const mapping::StructuralMap& map) const { return doorExtents(map, strategies_); }
+  std::vector<DoorExtent> doorExtents(const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
   PassageStats stats() const;
   const std::map<int, WallEvidence>& evidence() const { return evidence_; }
   const PassageStrategies& strategies() const { return strategies_; }

@@ -47,6 +47,9 @@ void addDoors(SceneGraph& g, const StageResults& r) {
     s.centroid = d->extentCentre();
     s.width = e.width();
     s.height = e.height();
+    for (const passages::DoorExtent& x : r.door_extents) {
+      if (x.door == d->id) s.centroid = x.centroid, s.width = x.width, s.height = x.height;
+    }
     s.state = d->closed() ? DoorState::kClosed : DoorState::kOpen;
     const mapping::MapWall* host = r.map.findWall(d->wall);
     const bool host_reported = host && static_cast<int>(host->keyframes.size()) >= r.wall_min_keyframes;

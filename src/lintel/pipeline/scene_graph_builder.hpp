@@ -29,6 +29,9 @@ struct StageResults {
   const std::vector<passages::Passage>& passages;     ///< q<i> is passages[i]
   const std::vector<passages::Window>& windows;       ///< n<i> is windows[i]
   const topology::MapRooms& rooms;                    ///< passage_rooms indexed like `passages`
+  /// Doors' extents from all their evidence (PassageDetector::doorExtents); a door without one
+  /// keeps the extent of its leaf's support.
+  const std::vector<passages::DoorExtent>& door_extents;
 };
 
 /// The scene graph of the stage results: keyframes, walls, grounds, doors (with their

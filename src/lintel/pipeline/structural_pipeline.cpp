@@ -43,7 +43,8 @@ SceneGraph StructuralPipeline::sceneGraph(const passages::PassageStrategies& str
   const Eigen::Vector3d up = mapper_.gravity().up();
   const topology::MapRooms rooms = topology::segmentMapRooms(map, found, cameras, up, rooms_);
   room_ms_ = rooms.milliseconds;
-  return buildSceneGraph({keyframes_, map, mapper_.options().wall_min_keyframes, up, found, windows, rooms});
+  const std::vector<passages::DoorExtent> doors = passages_.doorExtents(map, strategies);
+  return buildSceneGraph({keyframes_, map, mapper_.options().wall_min_keyframes, up, found, windows, rooms, doors});
 }
 
 }  // namespace lintel::pipeline
