@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/mapping/gravity.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/mapping/support_grid.hpp"
@@ -109,6 +110,49 @@ TEST(StructuralMap, DoorStateFromCoplanarity) {
   }
   EXPECT_EQ(closed, 1);
   EXPECT_EQ(open, 1);
+}
+
+// Issue 11: a 45 s apartment walk drew an open door in the middle of a room. Its wall was mapped
+// only past the door's far jamb, so the leaf's hinge lay a doorway's width beyond the wall's end
+// and no wall hosted it; the door was reported floating.
+TEST(StructuralMap, AnOpenDoorBesideTheEndOfItsMappedWallIsHostedAndAHostlessOneIsNot) {
+  StructuralMap map(MappingOptions{});
+  const Eigen::Vector3d cam(3, 0, 1.4);
+  // The wall y = 2 is mapped from x = 1.9 (the doorway's east jamb) to 5; the doorway is x in
+  // [1.0, 1.9], the leaf hinged at x = 1.0 and swung 95 degrees into the room, seen 0.35-0.9 m
+  // from its hinge.
+  const Eigen::Vector3d t(std::cos(degToRad(-95.0)), std::sin(degToRad(-95.0)), 0);
+  for (std::size_t kf = 0; kf < 4; ++kf) {
+    map.integrate({verticalPatch(SemanticClass::kWall, {1.9, 2, 0}, kX, 3.1, 0, 2.5),
+                   verticalPatch(SemanticClass::kDoor, Eigen::Vector3d(1.0, 1.95, 0) + 0.35 * t, t, 0.55, 0.0, 2.0)},
+                  kf, cam, kUp);
+  }
+  ASSERT_EQ(map.walls().size(), 1u);
+  const auto doors = map.reportedDoors();
+  ASSERT_EQ(doors.size(), 1u);
+  EXPECT_EQ(doors[0]->wall, map.walls()[0].id);
+  EXPECT_FALSE(doors[0]->closed());
+  // A leaf with no wall near it (the wall beyond a doorway's width from its hinge) is not
+  // reported: it would float in the room.
+  StructuralMap lone(MappingOptions{});
+  for (std::size_t kf = 0; kf < 4; ++kf) {
+    lone.integrate({verticalPatch(SemanticClass::kWall, {3.8, 2, 0}, kX, 1.5, 0, 2.5),
+                    verticalPatch(SemanticClass::kDoor, Eigen::Vector3d(1.0, 1.95, 0) + 0.35 * t, t, 0.55, 0.0, 2.0)},
+                   kf, cam, kUp);
+  }
+  ASSERT_EQ(lone.doors().size(), 1u);
+  EXPECT_EQ(lone.doors()[0].wall, -1);
+  EXPECT_TRUE(lone.reportedDoors().empty());
+  // The camera turns away from the door and maps the wall up to the doorway's jamb: the door,
+  // not seen again, finds its host, and its state comes from all of it that was seen.
+  for (std::size_t kf = 4; kf < 7; ++kf) {
+    lone.integrate({verticalPatch(SemanticClass::kWall, {1.9, 2, 0}, kX, 2.0, 0, 2.5)}, kf, cam, kUp);
+  }
+  ASSERT_EQ(lone.walls().size(), 1u);
+  ASSERT_EQ(lone.reportedDoors().size(), 1u);
+  EXPECT_EQ(lone.reportedDoors()[0]->wall, lone.walls()[0].id);
+  EXPECT_FALSE(lone.reportedDoors()[0]->closed());
+  EXPECT_GT(lone.reportedDoors()[0]->openVotes(), 0);
 }
 
 TEST(Gravity, GroundOverridesAWrongPriorAndSaysSo) {

@@ -54,7 +54,7 @@ struct MappingOptions {
     v("door_tau_theta_deg", door_tau_theta_deg, "deg; a door is closed when its normal is within this of its wall's ...");
     v("door_tau_d", door_tau_d, "m; ... and its offset within this of the wall's (eq. 1)");
     v("door_association_distance", door_association_distance, "m; an observed door joins a map door on the same wall within this distance");
-    v("door_host_distance", door_host_distance, "m; a door edge must lie this close to a wall plane for it to host the door");
+    v("door_host_distance", door_host_distance, "m; a door edge must lie this close to a wall plane, and along it within 0.3 m of the wall's extent (when no wall has it so, within wall_gap of its end: the stretch on the hinge's side unmapped), for the wall to host the door; a door with no reported host is not reported");
     v("door_min_width", door_min_width, "m; narrower doors are not reported");
     v("door_min_height", door_min_height, "m; lower doors are not reported");
     v("door_min_keyframes", door_min_keyframes, "keyframes that must observe a door before it is reported");

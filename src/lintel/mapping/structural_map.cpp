@@ -144,6 +144,13 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
     }
   }
   stats.merged = mergeWalls();
+  // A door seen before its wall was mapped far enough has no host yet: the walls just grown may
+  // hold it now. Its state is then read from all of it seen so far, as one vote.
+  for (auto& d : doors_) {
+    if (d.wall >= 0 || (d.wall = hostWallOf(d)) < 0) continue;
+    auto& [closed, open] = d.votes[d.wall];
+    (doorCoplanarWithWall(d.plane, d.extentCentre(), *findWall(d.wall)) ? closed : open) += static_cast<int>(d.sums.count + d.back_sums.count);
+  }
   for (const auto& s : segments) {
     if (s.cls != SemanticClass::kDoor) continue;
     if (std::abs(s.plane.n.dot(up)) < sin_vertical) {
@@ -223,26 +230,34 @@ int StructuralMap::hostWallOf(const VerticalEntity& door) const {
   // flat against the wall, or belong to another wall).
   const Extent2d de = door.extent();
   const double v_mid = (de.v_min + de.v_max) / 2;
-  int host = -1;
-  double best = options_.door_host_distance;
-  for (const auto& w : walls_) {
-    // A host is longer than its door: this keeps out the jambs of the opening, narrow wall
-    // pieces that an open leaf is coplanar with.
-    if (w.extent().width() < std::max(1.0, door.extent().width() + 0.3)) continue;
-    const bool parallel = angleBetween(w.plane, door.plane) < 2 * degToRad(options_.door_tau_theta_deg);
-    if (parallel && !doorCoplanarWithWall(door.plane, door.extentCentre(), w)) continue;
-    const Extent2d we = w.extent();
-    for (double u : {de.u_min, de.u_max}) {
-      const Eigen::Vector3d edge = door.at(u, v_mid);
-      const double distance = std::abs(w.plane.signedDistance(edge));
-      const double along = w.u(edge);
-      if (distance < best && along > we.u_min - 0.3 && along < we.u_max + 0.3) {
-        best = distance;
-        host = w.id;
+  // The edge must lie along the wall's extent, give or take `beyond`; first within 0.3 m of it,
+  // then (no such host) up to a doorway's width past its end: the stretch of wall on the
+  // hinge's side was never mapped, and the door's own opening lies between the hinge and the
+  // end of the wall that was.
+  auto nearestHost = [&](double beyond) {
+    int host = -1;
+    double best = options_.door_host_distance;
+    for (const auto& w : walls_) {
+      // A host is longer than its door: this keeps out the jambs of the opening, narrow wall
+      // pieces that an open leaf is coplanar with.
+      if (w.extent().width() < std::max(1.0, door.extent().width() + 0.3)) continue;
+      const bool parallel = angleBetween(w.plane, door.plane) < 2 * degToRad(options_.door_tau_theta_deg);
+      if (parallel && !doorCoplanarWithWall(door.plane, door.extentCentre(), w)) continue;
+      const Extent2d we = w.extent();
+      for (double u : {de.u_min, de.u_max}) {
+        const Eigen::Vector3d edge = door.at(u, v_mid);
+        const double distance = std::abs(w.plane.signedDistance(edge));
+        const double along = w.u(edge);
+        if (distance < best && along > we.u_min - beyond && along < we.u_max + beyond) {
+          best = distance;
+          host = w.id;
+        }
       }
     }
-  }
-  return host;
+    return host;
+  };
+  const int host = nearestHost(0.3);
+  return host >= 0 ? host : nearestHost(options_.wall_gap);
 }
 
 void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
@@ -356,6 +371,9 @@ std::vector<const MapDoor*> StructuralMap::reportedDoors() const {
   std::vector<const MapDoor*> out;
   for (const auto& d : doors_) {
     const Extent2d e = d.extent();
+    // A door needs a host wall that is reported: a leaf with none would float in the room.
+    const MapWall* host = findWall(d.wall);
+    if (!host || static_cast<int>(host->keyframes.size()) < options_.wall_min_keyframes) continue;
     if (static_cast<int>(d.keyframes.size()) >= options_.door_min_keyframes && e.width() >= options_.door_min_width &&
         e.height() >= options_.door_min_height) {
       out.push_back(&d);

@@ -93,7 +93,7 @@ class StructuralMap {
   const std::vector<MapWall>& walls() const { return walls_; }
   const std::vector<MapGround>& grounds() const { return grounds_; }
   const std::vector<MapDoor>& doors() const { return doors_; }
-  /// Doors seen often enough and large enough to report.
+  /// Doors seen often enough and large enough to report, on a reported host wall.
   std::vector<const MapDoor*> reportedDoors() const;
   /// Walls seen in enough keyframes to report.
   std::vector<const MapWall*> reportedWalls() const;
