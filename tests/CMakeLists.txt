@@ -21,6 +21,7 @@ add_executable(lintel_tests
   io/test_writers.cpp
   mapping/test_structural_map.cpp
   mapping/test_wall_acceptance.cpp
+  passages/test_door_extent.cpp
   passages/test_passages.cpp
   perception/test_organized_planes.cpp
   perception/test_plane_segments.cpp

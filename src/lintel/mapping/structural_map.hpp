@@ -102,7 +102,7 @@ class StructuralMap {
   const std::vector<MapWall>& walls() const { return walls_; }
   const std::vector<MapGround>& grounds() const { return grounds_; }
   const std::vector<MapDoor>& doors() const { return doors_; }
-  /// Doors seen often enough and large enough to report.
+  /// Doors seen often enough and large enough to report, on a reported host wall.
   std::vector<const MapDoor*> reportedDoors() const;
   /// Walls seen in enough keyframes, with an extent (some column and row of enough support),
   /// that behave like walls (wall_acceptance.hpp): on the building's dominant directions unless

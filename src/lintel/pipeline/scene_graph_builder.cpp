@@ -48,6 +48,9 @@ void addDoors(SceneGraph& g, const StageResults& r) {
     s.centroid = d->extentCentre();
     s.width = e.width();
     s.height = e.height();
+    for (const passages::DoorExtent& x : r.door_extents) {
+      if (x.door == d->id) s.centroid = x.centroid, s.width = x.width, s.height = x.height;
+    }
     s.state = d->closed() ? DoorState::kClosed : DoorState::kOpen;
     s.wall = r.map.wallReported(d->wall) ? nodeId('w', d->wall) : "";
     s.plane = d->plane;
