@@ -60,6 +60,7 @@ void addEvalCommand(CLI::App& app) {
     };
     row("walls", m.walls);
     row("doors", m.doors);
+    row("windows", m.windows);
     row("passages", pm.passages);
     row("rooms", tm.rooms);
     std::printf(

@@ -127,6 +127,31 @@ TEST(StructureMetrics, DoorOnTheWrongWallOrTooFarIsNotAMatch) {
 
 // Without detected doors there is no precision, state accuracy or error to speak of: n/a in the
 // table, null in metrics.json (it printed 0.000 state accuracy beside 1.000 precision).
+// Windows were not scored at all: a false window in a doorway went unseen by `lintel eval`.
+TEST(StructureMetrics, WindowsMatchByHorizontalDistance) {
+  sim::GroundTruth gt = truth();
+  auto gtWindow = [](const std::string& id, Eigen::Vector3d c, int frames) {
+    sim::GtWindow n;
+    n.id = id, n.wall = "w0", n.centroid = c, n.width = 1.1, n.height = 1.2, n.sill = 0.9, n.visible_frames = frames;
+    return n;
+  };
+  gt.windows = {gtWindow("o5", {4.0, 0, 1.5}, 60), gtWindow("o6", {1.0, 0, 1.5}, 40), gtWindow("o7", {5.5, 4, 1.5}, 2)};
+  SceneGraph g = perfectGraph();
+  g.windows.push_back({"n0", {4.3, 0.0, 1.3}, 1.0, 1.0, "w0"});  // 0.3 m off o5: found (height ignored)
+  g.windows.push_back({"n1", {2.6, 0.0, 1.2}, 1.0, 1.0, "w0"});  // in the door, 1.6 m from o6: false
+  g.windows.push_back({"n2", {5.5, 3.9, 1.5}, 1.0, 1.0, "w1"});  // the barely seen o7: neither
+  const StructureMetrics m = evaluateStructure(g, gt);
+  EXPECT_EQ(m.gt_windows_observed, 2);
+  EXPECT_EQ(m.windows.true_positives, 1);
+  EXPECT_EQ(m.windows.false_positives, 1);
+  EXPECT_EQ(m.windows.false_negatives, 1);
+  EXPECT_DOUBLE_EQ(m.windows.precision(), 0.5);
+  EXPECT_DOUBLE_EQ(m.windows.recall(), 0.5);
+  const nlohmann::json j = metricsToJson(m);
+  EXPECT_EQ(j["windows"]["ground_truth_observed"], 2);
+  EXPECT_EQ(j["matches"]["windows"].size(), 2u);
+}
+
 TEST(StructureMetrics, DoorsWithNothingToMeasure) {
   SceneGraph g = perfectGraph();
   g.doors.clear();

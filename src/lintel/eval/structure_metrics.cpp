@@ -213,6 +213,29 @@ StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTru
   m.doors.centroid_error_median = median(centroid_errors);
   m.doors.width_error_median = median(width_errors);
   m.doors.height_error_median = median(height_errors);
+
+  // Windows: centroids within window_distance horizontally (as passages), one-to-one by that
+  // distance; GT windows count in recall when visible_frames >= min_observed_frames.
+  std::vector<bool> window_observed(truth.windows.size());
+  for (std::size_t j = 0; j < truth.windows.size(); ++j) {
+    window_observed[j] = truth.windows[j].visible_frames >= o.min_observed_frames;
+    m.gt_windows_observed += window_observed[j];
+  }
+  std::vector<MatchCandidate> window_candidates;
+  for (std::size_t i = 0; i < graph.windows.size(); ++i) {
+    for (std::size_t j = 0; j < truth.windows.size(); ++j) {
+      const double distance = (graph.windows[i].centroid.head<2>() - truth.windows[j].centroid.head<2>()).norm();
+      if (distance < o.window_distance) window_candidates.push_back({distance, i, j});
+    }
+  }
+  int window_matched_unobserved = 0;
+  for (auto [i, j] : greedyAssign(window_candidates)) {
+    m.window_matches.emplace_back(graph.windows[i].id, truth.windows[j].id);
+    if (window_observed[j]) ++m.windows.true_positives;
+    else ++window_matched_unobserved;
+  }
+  m.windows.false_positives = static_cast<int>(graph.windows.size()) - m.windows.true_positives - window_matched_unobserved;
+  m.windows.false_negatives = m.gt_windows_observed - m.windows.true_positives;
   return m;
 }
 
@@ -234,7 +257,9 @@ nlohmann::json metricsToJson(const StructureMetrics& m) {
   j["doors"]["centroid_error_median_m"] = metricJson(m.doors.centroid_error_median);
   j["doors"]["width_error_median_m"] = metricJson(m.doors.width_error_median);
   j["doors"]["height_error_median_m"] = metricJson(m.doors.height_error_median);
-  j["matches"] = {{"walls", m.wall_matches}, {"doors", m.door_matches}};
+  j["windows"] = score(m.windows);
+  j["windows"]["ground_truth_observed"] = m.gt_windows_observed;
+  j["matches"] = {{"walls", m.wall_matches}, {"doors", m.door_matches}, {"windows", m.window_matches}};
   return j;
 }
 

@@ -22,6 +22,7 @@ struct EvalOptions {
   double passage_distance = 0.6;     ///< passage centroids match within this, horizontally
   double distractor_distance = 0.5;  ///< an unmatched passage this near a distractor is false
   double room_min_iou = 0.5;         ///< a detected room matches a GT room at this polygon IoU
+  double window_distance = 0.6;      ///< window centroids match within this, horizontally
 };
 
 /// The value of a metric with nothing to measure: a ratio over zero elements (precision without
@@ -56,9 +57,11 @@ struct DoorScore : DetectionScore {
 struct StructureMetrics {
   DetectionScore walls;
   DoorScore doors;
-  int gt_walls_observed = 0, gt_doors_observed = 0;
+  DetectionScore windows;
+  int gt_walls_observed = 0, gt_doors_observed = 0, gt_windows_observed = 0;
   std::vector<std::pair<std::string, std::string>> wall_matches;  ///< detected id, GT id
   std::vector<std::pair<std::string, std::string>> door_matches;
+  std::vector<std::pair<std::string, std::string>> window_matches;
 };
 
 StructureMetrics evaluateStructure(const SceneGraph& graph, const sim::GroundTruth& truth,
