@@ -218,6 +218,34 @@ TEST(Openings, AnOpeningTooLowButBorderedByTheUnknownIsDeferred) {
   EXPECT_GT(openings[0].unknown_border, 0.3);
 }
 
+// The upper part of a doorway whose foot nobody saw (the demo's false window "n0": the camera
+// walked through it, and no ray reached its lower half): see-through cells x in [0.2, 1.1],
+// z in [0.55, 2.0], unobserved below, solid wall around. It was judged a window (bottom 0.55 m
+// above the floor, wall above it); a window needs wall seen below it too. With its sill seen
+// solid, the same cells are a window.
+TEST(Openings, AnOpeningWithNoWallSeenBelowItIsNoWindow) {
+  auto evidence = [](bool sill_seen) {
+    WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
+    for (double u = -2.0; u < 2.0; u += 0.05) {
+      for (double v = 0.0; v < 2.7; v += 0.05) {
+        const bool gap = u > 0.2 && u < 1.1 && v < 2.0;
+        if (gap && v < 0.55 && !sill_seen) continue;  // never observed
+        const RayOutcome outcome = gap && v >= 0.55 ? RayOutcome::kSeeThrough : RayOutcome::kSolid;
+        for (int k = 0; k < 4; ++k) ev.add(u + 0.025, v + 0.025, outcome);
+      }
+    }
+    return ev;
+  };
+  const auto doorway = findOpenings(evidence(false), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  ASSERT_EQ(doorway.size(), 1u);
+  EXPECT_NE(doorway[0].verdict, OpeningVerdict::kWindow);
+  EXPECT_EQ(doorway[0].sill, 0.0);
+  const auto window = findOpenings(evidence(true), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  ASSERT_EQ(window.size(), 1u);
+  EXPECT_EQ(window[0].verdict, OpeningVerdict::kWindow);
+  EXPECT_EQ(window[0].sill, 1.0);
+}
+
 // A doorway x in [0.2, 1.1], z in [0, 2.0] onto a room deeper than the sensor's range: its rays
 // show the far floor up to `foot` and return nothing above; the wall around it is solid.
 WallEvidence doorwayPastTheRange(double foot, bool floor_seen) {
@@ -433,6 +461,20 @@ TEST(PassageDetector, ACrossingThroughAClosedDoorIsKeptDespiteTheSolidRays) {
   EXPECT_EQ(opening.traversals, 0);
   EXPECT_TRUE(opening.opening);
   EXPECT_NEAR(opening.centroid.x(), 0.65, 0.05);
+}
+
+TEST(PassageDetector, WhereTheCameraWentThroughTheWallThereIsNoWindow) {
+  // The poses walk through the window at x = -1.5 (its glass returns no depth, so the rays do
+  // not contradict the crossing): there is a passage, and the window is its upper part, no
+  // window. (A real walk through a doorway whose foot the rays never saw looks the same.)
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  PassageDetector detector(kCamera, PassageOptions{});
+  walkThroughTheDoorway(map, detector, -1.5);
+  const auto passages = detector.passages(map);
+  EXPECT_TRUE(std::any_of(passages.begin(), passages.end(), [](const Passage& p) {
+    return p.traversals > 0 && std::abs(p.centroid.x() + 1.5) < 0.1;
+  }));
+  EXPECT_TRUE(detector.windows(map).empty());
 }
 
 TEST(PassageDetector, TraversalsAloneGiveAnUnknownPassageOfDefaultSize) {

@@ -10,6 +10,7 @@ namespace lintel::passages {
 namespace {
 
 constexpr double kWindowLintel = 0.1;  // m of wall a window needs above it
+constexpr double kWindowSillColumns = 0.5;  // fraction of a window's columns with wall seen below it
 
 enum class Cell : std::uint8_t { kUnknown, kSolid, kOccluded, kSeeThrough, kDark };
 
@@ -196,6 +197,24 @@ double unknownBorder(const Box& box, const Raster& r) {
   return total == 0 ? 0.0 : static_cast<double>(unknown) / total;
 }
 
+// Fraction of the box's columns in which some cell between the ground row and the box's bottom
+// is solid wall: a window's sill. A doorway seen only above something (its foot hidden, or
+// never in view: the camera walked through it, or looked at it from too close or too far down
+// the wall) shows open cells over cells nobody saw, and no wall under them.
+double sillFraction(const Box& box, const Raster& r, double ground) {
+  const int ground_row = static_cast<int>(std::floor(ground / r.cell)) - r.v0;
+  int with_sill = 0;
+  for (int c = box.c0; c <= box.c1; ++c) {
+    for (int row = box.r0 - 1; row >= std::max(0, ground_row); --row) {
+      if (r.at(c, row) == Cell::kSolid) {
+        ++with_sill;
+        break;
+      }
+    }
+  }
+  return static_cast<double>(with_sill) / (box.c1 - box.c0 + 1);
+}
+
 OpeningVerdict judge(const Opening& o, double bottom, double below_top, const PassageOptions& opt) {
   const bool deferrable = o.unknown_border >= opt.deferred_unknown_fraction;
   if (bottom <= opt.floor_contact) {
@@ -204,8 +223,10 @@ OpeningVerdict judge(const Opening& o, double bottom, double below_top, const Pa
     return deferrable ? OpeningVerdict::kDeferred : OpeningVerdict::kRejected;
   }
   if (bottom >= opt.window_min_sill) {
-    // A window has wall above it as well as below: a dark band under the ceiling is not one.
-    if (o.width() >= opt.window_min_size && o.height() >= opt.window_min_size && below_top >= kWindowLintel) {
+    // A window has wall above it as well as below: a dark band under the ceiling is not one, and
+    // neither is the upper part of a doorway whose foot nobody saw (no sill under it).
+    if (o.width() >= opt.window_min_size && o.height() >= opt.window_min_size && below_top >= kWindowLintel &&
+        o.sill >= kWindowSillColumns) {
       return OpeningVerdict::kWindow;
     }
     return deferrable ? OpeningVerdict::kDeferred : OpeningVerdict::kRejected;
@@ -238,6 +259,7 @@ std::vector<Opening> findOpenings(const WallEvidence& evidence, const mapping::E
     o.cells = static_cast<int>(region.size());
     o.top = topShape(box, r, options.arch_rise);
     o.unknown_border = unknownBorder(box, r);
+    if (!at_floor) o.sill = sillFraction(box, r, ground);
     o.verdict = judge(o, o.extent.v_min - ground, wall_extent.v_max - o.extent.v_max, options);
     // A region at the floor is a passage or nothing: its see-through part may start higher up
     // (dark cells below), but that does not make it a window.

@@ -1,8 +1,9 @@
 #pragma once
 // Strategy II: openings in a wall from its ray evidence. Cells with enough see-through rays and
 // little solid support are grouped into connected regions; each region is measured and judged
-// by size, shape and floor contact: a passage (doorway or archway), a window, deferred (too
-// small so far, but bordered by cells nobody has seen, so it may grow) or rejected.
+// by size, shape and floor contact: a passage (doorway or archway), a window (with wall seen
+// below and above it), deferred (too small so far, or a window whose sill nobody has seen, but
+// bordered by cells nobody has seen, so it may grow) or rejected.
 #include <vector>
 
 #include "lintel/mapping/support_grid.hpp"
@@ -22,6 +23,9 @@ struct Opening {
   int cells = 0;
   TopShape top = TopShape::kUnseen;
   double unknown_border = 0;  ///< fraction of the border cells unobserved or occluded
+  /// Fraction of its columns with solid wall seen below it (a sill), between the ground and
+  /// its bottom; 1 for an opening at the floor, which has none to show.
+  double sill = 1;
   OpeningVerdict verdict = OpeningVerdict::kRejected;
   double width() const { return extent.width(); }
   double height() const { return extent.height(); }

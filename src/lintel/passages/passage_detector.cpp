@@ -374,8 +374,15 @@ std::vector<Window> PassageDetector::windows(const mapping::StructuralMap& map) 
     const auto op = openings_.find(wall->id);
     if (op == openings_.end()) continue;
     const WallEvidence& ev = evidence_.at(wall->id);
+    // Where the camera went through the wall there is a passage, whatever the rays saw of it: the
+    // opening over a crossing is that passage's upper part, not a window.
+    const std::vector<Eigen::Vector2d> crossed = crossingsOf(map, *wall, groundHeight(map, *wall));
     for (const Opening& o : op->second) {
       if (o.verdict != OpeningVerdict::kWindow) continue;
+      if (std::any_of(crossed.begin(), crossed.end(),
+                      [&](const Eigen::Vector2d& uv) { return uv.x() >= o.extent.u_min && uv.x() <= o.extent.u_max; })) {
+        continue;
+      }
       const double u = (o.extent.u_min + o.extent.u_max) / 2, v = (o.extent.v_min + o.extent.v_max) / 2;
       out.push_back({wall->id, ev.at(u, v), o.width(), o.height()});
     }
