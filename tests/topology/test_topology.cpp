@@ -164,6 +164,43 @@ TEST(Rooms, ASmallPieceOfFloorJoinsTheRoomItTouches) {
   EXPECT_GT(max_x, 3.8);
 }
 
+TEST(Rooms, ARoomEndsWhereItsWallsEnd) {
+  // A corridor between walls y = 0 and y = 2 that were mapped from x = 2 to x = 8 only, whose
+  // floor was seen from x = 0.1 to 9.9 and, past the walls' ends, 0.8 m beyond their lines (into
+  // the rooms off the corridor). The floor no wall bounds is not the corridor's: it used to be
+  // a 36 m^2 blob spilling past both ends; it is the 6 x 2 m the walls enclose.
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  const std::vector<Eigen::Vector3d> cameras{{3, 1, 1.4}, {7, 1, 1.4}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    map.integrate({wallPatch({2, 0}, {8, 0}), wallPatch({2, 2}, {8, 2}), floorPatch(0.1, 9.9, 0.1, 1.9),
+                   floorPatch(0.1, 1.9, -0.8, 2.8), floorPatch(8.1, 9.9, -0.8, 2.8)},
+                  kf, cameras[kf % 2], kUp);
+  }
+  const auto seg = segmentRooms(map, {}, cameras, kUp, RoomOptions{});
+  ASSERT_EQ(seg.rooms.size(), 1u);
+  const Room& corridor = seg.rooms[0];
+  Eigen::Vector2d lo = corridor.polygon[0], hi = lo;
+  for (const auto& p : corridor.polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  EXPECT_NEAR(lo.x(), 2.0, 0.2);
+  EXPECT_NEAR(hi.x(), 8.0, 0.2);
+  EXPECT_GT(lo.y(), -0.2);
+  EXPECT_LT(hi.y(), 2.2);
+  EXPECT_NEAR(corridor.area, 12.0, 1.5);
+  EXPECT_EQ(corridor.kind, RoomKind::kCorridor);
+  // One wall alone bounds the room along itself only: the floor beside it stays.
+  mapping::StructuralMap one_wall{mapping::MappingOptions{}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    one_wall.integrate({wallPatch({1, 0}, {5, 0}), floorPatch(0.1, 5.9, 0.1, 2.9)}, kf, {3, 1.5, 1.4}, kUp);
+  }
+  const auto beside = segmentRooms(one_wall, {}, {{3, 1.5, 1.4}}, kUp, RoomOptions{});
+  ASSERT_EQ(beside.rooms.size(), 1u);
+  Eigen::Vector2d b_lo = beside.rooms[0].polygon[0], b_hi = b_lo;
+  for (const auto& p : beside.rooms[0].polygon) b_lo = b_lo.cwiseMin(p), b_hi = b_hi.cwiseMax(p);
+  EXPECT_NEAR(b_lo.x(), 1.0, 0.2);
+  EXPECT_NEAR(b_hi.x(), 5.0, 0.2);
+  EXPECT_GT(b_hi.y(), 2.8);  // the floor seen up to y = 2.9 (and grown), no wall across to end it
+}
+
 TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
   // Two storeys over one 8 x 3 m outline, floors at z = 0 and z = 3, walls 2.7 m tall (up to
   // the slab under the next floor). Ground floor: a wall at x = 2 parts a 2 x 3 m room from a

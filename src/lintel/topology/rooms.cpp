@@ -164,6 +164,61 @@ std::vector<int> boundingWalls(const cv::Mat& labels, int label, const Raster& r
   return out;
 }
 
+// A room is bounded by its walls: its cells beyond them (floor seen past a wall's end, a leak
+// through a stretch of wall never mapped) are not the room's. The walls the region reaches
+// (within 0.4 m, sampled every cell along each wall) give a box in the frame of their dominant
+// direction (angles folded modulo 90 degrees, weighted by the reached length), grown by half a
+// wall; the region's cells outside it are dropped. An enclosed room lies inside the box of its
+// walls whatever their directions, so only what no wall bounds is cut. An axis along which the
+// reached walls span less than min_room_width (a single wall seen) is not cut.
+void clipToWalls(cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls,
+                 const RoomOptions& options) {
+  std::vector<Eigen::Vector2d> reached;
+  Eigen::Vector2d folded = Eigen::Vector2d::Zero();  // (cos 4a, sin 4a) summed over reached cells
+  double half_wall = options.min_wall_thickness / 2;
+  for (const auto& w : walls) {
+    const Eigen::Vector2d d = w.b - w.a;
+    const double length = d.norm();
+    if (length < r.cell) continue;
+    const Eigen::Vector2d t = d / length, n(-t.y(), t.x());
+    int count = 0;
+    for (double s = 0; s <= length + 1e-9; s += r.cell) {
+      const Eigen::Vector2d q = w.a + s * t;
+      if (labelAlong(labels, r, q, n, 0.05, 0.4) == label || labelAlong(labels, r, q, -n, 0.05, 0.4) == label) {
+        reached.push_back(q);
+        ++count;
+      }
+    }
+    if (count == 0) continue;
+    const double a = 4 * std::atan2(t.y(), t.x());
+    folded += count * Eigen::Vector2d(std::cos(a), std::sin(a));
+    half_wall = std::max(half_wall, w.thickness / 2);
+  }
+  if (reached.empty()) return;
+  const double angle = std::atan2(folded.y(), folded.x()) / 4;
+  const Eigen::Vector2d e1(std::cos(angle), std::sin(angle)), e2(-e1.y(), e1.x());
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const auto& q : reached) {
+    const Eigen::Vector2d f(e1.dot(q), e2.dot(q));
+    lo = lo.cwiseMin(f), hi = hi.cwiseMax(f);
+  }
+  const double margin = half_wall + r.cell / 2;
+  const bool cut1 = hi.x() - lo.x() >= options.min_room_width, cut2 = hi.y() - lo.y() >= options.min_room_width;
+  if (!cut1 && !cut2) return;
+  for (int row = 0; row < labels.rows; ++row) {
+    int* l = labels.ptr<int>(row);
+    for (int col = 0; col < labels.cols; ++col) {
+      if (l[col] != label) continue;
+      const Eigen::Vector2d c = r.point(col + 0.5, row + 0.5);
+      const double f1 = e1.dot(c), f2 = e2.dot(c);
+      if ((cut1 && (f1 < lo.x() - margin || f1 > hi.x() + margin)) ||
+          (cut2 && (f2 < lo.y() - margin || f2 > hi.y() + margin))) {
+        l[col] = 0;
+      }
+    }
+  }
+}
+
 // A labelled region's outer outline, area and minimum-area rectangle (in cells).
 struct RegionShape {
   cv::Mat mask;
@@ -312,6 +367,7 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
 
   std::vector<int> room_of_label(static_cast<std::size_t>(count), -1);
   for (int label = 1; label < count; ++label) {
+    clipToWalls(labels, label, r, walls, options);
     std::optional<Room> room = roomOf(labels, label, r, walls, options);
     if (!room) continue;
     room->id = static_cast<int>(out.rooms.size());
