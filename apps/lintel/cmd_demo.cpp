@@ -1,10 +1,15 @@
 // lintel demo: the whole system on data it makes itself, so a new user sees it work at once:
-// simulate the default office, read it back, and run every stage that exists on it.
+// simulate the default office on a tour through every room, read it back, run every stage that
+// exists on it, score it, and say which files to open.
+#include <chrono>
 #include <cstdio>
+#include <string>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "lintel/eval/passage_metrics.hpp"
 #include "lintel/eval/structure_metrics.hpp"
+#include "lintel/eval/topology_metrics.hpp"
 #include "lintel/pipeline/config.hpp"
 #include "lintel/io/dataset_info.hpp"
 #include "lintel/io/frame_source.hpp"
@@ -14,18 +19,30 @@
 
 namespace lintel::cli {
 
+namespace {
+// "0.83", or n/a for a metric with nothing to measure (docs/evaluation.md).
+std::string metric(double value) {
+  if (!eval::isMeasured(value)) return "n/a";
+  char text[16];
+  std::snprintf(text, sizeof text, "%.2f", value);
+  return text;
+}
+}  // namespace
+
 void addDemoCommand(CLI::App& app) {
   struct Args {
     std::string out = "lintel_demo";
-    double duration = 20.0;
+    double duration = 0.0;  // the whole tour: every room the office has a way into
     bool quiet = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("demo", "Simulate the default office and run the pipeline on it");
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
-  cmd->add_option("--duration", args->duration, "Seconds of walk (0 = the whole tour)")->capture_default_str();
+  cmd->add_option("--duration", args->duration, "Seconds of walk (0 = the whole tour, through every room)")
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->callback([args] {
+    const auto start = std::chrono::steady_clock::now();
     pipeline::Config config;
     config.walk.duration = args->duration;
     const sim::FloorPlan plan = sim::makePreset("office", 1);
@@ -41,14 +58,35 @@ void addDemoCommand(CLI::App& app) {
                 "labels %s, poses %zu\n",
                 s.frames, s.format.c_str(), s.intrinsics.width, s.intrinsics.height,
                 100.0 * s.valid_fraction, s.depth_median, s.labels ? "yes" : "no", s.posed_frames);
-    std::printf("demo: 3/4 mapping walls, grounds and doors into %s/map\n", args->out.c_str());
+    std::printf("demo: 3/4 mapping walls, grounds, doors, passages, windows and rooms into %s/map\n", args->out.c_str());
     DatasetArgs dataset;
     dataset.path = args->out;
     const SceneGraph graph = runMap(dataset, args->out + "/map", config, "", args->quiet);
     std::printf("demo: 4/4 scoring the map against the ground truth\n");
     const auto m = eval::evaluateStructure(graph, r.ground_truth);
-    std::printf("demo:     walls precision %.2f recall %.2f; doors precision %.2f recall %.2f, state accuracy %.2f\n",
-                m.walls.precision(), m.walls.recall(), m.doors.precision(), m.doors.recall(), m.doors.state_accuracy);
+    const auto p = eval::evaluatePassages(graph, r.ground_truth);
+    const auto t = eval::evaluateTopology(graph, r.ground_truth);
+    auto pr = [](const eval::DetectionScore& s) {
+      return metric(s.precision()) + " / " + metric(s.recall());
+    };
+    std::printf("demo:     precision / recall: walls %s, doors %s (state accuracy %s), windows %s, passages %s, "
+                "rooms %s\n",
+                pr(m.walls).c_str(), pr(m.doors).c_str(), metric(m.doors.state_accuracy).c_str(), pr(m.windows).c_str(),
+                pr(p.passages).c_str(), pr(t.rooms).c_str());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string map = args->out + "/map";
+    std::printf("demo: done in %.0f s. Open %s/floorplan.svg in a web browser: the floor plan seen from above "
+                "(rooms, walls, doors, passages, windows, the camera's path; hover for details)\n",
+                seconds, map.c_str());
+    std::printf("demo:     also in %s: scene_graph.json (the graph, docs/scene_graph.md), scene_graph.dot "
+                "(Graphviz), walls.ply (the walls' points), trajectory.txt, report.json\n",
+                map.c_str());
+    std::printf("demo:     the simulated sequence is in %s (rgb/, depth/, semantic/, ground_truth.json)\n",
+                args->out.c_str());
+    if (graph.rooms.size() >= 2) {
+      std::printf("demo:     next: lintel route %s/scene_graph.json --from %s --to %s --svg route.svg\n", map.c_str(),
+                  graph.rooms.front().id.c_str(), graph.rooms.back().id.c_str());
+    }
   });
 }
 

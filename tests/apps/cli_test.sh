@@ -52,6 +52,10 @@ printf '0: wall\n1: floor\n0: floor\n' >"$tmp/labelled/semantic/class_map.yaml"
 expect_error class-map-duplicate-key "class_map.yaml:3: duplicate key '0' (first on line 1)" -- info "$tmp/labelled" -q
 
 expect_output demo "read back 31 frames" -- demo --out "$tmp/demo" -q --duration 1
+# Its last lines say what to open and where the outputs are.
+grep -qF "Open $tmp/demo/map/floorplan.svg in a web browser" "$tmp/out" || fail "demo: does not say where floorplan.svg is: $(tail -3 "$tmp/out")"
+grep -qF "also in $tmp/demo/map: scene_graph.json" "$tmp/out" || fail "demo: does not list the other outputs: $(tail -3 "$tmp/out")"
+[ -s "$tmp/demo/map/floorplan.svg" ] || fail "demo: no floorplan.svg where it says"
 expect_output simulate "31 frames (1.0 s of walk)" -- simulate --preset single-room --seed 4 --out "$tmp/sim" -q --duration 1 --no-noise
 [ -f "$tmp/sim/ground_truth.json" ] || fail "simulate wrote no ground_truth.json"
 expect_error bad-preset "--preset: unknown preset 'castle'" -- simulate --preset castle --out "$tmp/x"
