@@ -1,5 +1,9 @@
 #include "cli_common.hpp"
 
+#include <cstdio>
+
+#include "lintel/eval/structure_metrics.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -8,6 +12,13 @@
 #include "lintel/core/error.hpp"
 
 namespace lintel::cli {
+
+std::string metricText(double value, int decimals) {
+  if (!eval::isMeasured(value)) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
 
 CLI::Validator nonNegativeFinite() {
   return CLI::Validator(

@@ -13,6 +13,9 @@
 
 namespace lintel::cli {
 
+/// A metric with `decimals` digits, or n/a for one with nothing to measure (docs/evaluation.md).
+std::string metricText(double value, int decimals);
+
 /// Checks for option values that would otherwise be read as something else: CLI11 names the
 /// option in front of the message ("--duration: must be a finite number >= 0, got 'nan'").
 /// A finite number >= 0 (nan and -3 must not fall back to a default).

@@ -21,13 +21,7 @@
 namespace lintel::cli {
 
 namespace {
-// "0.83", or n/a for a metric with nothing to measure (docs/evaluation.md).
-std::string metric(double value) {
-  if (!eval::isMeasured(value)) return "n/a";
-  char text[16];
-  std::snprintf(text, sizeof text, "%.2f", value);
-  return text;
-}
+std::string metric(double value) { return metricText(value, 2); }
 }  // namespace
 
 void addDemoCommand(CLI::App& app) {

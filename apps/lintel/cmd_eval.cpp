@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "lintel/eval/passage_metrics.hpp"
 #include "lintel/eval/route_metrics.hpp"
@@ -21,13 +22,7 @@
 namespace lintel::cli {
 
 namespace {
-// "%.3f", or n/a for a metric with nothing to measure (docs/evaluation.md).
-std::string metric(double value) {
-  if (!eval::isMeasured(value)) return "n/a";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f", value);
-  return text;
-}
+std::string metric(double value) { return metricText(value, 3); }
 }  // namespace
 
 void addEvalCommand(CLI::App& app) {
