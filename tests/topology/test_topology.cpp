@@ -164,11 +164,12 @@ TEST(Rooms, ASmallPieceOfFloorJoinsTheRoomItTouches) {
   EXPECT_GT(max_x, 3.8);
 }
 
-TEST(Rooms, ARoomEndsWhereItsWallsEnd) {
+TEST(Rooms, ARoomDoesNotReachPastTheWallsThatCloseIt) {
   // A corridor between walls y = 0 and y = 2 that were mapped from x = 2 to x = 8 only, whose
   // floor was seen from x = 0.1 to 9.9 and, past the walls' ends, 0.8 m beyond their lines (into
-  // the rooms off the corridor). The floor no wall bounds is not the corridor's: it used to be
-  // a 36 m^2 blob spilling past both ends; it is the 6 x 2 m the walls enclose.
+  // the rooms off the corridor, through doorways nobody mapped). The floor past the walls' lines
+  // is not the corridor's: it spilled past both ends, 30 m^2; it is the band between the walls,
+  // which goes on past their ends as the corridor does (no wall closes those).
   mapping::StructuralMap map{mapping::MappingOptions{}};
   const std::vector<Eigen::Vector3d> cameras{{3, 1, 1.4}, {7, 1, 1.4}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
@@ -176,29 +177,46 @@ TEST(Rooms, ARoomEndsWhereItsWallsEnd) {
                    floorPatch(0.1, 1.9, -0.8, 2.8), floorPatch(8.1, 9.9, -0.8, 2.8)},
                   kf, cameras[kf % 2], kUp);
   }
+  auto bounds = [](const Room& room) {
+    Eigen::Vector2d lo = room.polygon[0], hi = lo;
+    for (const auto& p : room.polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    return std::pair{lo, hi};
+  };
   const auto seg = segmentRooms(map, {}, cameras, kUp, RoomOptions{});
   ASSERT_EQ(seg.rooms.size(), 1u);
   const Room& corridor = seg.rooms[0];
-  Eigen::Vector2d lo = corridor.polygon[0], hi = lo;
-  for (const auto& p : corridor.polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  EXPECT_NEAR(lo.x(), 2.0, 0.2);
-  EXPECT_NEAR(hi.x(), 8.0, 0.2);
+  const auto [lo, hi] = bounds(corridor);
   EXPECT_GT(lo.y(), -0.2);
   EXPECT_LT(hi.y(), 2.2);
-  EXPECT_NEAR(corridor.area, 12.0, 1.5);
+  EXPECT_LT(lo.x(), 0.2);
+  EXPECT_GT(hi.x(), 9.8);
+  EXPECT_NEAR(corridor.area, 10.2 * 2.0, 1.5);
   EXPECT_EQ(corridor.kind, RoomKind::kCorridor);
-  // One wall alone bounds the room along itself only: the floor beside it stays.
+  // A wall on one side only closes nothing: the floor past its ends and beside it stays.
   mapping::StructuralMap one_wall{mapping::MappingOptions{}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    one_wall.integrate({wallPatch({1, 0}, {5, 0}), floorPatch(0.1, 5.9, 0.1, 2.9)}, kf, {3, 1.5, 1.4}, kUp);
+    one_wall.integrate({wallPatch({1, 0}, {5, 0}), wallPatch({1, 0}, {1, 1}), floorPatch(0.1, 5.9, 0.1, 2.9)}, kf,
+                       {3, 1.5, 1.4}, kUp);
   }
-  const auto beside = segmentRooms(one_wall, {}, {{3, 1.5, 1.4}}, kUp, RoomOptions{});
-  ASSERT_EQ(beside.rooms.size(), 1u);
-  Eigen::Vector2d b_lo = beside.rooms[0].polygon[0], b_hi = b_lo;
-  for (const auto& p : beside.rooms[0].polygon) b_lo = b_lo.cwiseMin(p), b_hi = b_hi.cwiseMax(p);
-  EXPECT_NEAR(b_lo.x(), 1.0, 0.2);
-  EXPECT_NEAR(b_hi.x(), 5.0, 0.2);
-  EXPECT_GT(b_hi.y(), 2.8);  // the floor seen up to y = 2.9 (and grown), no wall across to end it
+  const auto open = segmentRooms(one_wall, {}, {{3, 1.5, 1.4}}, kUp, RoomOptions{});
+  ASSERT_EQ(open.rooms.size(), 1u);
+  const auto [o_lo, o_hi] = bounds(open.rooms[0]);
+  EXPECT_LT(o_lo.x(), 0.2);
+  EXPECT_GT(o_hi.x(), 5.8);
+  EXPECT_GT(o_hi.y(), 2.8);
+  // An L-shaped room, [0, 4] x [0, 2] and [0, 2] x [2, 4], whose inner wall x = 2 was never
+  // mapped: the wall y = 2 (x from 2 to 4) ends free at the inner corner, and the leg past it is
+  // a third of the room, not a spill: it stays.
+  mapping::StructuralMap l_room{mapping::MappingOptions{}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    l_room.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({4, 0}, {4, 2}), wallPatch({2, 2}, {4, 2}),
+                      wallPatch({0, 4}, {2, 4}), wallPatch({0, 0}, {0, 4}), floorPatch(0.1, 3.9, 0.1, 1.9),
+                      floorPatch(0.1, 1.9, 1.9, 3.9)},
+                     kf, {1, 1, 1.4}, kUp);
+  }
+  const auto l_seg = segmentRooms(l_room, {}, {{1, 1, 1.4}}, kUp, RoomOptions{});
+  ASSERT_EQ(l_seg.rooms.size(), 1u);
+  EXPECT_NEAR(l_seg.rooms[0].area, 12.0, 1.5);
 }
 
 TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {

@@ -164,58 +164,60 @@ std::vector<int> boundingWalls(const cv::Mat& labels, int label, const Raster& r
   return out;
 }
 
-// A room is bounded by its walls: its cells beyond them (floor seen past a wall's end, a leak
-// through a stretch of wall never mapped) are not the room's. The walls the region reaches
-// (within 0.4 m, sampled every cell along each wall) give a box in the frame of their dominant
-// direction (angles folded modulo 90 degrees, weighted by the reached length), grown by half a
-// wall; the region's cells outside it are dropped. An enclosed room lies inside the box of its
-// walls whatever their directions, so only what no wall bounds is cut. An axis along which the
-// reached walls span less than min_room_width (a single wall seen) is not cut.
-void clipToWalls(cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls,
-                 const RoomOptions& options) {
-  std::vector<Eigen::Vector2d> reached;
-  Eigen::Vector2d folded = Eigen::Vector2d::Zero();  // (cos 4a, sin 4a) summed over reached cells
-  double half_wall = options.min_wall_thickness / 2;
-  for (const auto& w : walls) {
+// Distance from p to the segment a-b.
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+// A room does not cross the line of a wall that bounds it on one side, past the wall's free end
+// (an end that meets no other wall): what lies there is floor seen past the end, a leak into
+// the room beyond through a doorway or a stretch of wall nobody mapped. A wall bounds the region
+// on one side when at most 10 % of the region's cells beside it (within its length, 1 m either
+// way) lie on the other side; the region's cells on that other side, beyond half a wall from its
+// line, past a free end (or grown round it, behind the wall's nearer half) are dropped when they
+// are at most 20 % of the region (more is a part of the room itself: an L-shaped room whose
+// inner corner wall was not mapped). An enclosed room's walls meet at corners: nothing is cut.
+void clipToWalls(cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls) {
+  std::vector<cv::Point> cells;
+  cv::findNonZero(labels == label, cells);
+  if (cells.empty()) return;
+  std::vector<Eigen::Vector2d> at(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) at[i] = r.point(cells[i].x + 0.5, cells[i].y + 0.5);
+  std::vector<bool> drop(cells.size(), false);
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const WallLine& w = walls[k];
     const Eigen::Vector2d d = w.b - w.a;
     const double length = d.norm();
     if (length < r.cell) continue;
     const Eigen::Vector2d t = d / length, n(-t.y(), t.x());
-    int count = 0;
-    for (double s = 0; s <= length + 1e-9; s += r.cell) {
-      const Eigen::Vector2d q = w.a + s * t;
-      if (labelAlong(labels, r, q, n, 0.05, 0.4) == label || labelAlong(labels, r, q, -n, 0.05, 0.4) == label) {
-        reached.push_back(q);
-        ++count;
-      }
+    int plus = 0, minus = 0;  // cells beside the wall, on either side
+    for (const auto& p : at) {
+      const double s = t.dot(p - w.a), h = n.dot(p - w.a);
+      if (s >= 0 && s <= length && std::abs(h) <= 1.0) (h > 0 ? plus : minus)++;
     }
-    if (count == 0) continue;
-    const double a = 4 * std::atan2(t.y(), t.x());
-    folded += count * Eigen::Vector2d(std::cos(a), std::sin(a));
-    half_wall = std::max(half_wall, w.thickness / 2);
-  }
-  if (reached.empty()) return;
-  const double angle = std::atan2(folded.y(), folded.x()) / 4;
-  const Eigen::Vector2d e1(std::cos(angle), std::sin(angle)), e2(-e1.y(), e1.x());
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const auto& q : reached) {
-    const Eigen::Vector2d f(e1.dot(q), e2.dot(q));
-    lo = lo.cwiseMin(f), hi = hi.cwiseMax(f);
-  }
-  const double margin = half_wall + r.cell / 2;
-  const bool cut1 = hi.x() - lo.x() >= options.min_room_width, cut2 = hi.y() - lo.y() >= options.min_room_width;
-  if (!cut1 && !cut2) return;
-  for (int row = 0; row < labels.rows; ++row) {
-    int* l = labels.ptr<int>(row);
-    for (int col = 0; col < labels.cols; ++col) {
-      if (l[col] != label) continue;
-      const Eigen::Vector2d c = r.point(col + 0.5, row + 0.5);
-      const double f1 = e1.dot(c), f2 = e2.dot(c);
-      if ((cut1 && (f1 < lo.x() - margin || f1 > hi.x() + margin)) ||
-          (cut2 && (f2 < lo.y() - margin || f2 > hi.y() + margin))) {
-        l[col] = 0;
+    if (plus + minus == 0 || 10 * std::min(plus, minus) > plus + minus) continue;
+    const double side = plus > minus ? 1.0 : -1.0, margin = std::max(w.thickness, 0.1) / 2 + r.cell / 2;
+    for (const bool at_a : {true, false}) {
+      const Eigen::Vector2d end = at_a ? w.a : w.b;
+      bool free = true;
+      for (std::size_t j = 0; j < walls.size() && free; ++j) {
+        free = j == k || distanceToSegment(end, walls[j].a, walls[j].b) > std::max(0.3, walls[j].thickness);
       }
+      if (!free) continue;
+      std::vector<std::size_t> past;
+      for (std::size_t i = 0; i < at.size(); ++i) {
+        const double s = t.dot(at[i] - w.a), h = n.dot(at[i] - w.a);
+        // Past the end, and what grew round it behind the wall: the far side's cells of that half.
+        if ((at_a ? s < length / 2 : s >= length / 2) && side * h < -margin) past.push_back(i);
+      }
+      if (5 * past.size() > at.size()) continue;
+      for (const std::size_t i : past) drop[i] = true;
     }
+  }
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (drop[i]) labels.at<int>(cells[i]) = 0;
   }
 }
 
@@ -367,7 +369,7 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
 
   std::vector<int> room_of_label(static_cast<std::size_t>(count), -1);
   for (int label = 1; label < count; ++label) {
-    clipToWalls(labels, label, r, walls, options);
+    clipToWalls(labels, label, r, walls);
     std::optional<Room> room = roomOf(labels, label, r, walls, options);
     if (!room) continue;
     room->id = static_cast<int>(out.rooms.size());
