@@ -6,9 +6,11 @@
 // (ATE, RPE) come from `lintel eval-trajectory` (bench/tracking/tracking_bench.sh).
 //
 // Usage: lintel_bench_odometry DATASET --out DIR [--methods M[:N],...] [--max-frames N]
-//                              [--threads T]
+//                              [--threads T] [--config FILE]
 //   M: opencv-rgbd, opencv-rgbd-icp, open3d-hybrid (, lintel); M:N runs M on the first N
 //   frames only (Open3D costs about half a second per pair). --max-frames caps every method.
+//   --config: a Lintel config; its dataset section reads the data, its tracking section
+//   configures Lintel's tracker (7-Scenes: tracking.colour_registered false).
 // Writes DIR/reference.txt (the dataset's poses), DIR/<method>.txt (TUM, camera-to-world) and
 // DIR/<method>.json: frames used, frames in the dataset, failed pairs, wall and CPU ms per pair
 // (medians).
@@ -42,6 +44,7 @@
 #include "lintel/io/frame_stream.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/io/trajectory.hpp"
+#include "lintel/pipeline/config.hpp"
 
 #ifdef LINTEL_BENCH_WITH_TRACKER
 #include "lintel/tracking/rgbd_tracker.hpp"
@@ -173,8 +176,8 @@ class Open3dHybridOdometry final : public ChainedOdometry<open3d::geometry::RGBD
 /// Lintel's own tracker (issue 13): not chained pair by pair, it keeps its own map.
 class LintelTracker final : public OdometryMethod {
  public:
-  LintelTracker(const CameraIntrinsics& cam, const Pose& T_world_first)
-      : tracker_(cam, tracking::TrackingOptions{}, T_world_first) {}
+  LintelTracker(const CameraIntrinsics& cam, const tracking::TrackingOptions& options, const Pose& T_world_first)
+      : tracker_(cam, options, T_world_first) {}
   OdometryStep step(const Frame& frame) override {
     const tracking::TrackResult r = tracker_.track(frame);
     // Lost, skipped and re-initialised frames (whose pose is a guess) count as failed.
@@ -190,7 +193,7 @@ using MethodFactory =
     std::function<std::unique_ptr<OdometryMethod>(const CameraIntrinsics&, const Pose&)>;
 
 /// Every method the bench knows, by the name used on the command line and in file names.
-std::map<std::string, MethodFactory> methodFactories() {
+std::map<std::string, MethodFactory> methodFactories([[maybe_unused]] const pipeline::Config& config) {
   std::map<std::string, MethodFactory> methods;
   methods["opencv-rgbd"] = [](const CameraIntrinsics& cam, const Pose& T_world_first) {
     return std::make_unique<OpenCvOdometry>(cv::rgbd::RgbdOdometry::create(cameraMatrix(cam)),
@@ -204,8 +207,8 @@ std::map<std::string, MethodFactory> methodFactories() {
     return std::make_unique<Open3dHybridOdometry>(cam, T_world_first);
   };
 #ifdef LINTEL_BENCH_WITH_TRACKER
-  methods["lintel"] = [](const CameraIntrinsics& cam, const Pose& T_world_first) {
-    return std::make_unique<LintelTracker>(cam, T_world_first);
+  methods["lintel"] = [tracking = config.tracking](const CameraIntrinsics& cam, const Pose& T_world_first) {
+    return std::make_unique<LintelTracker>(cam, tracking, T_world_first);
   };
 #endif
   return methods;
@@ -261,6 +264,7 @@ struct Args {
       {"opencv-rgbd", 0}, {"opencv-rgbd-icp", 0}, {"open3d-hybrid", 0}};
   std::size_t max_frames = 0;
   int threads = 1;
+  pipeline::Config config;
 };
 
 // "name" or "name:N".
@@ -296,6 +300,8 @@ Args parseArgs(int argc, char** argv) {
       a.max_frames = std::stoul(value());
     else if (s == "--threads")
       a.threads = std::stoi(value());
+    else if (s == "--config")
+      a.config = pipeline::loadConfig(value());
     else if (!s.empty() && s[0] == '-')
       throw ConfigError("unknown option " + s);
     else
@@ -304,14 +310,14 @@ Args parseArgs(int argc, char** argv) {
   if (a.dataset.empty() || a.out.empty()) {
     throw ConfigError(
         "usage: lintel_bench_odometry DATASET --out DIR [--methods M[:N],...] "
-        "[--max-frames N] [--threads T]");
+        "[--max-frames N] [--threads T] [--config FILE]");
   }
   return a;
 }
 
 std::vector<MethodRun> makeRuns(const Args& args, const CameraIntrinsics& cam,
                                 const Pose& T_world_first) {
-  const auto factories = methodFactories();
+  const auto factories = methodFactories(args.config);
   std::vector<MethodRun> runs;
   for (const auto& [name, frames] : args.methods) {
     const auto it = factories.find(name);
@@ -356,7 +362,7 @@ void run(const Args& args) {
   omp_set_num_threads(args.threads);
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(args.threads));
-  const auto seq = io::openDataset(args.dataset, io::DatasetOptions{});
+  const auto seq = io::openDataset(args.dataset, args.config.dataset);
   if (seq->size() == 0) throw DataError(args.dataset.string() + ": no frames");
   std::vector<io::StampedPose> reference;
   for (const auto& f : seq->index().frames) {

@@ -5,6 +5,8 @@
 # alignment, RPE over 1 s; docs/evaluation.md). One table: sequence, method, frames, ATE, RPE,
 # ms per pair, failed pairs; then, when a method ran on a prefix only, every method on that
 # prefix, so that rows compare like with like.
+# With Lintel's tracker: configure with -DLINTEL_BENCH_WITH_TRACKER=ON and add `lintel` to
+# --methods (on 7-Scenes it runs with tracking.colour_registered false).
 # Usage: bench/tracking/tracking_bench.sh [--lintel BIN] [--odometry BIN] [--work DIR] [--keep]
 #        [--office-seeds "41 42 43"] [--apartment-seeds "41 42 43"] [--duration 60]
 #        [--methods "opencv-rgbd opencv-rgbd-icp open3d-hybrid"] [--max-frames N]
@@ -73,7 +75,11 @@ odometry_on() {  # name dataset-dir
     todo="$todo${todo:+,}$m$([ "$lim" -gt 0 ] && echo ":$lim")"
   done
   if [ -n "$todo" ]; then
-    "$odometry" "$dataset" --out "$out" --methods "$todo" > "$work/$name.odometry.txt"
+    # 7-Scenes' colour is not registered to its depth: Lintel's tracker must know (the peers
+    # have no such option).
+    local config=()
+    case "$name" in 7scenes*) printf 'tracking:\n  colour_registered: false\n' >"$work/7scenes.yaml"; config=(--config "$work/7scenes.yaml") ;; esac
+    "$odometry" "$dataset" --out "$out" --methods "$todo" "${config[@]}" > "$work/$name.odometry.txt"
   fi
   for m in $methods; do
     "$lintel" eval-trajectory "$out/$m.txt" "$out/reference.txt" --json > "$out/$m.eval.json"

@@ -5,6 +5,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "lintel/core/angles.hpp"
+
 namespace lintel::tracking {
 
 namespace {
@@ -139,7 +141,7 @@ int countDense(const Pose& T_world_cam, const RefinementInputs& in, const Tracki
 void addPrior(const Pose& T, const Pose& prior, const TrackingOptions& o, NormalEquations& ne) {
   Matrix6d J;
   const Vector6d r = posePriorResidual(T, prior, &J);
-  const double st = o.prior_translation_sigma, sr = o.prior_rotation_sigma_deg * M_PI / 180.0;
+  const double st = o.prior_translation_sigma, sr = degToRad(o.prior_rotation_sigma_deg);
   Vector6d w;
   w << 1 / (st * st), 1 / (st * st), 1 / (st * st), 1 / (sr * sr), 1 / (sr * sr), 1 / (sr * sr);
   ne.H.noalias() += J.transpose() * w.asDiagonal() * J;

@@ -11,7 +11,9 @@
 #include <opencv2/imgproc.hpp>
 #include <spdlog/spdlog.h>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/core/error.hpp"
+#include "lintel/core/keyframe_rule.hpp"
 #include "lintel/tracking/dense.hpp"
 #include "lintel/tracking/features.hpp"
 #include "lintel/tracking/frame_checks.hpp"
@@ -24,7 +26,6 @@ namespace lintel::tracking {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr int kEventKinds = 6;
 // Frames closer in time than this count as one timestamp.
 constexpr double kSameTimestamp = 1e-9;
@@ -313,7 +314,7 @@ bool RgbdTracker::Impl::plausible(const Pose& T_new, double t) const {
   // An allowance on top of the speed limits absorbs jitter at high frame rates and the
   // correction of a drifted estimate when features come back into view.
   return d.head<3>().norm() <= options.max_speed * dt + 0.05 &&
-         d.tail<3>().norm() <= options.max_angular_speed_deg * kDegToRad * dt + 5.0 * kDegToRad;
+         d.tail<3>().norm() <= degToRad(options.max_angular_speed_deg) * dt + degToRad(5.0);
 }
 
 TrackResult RgbdTracker::Impl::initialise(PreparedFrame& in, TrackStatus status) {
@@ -443,7 +444,7 @@ TrackResult RgbdTracker::Impl::trackFrame(PreparedFrame& in) {
                   "off-prediction {:.1f} mm {:.2f} deg, {} iterations",
                   in.frame->index, reference, e.matches.size(), p.feature_inliers, p.dense_points,
                   p.dense_matches_initial, p.dense_matches, p.photometric_points, p.photometric_matches,
-                  p.gain, p.bias, d.head<3>().norm() * 1000, d.tail<3>().norm() / kDegToRad, p.iterations);
+                  p.gain, p.bias, d.head<3>().norm() * 1000, radToDeg(d.tail<3>().norm()), p.iterations);
   }
   if ((e.features_ok || e.dense_ok) && plausible(e.T_world_cam, t)) {
     accept(in, e, r);
@@ -576,8 +577,7 @@ void RgbdTracker::Impl::accept(PreparedFrame& in, const Estimate& e, TrackResult
 bool RgbdTracker::Impl::wantsKeyframe(const PreparedFrame& in, const Estimate& e) const {
   if (!in.has_depth || !in.has_colour) return false;
   const Pose& T_ref = map.keyframes[reference].T_world_cam;
-  if (translationDistance(T_ref, e.T_world_cam) >= options.keyframe_translation) return true;
-  if (rotationAngle(T_ref, e.T_world_cam) >= options.keyframe_rotation_deg * kDegToRad) return true;
+  if (KeyframeRule{options.keyframe_translation, options.keyframe_rotation_deg}.due(T_ref, e.T_world_cam)) return true;
   const PoseRefinement& p = e.refinement;
   if (p.dense_points > 0 && p.dense_matches < options.keyframe_min_tracked_ratio * p.dense_points) return true;
   const int ref_points = static_cast<int>(std::count_if(
