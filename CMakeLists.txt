@@ -16,7 +16,14 @@ option(LINTEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(LINTEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(LINTEL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1 -g1 (after the build type's flags, so they win): line tables are all a sanitizer report
+  # needs, and they halve the compile time of full debug information.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -O1 -g1)
+  # Eigen stops trusting malloc's 16-byte alignment when it sees __SANITIZE_ADDRESS__ and switches
+  # to its own aligned allocator, whose free reads a header the libraries built without ASan (Ceres)
+  # never wrote: a heap-buffer-overflow when our code frees an Eigen matrix Ceres allocated. ASan's
+  # malloc is 16-byte aligned on x86-64, so tell Eigen what the libraries assumed.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
