@@ -51,6 +51,7 @@ while [ $# -gt 0 ]; do
     *) echo "tracking_bench: unknown option $1" >&2; exit 2 ;;
   esac
 done
+[ -x "$odometry" ] || { echo "tracking_bench: $odometry not found (build the benchmarks: scripts/setup --bench)" >&2; exit 1; }
 mkdir -p "$work"
 export OMP_NUM_THREADS=1  # the program pins every library to one thread; this too, for Open3D
 
