@@ -80,6 +80,7 @@ lintel_layer(io
     lintel/io/ply.cpp
     lintel/io/png_check.cpp
     lintel/io/scene_graph_json.cpp
+    lintel/io/segmenter_yaml.cpp
     lintel/io/text_file.cpp
     lintel/io/trajectory.cpp
     lintel/io/tum_writer.cpp
@@ -103,7 +104,9 @@ lintel_layer(perception
   SOURCES
     lintel/perception/organized_planes.cpp
     lintel/perception/plane_perception.cpp
-    lintel/perception/plane_segments.cpp)
+    lintel/perception/plane_segments.cpp
+    lintel/perception/segmenter.cpp
+  PRIVATE opencv_dnn opencv_imgproc)
 
 # Lintel's RGB-D tracker (docs/tracking.md): geometry from core, nothing else of Lintel's.
 lintel_layer(tracking

@@ -12,6 +12,7 @@ add_executable(lintel_tests
   io/test_frame_folder_reader.cpp
   io/test_tum_reader.cpp
   io/test_rgbd_pair.cpp
+  io/test_segmenter_yaml.cpp
   eval/test_passage_metrics.cpp
   eval/test_route_metrics.cpp
   eval/test_structure_metrics.cpp
@@ -25,6 +26,7 @@ add_executable(lintel_tests
   passages/test_passages.cpp
   perception/test_organized_planes.cpp
   perception/test_plane_segments.cpp
+  perception/test_segmenter.cpp
   sim/test_floorplan.cpp
   sim/test_renderer.cpp
   sim/test_simulate.cpp
@@ -79,3 +81,14 @@ add_test(NAME cli.mutate_inputs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/mutate_inputs.py
                  --lintel $<TARGET_FILE:lintel_cli> --count 40 --seed 1 --timeout 60)
 set_tests_properties(cli.mutate_inputs PROPERTIES TIMEOUT 300)
+
+# The committed tiny ONNX models are what tests/data/segmenter/make_models.py writes. Debian's
+# python3-onnx lives under /usr/bin/python3 (another python3 may come first on PATH); without
+# onnx the script exits 77 and the test is skipped: the models need onnx only to be rewritten.
+set(segmenter_python ${Python3_EXECUTABLE})
+if(EXISTS /usr/bin/python3)
+  set(segmenter_python /usr/bin/python3)
+endif()
+add_test(NAME segmenter.models_are_what_the_script_writes
+         COMMAND ${segmenter_python} ${CMAKE_CURRENT_SOURCE_DIR}/data/segmenter/make_models.py --check)
+set_tests_properties(segmenter.models_are_what_the_script_writes PROPERTIES SKIP_RETURN_CODE 77)
