@@ -74,6 +74,7 @@ lintel_layer(io
     lintel/io/image_io.cpp
     lintel/io/json_fields.cpp
     lintel/io/json_io.cpp
+    lintel/io/label_folder.cpp
     lintel/io/map_report.cpp
     lintel/io/output_folder.cpp
     lintel/io/options_yaml.cpp

@@ -6,6 +6,7 @@ add_executable(lintel_tests
   io/test_bad_input.cpp
   pipeline/test_config.cpp
   pipeline/test_map_dataset.cpp
+  pipeline/test_segmented_mapping.cpp
   io/test_floorplan_svg.cpp
   io/test_output_folder.cpp
   io/test_scene_graph_json.cpp

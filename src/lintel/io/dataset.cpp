@@ -10,6 +10,7 @@
 #include "lintel/io/camera_yaml.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/io/image_io.hpp"
+#include "lintel/io/label_folder.hpp"
 #include "lintel/io/text_file.hpp"
 #include "lintel/io/trajectory.hpp"
 
@@ -333,14 +334,24 @@ void attachLabels(SequenceIndex& index, const DatasetOverrides& overrides) {
                   "class_map.yaml in the labels folder");
   }
   index.class_map = readClassMap(class_map);
+  // A folder of --save-labels holds keyframes only: there the other frames have no labels.
+  const bool keyframes_only = isFile(dir / kKeyframeListFile);
+  std::size_t labelled = 0;
   for (auto& f : index.frames) {
     f.labels = findIndexImage(dir, f);
-    if (f.labels.empty()) {
+    labelled += f.labels.empty() ? 0 : 1;
+    if (f.labels.empty() && !keyframes_only) {
       throw IoError(where(dir) + ": no label image for frame " + f.name + " (looked for " +
                     f.rgb.stem().string() + ".png and " + f.name + ".png)");
     }
   }
+  if (labelled == 0) throw IoError(where(dir) + ": no label image for any frame of the dataset");
   index.notes.push_back("labels from " + dir.string() + ", class map " + class_map.string());
+  if (keyframes_only) {
+    index.notes.push_back("labels for " + std::to_string(labelled) + " of " +
+                          std::to_string(index.frames.size()) + " frames (" + kKeyframeListFile +
+                          ": the keyframes a segmenter labelled)");
+  }
   const fs::path instances = index.root / "instance";
   if (isDir(instances)) {
     for (auto& f : index.frames) f.instances = findIndexImage(instances, f);

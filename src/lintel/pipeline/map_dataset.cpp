@@ -8,6 +8,8 @@
 
 #include "lintel/core/error.hpp"
 #include "lintel/io/floorplan_svg.hpp"
+#include "lintel/io/label_folder.hpp"
+#include "lintel/io/segmenter_yaml.hpp"
 #include "lintel/io/scene_graph_json.hpp"
 #include "lintel/tracking/rgbd_tracker.hpp"
 
@@ -46,9 +48,10 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
-std::map<std::string, io::StageMilliseconds> perKeyframe(const std::vector<PipelineTiming>& timings) {
+std::map<std::string, io::StageMilliseconds> perKeyframe(const std::vector<PipelineTiming>& timings, bool segmented) {
   std::map<std::string, std::vector<double>> ms;
   for (const auto& t : timings) {
+    if (segmented) ms["segmentation"].push_back(t.segmentation);
     ms["total"].push_back(t.total);
     ms["extract"].push_back(t.perception.extract);
     ms["downsample"].push_back(t.perception.downsample);
@@ -70,7 +73,8 @@ io::MapReport reportOf(const io::FileSequence& seq, const Config& config, const 
   report.dataset = seq.index().root.string();
   report.frames = seq.size();
   report.keyframes = g.keyframes.size();
-  report.path = seq.hasLabels() && config.perception.labels != "off" ? "semantic" : "geometric";
+  const bool labelled = seq.hasLabels() || p.segmenter() != nullptr;
+  report.path = labelled && config.perception.labels != "off" ? "semantic" : "geometric";
   report.counts = {{"walls", g.walls.size()},       {"grounds", g.grounds.size()},  {"doors", g.doors.size()},
                    {"passages", g.passages.size()}, {"windows", g.windows.size()}, {"rooms", g.rooms.size()}};
   report.passage_evidence = {{"crossings", stats.crossings},       {"openings", stats.openings},
@@ -82,7 +86,7 @@ io::MapReport reportOf(const io::FileSequence& seq, const Config& config, const 
   report.skipped_unreadable = r.skipped.unreadable;
   report.seconds = seconds;
   report.rooms_ms = p.roomMilliseconds();
-  report.per_keyframe = perKeyframe(p.timings());
+  report.per_keyframe = perKeyframe(p.timings(), p.segmenter() != nullptr);
   return report;
 }
 
@@ -176,8 +180,34 @@ io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config
 
 }  // namespace
 
+namespace {
+
+// The segmenter of `options`, or null; says when it replaces the dataset's own labels.
+std::unique_ptr<perception::Segmenter> makeSegmenter(const io::FileSequence& seq, const Config& config,
+                                                     const MapDatasetOptions& options) {
+  if (options.segmenter_file.empty()) {
+    if (!options.save_labels_dir.empty()) {
+      throw ConfigError("--save-labels needs --segmenter: it writes the labels the segmenter makes");
+    }
+    return nullptr;
+  }
+  if (config.perception.labels == "off") {
+    throw ConfigError(options.segmenter_file.string() +
+                      ": a segmenter with perception.labels 'off', which would ignore its labels");
+  }
+  auto segmenter = std::make_unique<perception::Segmenter>(io::readSegmenterYaml(options.segmenter_file));
+  if (seq.hasLabels()) {
+    spdlog::info("{}: the segmenter {} labels the keyframes; the dataset's own label images are not used",
+                 seq.index().root.string(), options.segmenter_file.string());
+  }
+  return segmenter;
+}
+
+}  // namespace
+
 MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, const MapDatasetOptions& options) {
-  if (config.perception.labels == "required" && !seq.hasLabels()) {
+  std::unique_ptr<perception::Segmenter> segmenter = makeSegmenter(seq, config, options);
+  if (config.perception.labels == "required" && !seq.hasLabels() && !segmenter) {
     throw DataError(seq.index().root.string() + ": perception.labels is 'required' but the dataset has no label images "
                     "(pass --labels DIR and --class-map FILE)");
   }
@@ -190,7 +220,13 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, c
   mapping.wall_min_keyframes = std::min(mapping.wall_min_keyframes, frames);
   mapping.door_min_keyframes = std::min(mapping.door_min_keyframes, frames);
   result.pipeline = std::make_unique<StructuralPipeline>(
-      seq.intrinsics(), PipelineOptions{config.perception, mapping, config.passages, {}, config.rooms});
+      seq.intrinsics(), PipelineOptions{config.perception, mapping, config.passages, {}, config.rooms},
+      std::move(segmenter));
+  std::optional<io::LabelFolderWriter> saved_labels;
+  if (!options.save_labels_dir.empty()) {
+    saved_labels.emplace(options.save_labels_dir);
+    result.pipeline->onSegmented([&saved_labels](const Frame& keyframe) { saved_labels->write(keyframe); });
+  }
   const auto start = std::chrono::steady_clock::now();
   std::optional<io::TrackingSummary> tracking;
   if (result.pose_source == PoseSource::kTracker) {
@@ -204,6 +240,8 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, c
                  result.skipped.unreadable.size());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (saved_labels) saved_labels->finish();
+  result.pipeline->onSegmented({});  // the writer ends with this call
   result.graph = result.pipeline->sceneGraph();
   result.report = reportOf(seq, config, result, seconds);
   result.report.tracking = tracking;

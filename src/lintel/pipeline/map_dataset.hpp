@@ -39,6 +39,12 @@ struct MapDatasetOptions {
   ProgressCallback progress;
   /// Stop at a frame whose images cannot be read instead of skipping it (io::forEachFrame).
   bool strict = false;
+  /// A segmenter file (docs/segmentation.md): its model labels every keyframe, over the
+  /// dataset's own label images when it has them. Empty: no segmenter.
+  std::filesystem::path segmenter_file;
+  /// Where to write the segmenter's labels of each keyframe (io::LabelFolderWriter); needs
+  /// segmenter_file. Empty: not written.
+  std::filesystem::path save_labels_dir;
 };
 
 struct MapDatasetResult {
@@ -58,7 +64,9 @@ struct MapDatasetResult {
 /// has one (so that the map compares with a ground truth) and the first camera's otherwise;
 /// frames the tracker loses are not mapped. Throws DataError when only some frames have a pose
 /// (or the trajectory does not cover one), or when perception.labels is "required" and there are
-/// no labels; ConfigError for track with a poses_file.
+/// no labels (neither label images nor a segmenter); ConfigError for track with a poses_file, a
+/// segmenter with perception.labels "off", save_labels_dir without a segmenter, and (as do
+/// IoError and ParseError) a segmenter file or model that cannot be used.
 MapDatasetResult mapDataset(const io::FileSequence& sequence, const Config& config,
                             const MapDatasetOptions& options = {});
 

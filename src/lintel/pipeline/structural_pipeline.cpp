@@ -4,8 +4,10 @@
 
 namespace lintel::pipeline {
 
-StructuralPipeline::StructuralPipeline(const CameraIntrinsics& camera, const PipelineOptions& options)
+StructuralPipeline::StructuralPipeline(const CameraIntrinsics& camera, const PipelineOptions& options,
+                                       std::unique_ptr<perception::Segmenter> segmenter)
     : keyframe_rule_{options.mapping.keyframe_translation, options.mapping.keyframe_rotation_deg},
+      segmenter_(std::move(segmenter)),
       perception_(camera, options.perception),
       mapper_(options.mapping),
       passages_(camera, options.passages, options.strategies),
@@ -18,17 +20,26 @@ bool StructuralPipeline::addFrame(const Frame& frame, const Pose& T_world_cam) {
   const std::size_t kf = keyframes_.size();
   keyframes_.push_back({frame.timestamp, T_world_cam});
   PipelineTiming& t = timings_.emplace_back();
+  // Segmented here, after the keyframe decision: a model costs too much to run on every frame.
+  Frame segmented;
+  const Frame& keyframe = segmenter_ ? segmented : frame;
   {
     ScopedTimer total(t.total);
-    perception::PerceivedPlanes planes = perception_.perceive(frame, T_world_cam, kf);
+    if (segmenter_) {
+      ScopedTimer timer(t.segmentation);
+      segmented = frame;
+      segmented.labels = segmenter_->labels(frame.rgb, frame.depth.size());
+    }
+    perception::PerceivedPlanes planes = perception_.perceive(keyframe, T_world_cam, kf);
     t.perception = planes.timing;
     {
       ScopedTimer timer(t.mapping);
       mapper_.integrate(std::move(planes), kf, T_world_cam);
     }
-    t.passages = passages_.addKeyframe(kf, frame, T_world_cam, mapper_.map());
+    t.passages = passages_.addKeyframe(kf, keyframe, T_world_cam, mapper_.map());
     // The back end's slot (issues 13-14): keyframe-level optimisation of poses and structure.
   }
+  if (segmenter_ && on_segmented_) on_segmented_(segmented);
   return true;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
-// The per-frame step of the method, one call per stage in order: keyframe decision, perception
-// (planes), mapping (walls, grounds, doors), passages (traversals, ray evidence, openings). The
+// The per-frame step of the method, one call per stage in order: keyframe decision, the
+// segmenter's labels (when one is given, keyframes only), perception (planes), mapping (walls, grounds, doors), passages (traversals, ray evidence, openings). The
 // pose comes from the caller: the dataset, a trajectory from another SLAM system, or (issue 13)
 // Lintel's tracker, which runs before this step. Rooms and their connectivity are computed when
 // the scene graph is asked for: they need the whole map and cost a few milliseconds, so they do
 // not run per keyframe. Reads like KISS-ICP's RegisterFrame: a short function that composes the
 // stages; each stage lives in its own layer.
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include "lintel/core/camera.hpp"
@@ -15,6 +17,7 @@
 #include "lintel/mapping/mapper.hpp"
 #include "lintel/passages/passage_detector.hpp"
 #include "lintel/perception/plane_perception.hpp"
+#include "lintel/perception/segmenter.hpp"
 #include "lintel/pipeline/scene_graph_builder.hpp"
 #include "lintel/topology/rooms.hpp"
 
@@ -30,6 +33,7 @@ struct PipelineOptions {
 
 /// Milliseconds per keyframe, by stage, and their sum.
 struct PipelineTiming {
+  double segmentation = 0;  ///< the segmenter's run (0 without one)
   perception::PerceptionTiming perception;
   double mapping = 0;
   passages::PassageTiming passages;
@@ -38,10 +42,18 @@ struct PipelineTiming {
 
 class StructuralPipeline {
  public:
-  StructuralPipeline(const CameraIntrinsics& camera, const PipelineOptions& options);
+  /// With a `segmenter`, every keyframe is perceived with its labels instead of the frame's own.
+  StructuralPipeline(const CameraIntrinsics& camera, const PipelineOptions& options,
+                     std::unique_ptr<perception::Segmenter> segmenter = nullptr);
 
   /// Runs every stage on `frame`, seen at `T_world_cam`, if it is a keyframe; returns whether it was.
   bool addFrame(const Frame& frame, const Pose& T_world_cam);
+
+  /// Called with each keyframe the segmenter labelled, its labels in place (for --save-labels).
+  using LabelsListener = std::function<void(const Frame& keyframe)>;
+  void onSegmented(LabelsListener listener) { on_segmented_ = std::move(listener); }
+  /// The segmenter, or null without one.
+  const perception::Segmenter* segmenter() const { return segmenter_.get(); }
 
   /// The scene graph of everything mapped so far (rooms segmented now).
   SceneGraph sceneGraph() const;
@@ -57,6 +69,8 @@ class StructuralPipeline {
 
  private:
   KeyframeRule keyframe_rule_;
+  std::unique_ptr<perception::Segmenter> segmenter_;
+  LabelsListener on_segmented_;
   perception::PlanePerception perception_;
   mapping::Mapper mapper_;
   passages::PassageDetector passages_;
