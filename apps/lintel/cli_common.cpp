@@ -48,6 +48,13 @@ CLI::Validator nonEmpty() {
       "TEXT");
 }
 
+void addSegmenterOption(CLI::App& cmd, std::string& file) {
+  cmd.add_option("--segmenter", file,
+                 "YAML naming an ONNX segmentation model run on every keyframe, over the dataset's labels "
+                 "(docs/segmentation.md)")
+      ->check(nonEmpty());
+}
+
 void CommonArgs::add(CLI::App& cmd) {
   cmd.add_option("--config", config_file, "YAML configuration (see `lintel config --dump`)");
   cmd.add_flag("-q,--quiet", quiet, "No progress output");

@@ -25,6 +25,9 @@ CLI::Validator unsignedInteger();
 /// A non-empty text ("" would name the current folder).
 CLI::Validator nonEmpty();
 
+/// --segmenter FILE.yaml: a segmentation model to label the keyframes (docs/segmentation.md).
+void addSegmenterOption(CLI::App& cmd, std::string& file);
+
 /// --config FILE and --quiet.
 struct CommonArgs {
   std::string config_file;
@@ -64,10 +67,21 @@ struct ReplacePolicy {
 sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config, std::uint64_t seed,
                                 const std::string& out, bool quiet, const ReplacePolicy& replace);
 
+/// How `lintel map` runs, beside its dataset and output folder.
+struct MapRunArgs {
+  std::string poses;        ///< --poses FILE
+  bool quiet = false;
+  bool ablation = false;
+  bool force = false;
+  bool strict = false;
+  bool track = false;
+  std::string segmenter;    ///< --segmenter FILE.yaml
+  std::string save_labels;  ///< --save-labels DIR
+};
+
 /// `lintel map` as a function, for the demo: maps the dataset, writes every output into out_dir,
 /// prints the summary lines, returns the scene graph.
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
-                  const std::string& poses_file, bool quiet, bool ablation = false, bool force = false,
-                  bool strict = false, bool track = false);
+                  const MapRunArgs& run);
 
 }  // namespace lintel::cli

@@ -14,6 +14,8 @@
 #include "lintel/pipeline/config.hpp"
 #include "lintel/io/dataset_info.hpp"
 #include "lintel/io/frame_source.hpp"
+#include "lintel/io/segmenter_yaml.hpp"
+#include "lintel/perception/segmenter.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
 #include "progress.hpp"
@@ -30,6 +32,7 @@ void addDemoCommand(CLI::App& app) {
     double duration = 0.0;  // the whole tour: every room the office has a way into
     bool quiet = false;
     bool true_poses = false;
+    std::string segmenter;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("demo", "Simulate the default office and run the pipeline on it");
@@ -39,8 +42,11 @@ void addDemoCommand(CLI::App& app) {
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
   cmd->add_flag("--true-poses", args->true_poses,
                 "Map at the simulator's true poses instead of tracking the camera with Lintel's tracker");
+  addSegmenterOption(*cmd, args->segmenter);
   cmd->callback([args] {
     const auto start = std::chrono::steady_clock::now();
+    // A bad segmenter file fails now, not after minutes of simulation.
+    if (!args->segmenter.empty()) perception::Segmenter check(io::readSegmenterYaml(args->segmenter));
     pipeline::Config config;
     config.walk.duration = args->duration;
     const sim::FloorPlan plan = sim::makePreset("office", 1);
@@ -60,8 +66,11 @@ void addDemoCommand(CLI::App& app) {
                 args->true_poses ? "at the true poses" : "tracking the camera", args->out.c_str());
     DatasetArgs dataset;
     dataset.path = args->out;
-    const SceneGraph graph = runMap(dataset, args->out + "/map", config, "", args->quiet, false, false, false,
-                                    /*track=*/!args->true_poses);
+    MapRunArgs run;
+    run.quiet = args->quiet;
+    run.track = !args->true_poses;
+    run.segmenter = args->segmenter;
+    const SceneGraph graph = runMap(dataset, args->out + "/map", config, run);
     std::printf("demo: 4/4 scoring the map against the ground truth\n");
     const auto m = eval::evaluateStructure(graph, r.ground_truth);
     const auto p = eval::evaluatePassages(graph, r.ground_truth);

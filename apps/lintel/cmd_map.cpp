@@ -18,14 +18,10 @@ struct MapArgs {
   CommonArgs common;
   DatasetArgs dataset;
   std::string out;
-  std::string poses;
-  bool ablation = false;
-  bool force = false;
-  bool strict = false;
-  bool track = false;
+  MapRunArgs run;
 };
 
-void printSummary(const pipeline::MapDatasetResult& r, const std::string& out) {
+void printSummary(const pipeline::MapDatasetResult& r, const std::string& out, const std::string& segmenter) {
   const io::MapReport& report = r.report;
   const SceneGraph& g = r.graph;
   const io::StageMilliseconds total = report.per_keyframe.count("total") ? report.per_keyframe.at("total") : io::StageMilliseconds{};
@@ -40,6 +36,10 @@ void printSummary(const pipeline::MapDatasetResult& r, const std::string& out) {
                 c.at("tracked"), c.at("frames"), c.at("frames_lost"), c.at("relocalisations"), c.at("keyframes"),
                 report.tracking->ms.at("per_frame_median"));
   }
+  if (report.per_keyframe.count("segmentation")) {
+    std::printf("map: segmenter %s on %zu keyframes, median %.1f ms per keyframe\n", segmenter.c_str(), report.keyframes,
+                report.per_keyframe.at("segmentation").median);
+  }
   std::printf("map: %zu walls, %zu grounds, %zu doors, %zu passages, %zu windows, %zu rooms -> %s\n", g.walls.size(),
               g.grounds.size(), g.doors.size(), g.passages.size(), g.windows.size(), g.rooms.size(), out.c_str());
 }
@@ -47,16 +47,17 @@ void printSummary(const pipeline::MapDatasetResult& r, const std::string& out) {
 }  // namespace
 
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
-                  const std::string& poses_file, bool quiet, bool ablation, bool force, bool strict, bool track) {
+                  const MapRunArgs& run) {
   // The outputs go to a staging folder first, swapped in when all are written: the folder holds
   // either the previous map or this one, and an unwritable place is found before the mapping.
-  io::OutputFolder out(out_dir, "report.json", force);
+  io::OutputFolder out(out_dir, "report.json", run.force);
   const auto seq = dataset.open(config.dataset);
-  ProgressReporter progress("map", quiet);
-  pipeline::MapDatasetResult result = pipeline::mapDataset(*seq, config, {poses_file, track, std::ref(progress), strict});
-  pipeline::writeMapOutputs(out.staging(), result, ablation);
+  ProgressReporter progress("map", run.quiet);
+  pipeline::MapDatasetResult result = pipeline::mapDataset(
+      *seq, config, {run.poses, run.track, std::ref(progress), run.strict, run.segmenter, run.save_labels});
+  pipeline::writeMapOutputs(out.staging(), result, run.ablation);
   out.commit();
-  printSummary(result, out_dir);
+  printSummary(result, out_dir, run.segmenter);
   return std::move(result.graph);
 }
 
@@ -65,17 +66,22 @@ void addMapCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("map", "Map walls, grounds, doors, passages and rooms from a posed RGB-D sequence (or one RGB-D pair)");
   args->dataset.add(*cmd, /*single_frame=*/true);
   cmd->add_option("--out", args->out, "Output folder")->required();
-  cmd->add_option("--poses", args->poses, "Camera poses (TUM trajectory) over the dataset's own");
-  cmd->add_flag("--track", args->track,
+  MapRunArgs& run = args->run;
+  cmd->add_option("--poses", run.poses, "Camera poses (TUM trajectory) over the dataset's own");
+  cmd->add_flag("--track", run.track,
                 "Track with Lintel's own RGB-D tracker even when the dataset has poses (it does when it has none)");
-  cmd->add_flag("--force", args->force, "Replace --out even when it is a non-empty folder that holds no earlier map");
-  cmd->add_flag("--strict", args->strict, "Stop at an unreadable frame instead of skipping it");
-  cmd->add_flag("--ablation", args->ablation,
+  cmd->add_flag("--force", run.force, "Replace --out even when it is a non-empty folder that holds no earlier map");
+  cmd->add_flag("--strict", run.strict, "Stop at an unreadable frame instead of skipping it");
+  cmd->add_flag("--ablation", run.ablation,
                 "Also write ablation/scene_graph.<strategies>.json: passages from subsets of the strategies");
+  addSegmenterOption(*cmd, run.segmenter);
+  cmd->add_option("--save-labels", run.save_labels,
+                  "Write the segmenter's keyframe labels into this folder, for a later --labels DIR")
+      ->check(nonEmpty());
   args->common.add(*cmd);
   cmd->callback([args] {
-    runMap(args->dataset, args->out, args->common.loadConfig(), args->poses, args->common.quiet, args->ablation,
-           args->force, args->strict, args->track);
+    args->run.quiet = args->common.quiet;
+    runMap(args->dataset, args->out, args->common.loadConfig(), args->run);
   });
 }
 

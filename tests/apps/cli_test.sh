@@ -209,6 +209,35 @@ printf '1000.0 0 0 0 0 0 0 1\n1000.1 0 0 0 0 0 0 1\n1000.0 1 0 0 0 0 0 1\n' >"$t
 expect_error poses-twice "$tmp/twice.txt:3: a second, different pose at timestamp 1000.000000 (first on line 1)" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/twice.txt" -q
 printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"
 expect_error labels-required "perception.labels is 'required' but the dataset has no label images" -- map "$data/slambook2" --out "$tmp/m3" --config "$tmp/labels.yaml" -q
+# A segmenter (docs/segmentation.md): the tiny model of tests/data/segmenter labels the
+# keyframes; --save-labels writes them in the label format, and mapping with them as --labels
+# gives the same map without the model.
+seg=$data/segmenter/colour_classes.yaml
+expect_output segmenter "map: segmenter $seg on 5 keyframes" -- map "$data/slambook2" --out "$tmp/ms" --segmenter "$seg" --save-labels "$tmp/saved" -q
+for f in 1.png 5.png class_map.yaml keyframes.txt; do [ -s "$tmp/saved/$f" ] || fail "--save-labels wrote no $f"; done
+grep -qF '"segmentation"' "$tmp/ms/report.json" || fail "report.json lacks per_keyframe.segmentation"
+expect_output segmenter-labels-reused "map: 5 frames, 5 keyframes" -- map "$data/slambook2" --out "$tmp/mr" --labels "$tmp/saved" -q
+cmp -s "$tmp/ms/scene_graph.json" "$tmp/mr/scene_graph.json" || fail "the saved labels do not map as the segmenter did"
+expect_output segmenter-wins "map: segmenter" -- map "$data/slambook2" --out "$tmp/mw" --labels "$tmp/saved" --segmenter "$seg" -q
+grep -qF "the dataset's own label images are not used" "$tmp/err" || fail "segmenter-wins: no log line: $(cat "$tmp/err")"
+mkdir -p "$tmp/seg"
+cp "$data/segmenter/colour_classes.onnx" "$tmp/seg/"
+sed -e 's/^num_classes: 4/num_classes: 5/' -e 's/^class_names: .*/class_names: [red, green, blue, dark, grey]/' "$seg" >"$tmp/seg/classes.yaml"
+expect_error segmenter-class-count "$tmp/seg/classes.yaml: key 'num_classes' is 5 but the model colour_classes.onnx outputs 4 classes" -- map "$data/slambook2" --out "$tmp/mx" --segmenter "$tmp/seg/classes.yaml" -q
+sed 's/^model: .*/model: gone.onnx/' "$seg" >"$tmp/seg/gone.yaml"
+expect_error segmenter-model-missing "$tmp/seg/gone.yaml:3: key 'model': model file $tmp/seg/gone.onnx not found" -- map "$data/slambook2" --out "$tmp/mx" --segmenter "$tmp/seg/gone.yaml" -q
+printf 'not a model' >"$tmp/seg/junk.onnx"
+sed 's/^model: .*/model: junk.onnx/' "$seg" >"$tmp/seg/junk.yaml"
+expect_error segmenter-model-unreadable "$tmp/seg/junk.onnx: not an ONNX model OpenCV's DNN module can read" -- map "$data/slambook2" --out "$tmp/mx" --segmenter "$tmp/seg/junk.yaml" -q
+grep -v '^mean:' "$seg" >"$tmp/seg/nomean.yaml"
+expect_error segmenter-missing-key "$tmp/seg/nomean.yaml: missing required key 'mean'" -- map "$data/slambook2" --out "$tmp/mx" --segmenter "$tmp/seg/nomean.yaml" -q
+sed 's/^  dark: other/  dark: sofa/' "$seg" >"$tmp/seg/sofa.yaml"
+expect_error segmenter-unknown-class "$tmp/seg/sofa.yaml:16: key 'classes': unknown Lintel class 'sofa'" -- map "$data/slambook2" --out "$tmp/mx" --segmenter "$tmp/seg/sofa.yaml" -q
+expect_error segmenter-file-missing "$tmp/seg/none.yaml: file not found" -- map "$data/slambook2" --out "$tmp/mx" --segmenter "$tmp/seg/none.yaml" -q
+expect_error save-labels-alone "--save-labels needs --segmenter" -- map "$data/slambook2" --out "$tmp/mx" --save-labels "$tmp/mx_labels" -q
+# The demo checks its segmenter before minutes of simulation.
+expect_error demo-segmenter "$tmp/seg/classes.yaml: key 'num_classes' is 5" -- demo --out "$tmp/demo_seg" --segmenter "$tmp/seg/classes.yaml" -q
+[ ! -e "$tmp/demo_seg" ] || fail "demo simulated with a bad segmenter"
 # A dataset without poses is tracked (it was an error before Lintel had a tracker).
 expect_output no-poses "poses from Lintel's tracker: 1 of 1 frames tracked" -- map "$data/tum_single" --out "$tmp/m4" -q
 expect_error eval-missing "$tmp/none.json: file not found" -- eval "$tmp/none.json" "$tmp/office/ground_truth.json"
