@@ -10,8 +10,11 @@
 
 namespace lintel::perception {
 
+// The network and the buffers of one run, kept from keyframe to keyframe: allocating these
+// megabytes afresh for every image cost more than the 1x1 test model itself (page faults).
 struct Segmenter::Net {
   cv::dnn::Net net;
+  cv::Mat resized, image, blob, output, classes;
 };
 
 namespace {
@@ -49,7 +52,8 @@ cv::dnn::Net readOnnx(const std::filesystem::path& model) {
 }  // namespace
 
 Segmenter::Segmenter(io::SegmenterSpec spec)
-    : spec_(std::move(spec)), net_(std::make_unique<Net>(Net{readOnnx(spec_.model)})) {
+    : spec_(std::move(spec)), net_(std::make_unique<Net>()) {
+  net_->net = readOnnx(spec_.model);
   const cv::Mat blank(spec_.input_height, spec_.input_width, CV_8UC3, cv::Scalar::all(0));
   checkOutput(forward(inputBlob(blank)));
 }
@@ -66,8 +70,9 @@ cv::Mat Segmenter::labels(const cv::Mat& bgr, cv::Size size) {
 }
 
 // (pixel - mean) * scale per model channel, resized to the input size, as a 1x3xHxW blob.
-cv::Mat Segmenter::inputBlob(const cv::Mat& bgr) const {
-  cv::Mat resized, image;
+cv::Mat Segmenter::inputBlob(const cv::Mat& bgr) {
+  cv::Mat& resized = net_->resized;
+  cv::Mat& image = net_->image;
   cv::resize(bgr, resized, cv::Size(spec_.input_width, spec_.input_height), 0, 0, cv::INTER_LINEAR);
   if (spec_.rgb) cv::cvtColor(resized, resized, cv::COLOR_BGR2RGB);
   resized.convertTo(image, CV_32FC3);
@@ -75,13 +80,15 @@ cv::Mat Segmenter::inputBlob(const cv::Mat& bgr) const {
   const auto& s = spec_.scale;
   cv::subtract(image, cv::Scalar(m[0], m[1], m[2]), image);
   cv::multiply(image, cv::Scalar(s[0], s[1], s[2]), image);
-  return cv::dnn::blobFromImage(image);
+  cv::dnn::blobFromImage(image, net_->blob);
+  return net_->blob;
 }
 
 cv::Mat Segmenter::forward(const cv::Mat& blob) {
   try {
     net_->net.setInput(blob);
-    return net_->net.forward().clone();
+    net_->net.forward(net_->output);
+    return net_->output;
   } catch (const cv::Exception& e) {
     throw ConfigError(where(spec_.file) + ": the model " + spec_.model.filename().string() +
                       " does not run on a " + std::to_string(spec_.input_width) + " x " +
@@ -116,7 +123,8 @@ cv::Mat Segmenter::modelClasses(const cv::Mat& output) const {
   const int n = spec_.num_classes;
   const auto* scores = output.ptr<float>();
   const std::size_t plane = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
-  cv::Mat out(rows, cols, CV_8UC1);
+  cv::Mat& out = net_->classes;
+  out.create(rows, cols, CV_8UC1);
   for (std::size_t p = 0; p < plane; ++p) {
     // NCHW: class c of pixel p at c * plane + p; NHWC: at p * n + c.
     const std::size_t base = nchw ? p : p * static_cast<std::size_t>(n);

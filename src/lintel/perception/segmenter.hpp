@@ -31,7 +31,7 @@ class Segmenter {
   const io::SegmenterSpec& spec() const { return spec_; }
 
  private:
-  cv::Mat inputBlob(const cv::Mat& bgr) const;
+  cv::Mat inputBlob(const cv::Mat& bgr);
   cv::Mat forward(const cv::Mat& blob);
   void checkOutput(const cv::Mat& output) const;
   cv::Mat modelClasses(const cv::Mat& output) const;
