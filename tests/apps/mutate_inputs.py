@@ -8,6 +8,7 @@ Takes valid inputs of each format and mutates one file at a time:
     -> info, map;
   - the tiny map's trajectory -> map --poses; --intrinsics values -> info;
   - configs (config --dump, a small camera section) -> config --check, info, map, simulate;
+  - a segmenter file and its tiny ONNX model (tests/data/segmenter) -> map --segmenter;
   - floor plans (docs/floorplan_example.json, the simulated office's) -> simulate --floorplan
     (0.2 s, the small camera);
   - scene graphs (a 6 s office walk's map, a hand-written three-room graph) -> eval, route; the
@@ -113,6 +114,10 @@ def truncate(data, rng):
         return data, "empty file"
     cut = rng.choice([0, rng.randrange(len(data)), len(data) // 2, max(0, len(data) - rng.randrange(1, 40))])
     return data[:cut], f"truncated to {cut} of {len(data)} bytes"
+
+
+def mutate_bytes(data, rng):
+    return rng.choice([flip_bits, flip_bits, truncate])(data, rng)
 
 
 def lines_of(data):
@@ -405,6 +410,8 @@ def setup_base(lintel, base, source_dir):
     with open(os.path.join(base, "config.yaml"), "w") as f:
         f.write(out)
     shutil.copy(os.path.join(source_dir, "docs", "floorplan_example.json"), os.path.join(base, "floorplan_example.json"))
+    shutil.copytree(os.path.join(source_dir, "tests", "data", "segmenter"), os.path.join(base, "segmenter"),
+                    dirs_exist_ok=True)
     return tiny
 
 
@@ -491,6 +498,14 @@ def targets(base, seq):
         ["map", ds, "--out", os.path.join(run, "m"), "-q", "--class-map", path]])
     poses = with_dataset(lambda run, ds, path, data: [
         ["map", ds, "--out", os.path.join(run, "m"), "-q", "--poses", path]])
+    def segmenter(run, ds, path, data):
+        # The file and its model side by side in the run folder: one of them is the mutated one.
+        for name in ("colour_classes.yaml", "colour_classes.onnx"):
+            if not os.path.exists(os.path.join(run, name)):
+                shutil.copy(os.path.join(base, "segmenter", name), os.path.join(run, name))
+        return [["map", ds, "--out", os.path.join(run, "m"), "-q",
+                 "--segmenter", os.path.join(run, "colour_classes.yaml")]]
+    segmenter = with_dataset(segmenter)
     intrinsics = with_dataset(lambda run, ds, path, data: [
         ["info", ds, "-q", "--intrinsics", data.decode("utf-8", "replace").strip().replace("\n", ",")]])
 
@@ -505,6 +520,8 @@ def targets(base, seq):
         ("class_map.yaml", os.path.join(seq, "semantic", "class_map.yaml"), mutate_yaml, class_map),
         ("config.yaml (dump)", os.path.join(base, "config.yaml"), mutate_yaml, config),
         ("config.yaml (camera)", small, mutate_yaml, config),
+        ("segmenter .yaml", os.path.join(base, "segmenter", "colour_classes.yaml"), mutate_yaml, segmenter),
+        ("segmenter .onnx", os.path.join(base, "segmenter", "colour_classes.onnx"), mutate_bytes, segmenter),
         ("rgb.txt", os.path.join(seq, "rgb.txt"), rng_text, in_dataset("rgb.txt", lists)),
         ("depth.txt", os.path.join(seq, "depth.txt"), rng_text, in_dataset("depth.txt", lists)),
         ("associations.txt", os.path.join(seq, "associations.txt"), rng_text, in_dataset("associations.txt")),
