@@ -35,6 +35,10 @@ LeafPlacement leafPlacement(const Wall& w, const Opening& o) {
 
 Eigen::Vector2d LeafPlacement::center() const { return hinge + direction * (width / 2); }
 
+double casingLow(const Opening& o) { return o.offset - o.width / 2 - o.casing.width; }
+double casingHigh(const Opening& o) { return o.offset + o.width / 2 + o.casing.width; }
+double casingTop(const Opening& o) { return o.top() + o.casing.width; }
+
 std::string_view openingKindName(OpeningKind kind) {
   switch (kind) {
     case OpeningKind::kDoor: return "door";
@@ -50,9 +54,118 @@ std::string_view objectClassName(ObjectClass cls) {
     case ObjectClass::kCabinet: return "cabinet";
     case ObjectClass::kShelf: return "shelf";
     case ObjectClass::kTable: return "table";
+    case ObjectClass::kWardrobe:
+      return "wardrobe";
+    case ObjectClass::kTallCabinet:
+      return "tall-cabinet";
   }
   return "cabinet";
 }
+
+std::string_view finishKindName(FinishKind kind) {
+  switch (kind) {
+    case FinishKind::kWood:
+      return "wood";
+    case FinishKind::kDarkWood:
+      return "dark-wood";
+    case FinishKind::kLightWood:
+      return "light-wood";
+    case FinishKind::kPaint:
+      return "paint";
+    case FinishKind::kWallPaint:
+      return "wall-paint";
+  }
+  return "wood";
+}
+
+namespace {
+
+// The stretch of wall an opening occupies, its casing included.
+struct Span {
+  double lo, hi, bottom, top;
+  bool overlaps(const Span& o) const {
+    const bool apart_u = hi <= o.lo || lo >= o.hi;
+    const bool apart_z = top <= o.bottom || bottom >= o.top;
+    return !apart_u && !apart_z;
+  }
+};
+Span spanOf(const Opening& o) {
+  if (!o.casing.present()) {
+    return {o.offset - o.width / 2, o.offset + o.width / 2, o.bottom(), o.top()};
+  }
+  return {casingLow(o), casingHigh(o), o.bottom(), casingTop(o)};
+}
+Span spanOf(const Niche& n) {
+  return {n.offset - n.width / 2, n.offset + n.width / 2, n.bottom, n.bottom + n.height};
+}
+
+void validateLeaf(const Opening& o, std::size_t i) {
+  if (o.leaf.state == DoorState::kOpen && !(o.leaf.angle_deg > 0.0 && o.leaf.angle_deg <= 180.0)) {
+    throw DataError(at("openings", i) + ".leaf.angle_deg: an open door swings 0 < angle <= 180");
+  }
+  const double h = o.leaf.handle_height;
+  if (h != 0.0 && !(h >= 0.3 && h <= o.height - 0.1)) {
+    throw DataError(at("openings", i) + ".leaf.handle_height: must be 0 (no handle) or 0.3 m to " +
+                    "0.1 m below the door's top, got " + std::to_string(h));
+  }
+}
+
+// A casing frames a door or doorway and must fit on its wall, below the ceiling.
+void validateCasing(const Opening& o, std::size_t i, const Wall& w, double ceiling) {
+  if (!o.casing.present()) return;
+  const std::string key = at("openings", i) + ".casing";
+  if (o.kind != OpeningKind::kDoor && o.kind != OpeningKind::kDoorway) {
+    throw DataError(key + ": only doors and doorways have a casing");
+  }
+  if (casingLow(o) < 0.0 || casingHigh(o) > w.length()) {
+    throw DataError(key + ": spans " + std::to_string(casingLow(o)) + ".." +
+                    std::to_string(casingHigh(o)) + " m along wall " + w.id + ", which is " +
+                    std::to_string(w.length()) + " m long");
+  }
+  if (casingTop(o) > ceiling + 1e-9) {
+    throw DataError(key + ": its head reaches " + std::to_string(casingTop(o)) +
+                    " m, above the wall / ceiling height " + std::to_string(ceiling) + " m");
+  }
+}
+
+void validateNiche(const FloorPlan& plan, std::size_t i) {
+  const Niche& n = plan.niches[i];
+  if (n.wall >= plan.walls.size()) throw DataError(at("niches", i) + ": unknown wall");
+  const Wall& w = plan.walls[n.wall];
+  const Span s = spanOf(n);
+  if (s.lo < 0.0 || s.hi > w.length()) {
+    throw DataError(at("niches", i) + ": spans " + std::to_string(s.lo) + ".." +
+                    std::to_string(s.hi) + " m along wall " + w.id + ", which is " +
+                    std::to_string(w.length()) + " m long");
+  }
+  if (s.top > w.height + 1e-9) {
+    throw DataError(at("niches", i) + ": top at " + std::to_string(s.top) + " m is above wall " +
+                    w.id + "'s height " + std::to_string(w.height) + " m");
+  }
+  if (!(n.depth <= w.thickness - 0.02)) {
+    throw DataError(at("niches", i) + ".depth: " + std::to_string(n.depth) +
+                    " m leaves less than 2 cm of wall " + w.id + " (" +
+                    std::to_string(w.thickness) + " m thick)");
+  }
+  for (std::size_t j = 0; j < plan.openings.size(); ++j) {
+    // An opening cuts the whole thickness: a niche beside it must keep clear of it in u (a niche
+    // above a door would be a recess in the door's head, which the renderer does not build).
+    const Opening& o = plan.openings[j];
+    Span os = spanOf(o);
+    os.bottom = 0.0, os.top = w.height;
+    if (o.wall == n.wall && s.overlaps(os)) {
+      throw DataError(at("niches", i) + ": overlaps " + at("openings", j) + " on wall " + w.id);
+    }
+  }
+  for (std::size_t j = 0; j < i; ++j) {
+    const Niche& m = plan.niches[j];
+    if (m.wall == n.wall && s.overlaps(spanOf(m))) {
+      throw DataError(at("niches", i) + ": overlaps " + at("niches", j) + " on wall " + w.id);
+    }
+  }
+}
+
+}  // namespace
 
 void validateFloorPlan(const FloorPlan& plan) {
   if (plan.storeys.empty()) throw DataError("storeys: at least one storey is needed");
@@ -82,16 +195,11 @@ void validateFloorPlan(const FloorPlan& plan) {
       throw DataError(at("openings", i) + ": top at " + std::to_string(o.top()) +
                       " m is above the wall / ceiling height " + std::to_string(ceiling) + " m");
     }
-    if (o.kind == OpeningKind::kDoor && o.leaf.state == DoorState::kOpen &&
-        !(o.leaf.angle_deg > 0.0 && o.leaf.angle_deg <= 180.0)) {
-      throw DataError(at("openings", i) + ".leaf.angle_deg: an open door swings 0 < angle <= 180");
-    }
+    if (o.kind == OpeningKind::kDoor) validateLeaf(o, i);
+    validateCasing(o, i, w, ceiling);
     for (std::size_t j = 0; j < i; ++j) {
       const Opening& p = plan.openings[j];
-      if (p.wall != o.wall) continue;
-      const bool apart_u = hi <= p.offset - p.width / 2 || lo >= p.offset + p.width / 2;
-      const bool apart_z = o.top() <= p.bottom() || o.bottom() >= p.top();
-      if (!apart_u && !apart_z) {
+      if (p.wall == o.wall && spanOf(o).overlaps(spanOf(p))) {
         throw DataError(at("openings", i) + ": overlaps " + at("openings", j) + " on wall " + w.id);
       }
     }
@@ -114,6 +222,7 @@ void validateFloorPlan(const FloorPlan& plan) {
                       std::to_string(plan.walls[d.wall].length()) + " m long");
     }
   }
+  for (std::size_t i = 0; i < plan.niches.size(); ++i) validateNiche(plan, i);
 }
 
 bool pointInPolygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {

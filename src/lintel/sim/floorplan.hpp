@@ -39,12 +39,36 @@ struct Wall {
 
 enum class OpeningKind { kDoor, kDoorway, kArchway, kWindow };
 
-/// A door leaf hinged at one side of its opening.
+/// How a door leaf or a casing is finished. kWood is the simulator's original mid-brown leaf,
+/// the default, so floor plans written before finishes existed look as they did; kWallPaint
+/// takes the colour of the host wall (the flush, hard-to-see door).
+enum class FinishKind { kWood, kDarkWood, kLightWood, kPaint, kWallPaint };
+
+struct Finish {
+  FinishKind kind = FinishKind::kWood;
+  Eigen::Vector3d color{242, 242, 236};  ///< kPaint only: RGB, 0-255
+};
+
+/// A door leaf hinged at one side of its opening. The leaf is kLeafThickness thick; closed, it
+/// stands in the middle of its wall, so each face is set back (thickness - 0.04) / 2 from the
+/// wall's faces.
 struct DoorLeaf {
   DoorState state = DoorState::kClosed;
   double angle_deg = 0.0;  ///< how far the leaf is swung from the wall (open doors)
   bool hinge_at_end = false;  ///< hinge at the opening's edge nearer the wall's end (else start)
   int swing_side = +1;        ///< +1: into the wall's normal side, -1: the other side
+  Finish finish;
+  double handle_height = 0.0;  ///< of the handles (both faces) above the floor; 0: no handle
+};
+constexpr double kLeafThickness = 0.04;
+
+/// The frame (architrave) around a door or doorway, on both faces of the wall: two jambs and a
+/// head `width` wide, standing `proud` of the wall's face. width 0: no casing.
+struct Casing {
+  double width = 0.0;
+  double proud = 0.015;
+  Finish finish{FinishKind::kPaint};
+  bool present() const { return width > 0.0; }
 };
 
 struct Opening {
@@ -57,6 +81,7 @@ struct Opening {
   double sill = 0.0;    ///< windows: bottom above the floor
   double spring_height = 0.0;  ///< archways: where the arch starts (0: height - width / 2)
   DoorLeaf leaf;               ///< doors only
+  Casing casing;               ///< doors and doorways only
 
   bool traversable() const {
     return kind == OpeningKind::kDoorway || kind == OpeningKind::kArchway ||
@@ -75,7 +100,9 @@ struct Room {
   std::size_t storey = 0;
 };
 
-enum class ObjectClass { kCabinet, kShelf, kTable };
+/// Wardrobes and tall cabinets are door-sized fronts standing proud of a wall, with handles:
+/// distractors for a geometric door detector.
+enum class ObjectClass { kCabinet, kShelf, kTable, kWardrobe, kTallCabinet };
 
 struct Object {
   std::string id;
@@ -98,6 +125,19 @@ struct Decal {
   double height = 0.8;
 };
 
+/// A shallow recess in one face of a wall (door-sized or not): the wall is thinner there. Its
+/// back stands behind the wall's face as a closed leaf does, but it is NOT an opening.
+struct Niche {
+  std::string id;
+  std::size_t wall = 0;
+  int side = +1;        ///< which face of the wall it is cut into (+1: the normal side)
+  double offset = 0.0;  ///< centre along the wall
+  double bottom = 0.0;
+  double width = 0.9;
+  double height = 2.0;
+  double depth = 0.06;  ///< into the wall from its face
+};
+
 struct FloorPlan {
   std::string name;
   std::vector<Storey> storeys{Storey{}};
@@ -106,6 +146,7 @@ struct FloorPlan {
   std::vector<Room> rooms;
   std::vector<Object> objects;
   std::vector<Decal> decals;
+  std::vector<Niche> niches;
 };
 
 /// Where a door leaf stands: its hinge line (2D) and the direction from the hinge to the free
@@ -131,5 +172,10 @@ double polygonArea(const std::vector<Eigen::Vector2d>& polygon);
 
 std::string_view openingKindName(OpeningKind kind);
 std::string_view objectClassName(ObjectClass cls);
+std::string_view finishKindName(FinishKind kind);
+/// The casing's extent along its wall (u) and its top, when present.
+double casingLow(const Opening& o);
+double casingHigh(const Opening& o);
+double casingTop(const Opening& o);
 
 }  // namespace lintel::sim

@@ -30,6 +30,8 @@ constexpr Range kCoordinate{-kMaxCoordinate, kMaxCoordinate, false};  // x, y, e
 constexpr Range kSize{0.0, 100.0, true};       // m: thicknesses, heights, widths, object sizes
 constexpr Range kHeight{0.0, 100.0, false};    // m above the floor: sills, spring heights, bottoms
 constexpr Range kAngle{-360.0, 360.0, false};  // degrees: yaw, leaf angle
+constexpr Range kColor{0.0, 255.0, false};     // paint RGB
+constexpr Range kTrim{0.0, 0.3, true};         // m: casing width and how far it stands proud
 
 std::string number(double v) {
   std::ostringstream out;
@@ -97,6 +99,46 @@ OpeningKind kindFrom(const JsonFields& f) {
   f.fail("kind", "unknown opening kind '" + k + "' (door, doorway, archway, window)");
 }
 
+// "finish" (default `fallback`) and, for paint only, "color" [r, g, b] in 0-255.
+Finish finishFrom(const JsonFields& f, FinishKind fallback) {
+  Finish finish;
+  const std::string name = f.text("finish", std::string(finishKindName(fallback)));
+  bool known = false;
+  for (auto k : {FinishKind::kWood, FinishKind::kDarkWood, FinishKind::kLightWood,
+                 FinishKind::kPaint, FinishKind::kWallPaint}) {
+    if (finishKindName(k) == name) finish.kind = k, known = true;
+  }
+  if (!known) {
+    f.fail("finish",
+           "unknown finish '" + name + "' (wood, dark-wood, light-wood, paint, wall-paint)");
+  }
+  if (!f.has("color")) return finish;
+  if (finish.kind != FinishKind::kPaint) f.fail("color", "only a \"paint\" finish has a colour");
+  const auto c = f.numbers("color", 3);
+  for (int k = 0; k < 3; ++k) {
+    finish.color[k] = checkRange(f, "color[" + std::to_string(k) + "]", c[k], kColor);
+  }
+  return finish;
+}
+
+json finishToJson(const Finish& finish, json j) {
+  j["finish"] = finishKindName(finish.kind);
+  if (finish.kind == FinishKind::kPaint) {
+    j["color"] = {finish.color.x(), finish.color.y(), finish.color.z()};
+  }
+  return j;
+}
+
+Casing casingFrom(const json& j, const std::string& path, const fs::path& file) {
+  JsonFields f(j, path, file);
+  Casing casing;
+  casing.width = ranged(f, "width", kTrim);
+  casing.proud = ranged(f, "proud", casing.proud, kTrim);
+  casing.finish = finishFrom(f, FinishKind::kPaint);
+  f.rejectUnknownKeys();
+  return casing;
+}
+
 DoorLeaf leafFrom(const json& j, const std::string& path, const fs::path& file) {
   JsonFields f(j, path, file);
   DoorLeaf leaf;
@@ -108,6 +150,8 @@ DoorLeaf leafFrom(const json& j, const std::string& path, const fs::path& file) 
   if (hinge != "start" && hinge != "end") f.fail("hinge", "must be \"start\" or \"end\"");
   leaf.hinge_at_end = hinge == "end";
   leaf.swing_side = sideFrom(f, "swing", "left");
+  leaf.finish = finishFrom(f, FinishKind::kWood);
+  leaf.handle_height = ranged(f, "handle_height", 0.0, kHeight);
   f.rejectUnknownKeys();
   return leaf;
 }
@@ -176,6 +220,7 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
     if (o.kind == OpeningKind::kWindow) o.sill = ranged(f, "sill", kHeight);
     if (o.kind == OpeningKind::kArchway) o.spring_height = ranged(f, "spring_height", 0.0, kHeight);
     if (o.kind == OpeningKind::kDoor) o.leaf = leafFrom(f.object("leaf"), f.pathOf("leaf"), file);
+    if (f.has("casing")) o.casing = casingFrom(f.object("casing"), f.pathOf("casing"), file);
     plan.openings.push_back(o);
     f.rejectUnknownKeys();
   }
@@ -199,10 +244,14 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
     b.id = f.text("id");
     const std::string cls = f.text("class");
     bool known = false;
-    for (auto c : {ObjectClass::kCabinet, ObjectClass::kShelf, ObjectClass::kTable}) {
+    for (auto c : {ObjectClass::kCabinet, ObjectClass::kShelf, ObjectClass::kTable,
+                   ObjectClass::kWardrobe, ObjectClass::kTallCabinet}) {
       if (objectClassName(c) == cls) b.cls = c, known = true;
     }
-    if (!known) f.fail("class", "unknown object class '" + cls + "' (cabinet, shelf, table)");
+    if (!known) {
+      f.fail("class",
+             "unknown object class '" + cls + "' (cabinet, shelf, table, wardrobe, tall-cabinet)");
+    }
     const auto c = f.numbers("center", 2);
     b.center = {checkRange(f, "center[0]", c[0], kCoordinate),
                 checkRange(f, "center[1]", c[1], kCoordinate)};
@@ -228,6 +277,22 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
     d.width = ranged(f, "width", kSize);
     d.height = ranged(f, "height", kSize);
     plan.decals.push_back(d);
+    f.rejectUnknownKeys();
+  }
+
+  const json& jn = top.array("niches");
+  for (std::size_t i = 0; i < jn.size(); ++i) {
+    JsonFields f(jn[i], item("niches", i), file);
+    Niche n;
+    n.id = f.text("id");
+    n.wall = walls.find(f, "wall", f.text("wall"));
+    n.side = sideFrom(f, "side", "left");
+    n.offset = ranged(f, "offset", kCoordinate);
+    n.bottom = ranged(f, "bottom", 0.0, kHeight);
+    n.width = ranged(f, "width", kSize);
+    n.height = ranged(f, "height", kSize);
+    n.depth = ranged(f, "depth", kSize);
+    plan.niches.push_back(n);
     f.rejectUnknownKeys();
   }
   top.rejectUnknownKeys();
@@ -261,10 +326,16 @@ json floorPlanToJson(const FloorPlan& plan) {
     if (o.kind == OpeningKind::kWindow) jo["sill"] = o.sill;
     if (o.kind == OpeningKind::kArchway) jo["spring_height"] = o.springHeight();
     if (o.kind == OpeningKind::kDoor) {
-      jo["leaf"] = {{"state", o.leaf.state == DoorState::kOpen ? "open" : "closed"},
-                    {"angle_deg", o.leaf.angle_deg},
-                    {"hinge", o.leaf.hinge_at_end ? "end" : "start"},
-                    {"swing", side(o.leaf.swing_side)}};
+      jo["leaf"] = finishToJson(o.leaf.finish,
+                                {{"state", o.leaf.state == DoorState::kOpen ? "open" : "closed"},
+                                 {"angle_deg", o.leaf.angle_deg},
+                                 {"hinge", o.leaf.hinge_at_end ? "end" : "start"},
+                                 {"swing", side(o.leaf.swing_side)},
+                                 {"handle_height", o.leaf.handle_height}});
+    }
+    if (o.casing.present()) {
+      jo["casing"] =
+          finishToJson(o.casing.finish, {{"width", o.casing.width}, {"proud", o.casing.proud}});
     }
     j["openings"].push_back(jo);
   }
@@ -287,6 +358,17 @@ json floorPlanToJson(const FloorPlan& plan) {
     j["decals"].push_back({{"id", d.id}, {"kind", d.kind}, {"wall", plan.walls[d.wall].id},
                            {"side", side(d.side)}, {"offset", d.offset}, {"bottom", d.bottom},
                            {"width", d.width}, {"height", d.height}});
+  }
+  j["niches"] = json::array();
+  for (const auto& n : plan.niches) {
+    j["niches"].push_back({{"id", n.id},
+                           {"wall", plan.walls[n.wall].id},
+                           {"side", side(n.side)},
+                           {"offset", n.offset},
+                           {"bottom", n.bottom},
+                           {"width", n.width},
+                           {"height", n.height},
+                           {"depth", n.depth}});
   }
   return j;
 }

@@ -81,6 +81,10 @@ Eigen::Vector3f albedoAt(const Surface& s, const Eigen::Vector3f& p, const Eigen
     }
     case Material::kWhiteboard:
       return valueNoise(q * 9.0f) > 0.78f ? Eigen::Vector3f(0.15f, 0.2f, 0.45f) : s.albedo;
+    case Material::kPaint:  // smooth: a flat tone with faint brush variation
+      return s.albedo * (0.88f + 0.08f * valueNoise(q * 4.0f));
+    case Material::kMetal:
+      return s.albedo * (0.85f + 0.15f * valueNoise(q * 40.0f));
     case Material::kGlass:
       return s.albedo;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <embree3/rtcore.h>
 
@@ -13,10 +14,10 @@ namespace lintel::sim {
 
 namespace {
 
-constexpr double kLeafThickness = 0.04;
 constexpr double kPaneThickness = 0.01;
 constexpr double kDecalThickness = 0.004;
 constexpr double kArchStep = 0.04;  // width of the steps that approximate an arch, metres
+constexpr double kNicheSkin = 0.005;  // the back of a niche: a thin box with the niche's instance
 
 Eigen::Vector3f rgb(int r, int g, int b) { return Eigen::Vector3f(r, g, b) / 255.0f; }
 
@@ -24,6 +25,30 @@ Eigen::Vector3f rgb(int r, int g, int b) { return Eigen::Vector3f(r, g, b) / 255
 Eigen::Vector3f tint(const Eigen::Vector3f& base, std::size_t i) {
   const float k = 0.9f + 0.1f * static_cast<float>((i * 2654435761u) % 97) / 97.0f;
   return (base * k).cwiseMin(1.0f);
+}
+
+Eigen::Vector3f wallAlbedo(std::size_t wi) { return tint(rgb(222, 214, 196), wi); }
+
+struct Look {
+  Material material;
+  Eigen::Vector3f albedo;
+};
+
+// A finish as the renderer shades it; wall paint takes the host wall's own colour.
+Look lookOf(const Finish& f, const Eigen::Vector3f& wall, std::size_t i) {
+  switch (f.kind) {
+    case FinishKind::kWood:
+      return {Material::kWood, tint(rgb(140, 96, 60), i)};
+    case FinishKind::kDarkWood:
+      return {Material::kWood, tint(rgb(92, 58, 36), i)};
+    case FinishKind::kLightWood:
+      return {Material::kWood, tint(rgb(204, 168, 120), i)};
+    case FinishKind::kPaint:
+      return {Material::kPaint, (f.color / 255.0).cast<float>()};
+    case FinishKind::kWallPaint:
+      return {Material::kPaint, wall};
+  }
+  return {Material::kWood, rgb(140, 96, 60)};
 }
 
 class BoxBuilder {
@@ -71,33 +96,103 @@ double cutTop(const Opening& o, double u) {
   return s + (o.height - s) * std::sqrt(std::max(0.0, 1.0 - x * x));
 }
 
-// Adds the solid parts of [u0, u1] x [0, H] that no opening cuts, as boxes.
+// A niche cut into one face of a wall column: the wall is thinner over [bottom, top].
+struct NicheCut {
+  double bottom, top, depth;
+  int side;
+  std::uint32_t skin;  // surface of the niche's back
+};
+
+// The wall's cross-section [lo, hi] (across, from its centreline) at a height, and the niches
+// that thin it there.
+struct Slab {
+  double lo, hi;
+  std::vector<const NicheCut*> niches;
+  bool operator==(const Slab& o) const { return lo == o.lo && hi == o.hi && niches == o.niches; }
+};
+
+Slab slabAt(const Wall& w, const std::vector<NicheCut>& niches, double z) {
+  Slab slab{-w.thickness / 2, w.thickness / 2, {}};
+  for (const NicheCut& n : niches) {
+    if (z <= n.bottom || z >= n.top) continue;
+    slab.niches.push_back(&n);
+    if (n.side > 0)
+      slab.hi = std::min(slab.hi, w.thickness / 2 - n.depth - kNicheSkin);
+    else
+      slab.lo = std::max(slab.lo, -w.thickness / 2 + n.depth + kNicheSkin);
+  }
+  return slab;
+}
+
+// Adds the solid parts of [u0, u1] x [0, H] that no opening cuts, as boxes; niches thin them.
 void addWallColumn(BoxBuilder& b, const Wall& w, double elevation, double u0, double u1,
-                   const std::vector<const Opening*>& cuts, std::uint32_t surface) {
+                   const std::vector<const Opening*>& cuts, const std::vector<NicheCut>& niches,
+                   std::uint32_t surface) {
   const double um = (u0 + u1) / 2;
   std::vector<std::pair<double, double>> holes;
   for (const Opening* o : cuts) holes.emplace_back(o->bottom(), cutTop(*o, um));
-  std::sort(holes.begin(), holes.end());
-  const Eigen::Matrix3d axes = wallAxes(w);
-  const Eigen::Vector2d c2 = w.at(um);
-  double z = 0.0;
-  auto solid = [&](double z0, double z1) {
-    if (z1 - z0 < 1e-6) return;
-    b.add({c2.x(), c2.y(), elevation + (z0 + z1) / 2}, axes,
-          {(u1 - u0) / 2, w.thickness / 2, (z1 - z0) / 2}, surface);
+  std::vector<double> zs = {0.0, w.height};
+  for (const auto& [lo, hi] : holes) zs.push_back(lo), zs.push_back(hi);
+  for (const NicheCut& n : niches) zs.push_back(n.bottom), zs.push_back(n.top);
+  for (double& z : zs) z = std::clamp(z, 0.0, w.height);
+  std::sort(zs.begin(), zs.end());
+  zs.erase(std::unique(zs.begin(), zs.end()), zs.end());
+  auto inHole = [&](double z) {
+    return std::any_of(holes.begin(), holes.end(),
+                       [&](const auto& h) { return z > h.first && z < h.second; });
   };
-  for (const auto& [lo, hi] : holes) {
-    solid(z, lo);
-    z = std::max(z, hi);
+  const Eigen::Matrix3d axes = wallAxes(w);
+  const Eigen::Vector2d n = w.normal();
+  auto box = [&](double z0, double z1, double lo, double hi, std::uint32_t s) {
+    const Eigen::Vector2d c2 = w.at(um) + n * ((lo + hi) / 2);
+    b.add({c2.x(), c2.y(), elevation + (z0 + z1) / 2}, axes,
+          {(u1 - u0) / 2, (hi - lo) / 2, (z1 - z0) / 2}, s);
+  };
+  auto solid = [&](double z0, double z1, const Slab& slab) {
+    if (z1 - z0 < 1e-6) return;
+    box(z0, z1, slab.lo, slab.hi, surface);
+    for (const NicheCut* c : slab.niches) {
+      const double back = w.thickness / 2 - c->depth;  // the niche's back, from the centreline
+      if (c->side > 0)
+        box(z0, z1, back - kNicheSkin, back, c->skin);
+      else
+        box(z0, z1, -back, -back + kNicheSkin, c->skin);
+    }
+  };
+  // Consecutive solid intervals of the same cross-section make one box.
+  double run_start = 0.0;
+  std::optional<Slab> run;
+  for (std::size_t k = 0; k + 1 < zs.size(); ++k) {
+    const double zm = (zs[k] + zs[k + 1]) / 2;
+    std::optional<Slab> here;
+    if (!inHole(zm)) here = slabAt(w, niches, zm);
+    if (here == run) continue;
+    if (run) solid(run_start, zs[k], *run);
+    run = here;
+    run_start = zs[k];
   }
-  solid(z, w.height);
+  if (run) solid(run_start, zs.back(), *run);
+}
+
+// The niches of wall wi, each with the surface of its back (the wall's look, its own instance).
+std::vector<std::pair<const Niche*, NicheCut>> nichesOf(BoxBuilder& b, const FloorPlan& plan,
+                                                        std::size_t wi) {
+  std::vector<std::pair<const Niche*, NicheCut>> out;
+  for (std::size_t i = 0; i < plan.niches.size(); ++i) {
+    const Niche& n = plan.niches[i];
+    if (n.wall != wi) continue;
+    const std::uint32_t skin = b.surface(
+        {SemanticClass::kWall, instance_id::niche(i), Material::kPlaster, wallAlbedo(wi)});
+    out.push_back({&n, {n.bottom, n.bottom + n.height, n.depth, n.side, skin}});
+  }
+  return out;
 }
 
 void addWall(BoxBuilder& b, const FloorPlan& plan, std::size_t wi) {
   const Wall& w = plan.walls[wi];
   const double elevation = plan.storeys[w.storey].elevation;
-  const std::uint32_t surface = b.surface(
-      {SemanticClass::kWall, instance_id::wall(wi), Material::kPlaster, tint(rgb(222, 214, 196), wi)});
+  const std::uint32_t surface =
+      b.surface({SemanticClass::kWall, instance_id::wall(wi), Material::kPlaster, wallAlbedo(wi)});
   std::vector<const Opening*> on_wall;
   std::vector<double> breaks = {-w.thickness / 2, w.length() + w.thickness / 2};
   for (const auto& o : plan.openings) {
@@ -105,6 +200,11 @@ void addWall(BoxBuilder& b, const FloorPlan& plan, std::size_t wi) {
     on_wall.push_back(&o);
     breaks.push_back(o.offset - o.width / 2);
     breaks.push_back(o.offset + o.width / 2);
+  }
+  const auto niches = nichesOf(b, plan, wi);
+  for (const auto& [n, cut] : niches) {
+    breaks.push_back(n->offset - n->width / 2);
+    breaks.push_back(n->offset + n->width / 2);
   }
   std::sort(breaks.begin(), breaks.end());
   for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
@@ -119,10 +219,15 @@ void addWall(BoxBuilder& b, const FloorPlan& plan, std::size_t wi) {
         arched |= o->kind == OpeningKind::kArchway;
       }
     }
+    std::vector<NicheCut> thinning;
+    for (const auto& [n, cut] : niches) {
+      const double m = (a + c) / 2;
+      if (m > n->offset - n->width / 2 && m < n->offset + n->width / 2) thinning.push_back(cut);
+    }
     const int steps = arched ? std::max(1, static_cast<int>(std::ceil((c - a) / kArchStep))) : 1;
     for (int s = 0; s < steps; ++s) {
       addWallColumn(b, w, elevation, a + (c - a) * s / steps, a + (c - a) * (s + 1) / steps, cuts,
-                    surface);
+                    thinning, surface);
     }
   }
 }
@@ -139,8 +244,9 @@ void addOpeningContent(BoxBuilder& b, const FloorPlan& plan, std::size_t oi) {
           {o.width / 2, kPaneThickness / 2, o.height / 2}, s);
   }
   if (o.kind != OpeningKind::kDoor) return;
-  const std::uint32_t s = b.surface({SemanticClass::kDoor, instance_id::opening(oi), Material::kWood,
-                                     tint(rgb(140, 96, 60), oi)});
+  const Look look = lookOf(o.leaf.finish, wallAlbedo(o.wall), oi);
+  const std::uint32_t s =
+      b.surface({SemanticClass::kDoor, instance_id::opening(oi), look.material, look.albedo});
   const LeafPlacement leaf = leafPlacement(w, o);
   const Eigen::Vector2d leaf_dir = leaf.direction;
   const Eigen::Vector2d c = leaf.center();
@@ -152,16 +258,105 @@ void addOpeningContent(BoxBuilder& b, const FloorPlan& plan, std::size_t oi) {
         {o.width / 2 - 0.005, kLeafThickness / 2, (o.height - 0.01) / 2}, s);
 }
 
+// Lever handles on both faces of a leaf, near its free edge: a spindle out of the leaf and a
+// lever pointing back towards the hinge. Labelled door with the leaf's instance: they move
+// with the leaf, and a segmenter that misses the door misses them too.
+void addHandles(BoxBuilder& b, const FloorPlan& plan, std::size_t oi) {
+  const Opening& o = plan.openings[oi];
+  if (o.kind != OpeningKind::kDoor || o.leaf.handle_height <= 0.0) return;
+  const Wall& w = plan.walls[o.wall];
+  const std::uint32_t s = b.surface(
+      {SemanticClass::kDoor, instance_id::opening(oi), Material::kMetal, rgb(190, 190, 184)});
+  const LeafPlacement leaf = leafPlacement(w, o);
+  const Eigen::Vector2d a = leaf.direction, m(-a.y(), a.x());
+  Eigen::Matrix3d axes;
+  axes.col(0) = Eigen::Vector3d(a.x(), a.y(), 0);
+  axes.col(1) = Eigen::Vector3d(m.x(), m.y(), 0);
+  axes.col(2) = Eigen::Vector3d::UnitZ();
+  const double z = plan.storeys[w.storey].elevation + o.leaf.handle_height;
+  const double spindle_at = leaf.width - 0.065;  // from the hinge
+  constexpr double kSpindle = 0.055, kLever = 0.12, kBar = 0.02;
+  for (int side : {+1, -1}) {
+    auto piece = [&](double along, double across, const Eigen::Vector3d& half) {
+      const Eigen::Vector2d p = leaf.hinge + along * a + side * across * m;
+      b.add({p.x(), p.y(), z}, axes, half, s);
+    };
+    const double face = kLeafThickness / 2;
+    piece(spindle_at, face + kSpindle / 2, {kBar / 2, kSpindle / 2, kBar / 2});
+    piece(spindle_at + kBar / 2 - kLever / 2, face + kSpindle + kBar / 2,
+          {kLever / 2, kBar / 2, kBar / 2});
+  }
+}
+
+// The casing of a door or doorway on both faces of its wall: jambs beside the opening and a
+// head above it, standing proud of the face. Labelled wall with the wall's instance: it is trim
+// fixed to the wall (a doorway has it too), and the door's ground-truth extent is the leaf's.
+void addCasing(BoxBuilder& b, const FloorPlan& plan, std::size_t oi) {
+  const Opening& o = plan.openings[oi];
+  if (!o.casing.present()) return;
+  const Wall& w = plan.walls[o.wall];
+  const Look look = lookOf(o.casing.finish, wallAlbedo(o.wall), oi);
+  const std::uint32_t s =
+      b.surface({SemanticClass::kWall, instance_id::wall(o.wall), look.material, look.albedo});
+  const double elevation = plan.storeys[w.storey].elevation;
+  const double lo = o.offset - o.width / 2, hi = o.offset + o.width / 2, top = o.top();
+  const double cw = o.casing.width, proud = o.casing.proud;
+  for (int side : {+1, -1}) {
+    const double across = side * (w.thickness / 2 + proud / 2);
+    auto piece = [&](double u0, double u1, double z0, double z1) {
+      const Eigen::Vector2d c = w.at((u0 + u1) / 2) + across * w.normal();
+      b.add({c.x(), c.y(), elevation + (z0 + z1) / 2}, wallAxes(w),
+            {(u1 - u0) / 2, proud / 2, (z1 - z0) / 2}, s);
+    };
+    piece(lo - cw, lo, 0.0, top);
+    piece(hi, hi + cw, 0.0, top);
+    piece(lo - cw, hi + cw, top, top + cw);
+  }
+}
+
+Look objectLook(ObjectClass cls, std::size_t i) {
+  switch (cls) {
+    case ObjectClass::kCabinet:
+      return {Material::kCabinet, tint(rgb(120, 124, 132), i)};
+    case ObjectClass::kShelf:
+      return {Material::kCabinet, tint(rgb(170, 130, 90), i)};
+    case ObjectClass::kTable:
+      return {Material::kTable, tint(rgb(150, 110, 70), i)};
+    case ObjectClass::kWardrobe:
+      return {Material::kWood, tint(rgb(176, 140, 100), i)};
+    case ObjectClass::kTallCabinet:
+      return {Material::kPaint, tint(rgb(214, 212, 204), i)};
+  }
+  return {Material::kCabinet, rgb(120, 124, 132)};
+}
+
+// Bar handles on the front (+across face) of a wardrobe (a pair at its middle, where its two
+// doors meet) or a tall cabinet (one, near its edge): what makes their fronts look like leaves.
+void addFrontHandles(BoxBuilder& b, const Object& obj, double elevation, std::uint32_t s) {
+  std::vector<double> along;
+  if (obj.cls == ObjectClass::kWardrobe) along = {-0.04, 0.04};
+  if (obj.cls == ObjectClass::kTallCabinet) along = {obj.size.x() / 2 - 0.06};
+  const Eigen::Matrix3d axes = yawAxes(degToRad(obj.yaw_deg));
+  const Eigen::Vector3d base(obj.center.x(), obj.center.y(), elevation + 1.05);
+  for (double u : along) {
+    const Eigen::Vector3d c = base + u * axes.col(0) + (obj.size.y() / 2 + 0.015) * axes.col(1);
+    b.add(c, axes, {0.01, 0.015, 0.14}, s);
+  }
+}
+
 void addObject(BoxBuilder& b, const FloorPlan& plan, std::size_t i) {
   const Object& obj = plan.objects[i];
-  const Material m = obj.cls == ObjectClass::kTable ? Material::kTable : Material::kCabinet;
-  const Eigen::Vector3f base = obj.cls == ObjectClass::kCabinet ? rgb(120, 124, 132)
-                               : obj.cls == ObjectClass::kShelf ? rgb(170, 130, 90)
-                                                                : rgb(150, 110, 70);
-  const std::uint32_t s = b.surface({SemanticClass::kFurniture, instance_id::object(i), m, tint(base, i)});
+  const Look look = objectLook(obj.cls, i);
+  const std::uint32_t s =
+      b.surface({SemanticClass::kFurniture, instance_id::object(i), look.material, look.albedo});
   const double elevation = plan.storeys[obj.storey].elevation;
   b.add({obj.center.x(), obj.center.y(), elevation + obj.size.z() / 2}, yawAxes(degToRad(obj.yaw_deg)),
         obj.size / 2, s);
+  if (obj.cls == ObjectClass::kWardrobe || obj.cls == ObjectClass::kTallCabinet) {
+    const std::uint32_t metal = b.surface(
+        {SemanticClass::kFurniture, instance_id::object(i), Material::kMetal, rgb(190, 190, 184)});
+    addFrontHandles(b, obj, elevation, metal);
+  }
 }
 
 void addDecal(BoxBuilder& b, const FloorPlan& plan, std::size_t i) {
@@ -205,7 +400,11 @@ std::vector<OrientedBox> buildBoxes(const FloorPlan& plan, std::vector<Surface>&
   std::vector<OrientedBox> boxes;
   BoxBuilder b(boxes, surfaces);
   for (std::size_t i = 0; i < plan.walls.size(); ++i) addWall(b, plan, i);
-  for (std::size_t i = 0; i < plan.openings.size(); ++i) addOpeningContent(b, plan, i);
+  for (std::size_t i = 0; i < plan.openings.size(); ++i) {
+    addOpeningContent(b, plan, i);
+    addHandles(b, plan, i);
+    addCasing(b, plan, i);
+  }
   for (std::size_t i = 0; i < plan.objects.size(); ++i) addObject(b, plan, i);
   for (std::size_t i = 0; i < plan.decals.size(); ++i) addDecal(b, plan, i);
   for (std::size_t i = 0; i < plan.storeys.size(); ++i) addFloorAndCeiling(b, plan, i);

@@ -13,7 +13,17 @@
 namespace lintel::sim {
 
 enum class Material : std::uint8_t {
-  kPlaster, kFloor, kCeiling, kWood, kGlass, kCabinet, kPoster, kWhiteboard, kTable
+  kPlaster,
+  kFloor,
+  kCeiling,
+  kWood,
+  kGlass,
+  kCabinet,
+  kPoster,
+  kWhiteboard,
+  kTable,
+  kPaint,
+  kMetal
 };
 
 /// What a ray hit: class, instance id (docs/ground_truth.md) and how to shade it.
@@ -31,13 +41,15 @@ struct OrientedBox {
   std::uint32_t surface = 0;
 };
 
-/// Instance ids: walls 1 + i, openings (leaves, panes) 1000 + i, objects 2000 + i, decals
-/// 3000 + i, floors 4000 + storey, ceilings 4100 + storey.
+/// Instance ids: walls 1 + i (their casings too), openings (leaves with their handles, panes)
+/// 1000 + i, objects 2000 + i, decals 3000 + i, the backs of niches 3500 + i, floors
+/// 4000 + storey, ceilings 4100 + storey.
 namespace instance_id {
 inline std::uint16_t wall(std::size_t i) { return static_cast<std::uint16_t>(1 + i); }
 inline std::uint16_t opening(std::size_t i) { return static_cast<std::uint16_t>(1000 + i); }
 inline std::uint16_t object(std::size_t i) { return static_cast<std::uint16_t>(2000 + i); }
 inline std::uint16_t decal(std::size_t i) { return static_cast<std::uint16_t>(3000 + i); }
+inline std::uint16_t niche(std::size_t i) { return static_cast<std::uint16_t>(3500 + i); }
 inline std::uint16_t floor(std::size_t i) { return static_cast<std::uint16_t>(4000 + i); }
 inline std::uint16_t ceiling(std::size_t i) { return static_cast<std::uint16_t>(4100 + i); }
 }  // namespace instance_id
