@@ -57,7 +57,8 @@ class WallDirections {
 };
 
 bool isDistractorClass(const std::string& cls) {
-  return cls == "cabinet" || cls == "shelf" || cls == "poster" || cls == "whiteboard";
+  return cls == "cabinet" || cls == "shelf" || cls == "poster" || cls == "whiteboard" ||
+         cls == "wardrobe" || cls == "tall-cabinet" || cls == "niche";
 }
 
 // Observed distractors. The simulator writes an object's size in its own axes (along, across,

@@ -1,6 +1,7 @@
 #pragma once
 // Scores the passages of a scene graph against the simulator's ground truth, and counts the
-// distractors (cabinets, shelves, posters, whiteboards, windows) mistaken for passages
+// distractors (cabinets, shelves, wardrobes, tall cabinets, posters, whiteboards, niches,
+// windows) mistaken for passages
 // (docs/evaluation.md, "Passages" and "Distractors").
 #include <string>
 #include <utility>

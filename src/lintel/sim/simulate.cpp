@@ -157,6 +157,22 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
                           {c.x(), c.y(), plan.storeys[w.storey].elevation + d.bottom + d.height / 2},
                           {d.width, 0.004, d.height}, 0});
   }
+  // A niche is a distractor: its centroid is the middle of its mouth on the wall's face, its
+  // size [along the wall, depth, height].
+  for (std::size_t i = 0; i < plan.niches.size(); ++i) {
+    const Niche& n = plan.niches[i];
+    const Wall& w = plan.walls[n.wall];
+    const Eigen::Vector2d c = w.at(n.offset) + n.side * (w.thickness / 2) * w.normal();
+    gt.objects.push_back(
+        {n.id,
+         instance_id::niche(i),
+         "niche",
+         false,
+         w.id,
+         {c.x(), c.y(), plan.storeys[w.storey].elevation + n.bottom + n.height / 2},
+         {n.width, n.depth, n.height},
+         0});
+  }
   for (const auto& r : plan.rooms) {
     Eigen::Vector2d lo = r.polygon[0], hi = r.polygon[0];
     for (const auto& p : r.polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
