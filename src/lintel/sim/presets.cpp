@@ -15,10 +15,63 @@ constexpr double kCeiling = 2.7;
 constexpr double kInterior = 0.12;
 constexpr double kExterior = 0.2;
 
+// Paints of leaves that contrast with the (beige) walls, and the white of trim.
+const Eigen::Vector3d kPaints[] = {{242, 242, 236}, {112, 132, 152}, {120, 142, 112},
+                                   {52, 84, 66},    {128, 40, 38},   {62, 64, 68}};
+const Eigen::Vector3d kWhite = kPaints[0];
+
 struct Builder {
   FloorPlan plan;
   Rng rng;
-  explicit Builder(std::uint64_t seed) : rng(seed) { plan.storeys = {Storey{"s0", 0.0, kCeiling}}; }
+  // The look of doors and the door-like distractors draw from their own stream: the layout of
+  // a seed (rooms, openings, objects) stays what it was before they existed.
+  Rng look;
+  explicit Builder(std::uint64_t seed) : rng(seed), look(seed ^ 0x100C5EEDull) {
+    plan.storeys = {Storey{"s0", 0.0, kCeiling}};
+  }
+
+  // The side of wall w that point p lies on (+1: its normal side).
+  int sideFacing(std::size_t w, const Eigen::Vector2d& p) const {
+    const Wall& wall = plan.walls[w];
+    return wall.normal().dot(p - wall.start) >= 0 ? +1 : -1;
+  }
+  double offsetAlong(std::size_t w, const Eigen::Vector2d& p) const {
+    const Wall& wall = plan.walls[w];
+    return wall.direction().dot(p - wall.start);
+  }
+
+  // A leaf finish, from dark wood to the wall's own paint, equally often.
+  Finish leafFinish() {
+    const int k = look.integer(0, 3);
+    if (k == 0) return {FinishKind::kDarkWood, kWhite};
+    if (k == 1) return {FinishKind::kLightWood, kWhite};
+    if (k == 2) return {FinishKind::kPaint, kPaints[look.integer(0, 5)]};
+    return {FinishKind::kWallPaint, kWhite};
+  }
+  // Casings 5-8 cm wide, 1-2 cm proud: like the leaf or white trim; a wall-painted door's
+  // casing is wall-painted too (the door that shows least).
+  Casing casingFor(const Finish& leaf) {
+    Casing c;
+    c.width = look.uniform(0.05, 0.08);
+    c.proud = look.uniform(0.01, 0.02);
+    const bool same = look.chance(0.5);
+    if (leaf.kind == FinishKind::kWallPaint || same)
+      c.finish = leaf;
+    else
+      c.finish = {FinishKind::kPaint, kWhite};
+    return c;
+  }
+  // Finish, handles and casing of a door; most doorways have a casing too (white or wall paint).
+  void dress(Opening& o) {
+    if (o.kind == OpeningKind::kDoor) {
+      o.leaf.finish = leafFinish();
+      o.leaf.handle_height = look.uniform(0.95, 1.05);
+      o.casing = casingFor(o.leaf.finish);
+    } else if (o.kind == OpeningKind::kDoorway && look.chance(0.7)) {
+      o.casing =
+          casingFor({look.chance(0.5) ? FinishKind::kWallPaint : FinishKind::kPaint, kWhite});
+    }
+  }
 
   std::size_t wall(Eigen::Vector2d a, Eigen::Vector2d b, double thickness) {
     plan.walls.push_back({"w" + std::to_string(plan.walls.size()), a, b, thickness, kCeiling, 0});
@@ -59,6 +112,7 @@ struct Builder {
       case OpeningKind::kWindow:
         break;
     }
+    dress(o);
     plan.openings.push_back(o);
   }
   void window(std::size_t w, double offset, double max_width) {
@@ -84,6 +138,39 @@ struct Builder {
     const Eigen::Vector2d t = wall.direction();
     b.yaw_deg = radToDeg(std::atan2(t.y(), t.x()));
     plan.objects.push_back(b);
+  }
+  // A wardrobe (two doors) or a tall cabinet (one) against wall w, facing away from it, centred
+  // near `offset`: a door-sized front standing proud of the wall.
+  void tallFurniture(std::size_t w, int side, double offset) {
+    const bool wardrobe = look.chance(0.5);
+    const double width = wardrobe ? look.uniform(0.9, 1.2) : look.uniform(0.6, 0.8);
+    const double depth = wardrobe ? 0.6 : 0.4;
+    const double height = wardrobe ? look.uniform(2.0, 2.2) : look.uniform(1.8, 2.2);
+    const Wall& wall = plan.walls[w];
+    Object b;
+    b.id = "b" + std::to_string(plan.objects.size());
+    b.cls = wardrobe ? ObjectClass::kWardrobe : ObjectClass::kTallCabinet;
+    b.center = wall.at(offset) + side * (wall.thickness / 2 + depth / 2 + 0.01) * wall.normal();
+    b.size = {width, depth, height};
+    // Its +across axis (the front) points away from the wall.
+    const Eigen::Vector2d t = side > 0 ? wall.direction() : Eigen::Vector2d(-wall.direction());
+    b.yaw_deg = radToDeg(std::atan2(t.y(), t.x()));
+    plan.objects.push_back(b);
+  }
+  // A niche on the free stretch [lo, hi] of wall w's face `side`: door-sized at floor level
+  // half the time (a closed door's look to depth alone), else a shelf recess at chest height.
+  void niche(std::size_t w, int side, double lo, double hi) {
+    const bool door_sized = look.chance(0.5);
+    Niche n;
+    n.id = "n" + std::to_string(plan.niches.size());
+    n.wall = w;
+    n.side = side;
+    n.width = std::min(hi - lo, door_sized ? look.uniform(0.8, 1.0) : look.uniform(0.5, 0.9));
+    n.height = door_sized ? look.uniform(1.95, 2.1) : look.uniform(0.5, 0.9);
+    n.bottom = door_sized ? 0.0 : look.uniform(0.9, 1.2);
+    n.depth = std::min(look.uniform(0.05, 0.1), plan.walls[w].thickness - 0.04);
+    n.offset = look.uniform(lo + n.width / 2, hi - n.width / 2);
+    plan.niches.push_back(n);
   }
   void decal(std::size_t w, int side, double offset, const std::string& kind, double bottom,
              double width, double height) {
@@ -162,10 +249,11 @@ FloorPlan office(std::uint64_t seed) {
     // The corridor walls run west to east: their normal (+ side) points north.
     const int room_side = is_south ? -1 : +1;
     double x = 0;
+    std::size_t west_side = west;
     for (int i = 0; i < n; ++i) {
       const double x0 = x, x1 = x + widths[static_cast<std::size_t>(i)];
       x = x1;
-      if (i + 1 < n) b.wall({x1, y_in}, {x1, y_out}, kInterior);
+      const std::size_t east_side = i + 1 < n ? b.wall({x1, y_in}, {x1, y_out}, kInterior) : east;
       b.room((is_south ? "south room " : "north room ") + std::to_string(i + 1), x0, std::min(y_in, y_out), x1, std::max(y_in, y_out));
       const auto [kind, open] = kinds[kind_index++];
       const double slack = (x1 - x0) / 2 - 1.2;
@@ -186,6 +274,16 @@ FloorPlan office(std::uint64_t seed) {
       const double lo2 = o.offset + o.width / 2 + 0.2, hi2 = x1;
       if (hi - lo > hi2 - lo2) b.distractorDecal(host, room_side, lo + 0.1, hi);
       else b.distractorDecal(host, room_side, lo2, hi2 - 0.1);
+      // Most rooms: a wardrobe or tall cabinet against a side wall, halfway between the
+      // corridor and the outer wall (clear of the outer cabinet and of the walk's entry).
+      if (b.look.chance(0.6)) {
+        const std::size_t side_wall = b.look.chance(0.5) ? west_side : east_side;
+        const Eigen::Vector2d middle((x0 + x1) / 2, (y_in + y_out) / 2);
+        const Eigen::Vector2d at(b.plan.walls[side_wall].start.x(), middle.y());
+        b.tallFurniture(side_wall, b.sideFacing(side_wall, middle),
+                        b.offsetAlong(side_wall, at) + b.look.uniform(-0.3, 0.3));
+      }
+      west_side = east_side;
     }
   }
   // Corridor distractors: a cabinet and posters on the corridor walls between openings.
@@ -207,7 +305,8 @@ FloorPlan office(std::uint64_t seed) {
   }
   for (const auto& s : free_n) b.distractorDecal(corridor_n, -1, s.x0, s.x1);
   b.window(east, depth_s + cw / 2, cw - 0.6);
-  (void)west;
+  // A niche in the corridor's west end, which the walk faces on its first turn.
+  b.niche(west, b.sideFacing(west, {1.0, cw / 2}), depth_s + 0.3, depth_s + cw - 0.3);
   return b.plan;
 }
 
@@ -262,6 +361,10 @@ FloorPlan apartment(std::uint64_t seed) {
   // Posters and whiteboards on the window-less west (inside: -) and east (inside: +) walls.
   b.distractorDecal(2, -1, 0.3, ys[1] - 0.3);
   b.distractorDecal(3, +1, ys[1] + 0.3, Y - 0.3);
+  // Door-like distractors on the other halves: a niche in the west wall (clear of the corner
+  // cabinet by the north wall), a wardrobe or tall cabinet against the east wall.
+  b.niche(2, -1, ys[1] + 0.3, Y - 0.7);
+  b.tallFurniture(3, +1, b.look.uniform(0.7 + 0.6, ys[1] - 0.3 - 0.6));
   return b.plan;
 }
 
