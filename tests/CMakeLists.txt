@@ -28,6 +28,7 @@ add_executable(lintel_tests
   perception/test_organized_planes.cpp
   perception/test_plane_segments.cpp
   perception/test_segmenter.cpp
+  sim/test_door_look.cpp
   sim/test_floorplan.cpp
   sim/test_renderer.cpp
   sim/test_simulate.cpp
