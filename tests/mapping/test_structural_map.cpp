@@ -155,6 +155,26 @@ TEST(StructuralMap, AnOpenDoorBesideTheEndOfItsMappedWallIsHostedAndAHostlessOne
   EXPECT_GT(lone.reportedDoors()[0]->openVotes(), 0);
 }
 
+// A plane seen once beside a door (a misfit, the face of a jamb) must not take the door from the
+// wall it stands in: such a host is never reported, and the door with it.
+TEST(StructuralMap, ADoorPrefersAHostSeenOftenEnoughToBeReported) {
+  StructuralMap map(MappingOptions{});
+  const Eigen::Vector3d cam(2, 0, 1.4);
+  for (std::size_t kf = 0; kf < 4; ++kf) {
+    std::vector<PlaneSegment> seen{verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
+                                   verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5),
+                                   verticalPatch(SemanticClass::kDoor, {1.05, 2.06, 0}, kX, 0.9, 0, 2.0)};
+    // Once, a 1.2 m plane across the door's west edge (x = 1.0), nearer to it than the wall.
+    if (kf == 0) seen.insert(seen.begin(), verticalPatch(SemanticClass::kWall, {1.0, 0.8, 0}, kY, 1.2, 0, 2.5));
+    map.integrate(seen, kf, cam, kUp);
+  }
+  ASSERT_EQ(map.reportedWalls().size(), 1u);
+  const auto doors = map.reportedDoors();
+  ASSERT_EQ(doors.size(), 1u);
+  EXPECT_EQ(doors[0]->wall, map.reportedWalls()[0]->id);
+  EXPECT_TRUE(doors[0]->closed());
+}
+
 TEST(Gravity, GroundOverridesAWrongPriorAndSaysSo) {
   Gravity g("+z");
   EXPECT_EQ(g.up(), Eigen::Vector3d::UnitZ());

@@ -144,10 +144,15 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
     }
   }
   stats.merged = mergeWalls();
-  // A door seen before its wall was mapped far enough has no host yet: the walls just grown may
-  // hold it now. Its state is then read from all of it seen so far, as one vote.
+  // A door seen before its wall was mapped far enough has no host yet, or one too rarely seen to
+  // be reported: the walls just grown may hold it now. When its host changes, its state is read
+  // from all of it seen so far, as one vote.
   for (auto& d : doors_) {
-    if (d.wall >= 0 || (d.wall = hostWallOf(d)) < 0) continue;
+    const MapWall* host = findWall(d.wall);
+    if (host && static_cast<int>(host->keyframes.size()) >= options_.wall_min_keyframes) continue;
+    const int wall = hostWallOf(d);
+    if (wall < 0 || wall == d.wall) continue;
+    d.wall = wall;
     auto& [closed, open] = d.votes[d.wall];
     (doorCoplanarWithWall(d.plane, d.extentCentre(), *findWall(d.wall)) ? closed : open) += static_cast<int>(d.sums.count + d.back_sums.count);
   }
@@ -234,10 +239,11 @@ int StructuralMap::hostWallOf(const VerticalEntity& door) const {
   // then (no such host) up to a doorway's width past its end: the stretch of wall on the
   // hinge's side was never mapped, and the door's own opening lies between the hinge and the
   // end of the wall that was.
-  auto nearestHost = [&](double beyond) {
+  auto nearestHost = [&](double beyond, int min_keyframes) {
     int host = -1;
     double best = options_.door_host_distance;
     for (const auto& w : walls_) {
+      if (static_cast<int>(w.keyframes.size()) < min_keyframes) continue;
       // A host is longer than its door: this keeps out the jambs of the opening, narrow wall
       // pieces that an open leaf is coplanar with.
       if (w.extent().width() < std::max(1.0, door.extent().width() + 0.3)) continue;
@@ -256,8 +262,14 @@ int StructuralMap::hostWallOf(const VerticalEntity& door) const {
     }
     return host;
   };
-  const int host = nearestHost(0.3);
-  return host >= 0 ? host : nearestHost(options_.wall_gap);
+  // Walls seen often enough to be reported first: a plane seen once (a misfit, a jamb) must not
+  // keep the door from the wall it is in.
+  for (const int min_keyframes : {options_.wall_min_keyframes, 1}) {
+    for (const double beyond : {0.3, options_.wall_gap}) {
+      if (const int host = nearestHost(beyond, min_keyframes); host >= 0) return host;
+    }
+  }
+  return -1;
 }
 
 void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
