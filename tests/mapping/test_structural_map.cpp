@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "lintel/core/angles.hpp"
@@ -173,6 +174,32 @@ TEST(StructuralMap, ADoorPrefersAHostSeenOftenEnoughToBeReported) {
   ASSERT_EQ(doors.size(), 1u);
   EXPECT_EQ(doors[0]->wall, map.reportedWalls()[0]->id);
   EXPECT_TRUE(doors[0]->closed());
+}
+
+// A door and its wall first seen while up came from the camera alone, 10 degrees off (before the
+// ground was seen), stayed perpendicular to that up: the leaf, tilted against the wall mapped
+// later, was voted open and hosted by the tilted plane of the first view, which was never
+// reported (apartment seed 301: a closed door missed, a false open one in its place).
+TEST(StructuralMap, WallsAndDoorsFollowANewUp) {
+  StructuralMap map(MappingOptions{});
+  const Eigen::Vector3d cam(2, 0, 1.4);
+  const Eigen::Vector3d tilted = Eigen::AngleAxisd(degToRad(10.0), kX) * kUp;
+  auto seen = [&] {
+    return std::vector<PlaneSegment>{verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
+                                     verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5),
+                                     verticalPatch(SemanticClass::kDoor, {1.05, 2.02, 0}, kX, 0.9, 0, 2.0)};
+  };
+  map.integrate(seen(), 0, cam, tilted);
+  for (std::size_t kf = 1; kf < 5; ++kf) map.integrate(seen(), kf, cam, kUp);
+  ASSERT_EQ(map.walls().size(), 1u);
+  EXPECT_NEAR(map.walls()[0].plane.n.dot(kUp), 0.0, 1e-6);
+  EXPECT_NEAR(map.walls()[0].extent().height(), 2.5, 0.06);
+  const auto doors = map.reportedDoors();
+  ASSERT_EQ(doors.size(), 1u);
+  EXPECT_NEAR(doors[0]->plane.n.dot(kUp), 0.0, 1e-6);
+  EXPECT_EQ(doors[0]->wall, map.walls()[0].id);
+  EXPECT_TRUE(doors[0]->closed());
+  EXPECT_NEAR(doors[0]->extent().width(), 0.9, 0.06);
 }
 
 TEST(Gravity, GroundOverridesAWrongPriorAndSaysSo) {

@@ -2,8 +2,10 @@
 #include <functional>
 #include <optional>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/passages/openings.hpp"
 #include "lintel/passages/passage_detector.hpp"
@@ -377,14 +379,15 @@ perception::PlaneSegment partlySeenOpenLeaf() {
 }
 
 void walkThroughTheDoorway(mapping::StructuralMap& map, PassageDetector& detector, double x = 0.65,
-                           const std::vector<perception::PlaneSegment>& doors = {}) {
+                           const std::vector<perception::PlaneSegment>& doors = {},
+                           const Eigen::Vector3d& first_up = kUp) {
   std::vector<Eigen::Vector3d> path{{-1.0, -1.5, 1.4}, {-0.6, -1.5, 1.4}, {-0.2, -1.5, 1.4}};
   for (double y = -1.5; y <= 3.5; y += 0.2) path.emplace_back(x, y, 1.4);
   for (std::size_t kf = 0; kf < path.size(); ++kf) {
     const Pose T = lookingNorth(path[kf]);
     std::vector<perception::PlaneSegment> seen{wallSegment()};
     seen.insert(seen.end(), doors.begin(), doors.end());
-    if (path[kf].y() < 1.8) map.integrate(seen, kf, T.translation(), kUp);
+    if (path[kf].y() < 1.8) map.integrate(seen, kf, T.translation(), kf == 0 ? first_up : kUp);
     Frame frame;
     frame.depth = renderDepth(T);
     detector.addKeyframe(kf, frame, T, map);
@@ -477,6 +480,25 @@ TEST(PassageDetector, AnOpenDoorSeenInPartTakesTheExtentOfItsOpening) {
   EXPECT_NEAR(d.height, 2.0, 0.1);
   EXPECT_NEAR(d.centroid.y(), 2.45, 0.06);  // the leaf's middle, from the hinge to its free edge
   EXPECT_NEAR(d.centroid.z(), 1.0, 0.06);
+}
+
+// Up from the camera alone was 10 degrees off in the first keyframe (before the ground was seen):
+// the wall, made then, turns upright when up is known, and its ray evidence must follow it, or
+// every cell lands up to v sin(10 deg) off the wall (apartment seed 301: its passages drawn
+// 0.2 m beside their wall).
+TEST(PassageDetector, EvidenceFollowsItsWallToANewUp) {
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  PassageDetector detector(kCamera, PassageOptions{});
+  walkThroughTheDoorway(map, detector, 0.65, {}, Eigen::AngleAxisd(degToRad(10.0), Eigen::Vector3d::UnitX()) * kUp);
+  const auto passages = detector.passages(map);
+  ASSERT_EQ(passages.size(), 1u);
+  EXPECT_TRUE(passages[0].opening);
+  EXPECT_NEAR(passages[0].centroid.x(), 0.65, 0.05);
+  EXPECT_NEAR(passages[0].centroid.y(), 2.0, 0.03);
+  EXPECT_NEAR(passages[0].centroid.z(), 1.0, 0.1);
+  EXPECT_NEAR(passages[0].width, 0.9, 0.1);
+  ASSERT_EQ(detector.windows(map).size(), 1u);
+  EXPECT_NEAR(detector.windows(map)[0].centroid.y(), 2.0, 0.03);
 }
 
 TEST(PassageDetector, TraversalsAloneGiveAnUnknownPassageOfDefaultSize) {

@@ -105,6 +105,22 @@ void VerticalEntity::refit() {
   }
 }
 
+void VerticalEntity::setUp(const Eigen::Vector3d& new_up) {
+  if (up.dot(new_up) >= std::cos(degToRad(0.5))) return;
+  std::vector<std::pair<Eigen::Vector3d, std::uint32_t>> cells;
+  grid.forEachCell([&](double u, double v, std::uint32_t count) { cells.emplace_back(at(u, v), count); });
+  const Eigen::Vector3d centre = cells.empty() ? Eigen::Vector3d(-plane.d * plane.n) : extentCentre();
+  up = new_up;
+  Eigen::Vector3d n = plane.n - plane.n.dot(up) * up;
+  n.normalize();
+  plane = Plane{n, -n.dot(centre)};
+  refit();
+  axis_u = up.cross(plane.n).normalized();
+  SupportGrid rebased(grid.cell());
+  for (const auto& [p, count] : cells) rebased.add(u(p), v(p), count);
+  grid = std::move(rebased);
+}
+
 void VerticalEntity::noteKeyframe(std::size_t kf) {
   if (keyframes.empty() || keyframes.back() != kf) keyframes.push_back(kf);
 }
@@ -129,6 +145,8 @@ const MapWall* StructuralMap::findWall(int id) const {
 IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSegment>& segments, std::size_t kf,
                                           const Eigen::Vector3d& camera, const Eigen::Vector3d& up) {
   IntegrationStats stats;
+  for (auto& w : walls_) w.setUp(up);
+  for (auto& d : doors_) d.setUp(up);
   const double sin_vertical = std::sin(degToRad(options_.vertical_tolerance_deg));
   const double cos_horizontal = std::cos(degToRad(options_.vertical_tolerance_deg));
   // Walls first: doors look for their host among them.

@@ -49,6 +49,10 @@ struct VerticalEntity {
   void refit();
   double thickness = 0;  ///< distance between the two faces, 0 until both are seen
   void noteKeyframe(std::size_t kf);
+  /// Follows a new estimate of up (more than half a degree from the entity's): the plane is
+  /// refitted vertical under it and the support moves into the frame it gives. An entity made
+  /// before the ground was seen (up from the camera alone) would otherwise stay tilted.
+  void setUp(const Eigen::Vector3d& new_up);
 };
 
 struct MapWall : VerticalEntity {};

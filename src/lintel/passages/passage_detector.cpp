@@ -135,7 +135,13 @@ void PassageDetector::update(std::size_t kf, const Frame& frame, const Pose& T_w
     ScopedTimer timer(timing.traversal);
     for (const auto& w : map.walls()) {
       auto [it, created] = evidence_.try_emplace(w.id, w.plane, w.axis_u, w.up, options_.evidence_cell);
+      // A wall whose up moved (the ground seen at last) moves its evidence, and its openings
+      // are judged again in the grid's new coordinates.
+      const bool moved = !created && it->second.setUp(w.up);
       if (!created) it->second.setPlane(w.plane);
+      if (const auto op = openings_.find(w.id); moved && op != openings_.end()) {
+        op->second = findOpenings(it->second, evidenceExtent(w), groundHeight(map, w), options_);
+      }
       traversals_.observe(w.id, w.plane, camera, kf);
     }
   }

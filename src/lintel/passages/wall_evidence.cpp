@@ -54,6 +54,15 @@ void WallEvidence::absorb(const WallEvidence& other) {
   });
 }
 
+bool WallEvidence::setUp(const Eigen::Vector3d& up) {
+  if (up_.dot(up) >= std::cos(degToRad(0.5))) return false;
+  const WallEvidence before = *this;
+  up_ = up;
+  cells_.clear();
+  absorb(before);
+  return true;
+}
+
 const CellEvidence* WallEvidence::find(int iu, int iv) const {
   const auto it = cells_.find(key(iu, iv));
   return it == cells_.end() ? nullptr : &it->second;

@@ -41,6 +41,10 @@ class WallEvidence {
   /// The world point on the plane with grid coordinates (u, v).
   Eigen::Vector3d at(double u, double v) const;
   void setPlane(const Plane& plane) { plane_ = plane; }
+  /// Follows the wall to a new up (more than half a degree from this grid's; call before
+  /// setPlane with the wall's new plane): every cell moves to where its point lies under the new
+  /// up. Returns true when the cells moved.
+  bool setUp(const Eigen::Vector3d& up);
   const Plane& plane() const { return plane_; }
   double cell() const { return cell_; }
 
