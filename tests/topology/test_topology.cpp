@@ -164,6 +164,32 @@ TEST(Rooms, ASmallPieceOfFloorJoinsTheRoomItTouches) {
   EXPECT_GT(max_x, 3.8);
 }
 
+// Issue 11: a single room walked for 3 s was split into two rooms with no wall between them: the
+// camera saw the floor at the room's two ends only. A room split needs a wall or a passage
+// between the pieces.
+TEST(Rooms, PiecesOfFloorWithNothingBetweenThemAreOneRoom) {
+  // One 6 x 4 m room; the floor seen at x in [0.1, 1.6] and [3.2, 5.9], both large enough to be
+  // rooms, 1.6 m of floor between them never seen (beyond what growing fills).
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  const std::vector<Eigen::Vector3d> cameras{{4.5, 2.0, 1.4}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    map.integrate({wallPatch({0, 0}, {6, 0}), wallPatch({0, 4}, {6, 4}), wallPatch({0, 0}, {0, 4}), wallPatch({6, 0}, {6, 4}),
+                   floorPatch(0.1, 1.6, 0.1, 3.9), floorPatch(3.2, 5.9, 0.1, 3.9)},
+                  kf, cameras[0], kUp);
+  }
+  const auto seg = segmentRooms(map, {}, cameras, kUp, RoomOptions{});
+  ASSERT_EQ(seg.rooms.size(), 1u);
+  EXPECT_NEAR(seg.rooms[0].area, 24.0, 2.0);  // the unseen floor between the pieces included
+  // The same pieces with a wall between them (x = 2.4) stay two rooms.
+  mapping::StructuralMap parted{mapping::MappingOptions{}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    parted.integrate({wallPatch({0, 0}, {6, 0}), wallPatch({0, 4}, {6, 4}), wallPatch({0, 0}, {0, 4}), wallPatch({6, 0}, {6, 4}),
+                      wallPatch({2.4, 0}, {2.4, 4}), floorPatch(0.1, 1.6, 0.1, 3.9), floorPatch(3.2, 5.9, 0.1, 3.9)},
+                     kf, cameras[0], kUp);
+  }
+  EXPECT_EQ(segmentRooms(parted, {}, cameras, kUp, RoomOptions{}).rooms.size(), 2u);
+}
+
 TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
   // Two storeys over one 8 x 3 m outline, floors at z = 0 and z = 3, walls 2.7 m tall (up to
   // the slab under the next floor). Ground floor: a wall at x = 2 parts a 2 x 3 m room from a

@@ -10,6 +10,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+
 namespace lintel::topology {
 
 namespace {
@@ -222,6 +223,71 @@ void mergeSmallRegions(cv::Mat& labels, int count, const Raster& r, const RoomOp
   });
 }
 
+// A room split needs something between the pieces: room-sized regions that the barriers do not
+// separate (the straight line between their centroids meets no wall and no passage cut) are one
+// room whose floor was seen in pieces, with unobserved floor between them (a short walk that
+// looked at two ends of a room). They become one region: the convex hull of the pieces, over
+// the cells no barrier and no other region holds.
+void mergeUnseparatedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, const Raster& r, const RoomOptions& options) {
+  struct Piece {
+    int label;
+    cv::Point2d centroid;
+  };
+  std::vector<Piece> pieces;
+  for (int label = 1; label < count; ++label) {
+    const auto shape = shapeOf(labels, label, r);
+    if (!shape || !shape->roomSized(options, r.cell)) continue;
+    const cv::Moments m = cv::moments(shape->mask, true);
+    pieces.push_back({label, {m.m10 / m.m00, m.m01 / m.m00}});
+  }
+  // A 4-connected line cannot slip between the cells of an 8-connected barrier.
+  auto separated = [&](const Piece& a, const Piece& b) {
+    cv::LineIterator it(barrier, cv::Point(cvRound(a.centroid.x), cvRound(a.centroid.y)),
+                        cv::Point(cvRound(b.centroid.x), cvRound(b.centroid.y)), 4);
+    for (int k = 0; k < it.count; ++k, ++it) {
+      if (**it) return true;
+    }
+    return false;
+  };
+  std::vector<int> group(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) group[i] = static_cast<int>(i);
+  std::function<int(int)> root = [&](int i) { return group[static_cast<std::size_t>(i)] == i ? i : root(group[static_cast<std::size_t>(i)]); };
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    for (std::size_t j = i + 1; j < pieces.size(); ++j) {
+      if (!separated(pieces[i], pieces[j])) group[static_cast<std::size_t>(root(static_cast<int>(j)))] = root(static_cast<int>(i));
+    }
+  }
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (root(static_cast<int>(i)) != static_cast<int>(i)) continue;
+    std::vector<int> members;
+    for (std::size_t j = 0; j < pieces.size(); ++j) {
+      if (root(static_cast<int>(j)) == static_cast<int>(i)) members.push_back(pieces[j].label);
+    }
+    if (members.size() < 2) continue;
+    const int into = members[0];
+    std::vector<cv::Point> cells;
+    for (int row = 0; row < labels.rows; ++row) {
+      for (int col = 0; col < labels.cols; ++col) {
+        int& l = labels.at<int>(row, col);
+        if (std::find(members.begin(), members.end(), l) == members.end()) continue;
+        l = into;
+        cells.emplace_back(col, row);
+      }
+    }
+    std::vector<cv::Point> hull;
+    cv::convexHull(cells, hull);
+    cv::Mat inside = cv::Mat::zeros(labels.size(), CV_8U);
+    cv::fillConvexPoly(inside, hull, 255);
+    for (int row = 0; row < labels.rows; ++row) {
+      for (int col = 0; col < labels.cols; ++col) {
+        if (inside.at<std::uint8_t>(row, col) && !barrier.at<std::uint8_t>(row, col) && labels.at<int>(row, col) == 0) {
+          labels.at<int>(row, col) = into;
+        }
+      }
+    }
+  }
+}
+
 // The room a labelled region makes, with its outline, centroid, area, kind and walls; none when
 // it is too small or too narrow to be one.
 std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls,
@@ -309,6 +375,7 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   const int count = cv::connectedComponentsWithStats(free, labels, stats, centroids, 4, CV_32S);
   growLabels(labels, barrier, static_cast<int>(std::round(options.grow_distance / r.cell)));
   mergeSmallRegions(labels, count, r, options);
+  mergeUnseparatedRooms(labels, count, barrier, r, options);
 
   std::vector<int> room_of_label(static_cast<std::size_t>(count), -1);
   for (int label = 1; label < count; ++label) {
