@@ -119,11 +119,13 @@ TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
 
 TEST(Rooms, ACameraIsJoinedToTheFloorItSawAhead) {
   // One 4 x 3 m room; the camera stands at x = 0.6 and saw the floor only from x = 2 on (it
-  // looks ahead, not down). Its room reaches back to it; without the join it would not.
+  // looks ahead, not down). Its room reaches back to it; without the join it would not. (The
+  // wall behind the camera, x = 0, was not seen: walls all around would enclose the room, and a
+  // room they enclose is filled whole, join or not.)
   mapping::StructuralMap map{mapping::MappingOptions{}};
   const std::vector<Eigen::Vector3d> cameras{{0.6, 1.5, 1.4}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({0, 0}, {0, 3}), wallPatch({4, 0}, {4, 3}),
+    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({4, 0}, {4, 3}),
                    floorPatch(2.0, 3.9, 0.1, 2.9)},
                   kf, cameras[0], kUp);
   }
@@ -146,11 +148,13 @@ TEST(Rooms, ASmallPieceOfFloorJoinsTheRoomItTouches) {
   // One 4 x 3 m room whose floor was seen in two pieces, x in [0.1, 2.7] and a patch x in
   // [3.6, 3.9], y in [1.0, 1.8], with 0.9 m of floor between them never seen (wider than the
   // closing fills). The patch is too small to be a room; grown 0.4 m, it touches the big piece
-  // with no barrier between, so it joins it (dropped, the room would end at x = 3.1).
+  // with no barrier between, so it joins it (dropped, the room would end at x = 3.1). The west
+  // wall was not seen, so the walls do not enclose the room (a room they enclose is filled
+  // whole: fillEnclosedRooms).
   mapping::StructuralMap map{mapping::MappingOptions{}};
   const std::vector<Eigen::Vector3d> cameras{{1.5, 1.5, 1.4}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({0, 0}, {0, 3}), wallPatch({4, 0}, {4, 3}),
+    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({4, 0}, {4, 3}),
                    floorPatch(0.1, 2.7, 0.1, 2.9), floorPatch(3.6, 3.9, 1.0, 1.8)},
                   kf, cameras[0], kUp);
   }
@@ -158,7 +162,7 @@ TEST(Rooms, ASmallPieceOfFloorJoinsTheRoomItTouches) {
   options.grow_distance = 0.4;
   const auto seg = segmentRooms(map, {}, cameras, kUp, options);
   ASSERT_EQ(seg.rooms.size(), 1u);
-  EXPECT_NEAR(seg.rooms[0].area, 10.0, 0.5);  // dropped, it would be 9.0
+  EXPECT_NEAR(seg.rooms[0].area, 10.8, 0.4);  // dropped, about 1 m^2 less
   double max_x = -1e9;
   for (const auto& p : seg.rooms[0].polygon) max_x = std::max(max_x, p.x());
   EXPECT_GT(max_x, 3.8);
@@ -188,6 +192,29 @@ TEST(Rooms, PiecesOfFloorWithNothingBetweenThemAreOneRoom) {
                      kf, cameras[0], kUp);
   }
   EXPECT_EQ(segmentRooms(parted, {}, cameras, kUp, RoomOptions{}).rooms.size(), 2u);
+}
+
+// A short walk sees part of a room's floor, but its walls all around: the room is all the floor
+// they enclose (apartment seed 301 walked for 30 s: a 17.7 m^2 room mapped as 4.8 m^2, no match).
+TEST(Rooms, ARoomItsWallsEncloseIsAllTheFloorInside) {
+  const std::vector<Eigen::Vector3d> cameras{{1.0, 1.5, 1.4}};
+  auto segment = [&](bool west_wall) {
+    mapping::StructuralMap map{mapping::MappingOptions{}};
+    for (std::size_t kf = 0; kf < 3; ++kf) {
+      std::vector<perception::PlaneSegment> seen{wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({4, 0}, {4, 3}),
+                                                 floorPatch(0.1, 1.9, 0.1, 2.9)};
+      if (west_wall) seen.push_back(wallPatch({0, 0}, {0, 3}));
+      map.integrate(seen, kf, cameras[0], kUp);
+    }
+    return segmentRooms(map, {}, cameras, kUp, RoomOptions{});
+  };
+  const auto enclosed = segment(true);
+  ASSERT_EQ(enclosed.rooms.size(), 1u);
+  EXPECT_NEAR(enclosed.rooms[0].area, 11.5, 0.6);  // 4 x 3 m less the walls' half thickness
+  // Open to the west, the unseen floor beyond grow_distance is nobody's.
+  const auto open = segment(false);
+  ASSERT_EQ(open.rooms.size(), 1u);
+  EXPECT_LT(open.rooms[0].area, 7.5);
 }
 
 TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {

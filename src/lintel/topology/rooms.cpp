@@ -288,6 +288,50 @@ void mergeUnseparatedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, c
   }
 }
 
+// A room whose floor was seen in part but whose walls and passages enclose it is all the floor
+// inside them: a space that the barriers close off from the rest of the plan (it does not reach
+// the raster's edge) and that holds at most one room-sized region becomes one region, with the
+// pieces too small to be rooms in it. With several room-sized regions in it, or open to the
+// outside, the unseen floor stays unassigned beyond grow_distance.
+void fillEnclosedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, const Raster& r, const RoomOptions& options) {
+  std::vector<char> sized(static_cast<std::size_t>(count), 0);
+  for (int label = 1; label < count; ++label) {
+    const auto shape = shapeOf(labels, label, r);
+    sized[static_cast<std::size_t>(label)] = shape && shape->roomSized(options, r.cell);
+  }
+  cv::Mat spaces;
+  const int space_count = cv::connectedComponents(barrier == 0, spaces, 4, CV_32S);
+  struct Space {
+    bool open = false;
+    int room = 0, rooms = 0, piece = 0;  // its room-sized region (when one), how many, a piece
+  };
+  std::vector<Space> in(static_cast<std::size_t>(space_count));
+  std::vector<char> counted(static_cast<std::size_t>(count), 0);
+  for (int row = 0; row < labels.rows; ++row) {
+    for (int col = 0; col < labels.cols; ++col) {
+      Space& s = in[static_cast<std::size_t>(spaces.at<int>(row, col))];
+      s.open |= row == 0 || col == 0 || row + 1 == labels.rows || col + 1 == labels.cols;
+      const int l = labels.at<int>(row, col);
+      if (l <= 0) continue;
+      if (!sized[static_cast<std::size_t>(l)]) {
+        if (s.piece == 0) s.piece = l;
+      } else if (!counted[static_cast<std::size_t>(l)]) {
+        counted[static_cast<std::size_t>(l)] = 1;
+        s.room = l;
+        ++s.rooms;
+      }
+    }
+  }
+  for (int row = 0; row < labels.rows; ++row) {
+    for (int col = 0; col < labels.cols; ++col) {
+      const int space = spaces.at<int>(row, col);
+      const Space& s = in[static_cast<std::size_t>(space)];
+      if (space == 0 || s.open || s.rooms > 1 || (s.rooms == 0 && s.piece == 0)) continue;
+      labels.at<int>(row, col) = s.rooms == 1 ? s.room : s.piece;
+    }
+  }
+}
+
 // The room a labelled region makes, with its outline, centroid, area, kind and walls; none when
 // it is too small or too narrow to be one.
 std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls,
@@ -376,6 +420,7 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   growLabels(labels, barrier, static_cast<int>(std::round(options.grow_distance / r.cell)));
   mergeSmallRegions(labels, count, r, options);
   mergeUnseparatedRooms(labels, count, barrier, r, options);
+  fillEnclosedRooms(labels, count, barrier, r, options);
 
   std::vector<int> room_of_label(static_cast<std::size_t>(count), -1);
   for (int label = 1; label < count; ++label) {
