@@ -117,6 +117,30 @@ TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
   EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, RoomKind::kRoom);
 }
 
+// Issue 11: apartment seed 3 walked for 45 s merged two rooms across a partial wall: the wall
+// between them was mapped in two pieces on one line, 1.9 m apart (an archway nobody found, and
+// wall never seen), and the floor seen through the gap joined the rooms.
+TEST(Rooms, AGapBetweenTwoWallsOnOneLineKeepsTheRoomsApart) {
+  const std::vector<Eigen::Vector3d> cameras{{2, 1.5, 1.4}, {6, 1.5, 1.4}};
+  auto segment = [&](double bridge_gap) {
+    mapping::StructuralMap map{mapping::MappingOptions{}};
+    for (std::size_t kf = 0; kf < 3; ++kf) {
+      map.integrate({wallPatch({0, 0}, {8, 0}), wallPatch({0, 3}, {8, 3}), wallPatch({0, 0}, {0, 3}), wallPatch({8, 0}, {8, 3}),
+                     wallPatch({4, 0}, {4, 0.6}), wallPatch({4, 3}, {4, 2.4}), floorPatch(0.1, 7.9, 0.1, 2.9)},
+                    kf, cameras[kf % 2], kUp);
+    }
+    EXPECT_EQ(map.reportedWalls().size(), 6u);  // 1.8 m apart, the pieces stay two walls
+    RoomOptions options;
+    options.bridge_gap = bridge_gap;
+    return segmentRooms(map, {}, cameras, kUp, options);
+  };
+  const auto apart = segment(RoomOptions{}.bridge_gap);
+  ASSERT_EQ(apart.rooms.size(), 2u);
+  for (const Room& r : apart.rooms) EXPECT_NEAR(r.area, 11.5, 1.0);
+  // Wider than a passage can be, the gap is no barrier: one room.
+  EXPECT_EQ(segment(1.5).rooms.size(), 1u);
+}
+
 TEST(Rooms, ACameraIsJoinedToTheFloorItSawAhead) {
   // One 4 x 3 m room; the camera stands at x = 0.6 and saw the floor only from x = 2 on (it
   // looks ahead, not down). Its room reaches back to it; without the join it would not. (The

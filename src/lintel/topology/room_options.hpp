@@ -7,6 +7,7 @@ namespace lintel::topology {
 struct RoomOptions {
   double cell = 0.1;
   double min_wall_thickness = 0.1;
+  double bridge_gap = 2.5;
   double camera_radius = 0.3;
   double camera_floor_reach = 3.0;
   double close_radius = 0.3;
@@ -19,7 +20,7 @@ struct RoomOptions {
   double storey_min_height = 2.0;
 
   void validate() const {
-    if (!(cell > 0) || !(min_wall_thickness > 0) || camera_radius < 0 || camera_floor_reach < 0 || close_radius < 0 || grow_distance < 0 ||
+    if (!(cell > 0) || !(min_wall_thickness > 0) || bridge_gap < 0 || camera_radius < 0 || camera_floor_reach < 0 || close_radius < 0 || grow_distance < 0 ||
         min_room_area < 0 || min_room_width < 0 || !(corridor_aspect >= 1) || !(side_probe > 0) || polygon_tolerance < 0 ||
         !(storey_min_height > 0)) {
       throw ConfigError(
@@ -30,6 +31,7 @@ struct RoomOptions {
   void visit(V&& v) {
     v("cell", cell, "m; cell of the free-space grid on the ground");
     v("min_wall_thickness", min_wall_thickness, "m; walls are drawn at least this thick as barriers");
+    v("bridge_gap", bridge_gap, "m; a gap up to this wide between two walls on one line is a barrier too (an opening there is a passage, whose cut it is anyway, or wall never seen); the widest opening that is a passage (passages.opening_max_width)");
     v("camera_radius", camera_radius, "m; the disc around each keyframe's camera is free space");
     v("camera_floor_reach", camera_floor_reach, "m; a camera with no observed floor under its disc is joined to the nearest observed floor within this (it saw the floor ahead, not below)");
     v("close_radius", close_radius, "m; holes in the observed floor up to this size (under furniture) are closed");

@@ -10,6 +10,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "lintel/core/angles.hpp"
 
 namespace lintel::topology {
 
@@ -140,6 +141,30 @@ cv::Mat barriers(const Raster& r, const std::vector<WallLine>& walls, const mapp
     cv::line(barrier, r.pixel(a), r.pixel(b), 255, px, cv::LINE_8);
   };
   for (const auto& w : walls) draw(w.a, w.b, w.thickness);
+  // Two walls on one line with a gap between them no wider than a passage can be: the gap is an
+  // opening (its passage, when found, is a cut there too) or wall nobody saw; either way the
+  // rooms on its two sides are two rooms, not one leaking through it.
+  constexpr double kLineAngle = degToRad(10.0), kLineOffset = 0.25;
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    const WallLine& w = walls[i];
+    const double length = (w.b - w.a).norm();
+    if (length <= 0) continue;
+    const Eigen::Vector2d t = (w.b - w.a) / length, n(-t.y(), t.x());
+    for (std::size_t j = i + 1; j < walls.size(); ++j) {
+      const WallLine& o = walls[j];
+      if ((o.b - o.a).norm() <= 0) continue;
+      if (std::abs(t.dot((o.b - o.a).normalized())) < std::cos(kLineAngle)) continue;
+      if (std::abs(n.dot(o.a - w.a)) > kLineOffset || std::abs(n.dot(o.b - w.a)) > kLineOffset) continue;
+      // Along w (from w.a, which is at 0, to w.b, at `length`): o beyond w.b or before w.a.
+      const double s0 = t.dot(o.a - w.a), s1 = t.dot(o.b - w.a);
+      const Eigen::Vector2d& o_low = s0 < s1 ? o.a : o.b;
+      const Eigen::Vector2d& o_high = s0 < s1 ? o.b : o.a;
+      const double after = std::min(s0, s1) - length, before = -std::max(s0, s1);
+      const double thickness = std::max(w.thickness, o.thickness);
+      if (after > 0 && after <= options.bridge_gap) draw(w.b, o_low, thickness);
+      if (before > 0 && before <= options.bridge_gap) draw(o_high, w.a, thickness);
+    }
+  }
   for (const auto& p : passages) {
     const mapping::MapWall* wall = map.findWall(p.wall);
     if (!wall) continue;
