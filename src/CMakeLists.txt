@@ -2,37 +2,51 @@
 # may use the layers listed before it and none after: each layer compiles against an include
 # folder that holds only its own headers and those below it, so a layer that includes one above
 # fails to build. Users link the one target lintel::lintel, which brings every layer.
-set(LINTEL_LAYERS core io sim perception mapping passages topology pipeline eval)
+set(LINTEL_LAYERS core io sim perception tracking mapping passages topology pipeline eval)
 
 set(lintel_layer_targets "")
 set(lintel_visible_layers "")
-# lintel_layer(NAME SOURCES ... [PUBLIC libs...] [PRIVATE libs...])
+# lintel_layer(NAME SOURCES ... [USES layers...] [PUBLIC libs...] [PRIVATE libs...])
+# USES narrows what the layer sees to the lower layers named (default: all of them); the layers
+# above still see it and everything below it.
 function(lintel_layer name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;USES;PUBLIC;PRIVATE" ${ARGN})
   list(GET LINTEL_LAYERS ${lintel_layer_index} expected)
   if(NOT name STREQUAL expected)
     message(FATAL_ERROR "lintel_layer: layer '${name}' declared out of order (expected '${expected}')")
   endif()
+  set(uses ${lintel_visible_layers})
+  if(ARG_USES)
+    foreach(layer IN LISTS ARG_USES)
+      if(NOT layer IN_LIST lintel_visible_layers)
+        message(FATAL_ERROR "lintel_layer: layer '${name}' uses '${layer}', which is not below it")
+      endif()
+    endforeach()
+    set(uses ${ARG_USES})
+  endif()
   # The include folder of this layer: symbolic links to its own and the lower layers' headers.
-  set(visible ${lintel_visible_layers} ${name})
   set(root ${CMAKE_CURRENT_BINARY_DIR}/layer_include/${name})
   file(MAKE_DIRECTORY ${root}/lintel)
-  foreach(layer IN LISTS visible)
+  foreach(layer IN LISTS uses ITEMS ${name})
     if(NOT EXISTS ${root}/lintel/${layer})
       file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/lintel/${layer} ${root}/lintel/${layer} SYMBOLIC)
     endif()
+  endforeach()
+  set(used_targets "")
+  foreach(layer IN LISTS uses)
+    list(APPEND used_targets lintel_${layer})
   endforeach()
 
   set(target lintel_${name})
   add_library(${target} STATIC ${ARG_SOURCES})
   target_include_directories(${target} PRIVATE ${root})
-  target_link_libraries(${target} PUBLIC ${lintel_layer_targets} ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  target_link_libraries(${target} PUBLIC ${used_targets} ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   lintel_warnings(${target})
 
   math(EXPR next "${lintel_layer_index} + 1")
   set(lintel_layer_index ${next} PARENT_SCOPE)
-  set(lintel_visible_layers ${visible} PARENT_SCOPE)
+  set(lintel_visible_layers ${lintel_visible_layers} ${name} PARENT_SCOPE)
   set(lintel_layer_targets ${lintel_layer_targets} ${target} PARENT_SCOPE)
 endfunction()
 set(lintel_layer_index 0)
@@ -91,12 +105,28 @@ lintel_layer(perception
     lintel/perception/plane_perception.cpp
     lintel/perception/plane_segments.cpp)
 
+# Lintel's RGB-D tracker (docs/tracking.md): geometry from core, nothing else of Lintel's.
+lintel_layer(tracking
+  SOURCES
+    lintel/tracking/dense.cpp
+    lintel/tracking/features.cpp
+    lintel/tracking/frame_checks.cpp
+    lintel/tracking/local_ba.cpp
+    lintel/tracking/map.cpp
+    lintel/tracking/matching.cpp
+    lintel/tracking/pose_refinement.cpp
+    lintel/tracking/rgbd_tracker.cpp
+  USES core
+  PUBLIC opencv_features2d
+  PRIVATE opencv_imgproc opencv_calib3d Ceres::ceres spdlog::spdlog)
+
 lintel_layer(mapping
   SOURCES
     lintel/mapping/gravity.cpp
     lintel/mapping/mapper.cpp
     lintel/mapping/structural_map.cpp
     lintel/mapping/support_grid.cpp
+    lintel/mapping/wall_acceptance.cpp
   PRIVATE spdlog::spdlog)
 
 lintel_layer(passages

@@ -13,6 +13,9 @@
 
 namespace lintel::cli {
 
+/// A metric with `decimals` digits, or n/a for one with nothing to measure (docs/evaluation.md).
+std::string metricText(double value, int decimals);
+
 /// Checks for option values that would otherwise be read as something else: CLI11 names the
 /// option in front of the message ("--duration: must be a finite number >= 0, got 'nan'").
 /// A finite number >= 0 (nan and -3 must not fall back to a default).
@@ -33,13 +36,18 @@ struct CommonArgs {
 };
 
 /// --labels, --class-map, --intrinsics: what the user brings over what lies beside the data.
+/// With `single_frame` (lintel map), --rgb FILE --depth FILE [--depth-encoding E] stand for a
+/// one-frame dataset instead of DATASET.
 struct DatasetArgs {
   std::string path;
   std::string labels_dir;
   std::string class_map;
   std::string intrinsics;
+  std::string rgb, depth;
+  std::string depth_encoding = "linear";
 
-  void add(CLI::App& cmd);
+  void add(CLI::App& cmd, bool single_frame = false);
+  /// Throws ConfigError when neither or both of DATASET and --rgb/--depth are given.
   std::unique_ptr<io::FileSequence> open(const io::DatasetOptions& options) const;
 };
 
@@ -60,6 +68,6 @@ sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Conf
 /// prints the summary lines, returns the scene graph.
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
                   const std::string& poses_file, bool quiet, bool ablation = false, bool force = false,
-                  bool strict = false);
+                  bool strict = false, bool track = false);
 
 }  // namespace lintel::cli

@@ -52,6 +52,10 @@ printf '0: wall\n1: floor\n0: floor\n' >"$tmp/labelled/semantic/class_map.yaml"
 expect_error class-map-duplicate-key "class_map.yaml:3: duplicate key '0' (first on line 1)" -- info "$tmp/labelled" -q
 
 expect_output demo "read back 31 frames" -- demo --out "$tmp/demo" -q --duration 1
+# Its last lines say what to open and where the outputs are.
+grep -qF "Open $tmp/demo/map/floorplan.svg in a web browser" "$tmp/out" || fail "demo: does not say where floorplan.svg is: $(tail -3 "$tmp/out")"
+grep -qF "also in $tmp/demo/map: scene_graph.json" "$tmp/out" || fail "demo: does not list the other outputs: $(tail -3 "$tmp/out")"
+[ -s "$tmp/demo/map/floorplan.svg" ] || fail "demo: no floorplan.svg where it says"
 expect_output simulate "31 frames (1.0 s of walk)" -- simulate --preset single-room --seed 4 --out "$tmp/sim" -q --duration 1 --no-noise
 [ -f "$tmp/sim/ground_truth.json" ] || fail "simulate wrote no ground_truth.json"
 expect_error bad-preset "--preset: unknown preset 'castle'" -- simulate --preset castle --out "$tmp/x"
@@ -77,6 +81,19 @@ expect_output map "keyframes" -- map "$tmp/office" --out "$tmp/map" -q
 for f in scene_graph.json scene_graph.dot floorplan.svg walls.ply trajectory.txt report.json; do
   [ -s "$tmp/map/$f" ] || fail "map wrote no $f"
 done
+# One RGB-D pair, a frame of that walk: mapped alone at the identity pose; what a user gets
+# wrong is one line (no dataset was found for a single pair before --rgb/--depth).
+rgb=$(ls "$tmp/office/rgb" | head -1); depth=$(ls "$tmp/office/depth" | head -1)
+expect_output map-pair "map: 1 frames, 1 keyframes" -- map --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/office/depth/$depth" --intrinsics 131.25,131.25,79.5,59.5,5000 --out "$tmp/pair" -q
+grep -qF "map: 1 walls, 1 grounds" "$tmp/out" || fail "map-pair: not the wall and ground in view: $(cat "$tmp/out")"
+[ -s "$tmp/pair/floorplan.svg" ] || fail "map-pair wrote no floorplan.svg"
+expect_error map-pair-no-intrinsics "--rgb/--depth need --intrinsics fx,fy,cx,cy[,depth_scale]" -- map --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/office/depth/$depth" --out "$tmp/pair2" -q
+expect_error map-pair-missing "$tmp/none.png: file not found (--depth)" -- map --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/none.png" --intrinsics 131.25,131.25,79.5,59.5 --out "$tmp/pair2" -q
+expect_error map-pair-sizes "depth image is 160x120 but colour image $tmp/demo/rgb/" -- map --rgb "$tmp/demo/rgb/$(ls "$tmp/demo/rgb" | head -1)" --depth "$tmp/office/depth/$depth" --intrinsics 131.25,131.25,79.5,59.5 --out "$tmp/pair2" -q
+expect_error map-pair-half "--rgb needs --depth" -- map --rgb "$tmp/office/rgb/$rgb" --intrinsics 131.25,131.25,79.5,59.5 --out "$tmp/pair2" -q
+expect_error map-pair-and-dataset "give DATASET or --rgb/--depth, not both" -- map "$tmp/office" --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/office/depth/$depth" --out "$tmp/pair2" -q
+expect_error map-pair-encoding "unknown depth encoding 'kinect'" -- map --rgb "$tmp/office/rgb/$rgb" --depth "$tmp/office/depth/$depth" --intrinsics 131.25,131.25,79.5,59.5 --depth-encoding kinect --out "$tmp/pair2" -q
+expect_error map-no-dataset "DATASET is required (or --rgb FILE --depth FILE for a single frame)" -- map --out "$tmp/pair2" -q
 expect_output eval "walls" -- eval "$tmp/map/scene_graph.json" "$tmp/office/ground_truth.json" --out "$tmp/metrics.json"
 grep -q '"centroid_error_median_m"' "$tmp/metrics.json" || fail "metrics.json lacks doors.centroid_error_median_m"
 grep -qF 'connectivity: edges precision' "$tmp/out" || fail "eval printed no connectivity line"
@@ -100,6 +117,19 @@ expect_output eval-frames-lost "7 frames lost" -- eval "$tmp/tracked/scene_graph
 grep -qF '"frames_lost": 7' "$tmp/m_t.json" || fail "metrics.json lacks frames_lost 7"
 printf '{"tracking": {"frames_lost": -1}}' >"$tmp/tracked/report.json"
 expect_error eval-bad-frames-lost "$tmp/tracked/report.json: tracking.frames_lost must be a count, got -1" -- eval "$tmp/tracked/scene_graph.json" "$tmp/office/ground_truth.json"
+# Lintel's own tracker: with --track on the walk, and by itself on a copy without poses; a map
+# on given poses has no tracking block; --track and --poses together are refused.
+# (At 160 x 120 the tracker loses a few frames: they are counted, and left out of the map.)
+expect_output map-track "poses from Lintel's tracker: " -- map "$tmp/office" --track --out "$tmp/tmap" -q
+grep -qF '"frames_lost": ' "$tmp/tmap/report.json" || fail "map --track: report.json lacks tracking.frames_lost"
+grep -qF '"tracking"' "$tmp/map/report.json" && fail "a map on the dataset's poses has a tracking block"
+expect_output eval-tracked " frames lost" -- eval "$tmp/tmap/scene_graph.json" "$tmp/office/ground_truth.json"
+mkdir -p "$tmp/noposes"
+for entry in rgb depth semantic rgb.txt depth.txt camera.yaml; do ln -s "$tmp/office/$entry" "$tmp/noposes/$entry"; done
+expect_output map-no-poses "poses from Lintel's tracker" -- map "$tmp/noposes" --out "$tmp/npmap" -q
+python3 -c 'import json, sys; n = sum(1 for l in open(sys.argv[1]) if not l.startswith("#")); sys.exit(n != json.load(open(sys.argv[2]))["tracking"]["tracked"] or n < 100)' \
+  "$tmp/npmap/trajectory.txt" "$tmp/npmap/report.json" || fail "map without poses: trajectory.txt does not hold every tracked frame"
+expect_error map-track-and-poses "--track and --poses exclude each other" -- map "$tmp/office" --track --poses "$tmp/office/groundtruth.txt" --out "$tmp/x" -q
 
 # eval-trajectory: the corners of a 2 m cube, two opposite ones 0.1 m off along x. The rigid
 # alignment shares the offset out: errors 0.075 m (2 corners) and 0.025 m (6), RMSE 0.0433 m.
@@ -179,7 +209,8 @@ printf '1000.0 0 0 0 0 0 0 1\n1000.1 0 0 0 0 0 0 1\n1000.0 1 0 0 0 0 0 1\n' >"$t
 expect_error poses-twice "$tmp/twice.txt:3: a second, different pose at timestamp 1000.000000 (first on line 1)" -- map "$tmp/office" --out "$tmp/m2" --poses "$tmp/twice.txt" -q
 printf 'perception:\n  labels: required\n' >"$tmp/labels.yaml"
 expect_error labels-required "perception.labels is 'required' but the dataset has no label images" -- map "$data/slambook2" --out "$tmp/m3" --config "$tmp/labels.yaml" -q
-expect_error no-poses "frame 1.000000 has no pose; pass --poses FILE" -- map "$data/tum_single" --out "$tmp/m4" -q
+# A dataset without poses is tracked (it was an error before Lintel had a tracker).
+expect_output no-poses "poses from Lintel's tracker: 1 of 1 frames tracked" -- map "$data/tum_single" --out "$tmp/m4" -q
 expect_error eval-missing "$tmp/none.json: file not found" -- eval "$tmp/none.json" "$tmp/office/ground_truth.json"
 
 # eval: a metric with nothing to measure is n/a (null in metrics.json), not 0 or 1: the rooms

@@ -10,11 +10,13 @@
 #include "lintel/core/keyframe_rule.hpp"
 #include "lintel/eval/passage_metrics.hpp"
 #include "lintel/eval/structure_metrics.hpp"
+#include "lintel/eval/trajectory_metrics.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/io/scene_graph_json.hpp"
 #include "lintel/pipeline/map_dataset.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
+#include "../io/box_room.hpp"
 #include "../test_util.hpp"
 
 namespace lintel::pipeline {
@@ -128,6 +130,76 @@ TEST(MapDataset, OutputsReadBackAsTheSameGraph) {
   for (std::size_t k = 0; k < g.keyframes.size(); ++k) {
     EXPECT_TRUE(back.keyframes[k].T_world_cam.isApprox(g.keyframes[k].T_world_cam, 1e-12));
   }
+}
+
+// Lintel's own tracker in place of the true poses (issue 13), on the same walk: with --track the
+// dataset's first pose only anchors the world, so the map compares with the truth; without any
+// pose in the dataset the tracker runs by itself, in the first camera's frame.
+TEST(MapDataset, TheTrackerMapsTheWalkAsTheTruePosesDo) {
+  const MappedWalk& w = officeWalk();
+  std::vector<io::StampedPose> truth;
+  for (const auto& f : w.sequence->index().frames) truth.push_back({f.timestamp, *f.T_world_cam});
+
+  MapDatasetOptions track;
+  track.track = true;
+  const MapDatasetResult tracked = mapDataset(*w.sequence, Config{}, track);
+  EXPECT_EQ(tracked.pose_source, PoseSource::kTracker);
+  ASSERT_TRUE(tracked.report.tracking.has_value());
+  EXPECT_EQ(tracked.report.tracking->counts.at("frames_lost"), 0u);
+  EXPECT_EQ(tracked.trajectory.size(), w.sequence->size());
+  EXPECT_LT(eval::evaluateTrajectory(tracked.trajectory, truth).ate_rmse, 0.03);
+  const eval::StructureMetrics s = eval::evaluateStructure(tracked.graph, w.truth.ground_truth);
+  // Within one wall of the map on the true poses, and nothing false.
+  const eval::StructureMetrics on_truth = eval::evaluateStructure(w.map.graph, w.truth.ground_truth);
+  EXPECT_EQ(s.walls.false_positives, 0);
+  EXPECT_GE(s.walls.true_positives, on_truth.walls.true_positives - 1);
+  EXPECT_EQ(s.doors.true_positives, 1);
+  EXPECT_DOUBLE_EQ(s.doors.state_accuracy, 1.0);
+
+  // The same frames with no trajectory beside them.
+  test::TempDir bare;
+  for (const char* entry : {"rgb", "depth", "semantic", "rgb.txt", "depth.txt", "camera.yaml"}) {
+    if (std::filesystem::exists(w.dir.path() / entry)) {
+      std::filesystem::create_symlink(w.dir.path() / entry, bare.path() / entry);
+    }
+  }
+  Config config;
+  const auto seq = io::openDataset(bare.path(), config.dataset);
+  const MapDatasetResult own = mapDataset(*seq, config);
+  EXPECT_EQ(own.pose_source, PoseSource::kTracker);
+  EXPECT_LT(eval::evaluateTrajectory(own.trajectory, truth).ate_rmse, 0.03);  // after alignment
+  EXPECT_EQ(own.graph.walls.size(), tracked.graph.walls.size());
+  EXPECT_EQ(own.graph.doors.size(), tracked.graph.doors.size());
+  // A trajectory and --track together are refused.
+  MapDatasetOptions both = track;
+  both.poses_file = w.dir.path() / "groundtruth.txt";
+  EXPECT_THROW(mapDataset(*w.sequence, Config{}, both), ConfigError);
+}
+
+// One RGB-D pair (lintel map --rgb --depth): the second frame of the box room, looking at a
+// corner 45 degrees from the x wall, mapped alone at the identity pose on the geometric path.
+// Walls need wall_min_keyframes (3) keyframes, which one frame never gave: no wall was mapped.
+TEST(MapDataset, ASinglePairMapsTheWallsAndTheGroundItSees) {
+  test::TempDir dir;
+  test::BoxRoomOptions room;
+  room.camera = CameraIntrinsics::kinectDefault();
+  room.frames = 2;
+  room.camera_height = 0.6;  // level, so the floor is in view only beyond 0.6 / tan(24.6 deg) = 1.3 m
+  room.yaw_rate = 0.25 * M_PI * room.fps;  // frame 1 looks at the corner (x = 2, y = 1.5)
+  test::writeBoxRoomSequence(dir.path(), room);
+  const io::FrameFiles f = io::openDataset(dir.path(), io::DatasetOptions{})->index().frames.at(1);
+  const auto pair = io::openRgbdPair({f.rgb, f.depth, "525,525,319.5,239.5,5000"}, io::DatasetOptions{});
+  const MapDatasetResult map = mapDataset(*pair, Config{});
+  const SceneGraph& g = map.graph;
+  EXPECT_EQ(map.report.path, "geometric");
+  EXPECT_EQ(g.keyframes.size(), 1u);
+  // The camera stands at (0.3, -0.2, 0.6): both walls it sees are 1.7 m away, at right angles.
+  ASSERT_EQ(g.walls.size(), 2u);
+  for (const SgWall& w : g.walls) EXPECT_NEAR(std::abs(w.plane.d), 1.7, 0.05) << w.id;
+  EXPECT_NEAR(std::abs(g.walls[0].plane.n.dot(g.walls[1].plane.n)), 0.0, 0.03);
+  ASSERT_EQ(g.grounds.size(), 1u);
+  EXPECT_NEAR(std::abs(g.grounds[0].plane.d), 0.6, 0.05);
+  EXPECT_EQ(g.rooms.size(), 1u);
 }
 
 }  // namespace

@@ -241,6 +241,61 @@ TEST(Rooms, ARoomItsWallsEncloseIsAllTheFloorInside) {
   EXPECT_LT(open.rooms[0].area, 7.5);
 }
 
+TEST(Rooms, ARoomDoesNotReachPastTheWallsThatCloseIt) {
+  // A corridor between walls y = 0 and y = 2 that were mapped from x = 2 to x = 8 only, whose
+  // floor was seen from x = 0.1 to 9.9 and, past the walls' ends, 0.8 m beyond their lines (into
+  // the rooms off the corridor, through doorways nobody mapped). The floor past the walls' lines
+  // is not the corridor's: it spilled past both ends, 30 m^2; it is the band between the walls,
+  // which goes on past their ends as the corridor does (no wall closes those).
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  const std::vector<Eigen::Vector3d> cameras{{3, 1, 1.4}, {7, 1, 1.4}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    map.integrate({wallPatch({2, 0}, {8, 0}), wallPatch({2, 2}, {8, 2}), floorPatch(0.1, 9.9, 0.1, 1.9),
+                   floorPatch(0.1, 1.9, -0.8, 2.8), floorPatch(8.1, 9.9, -0.8, 2.8)},
+                  kf, cameras[kf % 2], kUp);
+  }
+  auto bounds = [](const Room& room) {
+    Eigen::Vector2d lo = room.polygon[0], hi = lo;
+    for (const auto& p : room.polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    return std::pair{lo, hi};
+  };
+  const auto seg = segmentRooms(map, {}, cameras, kUp, RoomOptions{});
+  ASSERT_EQ(seg.rooms.size(), 1u);
+  const Room& corridor = seg.rooms[0];
+  const auto [lo, hi] = bounds(corridor);
+  EXPECT_GT(lo.y(), -0.2);
+  EXPECT_LT(hi.y(), 2.2);
+  EXPECT_LT(lo.x(), 0.2);
+  EXPECT_GT(hi.x(), 9.8);
+  EXPECT_NEAR(corridor.area, 10.2 * 2.0, 1.5);
+  EXPECT_EQ(corridor.kind, RoomKind::kCorridor);
+  // A wall on one side only closes nothing: the floor past its ends and beside it stays.
+  mapping::StructuralMap one_wall{mapping::MappingOptions{}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    one_wall.integrate({wallPatch({1, 0}, {5, 0}), wallPatch({1, 0}, {1, 1}), floorPatch(0.1, 5.9, 0.1, 2.9)}, kf,
+                       {3, 1.5, 1.4}, kUp);
+  }
+  const auto open = segmentRooms(one_wall, {}, {{3, 1.5, 1.4}}, kUp, RoomOptions{});
+  ASSERT_EQ(open.rooms.size(), 1u);
+  const auto [o_lo, o_hi] = bounds(open.rooms[0]);
+  EXPECT_LT(o_lo.x(), 0.2);
+  EXPECT_GT(o_hi.x(), 5.8);
+  EXPECT_GT(o_hi.y(), 2.8);
+  // An L-shaped room, [0, 4] x [0, 2] and [0, 2] x [2, 4], whose inner wall x = 2 was never
+  // mapped: the wall y = 2 (x from 2 to 4) ends free at the inner corner, and the leg past it is
+  // a third of the room, not a spill: it stays.
+  mapping::StructuralMap l_room{mapping::MappingOptions{}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    l_room.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({4, 0}, {4, 2}), wallPatch({2, 2}, {4, 2}),
+                      wallPatch({0, 4}, {2, 4}), wallPatch({0, 0}, {0, 4}), floorPatch(0.1, 3.9, 0.1, 1.9),
+                      floorPatch(0.1, 1.9, 1.9, 3.9)},
+                     kf, {1, 1, 1.4}, kUp);
+  }
+  const auto l_seg = segmentRooms(l_room, {}, {{1, 1, 1.4}}, kUp, RoomOptions{});
+  ASSERT_EQ(l_seg.rooms.size(), 1u);
+  EXPECT_NEAR(l_seg.rooms[0].area, 12.0, 1.5);
+}
+
 TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
   // Two storeys over one 8 x 3 m outline, floors at z = 0 and z = 3, walls 2.7 m tall (up to
   // the slab under the next floor). Ground floor: a wall at x = 2 parts a 2 x 3 m room from a

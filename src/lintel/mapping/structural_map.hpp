@@ -11,6 +11,7 @@
 #include "lintel/core/plane.hpp"
 #include "lintel/mapping/mapping_options.hpp"
 #include "lintel/mapping/support_grid.hpp"
+#include "lintel/mapping/wall_acceptance.hpp"
 #include "lintel/perception/plane_segments.hpp"
 
 namespace lintel::mapping {
@@ -33,13 +34,21 @@ struct VerticalEntity {
   /// peak count and `extent_min_sum` points. Doors use 10 % of the peak, which trims noise
   /// tails from their edges; walls, seen very unevenly along their length, use an absolute
   /// count so that rarely seen stretches still count.
+  /// Empty when no column or row has that support (a wall glimpsed once).
   Extent2d extent() const { return grid.robustExtent(extent_fraction, extent_min_sum); }
+  /// extent(), or where any point was seen when that is empty: what association and merging
+  /// compare, so that a sparsely seen entity still meets the observations that overlap it.
+  Extent2d seenExtent() const {
+    const Extent2d e = extent();
+    return e.empty ? grid.extent() : e;
+  }
   double extent_fraction = 0.1;
   double extent_min_sum = 0;
   /// The world point on the plane whose grid coordinates are (u, v). The grid axis is fixed
   /// while the plane is refitted, so u is measured along axis_u, which may be slightly off
   /// the plane; the point is found on the plane itself.
   Eigen::Vector3d at(double u, double v) const;
+  /// The centre of seenExtent().
   Eigen::Vector3d extentCentre() const;
   /// Adds points seen from the front (the side plane.n points to) or from the back.
   void addPoints(const perception::Points& points, bool back = false);
@@ -99,10 +108,15 @@ class StructuralMap {
   const std::vector<MapDoor>& doors() const { return doors_; }
   /// Doors seen often enough and large enough to report, on a reported host wall.
   std::vector<const MapDoor*> reportedDoors() const;
-  /// Walls seen in enough keyframes to report.
+  /// Walls seen in enough keyframes, with an extent (some column and row of enough support),
+  /// that behave like walls (wall_acceptance.hpp): on the building's dominant directions unless
+  /// strongly supported, not the front of furniture. Decided at the end of each integrate().
   std::vector<const MapWall*> reportedWalls() const;
-  /// Grounds with at least a tenth of the largest ground's support: floors a storey or a wall
-  /// can stand on, not a stray floor-like patch.
+  bool wallReported(int id) const;
+  /// Grounds that are not the top of furniture above a better-supported floor.
+  std::vector<const MapGround*> reportedGrounds() const;
+  /// Reported grounds with at least a tenth of the largest ground's support: floors a storey or
+  /// a wall can stand on, not a stray floor-like patch.
   std::vector<const MapGround*> floorGrounds() const;
   /// True when the door's plane agrees with its host wall's (the paper's equation 1), offsets
   /// compared at the door's centre `at`.
@@ -120,12 +134,16 @@ class StructuralMap {
                      const Eigen::Vector3d& up);
   int hostWallOf(const VerticalEntity& door_observation) const;
   int mergeWalls();
+  void decideReported();
+  WallCandidate wallCandidate(const MapWall& wall, const std::vector<const MapGround*>& floors) const;
 
   MappingOptions options_;
   std::vector<MapWall> walls_;
   std::vector<MapGround> grounds_;
   std::vector<MapDoor> doors_;
   std::vector<std::pair<int, int>> wall_merges_;
+  Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ();  ///< the up of the last integrate()
+  std::vector<std::size_t> reported_walls_, reported_grounds_;  ///< indices, by decideReported()
   int next_wall_id_ = 0, next_ground_id_ = 0, next_door_id_ = 0;
 };
 

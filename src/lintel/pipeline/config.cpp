@@ -9,6 +9,7 @@ std::vector<io::OptionSection> Config::sections() {
           optionSection("mapping", "Walls, grounds and doors", mapping),
           optionSection("passages", "Passages: traversals, openings and their fusion (docs/passages.md)", passages),
           optionSection("rooms", "Rooms and their connectivity (docs/topology.md)", rooms),
+          optionSection("tracking", "The RGB-D tracker (docs/tracking.md)", tracking),
           optionSection("camera", "Simulated camera", camera),
           optionSection("walk", "Simulated camera walks", walk),
           optionSection("sensor", "Simulated depth and colour noise (Kinect v1-like)", sensor),

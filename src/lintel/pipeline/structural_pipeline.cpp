@@ -44,7 +44,7 @@ SceneGraph StructuralPipeline::sceneGraph(const passages::PassageStrategies& str
   const topology::MapRooms rooms = topology::segmentMapRooms(map, found, cameras, up, rooms_);
   room_ms_ = rooms.milliseconds;
   const std::vector<passages::DoorExtent> doors = passages_.doorExtents(map, strategies);
-  return buildSceneGraph({keyframes_, map, mapper_.options().wall_min_keyframes, up, found, windows, rooms, doors});
+  return buildSceneGraph({keyframes_, map, up, found, windows, rooms, doors});
 }
 
 }  // namespace lintel::pipeline

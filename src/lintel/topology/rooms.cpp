@@ -190,6 +190,63 @@ std::vector<int> boundingWalls(const cv::Mat& labels, int label, const Raster& r
   return out;
 }
 
+// Distance from p to the segment a-b.
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * d - p).norm();
+}
+
+// A room does not cross the line of a wall that bounds it on one side, past the wall's free end
+// (an end that meets no other wall): what lies there is floor seen past the end, a leak into
+// the room beyond through a doorway or a stretch of wall nobody mapped. A wall bounds the region
+// on one side when at most 10 % of the region's cells beside it (within its length, 1 m either
+// way) lie on the other side; the region's cells on that other side, beyond half a wall from its
+// line, past a free end (or grown round it, behind the wall's nearer half) are dropped when they
+// are at most 20 % of the region (more is a part of the room itself: an L-shaped room whose
+// inner corner wall was not mapped). An enclosed room's walls meet at corners: nothing is cut.
+void clipToWalls(cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls) {
+  std::vector<cv::Point> cells;
+  cv::findNonZero(labels == label, cells);
+  if (cells.empty()) return;
+  std::vector<Eigen::Vector2d> at(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) at[i] = r.point(cells[i].x + 0.5, cells[i].y + 0.5);
+  std::vector<bool> drop(cells.size(), false);
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const WallLine& w = walls[k];
+    const Eigen::Vector2d d = w.b - w.a;
+    const double length = d.norm();
+    if (length < r.cell) continue;
+    const Eigen::Vector2d t = d / length, n(-t.y(), t.x());
+    int plus = 0, minus = 0;  // cells beside the wall, on either side
+    for (const auto& p : at) {
+      const double s = t.dot(p - w.a), h = n.dot(p - w.a);
+      if (s >= 0 && s <= length && std::abs(h) <= 1.0) (h > 0 ? plus : minus)++;
+    }
+    if (plus + minus == 0 || 10 * std::min(plus, minus) > plus + minus) continue;
+    const double side = plus > minus ? 1.0 : -1.0, margin = std::max(w.thickness, 0.1) / 2 + r.cell / 2;
+    for (const bool at_a : {true, false}) {
+      const Eigen::Vector2d end = at_a ? w.a : w.b;
+      bool free = true;
+      for (std::size_t j = 0; j < walls.size() && free; ++j) {
+        free = j == k || distanceToSegment(end, walls[j].a, walls[j].b) > std::max(0.3, walls[j].thickness);
+      }
+      if (!free) continue;
+      std::vector<std::size_t> past;
+      for (std::size_t i = 0; i < at.size(); ++i) {
+        const double s = t.dot(at[i] - w.a), h = n.dot(at[i] - w.a);
+        // Past the end, and what grew round it behind the wall: the far side's cells of that half.
+        if ((at_a ? s < length / 2 : s >= length / 2) && side * h < -margin) past.push_back(i);
+      }
+      if (5 * past.size() > at.size()) continue;
+      for (const std::size_t i : past) drop[i] = true;
+    }
+  }
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (drop[i]) labels.at<int>(cells[i]) = 0;
+  }
+}
+
 // A labelled region's outer outline, area and minimum-area rectangle (in cells).
 struct RegionShape {
   cv::Mat mask;
@@ -398,9 +455,9 @@ std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions
     out[i].lo = i == 0 ? -std::numeric_limits<double>::infinity() : out[i].floor_height - kBelowFloor;
     out[i].hi = i + 1 == out.size() ? std::numeric_limits<double>::infinity() : out[i + 1].floor_height - kBelowFloor;
   }
-  for (const auto& g : map.grounds()) {
+  for (const mapping::MapGround* g : map.reportedGrounds()) {
     for (auto& s : out) {
-      if (s.contains(g.height())) s.grounds.push_back(g.id);
+      if (s.contains(g->height())) s.grounds.push_back(g->id);
     }
   }
   return out;
@@ -416,9 +473,9 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
 
   // Everything the plan must hold: observed floor, walls, the camera path (of this storey).
   std::vector<Eigen::Vector2d> floor, cameras;
-  for (const auto& g : map.grounds()) {
-    if (!storey.grounds.empty() && std::find(storey.grounds.begin(), storey.grounds.end(), g.id) == storey.grounds.end()) continue;
-    g.grid.forEachCell([&](double u, double v, std::uint32_t) { floor.push_back(frame.project(g.at(u, v))); });
+  for (const mapping::MapGround* g : map.reportedGrounds()) {
+    if (!storey.grounds.empty() && std::find(storey.grounds.begin(), storey.grounds.end(), g->id) == storey.grounds.end()) continue;
+    g->grid.forEachCell([&](double u, double v, std::uint32_t) { floor.push_back(frame.project(g->at(u, v))); });
   }
   for (const auto& c : camera_positions) {
     if (storey.contains(up.dot(c))) cameras.push_back(frame.project(c));
@@ -449,6 +506,7 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
 
   std::vector<int> room_of_label(static_cast<std::size_t>(count), -1);
   for (int label = 1; label < count; ++label) {
+    clipToWalls(labels, label, r, walls);
     std::optional<Room> room = roomOf(labels, label, r, walls, options);
     if (!room) continue;
     room->id = static_cast<int>(out.rooms.size());
