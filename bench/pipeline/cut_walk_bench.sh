@@ -61,7 +61,7 @@ for preset in $presets; do
         rm -rf "$seq"
         "$lintel" simulate --preset "$preset" --seed "$seed" --duration "$duration" --out "$seq" -q > /dev/null
         if [ "$slim" = 1 ]; then
-          first=$(ls "$seq/rgb" | head -1)
+          first=$(cd "$seq/rgb" && set -- *.png && echo "$1")  # no pipe: pipefail and SIGPIPE
           for f in "$seq"/rgb/*.png; do [ "$(basename "$f")" = "$first" ] || ln -f "$seq/rgb/$first" "$f"; done
         fi
       fi
