@@ -117,13 +117,39 @@ TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
   EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, RoomKind::kRoom);
 }
 
+// Issue 11: apartment seed 3 walked for 45 s merged two rooms across a partial wall: the wall
+// between them was mapped in two pieces on one line, 1.9 m apart (an archway nobody found, and
+// wall never seen), and the floor seen through the gap joined the rooms.
+TEST(Rooms, AGapBetweenTwoWallsOnOneLineKeepsTheRoomsApart) {
+  const std::vector<Eigen::Vector3d> cameras{{2, 1.5, 1.4}, {6, 1.5, 1.4}};
+  auto segment = [&](double bridge_gap) {
+    mapping::StructuralMap map{mapping::MappingOptions{}};
+    for (std::size_t kf = 0; kf < 3; ++kf) {
+      map.integrate({wallPatch({0, 0}, {8, 0}), wallPatch({0, 3}, {8, 3}), wallPatch({0, 0}, {0, 3}), wallPatch({8, 0}, {8, 3}),
+                     wallPatch({4, 0}, {4, 0.6}), wallPatch({4, 3}, {4, 2.4}), floorPatch(0.1, 7.9, 0.1, 2.9)},
+                    kf, cameras[kf % 2], kUp);
+    }
+    EXPECT_EQ(map.reportedWalls().size(), 6u);  // 1.8 m apart, the pieces stay two walls
+    RoomOptions options;
+    options.bridge_gap = bridge_gap;
+    return segmentRooms(map, {}, cameras, kUp, options);
+  };
+  const auto apart = segment(RoomOptions{}.bridge_gap);
+  ASSERT_EQ(apart.rooms.size(), 2u);
+  for (const Room& r : apart.rooms) EXPECT_NEAR(r.area, 11.5, 1.0);
+  // Wider than a passage can be, the gap is no barrier: one room.
+  EXPECT_EQ(segment(1.5).rooms.size(), 1u);
+}
+
 TEST(Rooms, ACameraIsJoinedToTheFloorItSawAhead) {
   // One 4 x 3 m room; the camera stands at x = 0.6 and saw the floor only from x = 2 on (it
-  // looks ahead, not down). Its room reaches back to it; without the join it would not.
+  // looks ahead, not down). Its room reaches back to it; without the join it would not. (The
+  // wall behind the camera, x = 0, was not seen: walls all around would enclose the room, and a
+  // room they enclose is filled whole, join or not.)
   mapping::StructuralMap map{mapping::MappingOptions{}};
   const std::vector<Eigen::Vector3d> cameras{{0.6, 1.5, 1.4}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({0, 0}, {0, 3}), wallPatch({4, 0}, {4, 3}),
+    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({4, 0}, {4, 3}),
                    floorPatch(2.0, 3.9, 0.1, 2.9)},
                   kf, cameras[0], kUp);
   }
@@ -146,11 +172,13 @@ TEST(Rooms, ASmallPieceOfFloorJoinsTheRoomItTouches) {
   // One 4 x 3 m room whose floor was seen in two pieces, x in [0.1, 2.7] and a patch x in
   // [3.6, 3.9], y in [1.0, 1.8], with 0.9 m of floor between them never seen (wider than the
   // closing fills). The patch is too small to be a room; grown 0.4 m, it touches the big piece
-  // with no barrier between, so it joins it (dropped, the room would end at x = 3.1).
+  // with no barrier between, so it joins it (dropped, the room would end at x = 3.1). The west
+  // wall was not seen, so the walls do not enclose the room (a room they enclose is filled
+  // whole: fillEnclosedRooms).
   mapping::StructuralMap map{mapping::MappingOptions{}};
   const std::vector<Eigen::Vector3d> cameras{{1.5, 1.5, 1.4}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({0, 0}, {0, 3}), wallPatch({4, 0}, {4, 3}),
+    map.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({4, 0}, {4, 3}),
                    floorPatch(0.1, 2.7, 0.1, 2.9), floorPatch(3.6, 3.9, 1.0, 1.8)},
                   kf, cameras[0], kUp);
   }
@@ -158,10 +186,59 @@ TEST(Rooms, ASmallPieceOfFloorJoinsTheRoomItTouches) {
   options.grow_distance = 0.4;
   const auto seg = segmentRooms(map, {}, cameras, kUp, options);
   ASSERT_EQ(seg.rooms.size(), 1u);
-  EXPECT_NEAR(seg.rooms[0].area, 10.0, 0.5);  // dropped, it would be 9.0
+  EXPECT_NEAR(seg.rooms[0].area, 10.8, 0.4);  // dropped, about 1 m^2 less
   double max_x = -1e9;
   for (const auto& p : seg.rooms[0].polygon) max_x = std::max(max_x, p.x());
   EXPECT_GT(max_x, 3.8);
+}
+
+// Issue 11: a single room walked for 3 s was split into two rooms with no wall between them: the
+// camera saw the floor at the room's two ends only. A room split needs a wall or a passage
+// between the pieces.
+TEST(Rooms, PiecesOfFloorWithNothingBetweenThemAreOneRoom) {
+  // One 6 x 4 m room; the floor seen at x in [0.1, 1.6] and [3.2, 5.9], both large enough to be
+  // rooms, 1.6 m of floor between them never seen (beyond what growing fills).
+  mapping::StructuralMap map{mapping::MappingOptions{}};
+  const std::vector<Eigen::Vector3d> cameras{{4.5, 2.0, 1.4}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    map.integrate({wallPatch({0, 0}, {6, 0}), wallPatch({0, 4}, {6, 4}), wallPatch({0, 0}, {0, 4}), wallPatch({6, 0}, {6, 4}),
+                   floorPatch(0.1, 1.6, 0.1, 3.9), floorPatch(3.2, 5.9, 0.1, 3.9)},
+                  kf, cameras[0], kUp);
+  }
+  const auto seg = segmentRooms(map, {}, cameras, kUp, RoomOptions{});
+  ASSERT_EQ(seg.rooms.size(), 1u);
+  EXPECT_NEAR(seg.rooms[0].area, 24.0, 2.0);  // the unseen floor between the pieces included
+  // The same pieces with a wall between them (x = 2.4) stay two rooms.
+  mapping::StructuralMap parted{mapping::MappingOptions{}};
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    parted.integrate({wallPatch({0, 0}, {6, 0}), wallPatch({0, 4}, {6, 4}), wallPatch({0, 0}, {0, 4}), wallPatch({6, 0}, {6, 4}),
+                      wallPatch({2.4, 0}, {2.4, 4}), floorPatch(0.1, 1.6, 0.1, 3.9), floorPatch(3.2, 5.9, 0.1, 3.9)},
+                     kf, cameras[0], kUp);
+  }
+  EXPECT_EQ(segmentRooms(parted, {}, cameras, kUp, RoomOptions{}).rooms.size(), 2u);
+}
+
+// A short walk sees part of a room's floor, but its walls all around: the room is all the floor
+// they enclose (apartment seed 301 walked for 30 s: a 17.7 m^2 room mapped as 4.8 m^2, no match).
+TEST(Rooms, ARoomItsWallsEncloseIsAllTheFloorInside) {
+  const std::vector<Eigen::Vector3d> cameras{{1.0, 1.5, 1.4}};
+  auto segment = [&](bool west_wall) {
+    mapping::StructuralMap map{mapping::MappingOptions{}};
+    for (std::size_t kf = 0; kf < 3; ++kf) {
+      std::vector<perception::PlaneSegment> seen{wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({4, 0}, {4, 3}),
+                                                 floorPatch(0.1, 1.9, 0.1, 2.9)};
+      if (west_wall) seen.push_back(wallPatch({0, 0}, {0, 3}));
+      map.integrate(seen, kf, cameras[0], kUp);
+    }
+    return segmentRooms(map, {}, cameras, kUp, RoomOptions{});
+  };
+  const auto enclosed = segment(true);
+  ASSERT_EQ(enclosed.rooms.size(), 1u);
+  EXPECT_NEAR(enclosed.rooms[0].area, 11.5, 0.6);  // 4 x 3 m less the walls' half thickness
+  // Open to the west, the unseen floor beyond grow_distance is nobody's.
+  const auto open = segment(false);
+  ASSERT_EQ(open.rooms.size(), 1u);
+  EXPECT_LT(open.rooms[0].area, 7.5);
 }
 
 TEST(Rooms, ARoomDoesNotReachPastTheWallsThatCloseIt) {
