@@ -10,6 +10,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "lintel/core/angles.hpp"
+
 namespace lintel::topology {
 
 namespace {
@@ -139,6 +141,30 @@ cv::Mat barriers(const Raster& r, const std::vector<WallLine>& walls, const mapp
     cv::line(barrier, r.pixel(a), r.pixel(b), 255, px, cv::LINE_8);
   };
   for (const auto& w : walls) draw(w.a, w.b, w.thickness);
+  // Two walls on one line with a gap between them no wider than a passage can be: the gap is an
+  // opening (its passage, when found, is a cut there too) or wall nobody saw; either way the
+  // rooms on its two sides are two rooms, not one leaking through it.
+  constexpr double kLineAngle = degToRad(10.0), kLineOffset = 0.25;
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    const WallLine& w = walls[i];
+    const double length = (w.b - w.a).norm();
+    if (length <= 0) continue;
+    const Eigen::Vector2d t = (w.b - w.a) / length, n(-t.y(), t.x());
+    for (std::size_t j = i + 1; j < walls.size(); ++j) {
+      const WallLine& o = walls[j];
+      if ((o.b - o.a).norm() <= 0) continue;
+      if (std::abs(t.dot((o.b - o.a).normalized())) < std::cos(kLineAngle)) continue;
+      if (std::abs(n.dot(o.a - w.a)) > kLineOffset || std::abs(n.dot(o.b - w.a)) > kLineOffset) continue;
+      // Along w (from w.a, which is at 0, to w.b, at `length`): o beyond w.b or before w.a.
+      const double s0 = t.dot(o.a - w.a), s1 = t.dot(o.b - w.a);
+      const Eigen::Vector2d& o_low = s0 < s1 ? o.a : o.b;
+      const Eigen::Vector2d& o_high = s0 < s1 ? o.b : o.a;
+      const double after = std::min(s0, s1) - length, before = -std::max(s0, s1);
+      const double thickness = std::max(w.thickness, o.thickness);
+      if (after > 0 && after <= options.bridge_gap) draw(w.b, o_low, thickness);
+      if (before > 0 && before <= options.bridge_gap) draw(o_high, w.a, thickness);
+    }
+  }
   for (const auto& p : passages) {
     const mapping::MapWall* wall = map.findWall(p.wall);
     if (!wall) continue;
@@ -279,6 +305,115 @@ void mergeSmallRegions(cv::Mat& labels, int count, const Raster& r, const RoomOp
   });
 }
 
+// A room split needs something between the pieces: room-sized regions that the barriers do not
+// separate (the straight line between their centroids meets no wall and no passage cut) are one
+// room whose floor was seen in pieces, with unobserved floor between them (a short walk that
+// looked at two ends of a room). They become one region: the convex hull of the pieces, over
+// the cells no barrier and no other region holds.
+void mergeUnseparatedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, const Raster& r, const RoomOptions& options) {
+  struct Piece {
+    int label;
+    cv::Point2d centroid;
+  };
+  std::vector<Piece> pieces;
+  for (int label = 1; label < count; ++label) {
+    const auto shape = shapeOf(labels, label, r);
+    if (!shape || !shape->roomSized(options, r.cell)) continue;
+    const cv::Moments m = cv::moments(shape->mask, true);
+    pieces.push_back({label, {m.m10 / m.m00, m.m01 / m.m00}});
+  }
+  // A 4-connected line cannot slip between the cells of an 8-connected barrier.
+  auto separated = [&](const Piece& a, const Piece& b) {
+    cv::LineIterator it(barrier, cv::Point(cvRound(a.centroid.x), cvRound(a.centroid.y)),
+                        cv::Point(cvRound(b.centroid.x), cvRound(b.centroid.y)), 4);
+    for (int k = 0; k < it.count; ++k, ++it) {
+      if (**it) return true;
+    }
+    return false;
+  };
+  std::vector<int> group(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) group[i] = static_cast<int>(i);
+  std::function<int(int)> root = [&](int i) { return group[static_cast<std::size_t>(i)] == i ? i : root(group[static_cast<std::size_t>(i)]); };
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    for (std::size_t j = i + 1; j < pieces.size(); ++j) {
+      if (!separated(pieces[i], pieces[j])) group[static_cast<std::size_t>(root(static_cast<int>(j)))] = root(static_cast<int>(i));
+    }
+  }
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (root(static_cast<int>(i)) != static_cast<int>(i)) continue;
+    std::vector<int> members;
+    for (std::size_t j = 0; j < pieces.size(); ++j) {
+      if (root(static_cast<int>(j)) == static_cast<int>(i)) members.push_back(pieces[j].label);
+    }
+    if (members.size() < 2) continue;
+    const int into = members[0];
+    std::vector<cv::Point> cells;
+    for (int row = 0; row < labels.rows; ++row) {
+      for (int col = 0; col < labels.cols; ++col) {
+        int& l = labels.at<int>(row, col);
+        if (std::find(members.begin(), members.end(), l) == members.end()) continue;
+        l = into;
+        cells.emplace_back(col, row);
+      }
+    }
+    std::vector<cv::Point> hull;
+    cv::convexHull(cells, hull);
+    cv::Mat inside = cv::Mat::zeros(labels.size(), CV_8U);
+    cv::fillConvexPoly(inside, hull, 255);
+    for (int row = 0; row < labels.rows; ++row) {
+      for (int col = 0; col < labels.cols; ++col) {
+        if (inside.at<std::uint8_t>(row, col) && !barrier.at<std::uint8_t>(row, col) && labels.at<int>(row, col) == 0) {
+          labels.at<int>(row, col) = into;
+        }
+      }
+    }
+  }
+}
+
+// A room whose floor was seen in part but whose walls and passages enclose it is all the floor
+// inside them: a space that the barriers close off from the rest of the plan (it does not reach
+// the raster's edge) and that holds at most one room-sized region becomes one region, with the
+// pieces too small to be rooms in it. With several room-sized regions in it, or open to the
+// outside, the unseen floor stays unassigned beyond grow_distance.
+void fillEnclosedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, const Raster& r, const RoomOptions& options) {
+  std::vector<char> sized(static_cast<std::size_t>(count), 0);
+  for (int label = 1; label < count; ++label) {
+    const auto shape = shapeOf(labels, label, r);
+    sized[static_cast<std::size_t>(label)] = shape && shape->roomSized(options, r.cell);
+  }
+  cv::Mat spaces;
+  const int space_count = cv::connectedComponents(barrier == 0, spaces, 4, CV_32S);
+  struct Space {
+    bool open = false;
+    int room = 0, rooms = 0, piece = 0;  // its room-sized region (when one), how many, a piece
+  };
+  std::vector<Space> in(static_cast<std::size_t>(space_count));
+  std::vector<char> counted(static_cast<std::size_t>(count), 0);
+  for (int row = 0; row < labels.rows; ++row) {
+    for (int col = 0; col < labels.cols; ++col) {
+      Space& s = in[static_cast<std::size_t>(spaces.at<int>(row, col))];
+      s.open |= row == 0 || col == 0 || row + 1 == labels.rows || col + 1 == labels.cols;
+      const int l = labels.at<int>(row, col);
+      if (l <= 0) continue;
+      if (!sized[static_cast<std::size_t>(l)]) {
+        if (s.piece == 0) s.piece = l;
+      } else if (!counted[static_cast<std::size_t>(l)]) {
+        counted[static_cast<std::size_t>(l)] = 1;
+        s.room = l;
+        ++s.rooms;
+      }
+    }
+  }
+  for (int row = 0; row < labels.rows; ++row) {
+    for (int col = 0; col < labels.cols; ++col) {
+      const int space = spaces.at<int>(row, col);
+      const Space& s = in[static_cast<std::size_t>(space)];
+      if (space == 0 || s.open || s.rooms > 1 || (s.rooms == 0 && s.piece == 0)) continue;
+      labels.at<int>(row, col) = s.rooms == 1 ? s.room : s.piece;
+    }
+  }
+}
+
 // The room a labelled region makes, with its outline, centroid, area, kind and walls; none when
 // it is too small or too narrow to be one.
 std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls,
@@ -366,6 +501,8 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   const int count = cv::connectedComponentsWithStats(free, labels, stats, centroids, 4, CV_32S);
   growLabels(labels, barrier, static_cast<int>(std::round(options.grow_distance / r.cell)));
   mergeSmallRegions(labels, count, r, options);
+  mergeUnseparatedRooms(labels, count, barrier, r, options);
+  fillEnclosedRooms(labels, count, barrier, r, options);
 
   std::vector<int> room_of_label(static_cast<std::size_t>(count), -1);
   for (int label = 1; label < count; ++label) {
