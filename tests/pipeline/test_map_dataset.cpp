@@ -70,7 +70,9 @@ TEST(MapDataset, WallsDoorsAndPassagesAreWhereTheTruthHasThem) {
   const MappedWalk& w = officeWalk();
   const SceneGraph& g = w.map.graph;
   const eval::StructureMetrics s = eval::evaluateStructure(g, w.truth.ground_truth);
-  EXPECT_GE(g.walls.size(), 4u);
+  // 8 s at 320 x 240 sees 3 of the walls whole enough (4 before the door look of 5dbf15f put a
+  // 1.9 m cabinet in front of the short wall stub the walk saw end-on).
+  EXPECT_GE(g.walls.size(), 3u);
   EXPECT_EQ(s.walls.false_positives, 0);  // every mapped wall is a real one
   EXPECT_EQ(s.walls.true_positives, static_cast<int>(g.walls.size()));
   ASSERT_EQ(g.doors.size(), 1u);
@@ -168,7 +170,9 @@ TEST(MapDataset, TheTrackerMapsTheWalkAsTheTruePosesDo) {
   const MapDatasetResult own = mapDataset(*seq, config);
   EXPECT_EQ(own.pose_source, PoseSource::kTracker);
   EXPECT_LT(eval::evaluateTrajectory(own.trajectory, truth).ate_rmse, 0.03);  // after alignment
-  EXPECT_EQ(own.graph.walls.size(), tracked.graph.walls.size());
+  // Within one wall: in the first camera's frame a wall at the edge of acceptance can flip (the
+  // map is not invariant to the world frame, docs/tracking.md "Failure modes").
+  EXPECT_NEAR(static_cast<double>(own.graph.walls.size()), static_cast<double>(tracked.graph.walls.size()), 1.0);
   EXPECT_EQ(own.graph.doors.size(), tracked.graph.doors.size());
   // A trajectory and --track together are refused.
   MapDatasetOptions both = track;
