@@ -93,6 +93,51 @@ TEST(WallAcceptance, AFrontIsMeasuredFromItsOwnFloor) {
   EXPECT_EQ(acceptedWalls(walls, defaults()).size(), 4u);
 }
 
+TEST(WallAcceptance, APlaneSeenOverJustAboveItsTopIsNoWall) {
+  std::vector<WallCandidate> walls = room(0);
+  // A shelf's front 1.6 m tall standing 2 m into the room, on axis and well supported: neither
+  // the off-axis nor the furniture-front rule names it. Rays went past its line above its top
+  // edge over 60 % of the band: it ends there.
+  WallCandidate shelf = wall(0, {-0.5, 0.0}, 1.2, 0.0, 1.6, 0.8);
+  shelf.see_through_above = 0.6;
+  walls.push_back(shelf);
+  // A wall with a few rays past its top (noise, a gap at the ceiling's edge): still a wall.
+  walls[2].see_through_above = 0.05;
+  EXPECT_EQ(acceptedWalls(walls, defaults()), (std::vector<std::size_t>{0, 1, 2, 3}));
+  MappingOptions strict = defaults();
+  strict.wall_top_see_through = 0.04;
+  EXPECT_EQ(acceptedWalls(walls, strict), (std::vector<std::size_t>{0, 1, 3}));
+}
+
+TEST(WallAcceptance, OnTheGeometricPathShortPlanesAndTallFurnitureAreNoWalls) {
+  std::vector<WallCandidate> walls = room(0);
+  for (auto& w : walls) w.geometric = true;
+  // A post 0.2 m wide, floor to 2 m.
+  walls.push_back(wall(0, {0.0, 1.0}, 0.2, 0.0, 2.0, 0.9));
+  // A wardrobe 2 m tall against the south wall (y = -2): its front 0.5 m before the wall, and
+  // its side, 0.5 m long, at right angles with one end against that wall.
+  walls.push_back(wall(90, {0.0, -1.5}, 1.2, 0.0, 2.0, 0.9));
+  walls.push_back(wall(0, {0.6, -1.75}, 0.5, 0.0, 2.0, 0.9));
+  // A full-height wall stub 0.6 m long at right angles to the south wall: a wall.
+  walls.push_back(wall(0, {-1.0, -1.7}, 0.6, 0.0, 2.6, 0.9));
+  for (std::size_t i = 4; i < walls.size(); ++i) walls[i].geometric = true;
+  EXPECT_EQ(acceptedWalls(walls, defaults()), (std::vector<std::size_t>{0, 1, 2, 3, 7}));
+  // Labelled, the same planes are trusted (the low-furniture rule alone applies, and none is low).
+  for (auto& w : walls) w.geometric = false;
+  EXPECT_EQ(acceptedWalls(walls, defaults()).size(), walls.size());
+}
+
+TEST(WallAcceptance, APlaneSeenUnderItsBottomFloats) {
+  std::vector<WallCandidate> walls = room(0);
+  // A desk's modesty panel, 0.45-0.75 m, 1.4 m long, in the room: rays went under it.
+  WallCandidate panel = wall(0, {0.0, 0.5}, 1.4, 0.45, 0.75, 0.9);
+  panel.see_through_below = 0.5;
+  walls.push_back(panel);
+  // A wall whose foot was hidden (bottom 0.6 m up) but never seen under: a wall.
+  walls[1].bottom = 0.6;
+  EXPECT_EQ(acceptedWalls(walls, defaults()), (std::vector<std::size_t>{0, 1, 2, 3}));
+}
+
 TEST(WallAcceptance, FurnitureTopsLieBetweenTheConfiguredHeights) {
   const MappingOptions o = defaults();
   EXPECT_TRUE(isFurnitureTop(0.73, 0.0, o));   // a counter
@@ -125,6 +170,43 @@ TEST(StructuralMapAcceptance, ACounterTopIsNoGround) {
   StructuralMap alone{MappingOptions{}};
   alone.integrate({floorPatch(0.75, 0, 2, 0, 0.6)}, 0, {1, 0.3, 1.5}, Eigen::Vector3d::UnitZ());
   EXPECT_EQ(alone.reportedGrounds().size(), 1u);
+}
+
+// A vertical rectangle of wall-labelled points from p0 along horizontal direction t.
+perception::PlaneSegment verticalPatch(const Eigen::Vector3d& p0, const Eigen::Vector3d& t, double length,
+                                       double bottom, double top) {
+  perception::PlaneSegment s;
+  s.cls = SemanticClass::kWall;
+  for (double a = 0; a <= length + 1e-9; a += 0.04)
+    for (double z = bottom; z <= top + 1e-9; z += 0.04) s.points.push_back((p0 + a * t + z * Eigen::Vector3d::UnitZ()).cast<float>());
+  s.plane = perception::fitPlane(s.points);
+  s.centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : s.points) s.centroid += p.cast<double>();
+  s.centroid /= static_cast<double>(s.points.size());
+  return s;
+}
+
+// A room's far wall (y = 4, floor to 2.6 m) and, 2 m before it, a box 1 m tall that is on axis
+// and too far from the wall to be a front against it. From a camera at 1.5 m, rays over the
+// box's top reach the far wall: on the geometric path the box is no wall; labelled, it is
+// trusted.
+TEST(StructuralMapAcceptance, ABoxSeenOverIsNoWallOnTheGeometricPathOnly) {
+  auto mapWith = [](bool labelled) {
+    StructuralMap map{MappingOptions{}};
+    for (std::size_t kf = 0; kf < 3; ++kf) {
+      const Eigen::Vector3d camera(-0.2 + 0.2 * static_cast<double>(kf), 0, 1.5);
+      map.integrate({verticalPatch({-2, 4, 0}, Eigen::Vector3d::UnitX(), 4.0, 0, 2.6),
+                     verticalPatch({-0.5, 2, 0}, Eigen::Vector3d::UnitX(), 1.0, 0, 1.0)},
+                    kf, camera, Eigen::Vector3d::UnitZ(), labelled);
+    }
+    return map;
+  };
+  const StructuralMap geometric = mapWith(false), labelled = mapWith(true);
+  ASSERT_EQ(geometric.walls().size(), 2u);
+  const auto reported = geometric.reportedWalls();
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_NEAR(std::abs(reported[0]->plane.d), 4.0, 0.05);
+  EXPECT_EQ(labelled.reportedWalls().size(), 2u);
 }
 
 }  // namespace

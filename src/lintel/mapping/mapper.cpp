@@ -43,7 +43,7 @@ void Mapper::integrate(perception::PerceivedPlanes planes, std::size_t kf, const
     classifyGeometricPlanes(planes.segments, camera, gravity_.up(), options_.vertical_tolerance_deg);
   }
   if (auto warning = gravity_.update(planes.segments, camera)) spdlog::warn("{}", *warning);
-  map_.integrate(planes.segments, kf, camera, gravity_.up());
+  map_.integrate(planes.segments, kf, camera, gravity_.up(), planes.semantic);
 }
 
 }  // namespace lintel::mapping

@@ -29,6 +29,10 @@ struct MappingOptions {
   double furniture_min_height = 0.4;
   double furniture_max_height = 1.3;
   double furniture_front_depth = 1.0;
+  double wall_top_band = 0.5;
+  double wall_top_see_through = 0.1;
+  double wall_min_length = 0.35;
+  double tall_furniture_max_height = 2.2;
 
   void validate() const {
     if (!(keyframe_translation > 0) || !(keyframe_rotation_deg > 0)) {
@@ -55,6 +59,12 @@ struct MappingOptions {
     if (!(furniture_min_height >= 0) || !(furniture_max_height > furniture_min_height) || !(furniture_front_depth > 0)) {
       throw ConfigError("mapping.furniture_min_height must be >= 0, below furniture_max_height, and furniture_front_depth positive");
     }
+    if (!(wall_top_band > 0) || !(wall_top_see_through > 0 && wall_top_see_through <= 1)) {
+      throw ConfigError("mapping.wall_top_band must be positive and wall_top_see_through in (0, 1]");
+    }
+    if (!(wall_min_length >= 0) || !(tall_furniture_max_height >= 0)) {
+      throw ConfigError("mapping.wall_min_length and tall_furniture_max_height must be >= 0");
+    }
   }
   template <typename V>
   void visit(V&& v) {
@@ -80,6 +90,10 @@ struct MappingOptions {
     v("furniture_min_height", furniture_min_height, "m; a horizontal plane between this ...");
     v("furniture_max_height", furniture_max_height, "m; ... and this height above a better-supported floor is the top of furniture, not a ground; a vertical plane ending below this height above its floor ...");
     v("furniture_front_depth", furniture_front_depth, "m; ... within this distance in front of a taller parallel wall is the front of furniture (a cabinet, a counter), not a wall");
+    v("wall_top_band", wall_top_band, "m; on the geometric path (no labels), the band just above a wall's top edge (and just below its bottom edge when that is more than 0.3 m above its floor) in which ...");
+    v("wall_top_see_through", wall_top_see_through, "... rays that went on past the wall's line to a surface beyond, over at least this share of the band along the wall's length, show that the plane ends there (the front or side of furniture) or floats (a desk panel, a wall cabinet): not a wall (labelled walls are trusted)");
+    v("wall_min_length", wall_min_length, "m; on the geometric path, shorter vertical planes are not walls (posts, legs, the narrow sides of furniture)");
+    v("tall_furniture_max_height", tall_furniture_max_height, "m; on the geometric path, a vertical plane ending below this height above its floor and at least 0.3 m below a wall it stands in front of (within furniture_front_depth) or abuts at right angles (when at most furniture_front_depth long) is the front or side of tall furniture (a shelf, a wardrobe)");
   }
 };
 

@@ -101,6 +101,9 @@ void VerticalEntity::refit() {
     SupportGrid rebased(grid.cell());
     grid.forEachCell([&](double u, double v, std::uint32_t count) { rebased.add(a.dot(at(u, v)), v, count); });
     grid = std::move(rebased);
+    SupportGrid rebased_through(see_through.cell());
+    see_through.forEachCell([&](double u, double v, std::uint32_t count) { rebased_through.add(a.dot(at(u, v)), v, count); });
+    see_through = std::move(rebased_through);
     axis_u = a;
   }
 }
@@ -127,7 +130,7 @@ const MapWall* StructuralMap::findWall(int id) const {
 }
 
 IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSegment>& segments, std::size_t kf,
-                                          const Eigen::Vector3d& camera, const Eigen::Vector3d& up) {
+                                          const Eigen::Vector3d& camera, const Eigen::Vector3d& up, bool labelled) {
   IntegrationStats stats;
   const double sin_vertical = std::sin(degToRad(options_.vertical_tolerance_deg));
   const double cos_horizontal = std::cos(degToRad(options_.vertical_tolerance_deg));
@@ -135,7 +138,7 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
   for (const auto& s : segments) {
     const double tilt = std::abs(s.plane.n.dot(up));
     if (s.cls == SemanticClass::kWall && tilt < sin_vertical) {
-      (integrateWall(s, kf, camera, up) ? stats.walls_new : stats.walls_updated)++;
+      (integrateWall(s, kf, camera, up, labelled) ? stats.walls_new : stats.walls_updated)++;
     } else if (s.cls == SemanticClass::kFloor && tilt > cos_horizontal) {
       integrateGround(s, kf, up);
       ++stats.grounds;
@@ -144,6 +147,7 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
     }
   }
   stats.merged = mergeWalls();
+  if (!labelled) recordRaysPastWalls(segments, camera);
   // A door seen before its wall was mapped far enough has no host yet: the walls just grown may
   // hold it now. Its state is then read from all of it seen so far, as one vote.
   for (auto& d : doors_) {
@@ -166,7 +170,7 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
 }
 
 bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
-                                  const Eigen::Vector3d& up) {
+                                  const Eigen::Vector3d& up, bool labelled) {
   const Plane observed = verticalPlane(s.plane, s.centroid, up, camera);
   MapWall* best = nullptr;
   double best_distance = options_.wall_offset;
@@ -190,12 +194,14 @@ bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t
     w.up = up;
     w.axis_u = up.cross(observed.n).normalized();
     w.grid = SupportGrid(options_.support_cell);
+    w.see_through = SupportGrid(options_.support_cell);
     walls_.push_back(std::move(w));
     best = &walls_.back();
   }
   best->addPoints(s.points, observed.n.dot(best->plane.n) < 0);
   best->refit();
   best->noteKeyframe(kf);
+  best->geometric |= !labelled;
   return created;
 }
 
@@ -328,6 +334,11 @@ int StructuralMap::mergeWalls() {
         const Eigen::Vector3d p = b.at(u, v);
         a.grid.add(a.u(p), a.v(p), count);
       });
+      b.see_through.forEachCell([&](double u, double v, std::uint32_t count) {
+        const Eigen::Vector3d p = b.at(u, v);
+        a.see_through.add(a.u(p), a.v(p), count);
+      });
+      a.geometric |= b.geometric;
       const bool flipped = a.plane.n.dot(b.plane.n) < 0;
       (flipped ? a.back_sums : a.sums).merge(b.sums);
       (flipped ? a.sums : a.back_sums).merge(b.back_sums);
@@ -349,6 +360,35 @@ int StructuralMap::mergeWalls() {
     }
   }
   return merged;
+}
+
+void StructuralMap::recordRaysPastWalls(const std::vector<perception::PlaneSegment>& segments,
+                                        const Eigen::Vector3d& camera) {
+  // Every point of this keyframe's planes is the end of a ray from the camera. A ray that
+  // crosses a wall's plane, within the wall's length, and ends well beyond it saw through the
+  // plane there: over the top of a cabinet front, the ray goes on to the wall behind or to the
+  // cabinet's own top; a real wall is crossed only at its openings (and its top is the ceiling
+  // or out of view). Nearer ends are the wall itself, or noise on it.
+  constexpr double kBeyond = 0.15;  // m past the plane along the ray
+  for (MapWall& w : walls_) {
+    const Extent2d e = w.seenExtent();
+    if (e.empty) continue;
+    const double side = w.plane.signedDistance(camera);
+    for (const auto& s : segments) {
+      for (const auto& pf : s.points) {
+        const Eigen::Vector3d p = pf.cast<double>();
+        const double end = w.plane.signedDistance(p);
+        if (side * end >= 0) continue;  // the ray does not cross the plane
+        const double t = side / (side - end);
+        const Eigen::Vector3d ray = p - camera;
+        if ((1 - t) * ray.norm() < kBeyond) continue;
+        const Eigen::Vector3d x = camera + t * ray;
+        const double u = w.u(x);
+        if (u < e.u_min || u > e.u_max) continue;
+        w.see_through.add(u, w.v(x));
+      }
+    }
+  }
 }
 
 // Grounds first (a wall's floor is a reported ground), then the walls, by the rules of
@@ -376,6 +416,22 @@ void StructuralMap::decideReported() {
   for (std::size_t c : acceptedWalls(candidates, options_)) reported_walls_.push_back(seen_enough[c]);
 }
 
+namespace {
+
+// Share of the band of heights (lo, hi], along the extent's length, where rays went through the
+// plane's line to something beyond.
+double seenThrough(const MapWall& w, const Extent2d& e, double lo, double hi) {
+  if (e.width() <= 0 || hi <= lo) return 0.0;
+  std::size_t cells = 0;
+  w.see_through.forEachCell([&](double u, double v, std::uint32_t) {
+    cells += u >= e.u_min && u <= e.u_max && v > lo && v <= hi;
+  });
+  const double cell = w.see_through.cell();
+  return std::min(1.0, static_cast<double>(cells) * cell * cell / (e.width() * (hi - lo)));
+}
+
+}  // namespace
+
 WallCandidate StructuralMap::wallCandidate(const MapWall& w, const std::vector<const MapGround*>& floors) const {
   const auto [axis_a, axis_b] = groundAxes(up_);
   const auto plan = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d(axis_a.dot(p), axis_b.dot(p)); };
@@ -391,6 +447,7 @@ WallCandidate StructuralMap::wallCandidate(const MapWall& w, const std::vector<c
     inside += u >= e.u_min && u <= e.u_max && v >= e.v_min && v <= e.v_max;
   });
   c.support_area = static_cast<double>(inside) * w.grid.cell() * w.grid.cell();
+  c.geometric = w.geometric;
   // The floor it stands on: the highest floor at most a little above its foot (its lowest
   // stretch may not have been seen); without one, its own foot.
   constexpr double kFootTolerance = 0.3;
@@ -400,6 +457,8 @@ WallCandidate StructuralMap::wallCandidate(const MapWall& w, const std::vector<c
     if (g->height() <= c.bottom + kFootTolerance && g->height() > best) best = g->height();
   }
   if (std::isfinite(best)) c.floor = best;
+  c.see_through_above = seenThrough(w, e, e.v_max, e.v_max + options_.wall_top_band);
+  c.see_through_below = seenThrough(w, e, std::max(c.floor, e.v_min - options_.wall_top_band), e.v_min);
   return c;
 }
 

@@ -58,9 +58,14 @@ struct VerticalEntity {
   void refit();
   double thickness = 0;  ///< distance between the two faces, 0 until both are seen
   void noteKeyframe(std::size_t kf);
+  /// Where rays of unlabelled keyframes crossed the plane and went on to a surface beyond it,
+  /// in the grid's coordinates: the plane is not there (a doorway, or above furniture's top).
+  SupportGrid see_through;
 };
 
-struct MapWall : VerticalEntity {};
+struct MapWall : VerticalEntity {
+  bool geometric = false;  ///< some observation of it was named a wall by orientation, not by labels
+};
 
 struct MapGround {
   int id = 0;
@@ -96,8 +101,11 @@ class StructuralMap {
   explicit StructuralMap(const MappingOptions& options) : options_(options) { options_.validate(); }
 
   /// Adds the planes of keyframe `kf` seen from `camera` (world position) under world `up`.
+  /// `labelled`: the segments' classes come from label images. Walls named by geometry alone
+  /// also record where rays went past them (VerticalEntity::see_through); labelled walls are
+  /// trusted and record nothing.
   IntegrationStats integrate(const std::vector<perception::PlaneSegment>& segments, std::size_t kf,
-                             const Eigen::Vector3d& camera, const Eigen::Vector3d& up);
+                             const Eigen::Vector3d& camera, const Eigen::Vector3d& up, bool labelled = true);
 
   const std::vector<MapWall>& walls() const { return walls_; }
   const std::vector<MapGround>& grounds() const { return grounds_; }
@@ -124,12 +132,13 @@ class StructuralMap {
 
  private:
   bool integrateWall(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
-                     const Eigen::Vector3d& up);
+                     const Eigen::Vector3d& up, bool labelled);
   void integrateGround(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& up);
   void integrateDoor(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
                      const Eigen::Vector3d& up);
   int hostWallOf(const VerticalEntity& door_observation) const;
   int mergeWalls();
+  void recordRaysPastWalls(const std::vector<perception::PlaneSegment>& segments, const Eigen::Vector3d& camera);
   void decideReported();
   WallCandidate wallCandidate(const MapWall& wall, const std::vector<const MapGround*>& floors) const;
 

@@ -36,10 +36,23 @@ bool offAxisWithoutStrongEvidence(const WallCandidate& c, std::optional<double> 
   return c.fill() < o.wall_off_axis_min_fill || c.area() < o.wall_off_axis_min_area;
 }
 
+// How high a candidate may top out and still be furniture: furniture_max_height for every
+// plane, tall_furniture_max_height (shelves, wardrobes) for planes named by geometry alone.
+double furnitureTopLimit(const WallCandidate& c, const MappingOptions& o) {
+  return c.geometric ? std::max(o.furniture_max_height, o.tall_furniture_max_height) : o.furniture_max_height;
+}
+
+// Overlap of c's stretch with w's, both projected on w's direction, m.
+double overlapAlong(const WallCandidate& c, const WallCandidate& w) {
+  const Eigen::Vector2d along = (w.b - w.a).normalized();
+  const double c0 = along.dot(c.a - w.a), c1 = along.dot(c.b - w.a);
+  return std::min(std::max(c0, c1), w.length()) - std::max(std::min(c0, c1), 0.0);
+}
+
 // A plane that ends at furniture height shortly in front of a taller parallel candidate, along
-// the same stretch: the front of a cabinet or counter standing against that wall.
+// the same stretch: the front of a cabinet, counter or shelf standing against that wall.
 bool isFurnitureFront(const WallCandidate& c, const std::vector<WallCandidate>& all, const MappingOptions& o) {
-  if (c.top - c.floor > o.furniture_max_height) return false;
+  if (c.top - c.floor > furnitureTopLimit(c, o)) return false;
   const Eigen::Vector2d centre = 0.5 * (c.a + c.b);
   for (const WallCandidate& w : all) {
     if (&w == &c || w.top < c.top + kWallAboveFront) continue;
@@ -48,13 +61,40 @@ bool isFurnitureFront(const WallCandidate& c, const std::vector<WallCandidate>& 
     if (c.normal.dot(w.a - centre) >= 0) continue;
     const double gap = std::abs(w.normal.dot(centre - w.a));
     if (gap < kMinFrontGap || gap > o.furniture_front_depth) continue;
-    // Overlap along the wall, both stretches projected on w's direction.
-    const Eigen::Vector2d along = (w.b - w.a).normalized();
-    const double c0 = along.dot(c.a - w.a), c1 = along.dot(c.b - w.a);
-    const double overlap = std::min(std::max(c0, c1), w.length()) - std::max(std::min(c0, c1), 0.0);
-    if (overlap > 0.5 * c.length()) return true;
+    if (overlapAlong(c, w) > 0.5 * c.length()) return true;
   }
   return false;
+}
+
+// A short plane at right angles to a taller wall, one end against it, ending well below it: the
+// side of a shelf or wardrobe standing against that wall. Only for planes named by geometry.
+bool isFurnitureSide(const WallCandidate& c, const std::vector<WallCandidate>& all, const MappingOptions& o) {
+  if (!c.geometric || c.length() > o.furniture_front_depth || c.top - c.floor > furnitureTopLimit(c, o)) return false;
+  constexpr double kTouch = 0.15;  // m between the side's end and the wall's plane
+  for (const WallCandidate& w : all) {
+    if (&w == &c || w.top < c.top + kWallAboveFront) continue;
+    if (std::abs(w.normal.dot(c.normal)) > std::sin(degToRad(o.wall_angle_deg))) continue;
+    for (const Eigen::Vector2d& end : {c.a, c.b}) {
+      if (std::abs(w.normal.dot(end - w.a)) > kTouch) continue;
+      const double along = (w.b - w.a).normalized().dot(end - w.a);
+      if (along > -kTouch && along < w.length() + kTouch) return true;
+    }
+  }
+  return false;
+}
+
+// Named by geometry and narrower than any wall piece: a post, a leg, a box's narrow side.
+bool tooShort(const WallCandidate& c, const MappingOptions& o) { return c.geometric && c.length() < o.wall_min_length; }
+
+// Seen over: rays passed just above its top edge to surfaces beyond, so it ends there.
+bool endsBelowTheCeiling(const WallCandidate& c, const MappingOptions& o) {
+  return c.see_through_above >= o.wall_top_see_through;
+}
+
+// Seen under: its bottom stands clear of its floor and rays passed below it to surfaces beyond.
+bool floatsAboveTheFloor(const WallCandidate& c, const MappingOptions& o) {
+  constexpr double kClearOfTheFloor = 0.3;
+  return c.bottom - c.floor > kClearOfTheFloor && c.see_through_below >= o.wall_top_see_through;
 }
 
 }  // namespace
@@ -94,7 +134,10 @@ std::vector<std::size_t> acceptedWalls(const std::vector<WallCandidate>& candida
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const WallCandidate& c = candidates[i];
-    if (offAxisWithoutStrongEvidence(c, dominant, o) || isFurnitureFront(c, candidates, o)) continue;
+    if (offAxisWithoutStrongEvidence(c, dominant, o) || tooShort(c, o) || isFurnitureFront(c, candidates, o) ||
+        isFurnitureSide(c, candidates, o) || endsBelowTheCeiling(c, o) || floatsAboveTheFloor(c, o)) {
+      continue;
+    }
     out.push_back(i);
   }
   return out;
