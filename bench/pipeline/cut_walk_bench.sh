@@ -57,7 +57,11 @@ for preset in $presets; do
     for duration in $durations; do
       name="$preset-$seed-$duration"
       seq="$work/seq/$name"
-      if [ "$eval_only" = 0 ] && [ ! -f "$seq/ground_truth.json" ]; then
+      # With --reuse-maps a walk whose maps and ground truth are all in WORK is not simulated again.
+      mapped=0
+      if [ "$reuse" = 1 ] && [ -f "$work/gt/$name.json" ] && [ -f "$work/maps/after/$name/scene_graph.json" ] &&
+        { [ -z "$baseline" ] || [ -f "$work/maps/before/$name/scene_graph.json" ]; }; then mapped=1; fi
+      if [ "$eval_only" = 0 ] && [ "$mapped" = 0 ] && [ ! -f "$seq/ground_truth.json" ]; then
         rm -rf "$seq"
         "$lintel" simulate --preset "$preset" --seed "$seed" --duration "$duration" --out "$seq" -q > /dev/null
         if [ "$slim" = 1 ]; then
