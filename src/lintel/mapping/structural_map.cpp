@@ -98,21 +98,18 @@ void VerticalEntity::refit() {
   // every cell into a fresh grid along the new axis.
   const Eigen::Vector3d a = up.cross(plane.n).normalized();
   if (a.dot(axis_u) < std::cos(degToRad(1.0))) {
-    SupportGrid rebased(grid.cell());
-    grid.forEachCell([&](double u, double v, std::uint32_t count) { rebased.add(a.dot(at(u, v)), v, count); });
-    grid = std::move(rebased);
-    SupportGrid rebased_through(see_through.cell());
-    see_through.forEachCell([&](double u, double v, std::uint32_t count) { rebased_through.add(a.dot(at(u, v)), v, count); });
-    see_through = std::move(rebased_through);
+    for (SupportGrid* g : {&grid, &see_through}) {
+      SupportGrid rebased(g->cell());
+      g->forEachCell([&](double u, double v, std::uint32_t count) { rebased.add(a.dot(at(u, v)), v, count); });
+      *g = std::move(rebased);
+    }
     axis_u = a;
   }
 }
 
 void VerticalEntity::setUp(const Eigen::Vector3d& new_up) {
   if (up.dot(new_up) >= std::cos(degToRad(0.5))) return;
-  std::vector<std::pair<Eigen::Vector3d, std::uint32_t>> cells, through;
-  grid.forEachCell([&](double u, double v, std::uint32_t count) { cells.emplace_back(at(u, v), count); });
-  see_through.forEachCell([&](double u, double v, std::uint32_t count) { through.emplace_back(at(u, v), count); });
+  const WorldCells cells = worldCells(grid), through = worldCells(see_through);
   const Eigen::Vector3d centre = cells.empty() ? Eigen::Vector3d(-plane.d * plane.n) : extentCentre();
   up = new_up;
   Eigen::Vector3d n = plane.n - plane.n.dot(up) * up;
@@ -120,13 +117,21 @@ void VerticalEntity::setUp(const Eigen::Vector3d& new_up) {
   plane = Plane{n, -n.dot(centre)};
   refit();
   axis_u = up.cross(plane.n).normalized();
-  SupportGrid rebased(grid.cell());
-  for (const auto& [p, count] : cells) rebased.add(u(p), v(p), count);
-  grid = std::move(rebased);
+  grid = SupportGrid(grid.cell());
+  addWorldCells(grid, cells);
   // The see-through cells move with it (they are in the same grid coordinates).
-  SupportGrid rebased_through(see_through.cell());
-  for (const auto& [p, count] : through) rebased_through.add(u(p), v(p), count);
-  see_through = std::move(rebased_through);
+  see_through = SupportGrid(see_through.cell());
+  addWorldCells(see_through, through);
+}
+
+VerticalEntity::WorldCells VerticalEntity::worldCells(const SupportGrid& g) const {
+  WorldCells cells;
+  g.forEachCell([&](double u_grid, double v_grid, std::uint32_t count) { cells.emplace_back(at(u_grid, v_grid), count); });
+  return cells;
+}
+
+void VerticalEntity::addWorldCells(SupportGrid& g, const WorldCells& cells) const {
+  for (const auto& [p, count] : cells) g.add(u(p), v(p), count);
 }
 
 void VerticalEntity::noteKeyframe(std::size_t kf) {
@@ -367,14 +372,8 @@ int StructuralMap::mergeWalls() {
         continue;
       }
       // Move b's support into a's grid frame, cell by cell, and its sums.
-      b.grid.forEachCell([&](double u, double v, std::uint32_t count) {
-        const Eigen::Vector3d p = b.at(u, v);
-        a.grid.add(a.u(p), a.v(p), count);
-      });
-      b.see_through.forEachCell([&](double u, double v, std::uint32_t count) {
-        const Eigen::Vector3d p = b.at(u, v);
-        a.see_through.add(a.u(p), a.v(p), count);
-      });
+      a.addWorldCells(a.grid, b.worldCells(b.grid));
+      a.addWorldCells(a.see_through, b.worldCells(b.see_through));
       a.geometric |= b.geometric;
       const bool flipped = a.plane.n.dot(b.plane.n) < 0;
       (flipped ? a.back_sums : a.sums).merge(b.sums);

@@ -3,7 +3,9 @@
 // join map entities by normal angle, offset and overlap of spatial extent; each entity keeps a
 // bounded support grid and constant-memory sums for its least-squares plane.
 #include <cstddef>
+#include <cstdint>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -62,6 +64,12 @@ struct VerticalEntity {
   /// refitted vertical under it and the support moves into the frame it gives. An entity made
   /// before the ground was seen (up from the camera alone) would otherwise stay tilted.
   void setUp(const Eigen::Vector3d& new_up);
+  /// Each cell of `g` (this entity's grid or see-through grid) as the world point it stands
+  /// for, with its count; addWorldCells puts such cells into a grid in this entity's frame.
+  /// Moving cells between frames (a new up, a merge) goes through world points.
+  using WorldCells = std::vector<std::pair<Eigen::Vector3d, std::uint32_t>>;
+  WorldCells worldCells(const SupportGrid& g) const;
+  void addWorldCells(SupportGrid& g, const WorldCells& cells) const;
   /// Where rays of unlabelled keyframes crossed the plane and went on to a surface beyond it,
   /// in the grid's coordinates: the plane is not there (a doorway, or above furniture's top).
   SupportGrid see_through;

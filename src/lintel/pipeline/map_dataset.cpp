@@ -178,10 +178,6 @@ io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config
   return summary;
 }
 
-}  // namespace
-
-namespace {
-
 // The segmenter of `options`, or null; says when it replaces the dataset's own labels.
 std::unique_ptr<perception::Segmenter> makeSegmenter(const io::FileSequence& seq, const Config& config,
                                                      const MapDatasetOptions& options) {
