@@ -7,25 +7,14 @@
 #include "lintel/mapping/gravity.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/mapping/support_grid.hpp"
+#include "plane_patches.hpp"
 
 namespace lintel::mapping {
 namespace {
 using perception::PlaneSegment;
 using perception::Points;
 
-// A vertical rectangle of points on the plane through p0 along horizontal direction t.
-PlaneSegment verticalPatch(SemanticClass cls, const Eigen::Vector3d& p0, const Eigen::Vector3d& t, double length,
-                           double bottom, double top) {
-  PlaneSegment s;
-  s.cls = cls;
-  for (double a = 0; a <= length + 1e-9; a += 0.04)
-    for (double z = bottom; z <= top + 1e-9; z += 0.04) s.points.push_back((p0 + a * t + z * Eigen::Vector3d::UnitZ()).cast<float>());
-  s.plane = perception::fitPlane(s.points);
-  s.centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : s.points) s.centroid += p.cast<double>();
-  s.centroid /= static_cast<double>(s.points.size());
-  return s;
-}
+using test::verticalPatch;
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 const Eigen::Vector3d kX = Eigen::Vector3d::UnitX(), kY = Eigen::Vector3d::UnitY();

@@ -5,6 +5,7 @@
 #include "lintel/core/angles.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/mapping/wall_acceptance.hpp"
+#include "plane_patches.hpp"
 
 namespace lintel::mapping {
 namespace {
@@ -172,19 +173,7 @@ TEST(StructuralMapAcceptance, ACounterTopIsNoGround) {
   EXPECT_EQ(alone.reportedGrounds().size(), 1u);
 }
 
-// A vertical rectangle of wall-labelled points from p0 along horizontal direction t.
-perception::PlaneSegment verticalPatch(const Eigen::Vector3d& p0, const Eigen::Vector3d& t, double length,
-                                       double bottom, double top) {
-  perception::PlaneSegment s;
-  s.cls = SemanticClass::kWall;
-  for (double a = 0; a <= length + 1e-9; a += 0.04)
-    for (double z = bottom; z <= top + 1e-9; z += 0.04) s.points.push_back((p0 + a * t + z * Eigen::Vector3d::UnitZ()).cast<float>());
-  s.plane = perception::fitPlane(s.points);
-  s.centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : s.points) s.centroid += p.cast<double>();
-  s.centroid /= static_cast<double>(s.points.size());
-  return s;
-}
+using test::verticalPatch;
 
 // A room's far wall (y = 4, floor to 2.6 m) and, 2 m before it, a box 1 m tall that is on axis
 // and too far from the wall to be a front against it. From a camera at 1.5 m, rays over the
@@ -195,8 +184,8 @@ TEST(StructuralMapAcceptance, ABoxSeenOverIsNoWallOnTheGeometricPathOnly) {
     StructuralMap map{MappingOptions{}};
     for (std::size_t kf = 0; kf < 3; ++kf) {
       const Eigen::Vector3d camera(-0.2 + 0.2 * static_cast<double>(kf), 0, 1.5);
-      map.integrate({verticalPatch({-2, 4, 0}, Eigen::Vector3d::UnitX(), 4.0, 0, 2.6),
-                     verticalPatch({-0.5, 2, 0}, Eigen::Vector3d::UnitX(), 1.0, 0, 1.0)},
+      map.integrate({verticalPatch(SemanticClass::kWall, {-2, 4, 0}, Eigen::Vector3d::UnitX(), 4.0, 0, 2.6),
+                     verticalPatch(SemanticClass::kWall, {-0.5, 2, 0}, Eigen::Vector3d::UnitX(), 1.0, 0, 1.0)},
                     kf, camera, Eigen::Vector3d::UnitZ(), labelled);
     }
     return map;
