@@ -49,7 +49,8 @@ void expectErrorMentions(Fn&& fn, const std::vector<std::string>& parts) {
   } catch (const E& e) {
     const std::string msg = e.what();
     for (const auto& part : parts) {
-      EXPECT_NE(msg.find(part), std::string::npos) << "message '" << msg << "' lacks '" << part << "'";
+      EXPECT_NE(msg.find(part), std::string::npos)
+          << "message '" << msg << "' lacks '" << part << "'";
     }
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "message must be one line: " << msg;
   } catch (const std::exception& e) {

@@ -49,9 +49,10 @@ CLI::Validator nonEmpty() {
 }
 
 void addSegmenterOption(CLI::App& cmd, std::string& file) {
-  cmd.add_option("--segmenter", file,
-                 "YAML naming an ONNX segmentation model run on every keyframe, over the dataset's labels "
-                 "(docs/segmentation.md)")
+  cmd.add_option(
+         "--segmenter", file,
+         "YAML naming an ONNX segmentation model run on every keyframe, over the dataset's labels "
+         "(docs/segmentation.md)")
       ->check(nonEmpty());
 }
 
@@ -72,7 +73,8 @@ void DatasetArgs::add(CLI::App& cmd, bool single_frame) {
   cmd.add_option("--class-map", class_map, "YAML: label value -> class (wall, floor, door, ...)");
   cmd.add_option("--intrinsics", intrinsics, "fx,fy,cx,cy[,depth_scale] over camera.yaml");
   if (!single_frame) return;
-  cmd.add_option("--rgb", rgb, "One colour image (with --depth and --intrinsics), instead of DATASET");
+  cmd.add_option("--rgb", rgb,
+                 "One colour image (with --depth and --intrinsics), instead of DATASET");
   cmd.add_option("--depth", depth, "Its 16-bit depth image (PNG or PGM)");
   cmd.add_option("--depth-encoding", depth_encoding,
                  "How --depth's values are metres: linear (raw / depth_scale), sun-rgbd, nyu-raw")
@@ -83,14 +85,18 @@ std::unique_ptr<io::FileSequence> DatasetArgs::open(const io::DatasetOptions& op
   const bool pair = !rgb.empty() || !depth.empty();
   if (pair) {
     if (!path.empty()) throw ConfigError("give DATASET or --rgb/--depth, not both");
-    if (rgb.empty() || depth.empty()) throw ConfigError(rgb.empty() ? "--depth needs --rgb" : "--rgb needs --depth");
+    if (rgb.empty() || depth.empty())
+      throw ConfigError(rgb.empty() ? "--depth needs --rgb" : "--rgb needs --depth");
     if (!labels_dir.empty() || !class_map.empty()) {
       throw ConfigError("--labels and --class-map apply to a dataset, not to --rgb/--depth");
     }
-    return io::openRgbdPair({rgb, depth, intrinsics, io::parseDepthEncoding(depth_encoding)}, options);
+    return io::openRgbdPair({rgb, depth, intrinsics, io::parseDepthEncoding(depth_encoding)},
+                            options);
   }
-  if (path.empty()) throw ConfigError("DATASET is required (or --rgb FILE --depth FILE for a single frame)");
-  if (depth_encoding != "linear") throw ConfigError("--depth-encoding applies to --rgb/--depth only");
+  if (path.empty())
+    throw ConfigError("DATASET is required (or --rgb FILE --depth FILE for a single frame)");
+  if (depth_encoding != "linear")
+    throw ConfigError("--depth-encoding applies to --rgb/--depth only");
   io::DatasetOverrides overrides;
   if (!labels_dir.empty()) overrides.labels_dir = labels_dir;
   if (!class_map.empty()) overrides.class_map = class_map;

@@ -7,8 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include "lintel/core/scene_graph.hpp"
-#include "lintel/pipeline/config.hpp"
 #include "lintel/io/frame_source.hpp"
+#include "lintel/pipeline/config.hpp"
 #include "lintel/sim/simulate.hpp"
 
 namespace lintel::cli {
@@ -64,12 +64,13 @@ struct ReplacePolicy {
 /// `lintel simulate` as a function: renders `plan` with the config's camera, walk, sensor and
 /// segmentation sections into `out` (staged, then swapped in whole), with a progress bar
 /// unless quiet.
-sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config, std::uint64_t seed,
-                                const std::string& out, bool quiet, const ReplacePolicy& replace);
+sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config,
+                                std::uint64_t seed, const std::string& out, bool quiet,
+                                const ReplacePolicy& replace);
 
 /// How `lintel map` runs, beside its dataset and output folder.
 struct MapRunArgs {
-  std::string poses;        ///< --poses FILE
+  std::string poses;  ///< --poses FILE
   bool quiet = false;
   bool ablation = false;
   bool force = false;
@@ -81,7 +82,7 @@ struct MapRunArgs {
 
 /// `lintel map` as a function, for the demo: maps the dataset, writes every output into out_dir,
 /// prints the summary lines, returns the scene graph.
-SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
-                  const MapRunArgs& run);
+SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir,
+                  const pipeline::Config& config, const MapRunArgs& run);
 
 }  // namespace lintel::cli

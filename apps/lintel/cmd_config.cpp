@@ -15,7 +15,8 @@ void addConfigCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("config", "Print the default configuration, or check a file");
   cmd->add_flag("--dump", args->dump, "Print every key with its default as YAML");
   cmd->add_flag("--markdown", args->markdown, "Print the reference of every key (docs/config.md)");
-  cmd->add_option("--check", args->check, "Read a config file and print it with the defaults filled in");
+  cmd->add_option("--check", args->check,
+                  "Read a config file and print it with the defaults filled in");
   cmd->callback([args] {
     if (!args->check.empty()) {
       std::fputs(pipeline::dumpConfigYaml(pipeline::loadConfig(args->check)).c_str(), stdout);

@@ -14,9 +14,9 @@
 #include "lintel/eval/structure_metrics.hpp"
 #include "lintel/eval/topology_metrics.hpp"
 #include "lintel/eval/trajectory_metrics.hpp"
-#include "lintel/sim/ground_truth_json.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/io/scene_graph_json.hpp"
+#include "lintel/sim/ground_truth_json.hpp"
 #include "trajectory_table.hpp"
 
 namespace lintel::cli {
@@ -33,21 +33,25 @@ void addEvalCommand(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("eval", "Score a scene graph against simulator ground truth");
   cmd->add_option("SCENE_GRAPH", args->scene_graph, "scene_graph.json from lintel map")->required();
-  cmd->add_option("GROUND_TRUTH", args->ground_truth, "ground_truth.json from lintel simulate")->required();
+  cmd->add_option("GROUND_TRUTH", args->ground_truth, "ground_truth.json from lintel simulate")
+      ->required();
   cmd->add_option("--out", args->out, "Write the metrics as JSON");
   cmd->add_option("--min-observed-frames", args->options.min_observed_frames,
-                  "Ground-truth elements seen in fewer frames do not count in recall")->capture_default_str();
+                  "Ground-truth elements seen in fewer frames do not count in recall")
+      ->capture_default_str();
   cmd->callback([args] {
     const SceneGraph graph = io::readSceneGraph(args->scene_graph);
     const sim::GroundTruth truth = sim::readGroundTruth(args->ground_truth);
     const eval::StructureMetrics m = eval::evaluateStructure(graph, truth, args->options);
     const eval::PassageMetrics pm = eval::evaluatePassages(graph, truth, args->options);
     const eval::TopologyMetrics tm = eval::evaluateTopology(graph, truth, args->options);
-    const eval::RouteScore routes = eval::evaluateRoutes(graph, truth, tm.room_matches, args->options);
+    const eval::RouteScore routes =
+        eval::evaluateRoutes(graph, truth, tm.room_matches, args->options);
     const eval::TrajectoryOptions trajectory_options;
     const eval::MapTrajectoryMetrics trajectory =
         eval::evaluateMapTrajectory(args->scene_graph, args->ground_truth, trajectory_options);
-    std::printf("%-8s %9s %9s %9s %5s %5s %5s\n", "", "precision", "recall", "f1", "tp", "fp", "fn");
+    std::printf("%-8s %9s %9s %9s %5s %5s %5s\n", "", "precision", "recall", "f1", "tp", "fp",
+                "fn");
     auto row = [](const char* name, const eval::DetectionScore& s) {
       std::printf("%-8s %9s %9s %9s %5d %5d %5d\n", name, metric(s.precision()).c_str(),
                   metric(s.recall()).c_str(), metric(s.f1()).c_str(), s.true_positives,

@@ -30,8 +30,9 @@ void printSummary(const DatasetArgs& dataset, const io::FileSequence& seq,
   std::printf("poses        %s (%zu of %zu frames)\n", s.posed_frames ? "present" : "none",
               s.posed_frames, s.frames);
   std::printf("labels       %s\n", s.labels ? "present" : "none");
-  std::printf("depth        %zu frames sampled: %.1f %% valid, min %.3f m, median %.3f m, max %.3f m\n",
-              s.sampled_frames, 100.0 * s.valid_fraction, s.depth_min, s.depth_median, s.depth_max);
+  std::printf(
+      "depth        %zu frames sampled: %.1f %% valid, min %.3f m, median %.3f m, max %.3f m\n",
+      s.sampled_frames, 100.0 * s.valid_fraction, s.depth_min, s.depth_median, s.depth_max);
   std::printf("no depth     %zu sampled frames with no valid depth (skipped)\n",
               s.frames_without_depth);
   for (const auto& note : seq.index().notes) std::printf("note         %s\n", note.c_str());
@@ -46,7 +47,8 @@ void printJson(const DatasetArgs& dataset, const io::DatasetSummary& s) {
       {"duration_s", s.duration},
       {"width", k.width},
       {"height", k.height},
-      {"intrinsics", {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"depth_scale", k.depth_scale}}},
+      {"intrinsics",
+       {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"depth_scale", k.depth_scale}}},
       {"posed_frames", s.posed_frames},
       {"labels", s.labels},
       {"depth",
@@ -63,7 +65,8 @@ void printJson(const DatasetArgs& dataset, const io::DatasetSummary& s) {
 
 void addInfoCommand(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a dataset: format, frames, intrinsics, depth");
+  CLI::App* cmd =
+      app.add_subcommand("info", "Describe a dataset: format, frames, intrinsics, depth");
   args->dataset.add(*cmd);
   args->common.add(*cmd);
   cmd->add_option("--sample", args->sample,

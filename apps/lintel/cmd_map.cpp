@@ -21,40 +21,50 @@ struct MapArgs {
   MapRunArgs run;
 };
 
-void printSummary(const pipeline::MapDatasetResult& r, const std::string& out, const std::string& segmenter) {
+void printSummary(const pipeline::MapDatasetResult& r, const std::string& out,
+                  const std::string& segmenter) {
   const io::MapReport& report = r.report;
   const SceneGraph& g = r.graph;
-  const io::StageMilliseconds total = report.per_keyframe.count("total") ? report.per_keyframe.at("total") : io::StageMilliseconds{};
+  const io::StageMilliseconds total = report.per_keyframe.count("total")
+                                          ? report.per_keyframe.at("total")
+                                          : io::StageMilliseconds{};
   std::string skipped = std::to_string(r.skipped.no_valid_depth.size()) + " skipped without depth";
-  if (!r.skipped.unreadable.empty()) skipped += ", " + std::to_string(r.skipped.unreadable.size()) + " unreadable";
-  std::printf("map: %zu frames, %zu keyframes (%s) in %.1f s; per keyframe median %.1f ms, p99 %.1f ms\n",
-              report.frames, report.keyframes, skipped.c_str(), report.seconds, total.median, total.p99);
+  if (!r.skipped.unreadable.empty())
+    skipped += ", " + std::to_string(r.skipped.unreadable.size()) + " unreadable";
+  std::printf(
+      "map: %zu frames, %zu keyframes (%s) in %.1f s; per keyframe median %.1f ms, p99 %.1f ms\n",
+      report.frames, report.keyframes, skipped.c_str(), report.seconds, total.median, total.p99);
   if (report.tracking) {
     const auto& c = report.tracking->counts;
-    std::printf("map: poses from Lintel's tracker: %zu of %zu frames tracked (%zu lost, %zu relocalised), %zu tracker "
-                "keyframes; %.1f ms per frame (median)\n",
-                c.at("tracked"), c.at("frames"), c.at("frames_lost"), c.at("relocalisations"), c.at("keyframes"),
-                report.tracking->ms.at("per_frame_median"));
+    std::printf(
+        "map: poses from Lintel's tracker: %zu of %zu frames tracked (%zu lost, %zu relocalised), "
+        "%zu tracker "
+        "keyframes; %.1f ms per frame (median)\n",
+        c.at("tracked"), c.at("frames"), c.at("frames_lost"), c.at("relocalisations"),
+        c.at("keyframes"), report.tracking->ms.at("per_frame_median"));
   }
   if (report.per_keyframe.count("segmentation")) {
-    std::printf("map: segmenter %s on %zu keyframes, median %.1f ms per keyframe\n", segmenter.c_str(), report.keyframes,
-                report.per_keyframe.at("segmentation").median);
+    std::printf("map: segmenter %s on %zu keyframes, median %.1f ms per keyframe\n",
+                segmenter.c_str(), report.keyframes, report.per_keyframe.at("segmentation").median);
   }
-  std::printf("map: %zu walls, %zu grounds, %zu doors, %zu passages, %zu windows, %zu rooms -> %s\n", g.walls.size(),
-              g.grounds.size(), g.doors.size(), g.passages.size(), g.windows.size(), g.rooms.size(), out.c_str());
+  std::printf(
+      "map: %zu walls, %zu grounds, %zu doors, %zu passages, %zu windows, %zu rooms -> %s\n",
+      g.walls.size(), g.grounds.size(), g.doors.size(), g.passages.size(), g.windows.size(),
+      g.rooms.size(), out.c_str());
 }
 
 }  // namespace
 
-SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const pipeline::Config& config,
-                  const MapRunArgs& run) {
+SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir,
+                  const pipeline::Config& config, const MapRunArgs& run) {
   // The outputs go to a staging folder first, swapped in when all are written: the folder holds
   // either the previous map or this one, and an unwritable place is found before the mapping.
   io::OutputFolder out(out_dir, "report.json", run.force);
   const auto seq = dataset.open(config.dataset);
   ProgressReporter progress("map", run.quiet);
   pipeline::MapDatasetResult result = pipeline::mapDataset(
-      *seq, config, {run.poses, run.track, std::ref(progress), run.strict, run.segmenter, run.save_labels});
+      *seq, config,
+      {run.poses, run.track, std::ref(progress), run.strict, run.segmenter, run.save_labels});
   pipeline::writeMapOutputs(out.staging(), result, run.ablation);
   out.commit();
   printSummary(result, out_dir, run.segmenter);
@@ -63,20 +73,26 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir, const 
 
 void addMapCommand(CLI::App& app) {
   auto args = std::make_shared<MapArgs>();
-  CLI::App* cmd = app.add_subcommand("map", "Map walls, grounds, doors, passages and rooms from a posed RGB-D sequence (or one RGB-D pair)");
+  CLI::App* cmd = app.add_subcommand("map",
+                                     "Map walls, grounds, doors, passages and rooms from a posed "
+                                     "RGB-D sequence (or one RGB-D pair)");
   args->dataset.add(*cmd, /*single_frame=*/true);
   cmd->add_option("--out", args->out, "Output folder")->required();
   MapRunArgs& run = args->run;
   cmd->add_option("--poses", run.poses, "Camera poses (TUM trajectory) over the dataset's own");
   cmd->add_flag("--track", run.track,
-                "Track with Lintel's own RGB-D tracker even when the dataset has poses (it does when it has none)");
-  cmd->add_flag("--force", run.force, "Replace --out even when it is a non-empty folder that holds no earlier map");
+                "Track with Lintel's own RGB-D tracker even when the dataset has poses (it does "
+                "when it has none)");
+  cmd->add_flag("--force", run.force,
+                "Replace --out even when it is a non-empty folder that holds no earlier map");
   cmd->add_flag("--strict", run.strict, "Stop at an unreadable frame instead of skipping it");
-  cmd->add_flag("--ablation", run.ablation,
-                "Also write ablation/scene_graph.<strategies>.json: passages from subsets of the strategies");
+  cmd->add_flag(
+      "--ablation", run.ablation,
+      "Also write ablation/scene_graph.<strategies>.json: passages from subsets of the strategies");
   addSegmenterOption(*cmd, run.segmenter);
-  cmd->add_option("--save-labels", run.save_labels,
-                  "Write the segmenter's keyframe labels into this folder, for a later --labels DIR")
+  cmd->add_option(
+         "--save-labels", run.save_labels,
+         "Write the segmenter's keyframe labels into this folder, for a later --labels DIR")
       ->check(nonEmpty());
   args->common.add(*cmd);
   cmd->callback([args] {

@@ -19,7 +19,9 @@ std::string describeRoom(const SceneGraph& g, const std::string& id) {
 
 std::string describePassage(const SceneGraph& g, const std::string& id) {
   for (const auto& p : g.passages) {
-    if (p.id == id) return p.id + " (" + std::string(toString(p.kind)) + (p.door ? ", door " + *p.door : "") + (p.traversable ? "" : ", closed") + ")";
+    if (p.id == id)
+      return p.id + " (" + std::string(toString(p.kind)) + (p.door ? ", door " + *p.door : "") +
+             (p.traversable ? "" : ", closed") + ")";
   }
   return id;
 }
@@ -36,21 +38,25 @@ void addRouteCommand(CLI::App& app) {
   cmd->add_option("SCENE_GRAPH", args->scene_graph, "scene_graph.json from lintel map")->required();
   cmd->add_option("--from", args->from, "Start room: id (r3) or name")->required();
   cmd->add_option("--to", args->to, "Goal room: id or name")->required();
-  cmd->add_flag("--through-closed-doors", args->options.through_closed_doors, "Closed doors may be opened on the way");
+  cmd->add_flag("--through-closed-doors", args->options.through_closed_doors,
+                "Closed doors may be opened on the way");
   cmd->add_option("--svg", args->svg, "Draw the route on the floor plan, into this SVG file");
   cmd->callback([args] {
     const SceneGraph graph = io::readSceneGraph(args->scene_graph);
-    if (graph.rooms.empty()) throw DataError(args->scene_graph + ": the scene graph has no rooms to route between");
+    if (graph.rooms.empty())
+      throw DataError(args->scene_graph + ": the scene graph has no rooms to route between");
     const topology::Route route = topology::planRoute(graph, args->from, args->to, args->options);
     const std::string from = describeRoom(graph, args->from), to = describeRoom(graph, args->to);
     if (!route.found) {
       throw DataError("no route from " + from + " to " + to +
-                      (route.exists_through_closed_doors ? "; there is one through closed doors (--through-closed-doors)"
-                                                         : ", not even through closed doors"));
+                      (route.exists_through_closed_doors
+                           ? "; there is one through closed doors (--through-closed-doors)"
+                           : ", not even through closed doors"));
     }
     std::printf("route: %s", describeRoom(graph, route.rooms.front()).c_str());
     for (std::size_t i = 0; i < route.passages.size(); ++i) {
-      std::printf(" -> %s -> %s", describePassage(graph, route.passages[i]).c_str(), describeRoom(graph, route.rooms[i + 1]).c_str());
+      std::printf(" -> %s -> %s", describePassage(graph, route.passages[i]).c_str(),
+                  describeRoom(graph, route.rooms[i + 1]).c_str());
     }
     std::printf("\nroute: %.2f m along the path (%zu points)%s\n", route.length, route.path.size(),
                 route.closed_doors.empty() ? "" : ", through closed doors");
@@ -58,7 +64,8 @@ void addRouteCommand(CLI::App& app) {
       io::SvgOptions svg;
       char length[32];
       std::snprintf(length, sizeof length, "%.2f m", route.length);
-      svg.title = "Route " + route.rooms.front() + " -> " + route.rooms.back() + " (" + length + ")";
+      svg.title =
+          "Route " + route.rooms.front() + " -> " + route.rooms.back() + " (" + length + ")";
       svg.route = route.path_world;
       io::writeFloorPlanSvg(args->svg, graph, svg);
     }

@@ -26,8 +26,9 @@ struct SimulateArgs {
 };
 }  // namespace
 
-sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config, std::uint64_t seed,
-                                const std::string& out, bool quiet, const ReplacePolicy& replace) {
+sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config,
+                                std::uint64_t seed, const std::string& out, bool quiet,
+                                const ReplacePolicy& replace) {
   io::OutputFolder folder(out, replace.marker, replace.force);
   sim::SimulateOptions options;
   options.camera = config.camera;
@@ -36,16 +37,20 @@ sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Conf
   options.segmentation = config.segmentation;
   options.seed = seed;
   ProgressReporter progress("simulate", quiet);
-  sim::SimulateResult result = sim::simulateSequence(plan, options, folder.staging(), std::ref(progress));
+  sim::SimulateResult result =
+      sim::simulateSequence(plan, options, folder.staging(), std::ref(progress));
   folder.commit();
   return result;
 }
 
 void addSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
-  CLI::App* cmd = app.add_subcommand("simulate", "Render a walk through a building, with exact ground truth");
-  cmd->add_option("--preset", args->preset, "office, apartment or single-room")->capture_default_str();
-  cmd->add_option("--floorplan", args->floorplan, "A floor-plan JSON (docs/floorplan.md) instead of a preset");
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "Render a walk through a building, with exact ground truth");
+  cmd->add_option("--preset", args->preset, "office, apartment or single-room")
+      ->capture_default_str();
+  cmd->add_option("--floorplan", args->floorplan,
+                  "A floor-plan JSON (docs/floorplan.md) instead of a preset");
   cmd->add_option("--seed", args->seed, "Seed of the building, the walk and the noise")
       ->capture_default_str()
       ->check(unsignedInteger());
@@ -55,7 +60,8 @@ void addSimulateCommand(CLI::App& app) {
       ->check(nonNegativeFinite());
   cmd->add_flag("--force", args->force, "Replace --out even when it is a non-empty folder");
   cmd->add_flag("--no-noise", args->no_noise, "Exact depth and colour (sensor.enabled = false)");
-  cmd->add_flag("--imperfect-labels", args->imperfect_labels, "Segmentation imperfection on (segmentation.enabled)");
+  cmd->add_flag("--imperfect-labels", args->imperfect_labels,
+                "Segmentation imperfection on (segmentation.enabled)");
   args->common.add(*cmd);
   cmd->callback([args] {
     pipeline::Config config = args->common.loadConfig();
@@ -64,16 +70,19 @@ void addSimulateCommand(CLI::App& app) {
     if (args->duration >= 0) config.walk.duration = args->duration;
     const sim::FloorPlan plan = args->floorplan.empty() ? sim::makePreset(args->preset, args->seed)
                                                         : sim::readFloorPlan(args->floorplan);
-    const auto r = runSimulate(plan, config, args->seed, args->out, args->common.quiet, {"", args->force});
+    const auto r =
+        runSimulate(plan, config, args->seed, args->out, args->common.quiet, {"", args->force});
     const auto& gt = r.ground_truth;
     int crossed = 0;
     for (const auto& p : gt.passages) crossed += p.crossed ? 1 : 0;
-    std::printf("simulate: %s: %zu frames (%.1f s of walk) in %.1f s (%.1f frames/s) -> %s\n", plan.name.c_str(),
-                r.frames, r.walk_seconds, r.wall_seconds, r.frames / std::max(r.wall_seconds, 1e-9),
-                args->out.c_str());
-    std::printf("simulate: %zu walls, %zu doors, %zu passages (%d crossed), %zu windows, %zu objects, %zu rooms\n",
-                gt.walls.size(), gt.doors.size(), gt.passages.size(), crossed, gt.windows.size(),
-                gt.objects.size(), gt.rooms.size());
+    std::printf("simulate: %s: %zu frames (%.1f s of walk) in %.1f s (%.1f frames/s) -> %s\n",
+                plan.name.c_str(), r.frames, r.walk_seconds, r.wall_seconds,
+                r.frames / std::max(r.wall_seconds, 1e-9), args->out.c_str());
+    std::printf(
+        "simulate: %zu walls, %zu doors, %zu passages (%d crossed), %zu windows, %zu objects, %zu "
+        "rooms\n",
+        gt.walls.size(), gt.doors.size(), gt.passages.size(), crossed, gt.windows.size(),
+        gt.objects.size(), gt.rooms.size());
   });
 }
 

@@ -1,7 +1,8 @@
 // Mapping speed on simulated 640 x 480 keyframes with labels (office preset, noise on): each
 // stage on its own, the whole keyframe step, and how the per-keyframe time grows from the first
 // 100 keyframes to keyframes 900-1000 of one long walk (with the process's peak memory).
-//   build/bench/lintel_bench_mapping --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bench/lintel_bench_mapping --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include <algorithm>
 #include <fstream>
 #include <string>
@@ -9,13 +10,13 @@
 
 #include <benchmark/benchmark.h>
 
+#include "../common/sim_world.hpp"
 #include "lintel/core/keyframe_rule.hpp"
 #include "lintel/core/scoped_timer.hpp"
 #include "lintel/mapping/mapper.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/perception/plane_perception.hpp"
 #include "lintel/perception/plane_segments.hpp"
-#include "../common/sim_world.hpp"
 
 namespace {
 using namespace lintel;
@@ -28,14 +29,16 @@ void BM_ExtractPoints(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const Frame& f = frames[i++ % frames.size()];
-    benchmark::DoNotOptimize(perception::extractSemanticPoints(f, world().cam, *f.T_world_cam, {}).by_class[1].size());
+    benchmark::DoNotOptimize(
+        perception::extractSemanticPoints(f, world().cam, *f.T_world_cam, {}).by_class[1].size());
   }
 }
 
 void BM_DownsampleAndPlanes(benchmark::State& state) {
   const auto& frames = sampleFrames();
   std::vector<perception::SemanticPoints> points;
-  for (const auto& f : frames) points.push_back(perception::extractSemanticPoints(f, world().cam, *f.T_world_cam, {}));
+  for (const auto& f : frames)
+    points.push_back(perception::extractSemanticPoints(f, world().cam, *f.T_world_cam, {}));
   const perception::PerceptionOptions o;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -43,7 +46,9 @@ void BM_DownsampleAndPlanes(benchmark::State& state) {
     std::size_t planes = 0;
     for (SemanticClass c : {SemanticClass::kWall, SemanticClass::kFloor, SemanticClass::kDoor}) {
       const auto reduced = perception::voxelDownsample(points[k].of(c), o.voxel_size);
-      planes += perception::extractPlanes(reduced, c, o.min_plane_points, o, k, frames[k].T_world_cam->translation().cast<float>()).size();
+      planes += perception::extractPlanes(reduced, c, o.min_plane_points, o, k,
+                                          frames[k].T_world_cam->translation().cast<float>())
+                    .size();
     }
     benchmark::DoNotOptimize(planes);
   }
@@ -59,13 +64,16 @@ struct KeyframeMapper {
   std::vector<double> milliseconds;
 
   KeyframeMapper(const mapping::MappingOptions& m)
-      : rule{m.keyframe_translation, m.keyframe_rotation_deg}, perception(world().cam, {}), mapper(m) {}
+      : rule{m.keyframe_translation, m.keyframe_rotation_deg},
+        perception(world().cam, {}),
+        mapper(m) {}
   bool add(const Frame& f, const Pose& T_world_cam) {
     if (!keyframes.empty() && !rule.due(keyframes.back(), T_world_cam)) return false;
     keyframes.push_back(T_world_cam);
     double& ms = milliseconds.emplace_back(0.0);
     ScopedTimer timer(ms);
-    mapper.integrate(perception.perceive(f, T_world_cam, keyframes.size() - 1), keyframes.size() - 1, T_world_cam);
+    mapper.integrate(perception.perceive(f, T_world_cam, keyframes.size() - 1),
+                     keyframes.size() - 1, T_world_cam);
     return true;
   }
 };

@@ -45,7 +45,8 @@ double pixelSupport(const Plane& p, const cv::Mat& depth, const CameraIntrinsics
   return 4.0 * static_cast<double>(n) / (depth.rows * depth.cols);
 }
 
-std::vector<Plane> largePlanes(const std::vector<Plane>& planes, const cv::Mat& depth, const CameraIntrinsics& cam) {
+std::vector<Plane> largePlanes(const std::vector<Plane>& planes, const cv::Mat& depth,
+                               const CameraIntrinsics& cam) {
   std::vector<Plane> out;
   for (const auto& p : planes) {
     bool duplicate = false;
@@ -68,16 +69,20 @@ int agreement(const std::vector<Plane>& reference, const std::vector<Plane>& fou
 std::vector<Plane> lintelPlanes(const Frame& f, const CameraIntrinsics& cam) {
   perception::PerceptionOptions o;
   o.max_range = 8.0;  // real rooms are larger than the mapping range; compare on all depth
-  const auto pts = perception::extractSemanticPoints(Frame{f.index, 0, "", {}, f.depth, {}, {}, {}}, cam, Pose::Identity(), o);
+  const auto pts = perception::extractSemanticPoints(Frame{f.index, 0, "", {}, f.depth, {}, {}, {}},
+                                                     cam, Pose::Identity(), o);
   const auto reduced = perception::voxelDownsample(pts.of(SemanticClass::kOther), o.voxel_size);
   std::vector<Plane> planes;
-  for (const auto& s : perception::extractPlanes(reduced, SemanticClass::kOther, o.min_plane_points, o, f.index)) planes.push_back(s.plane);
+  for (const auto& s :
+       perception::extractPlanes(reduced, SemanticClass::kOther, o.min_plane_points, o, f.index))
+    planes.push_back(s.plane);
   return planes;
 }
 
 std::vector<Plane> organizedPlanes(const Frame& f, const CameraIntrinsics& cam) {
   std::vector<Plane> planes;
-  for (const auto& s : perception::extractOrganizedPlanes(f.depth, cam, Pose::Identity())) planes.push_back(s.plane);
+  for (const auto& s : perception::extractOrganizedPlanes(f.depth, cam, Pose::Identity()))
+    planes.push_back(s.plane);
   return planes;
 }
 
@@ -90,7 +95,8 @@ std::vector<Plane> rgbdPlanes(const Frame& f, const CameraIntrinsics& cam) {
   std::vector<cv::Vec4f> coefficients;
   finder(points, mask, coefficients);
   std::vector<Plane> planes;
-  for (const auto& c : coefficients) planes.push_back(Plane::fromCoefficients(c[0], c[1], c[2], c[3]));
+  for (const auto& c : coefficients)
+    planes.push_back(Plane::fromCoefficients(c[0], c[1], c[2], c[3]));
   return planes;
 }
 
@@ -128,12 +134,16 @@ int main(int argc, char** argv) {
   int frames = 20;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--frames" && i + 1 < argc) frames = std::stoi(argv[++i]);
-    else data = a;
+    if (a == "--frames" && i + 1 < argc)
+      frames = std::stoi(argv[++i]);
+    else
+      data = a;
   }
   const std::vector<std::string> sequences = {"sun3d_studyroom_3dmatch/fragment-1-rgbd-frames",
-                                              "sun3d_studyroom_3dmatch/fragment-2-rgbd-frames", "7scenes_redkitchen_50"};
-  std::printf("%-48s %-12s %9s %12s %16s\n", "sequence", "method", "ms/frame", "large planes", "RgbdPlane's found");
+                                              "sun3d_studyroom_3dmatch/fragment-2-rgbd-frames",
+                                              "7scenes_redkitchen_50"};
+  std::printf("%-48s %-12s %9s %12s %16s\n", "sequence", "method", "ms/frame", "large planes",
+              "RgbdPlane's found");
   for (const auto& name : sequences) {
     if (!std::filesystem::exists(data / name)) {
       std::printf("%-48s (not present, skipped)\n", name.c_str());
@@ -143,19 +153,30 @@ int main(int argc, char** argv) {
     const CameraIntrinsics cam = seq->intrinsics();
     Result lintel, organized, rgbd, o3d;
     for (int k = 0; k < frames && k < static_cast<int>(seq->size()); ++k) {
-      const Frame f = seq->read(static_cast<std::size_t>(k * static_cast<int>(seq->size()) / frames));
-      const auto reference = largePlanes(timed([&] { return rgbdPlanes(f, cam); }, rgbd.ms), f.depth, cam);
-      const auto mine = largePlanes(timed([&] { return lintelPlanes(f, cam); }, lintel.ms), f.depth, cam);
-      const auto theirs = largePlanes(timed([&] { return open3dPlanes(f, cam); }, o3d.ms), f.depth, cam);
-      const auto cells = largePlanes(timed([&] { return organizedPlanes(f, cam); }, organized.ms), f.depth, cam);
-      organized.large += static_cast<int>(cells.size()), organized.agreed += agreement(reference, cells);
-      rgbd.large += static_cast<int>(reference.size()), rgbd.agreed += static_cast<int>(reference.size());
+      const Frame f =
+          seq->read(static_cast<std::size_t>(k * static_cast<int>(seq->size()) / frames));
+      const auto reference =
+          largePlanes(timed([&] { return rgbdPlanes(f, cam); }, rgbd.ms), f.depth, cam);
+      const auto mine =
+          largePlanes(timed([&] { return lintelPlanes(f, cam); }, lintel.ms), f.depth, cam);
+      const auto theirs =
+          largePlanes(timed([&] { return open3dPlanes(f, cam); }, o3d.ms), f.depth, cam);
+      const auto cells =
+          largePlanes(timed([&] { return organizedPlanes(f, cam); }, organized.ms), f.depth, cam);
+      organized.large += static_cast<int>(cells.size()),
+          organized.agreed += agreement(reference, cells);
+      rgbd.large += static_cast<int>(reference.size()),
+          rgbd.agreed += static_cast<int>(reference.size());
       lintel.large += static_cast<int>(mine.size()), lintel.agreed += agreement(reference, mine);
       o3d.large += static_cast<int>(theirs.size()), o3d.agreed += agreement(reference, theirs);
       lintel.reference = organized.reference = rgbd.reference = o3d.reference = rgbd.large;
     }
-    for (auto [method, r] : {std::pair{"lintel-cells", &organized}, {"lintel-ransac", &lintel}, {"RgbdPlane", &rgbd}, {"Open3D", &o3d}}) {
-      std::printf("%-48s %-12s %9.2f %12d %10d of %d\n", name.c_str(), method, median(r->ms), r->large, r->agreed, r->reference);
+    for (auto [method, r] : {std::pair{"lintel-cells", &organized},
+                             {"lintel-ransac", &lintel},
+                             {"RgbdPlane", &rgbd},
+                             {"Open3D", &o3d}}) {
+      std::printf("%-48s %-12s %9.2f %12d %10d of %d\n", name.c_str(), method, median(r->ms),
+                  r->large, r->agreed, r->reference);
     }
   }
   return 0;

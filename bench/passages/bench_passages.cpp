@@ -2,7 +2,8 @@
 // the passage update per keyframe (traversals, evidence rays, openings) on a map that already
 // holds the office, the whole pipeline step (mapping + passages), and one room segmentation of
 // the finished map (which runs when the scene graph is written, not per keyframe).
-//   build/bench/lintel_bench_passages --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bench/lintel_bench_passages --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -26,7 +27,8 @@ pipeline::PipelineOptions everyFrameAKeyframe() {
 pipeline::StructuralPipeline& mappedOffice() {
   static pipeline::StructuralPipeline p = [] {
     pipeline::StructuralPipeline q(world().cam, {});
-    for (std::size_t i = 0; i < world().walk.poses.size(); i += 6) q.addFrame(world().frame(i), world().walk.poses[i]);
+    for (std::size_t i = 0; i < world().walk.poses.size(); i += 6)
+      q.addFrame(world().frame(i), world().walk.poses[i]);
     return q;
   }();
   return p;

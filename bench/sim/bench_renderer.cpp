@@ -3,9 +3,9 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
-#include <opencv2/imgcodecs.hpp>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "lintel/io/image_io.hpp"
 #include "lintel/sim/presets.hpp"
@@ -43,7 +43,8 @@ void renderFrames(benchmark::State& state, bool noise) {
     benchmark::DoNotOptimize(frame.depth.data);
     ++i;
   }
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_RenderNoiseOn(benchmark::State& state) { renderFrames(state, true); }
@@ -51,7 +52,8 @@ void BM_RenderNoiseOff(benchmark::State& state) { renderFrames(state, false); }
 
 std::vector<unsigned char> encode(const cv::Mat& m, int level, int strategy) {
   std::vector<unsigned char> bytes;
-  cv::imencode(".png", m, bytes, {cv::IMWRITE_PNG_COMPRESSION, level, cv::IMWRITE_PNG_STRATEGY, strategy});
+  cv::imencode(".png", m, bytes,
+               {cv::IMWRITE_PNG_COMPRESSION, level, cv::IMWRITE_PNG_STRATEGY, strategy});
   return bytes;
 }
 
@@ -66,16 +68,25 @@ void BM_EncodeFrame(benchmark::State& state) {
   std::size_t bytes = 0;
   for (auto _ : state) {
     bytes = encode(frame.rgb, level, strategy).size() + encode(depth16, level, strategy).size() +
-            encode(frame.labels, level, strategy).size() + encode(frame.instances, level, strategy).size();
+            encode(frame.labels, level, strategy).size() +
+            encode(frame.instances, level, strategy).size();
     benchmark::DoNotOptimize(bytes);
   }
   state.counters["MB"] = static_cast<double>(bytes) / 1e6;
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 }  // namespace
 
 BENCHMARK(BM_RenderNoiseOn)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RenderNoiseOff)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_EncodeFrame)->Args({1, 0})->Args({1, 1})->Args({1, 2})->Args({1, 3})->Args({0, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EncodeFrame)
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({1, 3})
+    ->Args({0, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_MAIN();

@@ -3,7 +3,8 @@
 // the setup. Each benchmark iteration tracks the whole sequence with a fresh tracker; the
 // counters give milliseconds per frame of track() (mean, 95th percentile, worst) and the
 // worst frame that follows a keyframe (where a late bundle adjustment would show).
-//   build/bench/lintel_bench_tracking --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+//   build/bench/lintel_bench_tracking --benchmark_repetitions=3
+//   --benchmark_report_aggregates_only=true
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -12,9 +13,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "../common/sim_world.hpp"
 #include "lintel/tracking/features.hpp"
 #include "lintel/tracking/rgbd_tracker.hpp"
-#include "../common/sim_world.hpp"
 
 namespace {
 using namespace lintel;
@@ -51,7 +52,8 @@ void trackSequence(benchmark::State& state, const tracking::TrackingOptions& opt
     for (const Frame& f : frames) {
       const auto t0 = std::chrono::steady_clock::now();
       const tracking::TrackResult r = tracker.track(f);
-      const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      const double dt =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       ms.push_back(dt);
       if (previous_was_keyframe) after_keyframe.push_back(dt);
       previous_was_keyframe = r.keyframe;
@@ -92,7 +94,8 @@ void BM_FeatureExtraction(benchmark::State& state) {
   const auto& frames = sequence();
   const tracking::FeatureExtractor extractor(bench::officeWorld().cam, tracking::TrackingOptions{});
   std::vector<cv::Mat> grey(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) cv::cvtColor(frames[i].rgb, grey[i], cv::COLOR_BGR2GRAY);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    cv::cvtColor(frames[i].rgb, grey[i], cv::COLOR_BGR2GRAY);
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % frames.size();

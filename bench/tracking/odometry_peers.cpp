@@ -176,7 +176,8 @@ class Open3dHybridOdometry final : public ChainedOdometry<open3d::geometry::RGBD
 /// Lintel's own tracker (issue 13): not chained pair by pair, it keeps its own map.
 class LintelTracker final : public OdometryMethod {
  public:
-  LintelTracker(const CameraIntrinsics& cam, const tracking::TrackingOptions& options, const Pose& T_world_first)
+  LintelTracker(const CameraIntrinsics& cam, const tracking::TrackingOptions& options,
+                const Pose& T_world_first)
       : tracker_(cam, options, T_world_first) {}
   OdometryStep step(const Frame& frame) override {
     const tracking::TrackResult r = tracker_.track(frame);
@@ -193,7 +194,8 @@ using MethodFactory =
     std::function<std::unique_ptr<OdometryMethod>(const CameraIntrinsics&, const Pose&)>;
 
 /// Every method the bench knows, by the name used on the command line and in file names.
-std::map<std::string, MethodFactory> methodFactories([[maybe_unused]] const pipeline::Config& config) {
+std::map<std::string, MethodFactory> methodFactories(
+    [[maybe_unused]] const pipeline::Config& config) {
   std::map<std::string, MethodFactory> methods;
   methods["opencv-rgbd"] = [](const CameraIntrinsics& cam, const Pose& T_world_first) {
     return std::make_unique<OpenCvOdometry>(cv::rgbd::RgbdOdometry::create(cameraMatrix(cam)),
@@ -207,7 +209,8 @@ std::map<std::string, MethodFactory> methodFactories([[maybe_unused]] const pipe
     return std::make_unique<Open3dHybridOdometry>(cam, T_world_first);
   };
 #ifdef LINTEL_BENCH_WITH_TRACKER
-  methods["lintel"] = [tracking = config.tracking](const CameraIntrinsics& cam, const Pose& T_world_first) {
+  methods["lintel"] = [tracking = config.tracking](const CameraIntrinsics& cam,
+                                                   const Pose& T_world_first) {
     return std::make_unique<LintelTracker>(cam, tracking, T_world_first);
   };
 #endif

@@ -57,7 +57,8 @@ TEST(Plane, NotCoplanarWhenOffsetOrAngleDiffers) {
   // Parallel but 0.3 m away (a door leaf standing off its wall), normal flipped.
   EXPECT_FALSE(areCoplanar(wall, Plane::fromPointNormal({0, 3.3, 0}, {0, -1, 0}), 10 * kDeg, 0.10));
   // An open leaf at 30 degrees through the same hinge point.
-  const Plane leaf = Plane::fromPointNormal({0, 3, 0}, {std::sin(30 * kDeg), std::cos(30 * kDeg), 0});
+  const Plane leaf =
+      Plane::fromPointNormal({0, 3, 0}, {std::sin(30 * kDeg), std::cos(30 * kDeg), 0});
   EXPECT_FALSE(areCoplanar(wall, leaf, 10 * kDeg, 0.10));
   // Mirror planes y = 3 and y = -3 have |d| equal but are not coplanar.
   EXPECT_FALSE(areCoplanar(wall, Plane::fromPointNormal({0, -3, 0}, {0, 1, 0}), 10 * kDeg, 0.10));
@@ -69,7 +70,8 @@ TEST(Plane, CoplanarityNearAPointIgnoresTheLeverArmOfATilt) {
   // at the origin the planes are 0.14 m apart, at the door 0.02 m.
   const Plane wall = Plane::fromPointNormal({0.0, 2.0, 0.0}, {0, -1, 0});
   const Eigen::Vector3d door_centre(15.0, 1.98, 1.0);
-  const Plane door = Plane::fromPointNormal(door_centre, {std::sin(0.6 * kDeg), std::cos(0.6 * kDeg), 0.0});
+  const Plane door =
+      Plane::fromPointNormal(door_centre, {std::sin(0.6 * kDeg), std::cos(0.6 * kDeg), 0.0});
   EXPECT_FALSE(areCoplanar(wall, door, 10 * kDeg, 0.10));
   EXPECT_TRUE(areCoplanar(wall, door, 10 * kDeg, 0.10, door_centre));
   // A leaf standing 0.3 m off the wall stays apart wherever it is compared.

@@ -151,8 +151,11 @@ TEST(PassageMetrics, PerPassageExtentsAndOpenDoorErrors) {
   const nlohmann::json j = metricsToJson(StructureMetrics{}, m);
   EXPECT_NEAR(j["passages"]["open_door_height_error_median_m"].get<double>(), 0.8, 1e-12);
   EXPECT_EQ(j["passages"]["extents"].size(), 4u);
-  EXPECT_TRUE(metricsToJson(StructureMetrics{}, evaluatePassages(passageGraph(), passageTruth()))["passages"]
-                  ["open_door_width_error_median_m"].is_null());
+  EXPECT_TRUE(
+      metricsToJson(StructureMetrics{},
+                    evaluatePassages(passageGraph(),
+                                     passageTruth()))["passages"]["open_door_width_error_median_m"]
+          .is_null());
 }
 
 TEST(PassageMetrics, KindAccuracyOverPassagesWithAKind) {

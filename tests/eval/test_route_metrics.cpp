@@ -14,14 +14,20 @@ sim::GroundTruth threeRooms(bool second_door_closed) {
   gt.walls.push_back({"w3", 4, {8, 0, 8, 4}, {1, 0, 0, -8}, 2.7, 0.12, 100});
   for (int i = 0; i < 3; ++i) {
     const double x0 = 4.0 * i;
-    gt.rooms.push_back({"r" + std::to_string(i), "room " + std::to_string(i), RoomKind::kRoom,
-                        {{x0, 0}, {x0 + 4, 0}, {x0 + 4, 4}, {x0, 4}}, 16.0, 100});
+    gt.rooms.push_back({"r" + std::to_string(i),
+                        "room " + std::to_string(i),
+                        RoomKind::kRoom,
+                        {{x0, 0}, {x0 + 4, 0}, {x0 + 4, 4}, {x0, 4}},
+                        16.0,
+                        100});
   }
   sim::GtPassage q0;
-  q0.id = "q0", q0.kind = "doorway", q0.centroid = {4, 3, 1}, q0.width = 1.0, q0.height = 2.0, q0.wall = "w2";
+  q0.id = "q0", q0.kind = "doorway", q0.centroid = {4, 3, 1}, q0.width = 1.0, q0.height = 2.0,
+  q0.wall = "w2";
   q0.traversable = true, q0.rooms = {"r0", "r1"};
   sim::GtPassage q1 = q0;
-  q1.id = "q1", q1.centroid = {8, 1, 1}, q1.wall = "w3", q1.rooms = {"r1", "r2"}, q1.traversable = !second_door_closed;
+  q1.id = "q1", q1.centroid = {8, 1, 1}, q1.wall = "w3", q1.rooms = {"r1", "r2"},
+  q1.traversable = !second_door_closed;
   gt.passages = {q0, q1};
   gt.connectivity = {{"q0", "r0", "r1", true}, {"q1", "r1", "r2", !second_door_closed}};
   return gt;
@@ -38,7 +44,8 @@ TEST(RouteMetrics, TheTruthItselfScoresEveryRouteExactly) {
 }
 
 TEST(RouteMetrics, ClosedDoorsAndUnmatchedRoomsCount) {
-  // With q1 closed only r0 - r1 is connected in the truth; if r1 was not found, that route is missed.
+  // With q1 closed only r0 - r1 is connected in the truth; if r1 was not found, that route is
+  // missed.
   const sim::GroundTruth gt = threeRooms(true);
   const SceneGraph g = truthSceneGraph(gt);
   EXPECT_EQ(evaluateRoutes(g, gt, {{"r0", "r0"}, {"r1", "r1"}, {"r2", "r2"}}).pairs, 1);

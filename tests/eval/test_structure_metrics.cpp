@@ -1,10 +1,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../test_util.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/eval/structure_metrics.hpp"
 #include "lintel/io/scene_graph_json.hpp"
-#include "../test_util.hpp"
 
 namespace lintel::eval {
 namespace {
@@ -108,10 +108,11 @@ TEST(StructureMetrics, PerDoorExtentErrorsAndOpenDoorMedians) {
 TEST(StructureMetrics, PiecesDuplicatesAndMisses) {
   SceneGraph g = perfectGraph();
   g.walls[0] = wall("w0", {0.2, 0.06, 0}, {2.5, 0.06, 0}, {0, 1, 0});
-  g.walls.push_back(wall("w5", {3.5, -0.06, 0}, {5.8, -0.06, 0}, {0, -1, 0}));  // a second piece: fine
-  g.walls.push_back(wall("w6", {0.5, 0.05, 0}, {2.0, 0.05, 0}, {0, 1, 0}));     // duplicate of w0
-  g.walls.push_back(wall("w7", {1, 2, 0}, {1, 3, 0}, {1, 0, 0}));               // nothing there
-  g.walls.erase(g.walls.begin() + 1);                                          // w1 missed
+  g.walls.push_back(
+      wall("w5", {3.5, -0.06, 0}, {5.8, -0.06, 0}, {0, -1, 0}));             // a second piece: fine
+  g.walls.push_back(wall("w6", {0.5, 0.05, 0}, {2.0, 0.05, 0}, {0, 1, 0}));  // duplicate of w0
+  g.walls.push_back(wall("w7", {1, 2, 0}, {1, 3, 0}, {1, 0, 0}));            // nothing there
+  g.walls.erase(g.walls.begin() + 1);                                        // w1 missed
   g.doors[0].state = DoorState::kOpen;
   const StructureMetrics m = evaluateStructure(g, truth());
   EXPECT_EQ(m.walls.true_positives, 2);
@@ -130,19 +131,21 @@ TEST(StructureMetrics, OneMapWallAlongCollinearGtWallsFindsEach) {
   gt.walls.push_back({"w3", 4, {3, 0, 7, 0}, {0, 1, 0, 0}, 2.7, 0.12, 100});
   gt.walls.push_back({"w4", 5, {3, 0, 3, 4}, {1, 0, 0, -3}, 2.7, 0.12, 100});  // the stem of the T
   sim::GtDoor d;
-  d.id = "o0", d.wall = "w3", d.centroid = {5.0, 0.0, 1.0}, d.width = 0.9, d.height = 2.0, d.state = DoorState::kClosed;
+  d.id = "o0", d.wall = "w3", d.centroid = {5.0, 0.0, 1.0}, d.width = 0.9, d.height = 2.0,
+  d.state = DoorState::kClosed;
   d.leaf_plane = {0, 1, 0, 0}, d.observed_frames = 50;
   gt.doors.push_back(d);
   SceneGraph g;
   g.walls.push_back(wall("w9", {0.1, 0.06, 0}, {6.9, 0.06, 0}, {0, 1, 0}));
   SgDoor door;
-  door.id = "d0", door.centroid = {5.0, 0.02, 1.0}, door.width = 0.9, door.height = 2.0, door.state = DoorState::kClosed;
+  door.id = "d0", door.centroid = {5.0, 0.02, 1.0}, door.width = 0.9, door.height = 2.0,
+  door.state = DoorState::kClosed;
   door.wall = "w9", door.plane = Plane::fromPointNormal(door.centroid, {0, 1, 0});
   g.doors.push_back(door);
   const StructureMetrics m = evaluateStructure(g, gt);
   EXPECT_EQ(m.walls.true_positives, 1);
   EXPECT_EQ(m.walls.false_positives, 0);
-  EXPECT_EQ(m.walls.found_in_truth, 2);  // w0 and w3
+  EXPECT_EQ(m.walls.found_in_truth, 2);   // w0 and w3
   EXPECT_EQ(m.walls.false_negatives, 1);  // w4
   EXPECT_EQ(m.doors.true_positives, 1);   // hosted by the map wall that covers w3
   // A perpendicular wall is never on that line.
@@ -173,13 +176,17 @@ TEST(StructureMetrics, WindowsMatchByHorizontalDistance) {
   sim::GroundTruth gt = truth();
   auto gtWindow = [](const std::string& id, Eigen::Vector3d c, int frames) {
     sim::GtWindow n;
-    n.id = id, n.wall = "w0", n.centroid = c, n.width = 1.1, n.height = 1.2, n.sill = 0.9, n.visible_frames = frames;
+    n.id = id, n.wall = "w0", n.centroid = c, n.width = 1.1, n.height = 1.2, n.sill = 0.9,
+    n.visible_frames = frames;
     return n;
   };
-  gt.windows = {gtWindow("o5", {4.0, 0, 1.5}, 60), gtWindow("o6", {1.0, 0, 1.5}, 40), gtWindow("o7", {5.5, 4, 1.5}, 2)};
+  gt.windows = {gtWindow("o5", {4.0, 0, 1.5}, 60), gtWindow("o6", {1.0, 0, 1.5}, 40),
+                gtWindow("o7", {5.5, 4, 1.5}, 2)};
   SceneGraph g = perfectGraph();
-  g.windows.push_back({"n0", {4.3, 0.0, 1.3}, 1.0, 1.0, "w0"});  // 0.3 m off o5: found (height ignored)
-  g.windows.push_back({"n1", {2.6, 0.0, 1.2}, 1.0, 1.0, "w0"});  // in the door, 1.6 m from o6: false
+  g.windows.push_back(
+      {"n0", {4.3, 0.0, 1.3}, 1.0, 1.0, "w0"});  // 0.3 m off o5: found (height ignored)
+  g.windows.push_back(
+      {"n1", {2.6, 0.0, 1.2}, 1.0, 1.0, "w0"});  // in the door, 1.6 m from o6: false
   g.windows.push_back({"n2", {5.5, 3.9, 1.5}, 1.0, 1.0, "w1"});  // the barely seen o7: neither
   const StructureMetrics m = evaluateStructure(g, gt);
   EXPECT_EQ(m.gt_windows_observed, 2);
@@ -231,9 +238,14 @@ TEST(SceneGraph, JsonRoundTripAndLookups) {
   test::expectErrorMentions<DataError>([&] { back.getWall("w9"); }, {"w9"});
   nlohmann::json bad = io::sceneGraphToJson(g);
   bad["doors"][0]["state"] = "ajar";
-  test::expectErrorMentions<ConfigError>([&] { io::sceneGraphFromJson(bad, "sg.json"); }, {"sg.json", "doors[0].state"});
+  test::expectErrorMentions<ConfigError>([&] { io::sceneGraphFromJson(bad, "sg.json"); },
+                                         {"sg.json", "doors[0].state"});
   nlohmann::json bad_room = io::sceneGraphToJson(g);
-  bad_room["rooms"] = {{{"id", "r0"}, {"polygon", {{0, 0}, {"x", 1}}}, {"centroid", {0, 0}}, {"area", 1.0}, {"kind", "room"}}};
+  bad_room["rooms"] = {{{"id", "r0"},
+                        {"polygon", {{0, 0}, {"x", 1}}},
+                        {"centroid", {0, 0}},
+                        {"area", 1.0},
+                        {"kind", "room"}}};
   test::expectErrorMentions<ConfigError>([&] { io::sceneGraphFromJson(bad_room, "sg.json"); },
                                          {"sg.json", "rooms[0].polygon[1]", "[x, y]"});
 }

@@ -178,7 +178,8 @@ struct GraphBuilder {
 TEST(TopologyMetrics, ThePerfectRoomGraphIsExactWithParallelPassagesCollapsed) {
   GraphBuilder b;
   b.truthEdges();
-  b.g.edges.push_back({"k0", "r0", Relation::kObserves});  // other relations are not room-graph edges
+  b.g.edges.push_back(
+      {"k0", "r0", Relation::kObserves});  // other relations are not room-graph edges
   const ConnectivityScore c = evaluateTopology(b.g, rowTruth()).connectivity;
   EXPECT_EQ(c.detected_edges, 4);     // five passages, four room pairs
   EXPECT_EQ(c.gt_edges_observed, 3);  // r3-r4 touches a barely seen room

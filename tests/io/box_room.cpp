@@ -58,7 +58,8 @@ void writeBoxRoomSequence(const fs::path& dir, const BoxRoomOptions& opt) {
   io::TumFolderWriter folder(dir, cam);
   for (int k = 0; k < opt.frames; ++k) {
     const double t = 1.0 + k / opt.fps;
-    const Pose T_world_cam = levelCamera({0.3, -0.2, opt.camera_height}, opt.yaw_rate * k / opt.fps);
+    const Pose T_world_cam =
+        levelCamera({0.3, -0.2, opt.camera_height}, opt.yaw_rate * k / opt.fps);
     cv::Mat rgb(cam.height, cam.width, CV_8UC3), depth(cam.height, cam.width, CV_32FC1);
     cv::Mat labels(cam.height, cam.width, CV_8UC1);
     for (int v = 0; v < cam.height; ++v) {
@@ -70,7 +71,8 @@ void writeBoxRoomSequence(const fs::path& dir, const BoxRoomOptions& opt) {
         depth.at<float>(v, u) = static_cast<float>(hit.t);  // ray_cam has z = 1
         // A checker texture so that every face has visual structure.
         const int checker = (static_cast<int>(std::floor(p.x() * 4) + std::floor(p.y() * 4) +
-                                              std::floor(p.z() * 4)) & 1);
+                                              std::floor(p.z() * 4)) &
+                             1);
         const auto shade = static_cast<unsigned char>(60 + 30 * hit.face + 80 * checker);
         rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(shade, static_cast<unsigned char>(255 - shade), 128);
         labels.at<unsigned char>(v, u) = static_cast<unsigned char>(faceClass(hit.face));

@@ -7,12 +7,12 @@
 #include "lintel/core/error.hpp"
 #include "lintel/io/camera_yaml.hpp"
 #include "lintel/io/class_map.hpp"
-#include "lintel/pipeline/config.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/io/frame_stream.hpp"
 #include "lintel/io/png_check.hpp"
 #include "lintel/io/scene_graph_json.hpp"
 #include "lintel/io/trajectory.hpp"
+#include "lintel/pipeline/config.hpp"
 #include "tiny_sequences.hpp"
 
 namespace lintel::io {
@@ -181,36 +181,40 @@ TEST(BadInput, MalformedLineInRgbList) {
   TempDir dir;
   test::writeTinyTum(dir.path(), 2);
   writeText(dir / "rgb.txt", "# rgb\n1.000000 rgb/1.000000.png\n1.100000\n");
-  expectErrorMentions<ParseError>(opener(dir.path()), {(dir / "rgb.txt").string() + ":3", "timestamp filename"});
+  expectErrorMentions<ParseError>(opener(dir.path()),
+                                  {(dir / "rgb.txt").string() + ":3", "timestamp filename"});
 }
 
 TEST(BadInput, MalformedTimestampInDepthList) {
   TempDir dir;
   test::writeTinyTum(dir.path(), 2);
   writeText(dir / "depth.txt", "1.005000 depth/1.005000.png\n1.1o5 depth/1.105000.png\n");
-  expectErrorMentions<ParseError>(opener(dir.path()), {(dir / "depth.txt").string() + ":2", "'1.1o5'"});
+  expectErrorMentions<ParseError>(opener(dir.path()),
+                                  {(dir / "depth.txt").string() + ":2", "'1.1o5'"});
 }
 
 TEST(BadInput, MalformedGroundTruthLine) {
   TempDir dir;
   test::writeTinyTum(dir.path(), 2);
   writeText(dir / "groundtruth.txt", "# gt\n1.0 0 0 0 0 0 0 1\n1.1 0 0 0 0 0 1\n");
-  expectErrorMentions<ParseError>(opener(dir.path()), {(dir / "groundtruth.txt").string() + ":3", "8 fields"});
+  expectErrorMentions<ParseError>(opener(dir.path()),
+                                  {(dir / "groundtruth.txt").string() + ":3", "8 fields"});
 }
 
 TEST(BadInput, NonFiniteNumberInGroundTruth) {
   TempDir dir;
   test::writeTinyTum(dir.path(), 2);
   writeText(dir / "groundtruth.txt", "1.0 0 0 0 0 0 0 1\n1.1 nan 0 0 0 0 0 1\n");
-  expectErrorMentions<ParseError>(opener(dir.path()), {(dir / "groundtruth.txt").string() + ":2", "finite"});
+  expectErrorMentions<ParseError>(opener(dir.path()),
+                                  {(dir / "groundtruth.txt").string() + ":2", "finite"});
 }
 
 TEST(BadInput, NonUnitQuaternion) {
   TempDir dir;
   test::writeTinyTum(dir.path(), 2);
   writeText(dir / "groundtruth.txt", "1.0 0 0 0 0 0 0 1\n1.1 0 0 0 0.5 0 0 0.5\n");
-  expectErrorMentions<ParseError>(opener(dir.path()),
-                                  {(dir / "groundtruth.txt").string() + ":2", "quaternion is not unit"});
+  expectErrorMentions<ParseError>(
+      opener(dir.path()), {(dir / "groundtruth.txt").string() + ":2", "quaternion is not unit"});
 }
 
 TEST(BadInput, TwoDifferentPosesAtOneTimestampNameBothLines) {
@@ -266,7 +270,8 @@ TEST(BadInput, NonRigidPoseMatrix) {
   TempDir dir;
   test::writeTinyFrameFolder(dir.path(), 1);
   writeText(dir / "frame-000100.pose.txt", "2 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n");
-  expectErrorMentions<ParseError>(opener(dir.path()), {"frame-000100.pose.txt", "not a rigid transform"});
+  expectErrorMentions<ParseError>(opener(dir.path()),
+                                  {"frame-000100.pose.txt", "not a rigid transform"});
 }
 
 TEST(BadInput, EmptySequence) {
@@ -286,14 +291,16 @@ TEST(BadInput, UnknownConfigKeyIsNamed) {
 TEST(BadInput, UnknownConfigSectionIsNamed) {
   TempDir dir;
   writeText(dir / "c.yaml", "mapping_typo:\n  x: 1\n");
-  expectErrorMentions<ConfigError>([&] { pipeline::loadConfig(dir / "c.yaml"); }, {"c.yaml:1", "mapping_typo"});
+  expectErrorMentions<ConfigError>([&] { pipeline::loadConfig(dir / "c.yaml"); },
+                                   {"c.yaml:1", "mapping_typo"});
 }
 
 TEST(BadInput, WrongConfigTypeIsNamed) {
   TempDir dir;
   writeText(dir / "c.yaml", "dataset:\n  info_sample_frames: many\n");
-  expectErrorMentions<ConfigError>([&] { pipeline::loadConfig(dir / "c.yaml"); },
-                                   {"c.yaml:2", "dataset.info_sample_frames", "an integer", "many"});
+  expectErrorMentions<ConfigError>(
+      [&] { pipeline::loadConfig(dir / "c.yaml"); },
+      {"c.yaml:2", "dataset.info_sample_frames", "an integer", "many"});
 }
 
 TEST(BadInput, OutOfRangeConfigValueIsNamed) {
@@ -329,7 +336,8 @@ TEST(BadInput, JsonNumbersTooLargeAreNamed) {
 TEST(BadInput, MalformedYaml) {
   TempDir dir;
   writeText(dir / "c.yaml", "dataset:\n  a: [1, 2\n");
-  expectErrorMentions<ParseError>([&] { pipeline::loadConfig(dir / "c.yaml"); }, {"c.yaml:", "malformed YAML"});
+  expectErrorMentions<ParseError>([&] { pipeline::loadConfig(dir / "c.yaml"); },
+                                  {"c.yaml:", "malformed YAML"});
 }
 
 TEST(BadInput, ClassMapWithUnknownClass) {
@@ -338,7 +346,8 @@ TEST(BadInput, ClassMapWithUnknownClass) {
   expectErrorMentions<ConfigError>([&] { readClassMap(dir / "map.yaml"); },
                                    {"map.yaml:2", "unknown class 'wal'"});
   writeText(dir / "map2.yaml", "x: wall\n");
-  expectErrorMentions<ConfigError>([&] { readClassMap(dir / "map2.yaml"); }, {"map2.yaml:1", "'x'"});
+  expectErrorMentions<ConfigError>([&] { readClassMap(dir / "map2.yaml"); },
+                                   {"map2.yaml:1", "'x'"});
 }
 
 // yaml-cpp keeps both entries of a duplicated key; the config read the first, the class map the
@@ -403,9 +412,12 @@ TEST(BadInput, LabelsWithoutClassMap) {
 TEST(BadInput, CameraYamlUnknownKeyAndBadOption) {
   TempDir dir;
   writeText(dir / "camera.yaml", "fx: 500\nfy: 500\ncx: 320\ncy: 240\nfocal: 3\n");
-  expectErrorMentions<ConfigError>([&] { readCameraYaml(dir / "camera.yaml"); }, {"camera.yaml:5", "'focal'"});
-  expectErrorMentions<ConfigError>([] { parseIntrinsicsOption("500,500,320"); }, {"--intrinsics", "3 values"});
-  expectErrorMentions<ConfigError>([] { parseIntrinsicsOption("500,x,320,240"); }, {"--intrinsics", "'x'"});
+  expectErrorMentions<ConfigError>([&] { readCameraYaml(dir / "camera.yaml"); },
+                                   {"camera.yaml:5", "'focal'"});
+  expectErrorMentions<ConfigError>([] { parseIntrinsicsOption("500,500,320"); },
+                                   {"--intrinsics", "3 values"});
+  expectErrorMentions<ConfigError>([] { parseIntrinsicsOption("500,x,320,240"); },
+                                   {"--intrinsics", "'x'"});
 }
 
 // Intrinsics that cannot belong to the 8 x 6 tiny images, from each place intrinsics enter.
@@ -513,7 +525,11 @@ TEST(BadInput, UnreadableFrameIsSkippedAndNamedUnlessStrict) {
   EXPECT_NE(skipped.unreadable[0].find("1.100000.png"), std::string::npos) << skipped.unreadable[0];
   EXPECT_EQ(skipped.count(), 1u);
   expectErrorMentions<ParseError>(
-      [&] { forEachFrame(*seq, {0, 1, 2}, [](const Frame&) {}, {}, /*strict=*/true); }, {"1.100000.png"});
+      [&] {
+        forEachFrame(
+            *seq, {0, 1, 2}, [](const Frame&) {}, {}, /*strict=*/true);
+      },
+      {"1.100000.png"});
 }
 
 }  // namespace

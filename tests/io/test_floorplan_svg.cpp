@@ -247,7 +247,8 @@ TEST(FloorPlanSvg, DrawsEveryLayerWithItsClassAndId) {
 // its place; now the two move together.
 TEST(FloorPlanSvg, TheCorridorTagStaysUnderTheRoomId) {
   SceneGraph g;
-  g.rooms.push_back({"r0", {{0, 0}, {10, 0}, {10, 2}, {0, 2}}, {5, 1}, 20, RoomKind::kCorridor, ""});
+  g.rooms.push_back(
+      {"r0", {{0, 0}, {10, 0}, {10, 2}, {0, 2}}, {5, 1}, 20, RoomKind::kCorridor, ""});
   g.keyframes.push_back({"k0", 0, cameraAt({5, 0.75, 1.4})});  // 20 px under the centroid
   g.keyframes.push_back({"k1", 1, cameraAt({8, 0.75, 1.4})});
   const std::string svg = floorPlanSvg(g);
@@ -256,7 +257,8 @@ TEST(FloorPlanSvg, TheCorridorTagStaysUnderTheRoomId) {
   auto textAt = [&](const std::string& what) {
     const std::regex text("<text x=\"" + num + "\" y=\"" + num + "\"[^>]*>" + what + "</text>");
     std::vector<Vector2d> at;
-    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator();
+         ++it) {
       at.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
     }
     return at;
@@ -298,8 +300,10 @@ TEST(FloorPlanSvg, DegenerateNodesDoNotBreakThePicture) {
   d.wall = "w0";
   d.plane = Plane{Vector3d::UnitZ(), 0.0};  // no horizontal direction in it
   g.doors.push_back(d);
-  g.passages.push_back({"q0", Vector3d::Zero(), 0.0, 0.0, PassageKind::kUnknown, true, "w0", "d7", 0, 0, false});
-  g.rooms.push_back({"r0", {{0, 0}, {1, 0}}, {0, 0}, 0, RoomKind::kRoom, ""});  // two corners: no polygon
+  g.passages.push_back(
+      {"q0", Vector3d::Zero(), 0.0, 0.0, PassageKind::kUnknown, true, "w0", "d7", 0, 0, false});
+  g.rooms.push_back(
+      {"r0", {{0, 0}, {1, 0}}, {0, 0}, 0, RoomKind::kRoom, ""});  // two corners: no polygon
   const std::string svg = floorPlanSvg(g);
   EXPECT_EQ(tagBalance(svg), "");
   EXPECT_EQ(svg.find("id=\"d0\""), std::string::npos);

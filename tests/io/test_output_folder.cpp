@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_util.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/io/output_folder.hpp"
-#include "../test_util.hpp"
 
 namespace lintel::io {
 namespace {
@@ -68,7 +68,8 @@ TEST(OutputFolder, ForeignOrNonEmptyFoldersNeedForce) {
   test::expectErrorMentions<IoError>([&] { OutputFolder f(dir / "photos", "report.json"); },
                                      {"photos", "not empty", "report.json", "--force"});
   writeText(dir / "sim" / "ground_truth.json", "{}");
-  test::expectErrorMentions<IoError>([&] { OutputFolder f(dir / "sim", ""); }, {"sim", "not empty", "--force"});
+  test::expectErrorMentions<IoError>([&] { OutputFolder f(dir / "sim", ""); },
+                                     {"sim", "not empty", "--force"});
   fs::create_directories(dir / "empty");
   EXPECT_NO_THROW(OutputFolder(dir / "empty", ""));
   OutputFolder forced(dir / "photos", "report.json", /*replace_any=*/true);
@@ -79,8 +80,10 @@ TEST(OutputFolder, ForeignOrNonEmptyFoldersNeedForce) {
 TEST(OutputFolder, UnwritablePlaceIsFoundBeforeAnyWork) {
   TempDir dir;
   writeText(dir / "file", "a file, not a folder");
-  test::expectErrorMentions<IoError>([&] { OutputFolder f(dir / "file" / "map", "report.json"); }, {"file"});
-  test::expectErrorMentions<IoError>([&] { OutputFolder f(dir / "file", "report.json"); }, {"not a folder"});
+  test::expectErrorMentions<IoError>([&] { OutputFolder f(dir / "file" / "map", "report.json"); },
+                                     {"file"});
+  test::expectErrorMentions<IoError>([&] { OutputFolder f(dir / "file", "report.json"); },
+                                     {"not a folder"});
 }
 
 TEST(OutputFolder, StagingOfADeadRunIsRemoved) {

@@ -44,10 +44,10 @@ SceneGraph graphOfEveryLayer() {
   g.rooms.push_back({"r0", {{0, 0}, {4, 0}, {4, -3}}, {2.7, -1}, 6, RoomKind::kRoom, ""});
   g.rooms.push_back({"r1", {{0, 0}, {4, 0}, {4, 3}}, {2.7, 1}, 6, RoomKind::kRoom, ""});
   g.floors.push_back({"f0", 0.0});
-  g.edges = {{"k0", "w0", Relation::kObserves},        {"d0", "w0", Relation::kDoorInWall},
+  g.edges = {{"k0", "w0", Relation::kObserves},      {"d0", "w0", Relation::kDoorInWall},
              {"q0", "w0", Relation::kPassageInWall}, {"q0", "d0", Relation::kPassageDoor},
              {"n0", "w0", Relation::kWindowInWall},  {"q0", "r0", Relation::kJoins},
-             {"q0", "r1", Relation::kJoins},           {"r0", "w0", Relation::kRoomBoundedBy},
+             {"q0", "r1", Relation::kJoins},         {"r0", "w0", Relation::kRoomBoundedBy},
              {"f0", "r0", Relation::kFloorHasRoom},  {"k0", "g0", Relation::kObserves}};
   return g;
 }

@@ -2,9 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../test_util.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/io/scene_graph_json.hpp"
-#include "../test_util.hpp"
 
 namespace lintel::io {
 namespace {
@@ -62,7 +62,8 @@ TEST(SceneGraphJson, VersionOneStillReadsWithUnknownThickness) {
                                          {"old.json", "walls[0]", "thickness"});
   nlohmann::json v3 = sceneGraphToJson(twoRoomsAndAWall());
   v3["version"] = 3;
-  test::expectErrorMentions<ConfigError>([&] { sceneGraphFromJson(v3, "new.json"); }, {"new.json", "version"});
+  test::expectErrorMentions<ConfigError>([&] { sceneGraphFromJson(v3, "new.json"); },
+                                         {"new.json", "version"});
   nlohmann::json no_thickness = sceneGraphToJson(twoRoomsAndAWall());
   no_thickness["walls"][0].erase("thickness");
   test::expectErrorMentions<ConfigError>([&] { sceneGraphFromJson(no_thickness, "v2.json"); },
@@ -73,14 +74,17 @@ TEST(SceneGraphJson, WordsOutsideAVocabularyAreErrorsNamingTheKey) {
   const nlohmann::json good = sceneGraphToJson(twoRoomsAndAWall());
   nlohmann::json bad = good;
   bad["passages"][0]["kind"] = "portal";
-  test::expectErrorMentions<ConfigError>([&] { sceneGraphFromJson(bad, "sg.json"); },
-                                         {"sg.json", "passages[0].kind", "portal", "doorway, archway or unknown"});
+  test::expectErrorMentions<ConfigError>(
+      [&] { sceneGraphFromJson(bad, "sg.json"); },
+      {"sg.json", "passages[0].kind", "portal", "doorway, archway or unknown"});
   bad = good;
   bad["rooms"][0]["kind"] = "hall";
-  test::expectErrorMentions<ConfigError>([&] { sceneGraphFromJson(bad, "sg.json"); }, {"rooms[0].kind", "hall"});
+  test::expectErrorMentions<ConfigError>([&] { sceneGraphFromJson(bad, "sg.json"); },
+                                         {"rooms[0].kind", "hall"});
   bad = good;
   bad["edges"][0]["relation"] = "leads_to";
-  test::expectErrorMentions<ConfigError>([&] { sceneGraphFromJson(bad, "sg.json"); }, {"edges[0].relation", "leads_to"});
+  test::expectErrorMentions<ConfigError>([&] { sceneGraphFromJson(bad, "sg.json"); },
+                                         {"edges[0].relation", "leads_to"});
 }
 
 TEST(SceneGraph, LookupTripleForEveryNodeKind) {
@@ -97,11 +101,13 @@ TEST(SceneGraph, LookupTripleForEveryNodeKind) {
 }
 
 TEST(Vocabulary, EveryWordReadsBackAsItsValue) {
-  for (DoorState v : {DoorState::kClosed, DoorState::kOpen}) EXPECT_EQ(parseDoorState(toString(v)), v);
+  for (DoorState v : {DoorState::kClosed, DoorState::kOpen})
+    EXPECT_EQ(parseDoorState(toString(v)), v);
   for (PassageKind v : {PassageKind::kDoorway, PassageKind::kArchway, PassageKind::kUnknown}) {
     EXPECT_EQ(parsePassageKind(toString(v)), v);
   }
-  for (RoomKind v : {RoomKind::kRoom, RoomKind::kCorridor}) EXPECT_EQ(parseRoomKind(toString(v)), v);
+  for (RoomKind v : {RoomKind::kRoom, RoomKind::kCorridor})
+    EXPECT_EQ(parseRoomKind(toString(v)), v);
   for (int r = 0; r <= static_cast<int>(Relation::kFloorHasRoom); ++r) {
     const auto v = static_cast<Relation>(r);
     EXPECT_EQ(parseRelation(toString(v)), v) << toString(v);

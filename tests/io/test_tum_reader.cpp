@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
+#include "box_room.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/io/frame_source.hpp"
-#include "box_room.hpp"
 #include "tiny_sequences.hpp"
 
 namespace lintel::io {
@@ -24,7 +24,8 @@ TEST(TumReader, AssociatesDepthAndPosesByNearestTimestamp) {
   EXPECT_NEAR(f.timestamp, 1.2, 1e-9);
   // Depth is stored at 1/5000 m; every pixel is within half a unit of the written value.
   for (int v = 0; v < 6; ++v)
-    for (int u = 0; u < 8; ++u) EXPECT_NEAR(f.depth.at<float>(v, u), test::tinyDepth(2, u, v), 1e-4);
+    for (int u = 0; u < 8; ++u)
+      EXPECT_NEAR(f.depth.at<float>(v, u), test::tinyDepth(2, u, v), 1e-4);
   ASSERT_TRUE(f.T_world_cam.has_value());
   EXPECT_NEAR(f.T_world_cam->translation().x(), 1.2, 1e-9);  // ground truth has tx = t
   EXPECT_EQ(f.rgb.at<cv::Vec3b>(0, 0), cv::Vec3b(20, 20, 30));
@@ -81,7 +82,8 @@ TEST(TumReader, LabelsAndIntrinsicsFromBesideTheData) {
       const Eigen::Vector3d p = *f.T_world_cam * cam.backProject(u, v, f.depth.at<float>(v, u));
       const auto label = static_cast<SemanticClass>(f.labels.at<uint8_t>(v, u));
       const double tol = 2e-3;
-      const bool on_wall = std::abs(std::abs(p.x()) - 2.0) < tol || std::abs(std::abs(p.y()) - 1.5) < tol;
+      const bool on_wall =
+          std::abs(std::abs(p.x()) - 2.0) < tol || std::abs(std::abs(p.y()) - 1.5) < tol;
       EXPECT_EQ(label == SemanticClass::kWall, on_wall) << u << "," << v;
       EXPECT_EQ(label == SemanticClass::kFloor, std::abs(p.z()) < tol) << u << "," << v;
       EXPECT_EQ(label == SemanticClass::kCeiling, std::abs(p.z() - 2.5) < tol) << u << "," << v;
@@ -108,7 +110,8 @@ TEST(TumReader, CommandLineOverridesIntrinsicsAndLabels) {
   EXPECT_DOUBLE_EQ(seq->intrinsics().fx, 100.0);
   EXPECT_DOUBLE_EQ(seq->intrinsics().fy, 101.0);
   EXPECT_DOUBLE_EQ(seq->intrinsics().depth_scale, 1000.0);
-  EXPECT_EQ(static_cast<SemanticClass>(seq->read(1).labels.at<uint8_t>(119, 80)), SemanticClass::kWall);
+  EXPECT_EQ(static_cast<SemanticClass>(seq->read(1).labels.at<uint8_t>(119, 80)),
+            SemanticClass::kWall);
 }
 
 TEST(TumReader, RealTumFrame) {

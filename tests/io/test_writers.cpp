@@ -4,12 +4,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../test_util.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/io/atomic_write.hpp"
 #include "lintel/io/json_io.hpp"
 #include "lintel/io/ply.hpp"
 #include "lintel/io/trajectory.hpp"
-#include "../test_util.hpp"
 
 namespace lintel::io {
 namespace {
@@ -64,7 +64,8 @@ TEST(Ply, RoundTripsPointsColoursAndLabels) {
 TEST(Trajectory, TumRoundTrip) {
   test::TempDir dir;
   const Pose T = poseFromTranslationQuaternion(
-      {1.0, -2.0, 0.5}, Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized())));
+      {1.0, -2.0, 0.5},
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized())));
   writeTumTrajectory(dir / "t.txt", {{12.5, T}, {12.6, Pose::Identity()}});
   const auto back = readTumTrajectory(dir / "t.txt");
   ASSERT_EQ(back.size(), 2u);
@@ -79,7 +80,8 @@ TEST(Json, RoundTripAndMalformedNamesLine) {
   writeJson(dir / "a.json", nlohmann::json{{"format", "x"}, {"version", 1}});
   EXPECT_EQ(readJson(dir / "a.json")["version"], 1);
   test::writeText(dir / "b.json", "{\n  \"a\": 1,\n  \"b\": ]\n}\n");
-  test::expectErrorMentions<ParseError>([&] { readJson(dir / "b.json"); }, {"b.json:3", "malformed JSON"});
+  test::expectErrorMentions<ParseError>([&] { readJson(dir / "b.json"); },
+                                        {"b.json:3", "malformed JSON"});
 }
 
 }  // namespace

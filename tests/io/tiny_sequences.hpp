@@ -6,8 +6,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "lintel/io/image_io.hpp"
 #include "../test_util.hpp"
+#include "lintel/io/image_io.hpp"
 
 namespace lintel::test {
 

@@ -1,7 +1,7 @@
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "lintel/core/angles.hpp"
 #include "lintel/mapping/gravity.hpp"
@@ -49,8 +49,10 @@ TEST(SupportGrid, RobustExtentIsEmptyWhenNoColumnHasEnoughSupport) {
 
 TEST(StructuralMap, OverlappingObservationsBuildOneWall) {
   StructuralMap map(MappingOptions{});
-  map.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4}, kUp);
-  map.integrate({verticalPatch(SemanticClass::kWall, {1.5, 2, 0}, kX, 2.0, 0, 2.5)}, 1, {2, 0, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4},
+                kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {1.5, 2, 0}, kX, 2.0, 0, 2.5)}, 1, {2, 0, 1.4},
+                kUp);
   ASSERT_EQ(map.walls().size(), 1u);
   const MapWall& w = map.walls()[0];
   EXPECT_NEAR(w.extent().width(), 3.5, 0.06);
@@ -61,21 +63,27 @@ TEST(StructuralMap, OverlappingObservationsBuildOneWall) {
 
 TEST(StructuralMap, CollinearWallsFarApartStaySeparate) {
   StructuralMap map(MappingOptions{});
-  map.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4}, kUp);
-  map.integrate({verticalPatch(SemanticClass::kWall, {4.5, 2, 0}, kX, 2.0, 0, 2.5)}, 1, {5, 0, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4},
+                kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {4.5, 2, 0}, kX, 2.0, 0, 2.5)}, 1, {5, 0, 1.4},
+                kUp);
   EXPECT_EQ(map.walls().size(), 2u);  // a 2.5 m gap is wider than any doorway
   // A gap of a doorway's width (1 m) joins them.
   StructuralMap joined(MappingOptions{});
-  joined.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4}, kUp);
-  joined.integrate({verticalPatch(SemanticClass::kWall, {3.0, 2, 0}, kX, 2.0, 0, 2.5)}, 1, {4, 0, 1.4}, kUp);
+  joined.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 2.0, 0, 2.5)}, 0,
+                   {1, 0, 1.4}, kUp);
+  joined.integrate({verticalPatch(SemanticClass::kWall, {3.0, 2, 0}, kX, 2.0, 0, 2.5)}, 1,
+                   {4, 0, 1.4}, kUp);
   EXPECT_EQ(joined.walls().size(), 1u);
 }
 
 TEST(StructuralMap, BothFacesGiveTheCentrelineAndThickness) {
   StructuralMap map(MappingOptions{});
   // Faces of a 12 cm wall on y = 2, seen from both sides over different stretches.
-  map.integrate({verticalPatch(SemanticClass::kWall, {0, 1.94, 0}, kX, 2.0, 0, 2.5)}, 0, {1, 0, 1.4}, kUp);
-  map.integrate({verticalPatch(SemanticClass::kWall, {1.0, 2.06, 0}, kX, 3.0, 0, 2.5)}, 1, {2, 4, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {0, 1.94, 0}, kX, 2.0, 0, 2.5)}, 0,
+                {1, 0, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {1.0, 2.06, 0}, kX, 3.0, 0, 2.5)}, 1,
+                {2, 4, 1.4}, kUp);
   ASSERT_EQ(map.walls().size(), 1u);
   const MapWall& w = map.walls()[0];
   EXPECT_NEAR(std::abs(w.plane.d), 2.0, 1e-6);
@@ -88,8 +96,9 @@ TEST(StructuralMap, DoorStateFromCoplanarity) {
   StructuralMap map(o);
   const Eigen::Vector3d cam(2, 0, 1.4);
   auto wall = [&] {
-    return std::vector<PlaneSegment>{verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
-                                     verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5)};
+    return std::vector<PlaneSegment>{
+        verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
+        verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5)};
   };
   // Closed: the leaf in the wall's gap, 2 cm behind its face.
   for (std::size_t kf = 0; kf < 3; ++kf) {
@@ -130,7 +139,8 @@ TEST(StructuralMap, AnOpenDoorBesideTheEndOfItsMappedWallIsHostedAndAHostlessOne
   const Eigen::Vector3d t(std::cos(degToRad(-95.0)), std::sin(degToRad(-95.0)), 0);
   for (std::size_t kf = 0; kf < 4; ++kf) {
     map.integrate({verticalPatch(SemanticClass::kWall, {1.9, 2, 0}, kX, 3.1, 0, 2.5),
-                   verticalPatch(SemanticClass::kDoor, Eigen::Vector3d(1.0, 1.95, 0) + 0.35 * t, t, 0.55, 0.0, 2.0)},
+                   verticalPatch(SemanticClass::kDoor, Eigen::Vector3d(1.0, 1.95, 0) + 0.35 * t, t,
+                                 0.55, 0.0, 2.0)},
                   kf, cam, kUp);
   }
   ASSERT_EQ(map.walls().size(), 1u);
@@ -143,7 +153,8 @@ TEST(StructuralMap, AnOpenDoorBesideTheEndOfItsMappedWallIsHostedAndAHostlessOne
   StructuralMap lone(MappingOptions{});
   for (std::size_t kf = 0; kf < 4; ++kf) {
     lone.integrate({verticalPatch(SemanticClass::kWall, {3.8, 2, 0}, kX, 1.5, 0, 2.5),
-                    verticalPatch(SemanticClass::kDoor, Eigen::Vector3d(1.0, 1.95, 0) + 0.35 * t, t, 0.55, 0.0, 2.0)},
+                    verticalPatch(SemanticClass::kDoor, Eigen::Vector3d(1.0, 1.95, 0) + 0.35 * t, t,
+                                  0.55, 0.0, 2.0)},
                    kf, cam, kUp);
   }
   ASSERT_EQ(lone.doors().size(), 1u);
@@ -152,7 +163,8 @@ TEST(StructuralMap, AnOpenDoorBesideTheEndOfItsMappedWallIsHostedAndAHostlessOne
   // The camera turns away from the door and maps the wall up to the doorway's jamb: the door,
   // not seen again, finds its host, and its state comes from all of it that was seen.
   for (std::size_t kf = 4; kf < 7; ++kf) {
-    lone.integrate({verticalPatch(SemanticClass::kWall, {1.9, 2, 0}, kX, 2.0, 0, 2.5)}, kf, cam, kUp);
+    lone.integrate({verticalPatch(SemanticClass::kWall, {1.9, 2, 0}, kX, 2.0, 0, 2.5)}, kf, cam,
+                   kUp);
   }
   ASSERT_EQ(lone.walls().size(), 1u);
   ASSERT_EQ(lone.reportedDoors().size(), 1u);
@@ -167,11 +179,14 @@ TEST(StructuralMap, ADoorPrefersAHostSeenOftenEnoughToBeReported) {
   StructuralMap map(MappingOptions{});
   const Eigen::Vector3d cam(2, 0, 1.4);
   for (std::size_t kf = 0; kf < 4; ++kf) {
-    std::vector<PlaneSegment> seen{verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
-                                   verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5),
-                                   verticalPatch(SemanticClass::kDoor, {1.05, 2.06, 0}, kX, 0.9, 0, 2.0)};
+    std::vector<PlaneSegment> seen{
+        verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
+        verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5),
+        verticalPatch(SemanticClass::kDoor, {1.05, 2.06, 0}, kX, 0.9, 0, 2.0)};
     // Once, a 1.2 m plane across the door's west edge (x = 1.0), nearer to it than the wall.
-    if (kf == 0) seen.insert(seen.begin(), verticalPatch(SemanticClass::kWall, {1.0, 0.8, 0}, kY, 1.2, 0, 2.5));
+    if (kf == 0)
+      seen.insert(seen.begin(),
+                  verticalPatch(SemanticClass::kWall, {1.0, 0.8, 0}, kY, 1.2, 0, 2.5));
     map.integrate(seen, kf, cam, kUp);
   }
   ASSERT_EQ(map.reportedWalls().size(), 1u);
@@ -190,9 +205,10 @@ TEST(StructuralMap, WallsAndDoorsFollowANewUp) {
   const Eigen::Vector3d cam(2, 0, 1.4);
   const Eigen::Vector3d tilted = Eigen::AngleAxisd(degToRad(10.0), kX) * kUp;
   auto seen = [&] {
-    return std::vector<PlaneSegment>{verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
-                                     verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5),
-                                     verticalPatch(SemanticClass::kDoor, {1.05, 2.02, 0}, kX, 0.9, 0, 2.0)};
+    return std::vector<PlaneSegment>{
+        verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
+        verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5),
+        verticalPatch(SemanticClass::kDoor, {1.05, 2.02, 0}, kX, 0.9, 0, 2.0)};
   };
   map.integrate(seen(), 0, cam, tilted);
   for (std::size_t kf = 1; kf < 5; ++kf) map.integrate(seen(), kf, cam, kUp);
@@ -228,7 +244,8 @@ TEST(Gravity, WithoutAPriorUpComesFromTheUprightCameraThenTheGroundWithoutWarnin
   // SUN3D-like world: up is -y, the camera's optical y points down the world's +y.
   Gravity g("auto");
   EXPECT_FALSE(g.prior().has_value());
-  Pose T_world_cam = Pose::Identity();  // optical frame = world frame: camera up (-y_cam) is world -y
+  Pose T_world_cam =
+      Pose::Identity();  // optical frame = world frame: camera up (-y_cam) is world -y
   g.updateFromCamera(T_world_cam);
   EXPECT_NEAR(g.up().y(), -1.0, 1e-12);
   PlaneSegment floor;

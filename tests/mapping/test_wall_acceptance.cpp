@@ -14,8 +14,8 @@ Eigen::Vector2d direction(double deg) { return {std::cos(degToRad(deg)), std::si
 
 // A wall of the given plan normal through `centre`, `length` long, from `bottom` to `top`,
 // with `fill` of its extent supported, standing on the floor at 0.
-WallCandidate wall(double normal_deg, const Eigen::Vector2d& centre, double length, double bottom, double top,
-                   double fill) {
+WallCandidate wall(double normal_deg, const Eigen::Vector2d& centre, double length, double bottom,
+                   double top, double fill) {
   WallCandidate c;
   c.normal = direction(normal_deg);
   const Eigen::Vector2d along(-c.normal.y(), c.normal.x());
@@ -141,10 +141,10 @@ TEST(WallAcceptance, APlaneSeenUnderItsBottomFloats) {
 
 TEST(WallAcceptance, FurnitureTopsLieBetweenTheConfiguredHeights) {
   const MappingOptions o = defaults();
-  EXPECT_TRUE(isFurnitureTop(0.73, 0.0, o));   // a counter
-  EXPECT_TRUE(isFurnitureTop(1.45, 1.0, o));   // a table on the storey above
-  EXPECT_FALSE(isFurnitureTop(0.2, 0.0, o));   // a step, a threshold
-  EXPECT_FALSE(isFurnitureTop(2.8, 0.0, o));   // the next storey's floor
+  EXPECT_TRUE(isFurnitureTop(0.73, 0.0, o));  // a counter
+  EXPECT_TRUE(isFurnitureTop(1.45, 1.0, o));  // a table on the storey above
+  EXPECT_FALSE(isFurnitureTop(0.2, 0.0, o));  // a step, a threshold
+  EXPECT_FALSE(isFurnitureTop(2.8, 0.0, o));  // the next storey's floor
 }
 
 // A horizontal patch of points at height z over [x0, x1] x [y0, y1].
@@ -184,9 +184,11 @@ TEST(StructuralMapAcceptance, ABoxSeenOverIsNoWallOnTheGeometricPathOnly) {
     StructuralMap map{MappingOptions{}};
     for (std::size_t kf = 0; kf < 3; ++kf) {
       const Eigen::Vector3d camera(-0.2 + 0.2 * static_cast<double>(kf), 0, 1.5);
-      map.integrate({verticalPatch(SemanticClass::kWall, {-2, 4, 0}, Eigen::Vector3d::UnitX(), 4.0, 0, 2.6),
-                     verticalPatch(SemanticClass::kWall, {-0.5, 2, 0}, Eigen::Vector3d::UnitX(), 1.0, 0, 1.0)},
-                    kf, camera, Eigen::Vector3d::UnitZ(), labelled);
+      map.integrate(
+          {verticalPatch(SemanticClass::kWall, {-2, 4, 0}, Eigen::Vector3d::UnitX(), 4.0, 0, 2.6),
+           verticalPatch(SemanticClass::kWall, {-0.5, 2, 0}, Eigen::Vector3d::UnitX(), 1.0, 0,
+                         1.0)},
+          kf, camera, Eigen::Vector3d::UnitZ(), labelled);
     }
     return map;
   };

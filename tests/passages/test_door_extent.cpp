@@ -23,7 +23,8 @@ mapping::MapWall thickWall() {
 // An open leaf hinged at (hinge_x, 0.1) on the wall's +y face, turned `angle_deg` from the wall
 // towards +y (its free edge away from the doorway's other jamb at larger x when 0 < angle < 90),
 // seen from `from` to `to` metres along it and from z0 to z1.
-mapping::MapDoor leaf(double hinge_x, double angle_deg, double from, double to, double z0, double z1) {
+mapping::MapDoor leaf(double hinge_x, double angle_deg, double from, double to, double z0,
+                      double z1) {
   const double a = degToRad(angle_deg);
   const Eigen::Vector3d hinge(hinge_x, 0.1, 0), t(std::cos(a), std::sin(a), 0);
   mapping::MapDoor d;
@@ -36,13 +37,16 @@ mapping::MapDoor leaf(double hinge_x, double angle_deg, double from, double to, 
   d.grid = mapping::SupportGrid(0.05);
   perception::Points points;
   for (double s = from + 0.01; s < to; s += 0.02) {
-    for (double z = z0 + 0.01; z < z1; z += 0.02) points.push_back((hinge + s * t + z * kUp).cast<float>());
+    for (double z = z0 + 0.01; z < z1; z += 0.02)
+      points.push_back((hinge + s * t + z * kUp).cast<float>());
   }
   d.addPoints(points);
   return d;
 }
 
-WallEvidence evidenceOf(const mapping::MapWall& w) { return WallEvidence(w.plane, w.axis_u, kUp, 0.05); }
+WallEvidence evidenceOf(const mapping::MapWall& w) {
+  return WallEvidence(w.plane, w.axis_u, kUp, 0.05);
+}
 
 Opening passageOpening(const WallEvidence& ev, double x0, double x1, double top) {
   Opening o;
@@ -80,7 +84,8 @@ TEST(DoorExtent, WithoutAnOpeningTheLeafReachesFromTheFaceToItsFreeEdge) {
   EXPECT_NEAR(d.width, 0.85, 0.05);
   EXPECT_NEAR(d.height, 2.0, 0.03);
   // An opening whose jambs are far from the hinge belongs to another doorway.
-  const DoorExtent far = measureDoor(leaf(1.0, 80, 0.3, 0.85, 0.1, 2.0), wall, ev, {passageOpening(ev, 2.5, 3.5, 2.1)}, 0.0);
+  const DoorExtent far = measureDoor(leaf(1.0, 80, 0.3, 0.85, 0.1, 2.0), wall, ev,
+                                     {passageOpening(ev, 2.5, 3.5, 2.1)}, 0.0);
   EXPECT_FALSE(far.opening);
   EXPECT_NEAR(far.width, 0.85, 0.05);
 }

@@ -2,8 +2,8 @@
 #include <functional>
 #include <optional>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "lintel/core/angles.hpp"
 #include "lintel/mapping/structural_map.hpp"
@@ -21,7 +21,8 @@ const Plane kWallPlane{Eigen::Vector3d(0, -1, 0), 2.0};
 
 // ---- Strategy I ----------------------------------------------------------------------------
 
-std::vector<Crossing> crossingsAlong(const std::vector<double>& ys, const PassageOptions& options = {}) {
+std::vector<Crossing> crossingsAlong(const std::vector<double>& ys,
+                                     const PassageOptions& options = {}) {
   TraversalTracker tracker(options);
   for (std::size_t k = 0; k < ys.size(); ++k) tracker.observe(0, kWallPlane, {0.5, ys[k], 1.4}, k);
   return tracker.crossings();
@@ -56,7 +57,8 @@ TEST(Traversal, ASignChangeFarFromThePlaneIsNoCrossing) {
 
 TEST(Traversal, MergedWallsKeepTheirCrossings) {
   TraversalTracker tracker(PassageOptions{});
-  for (std::size_t k = 0; k < 8; ++k) tracker.observe(7, kWallPlane, {0, 1.65 + 0.1 * static_cast<double>(k), 1.4}, k);
+  for (std::size_t k = 0; k < 8; ++k)
+    tracker.observe(7, kWallPlane, {0, 1.65 + 0.1 * static_cast<double>(k), 1.4}, k);
   ASSERT_EQ(tracker.crossings().size(), 1u);
   tracker.mergeWall(7, 3);
   EXPECT_EQ(tracker.crossings()[0].wall, 3);
@@ -122,7 +124,9 @@ cv::Mat renderDepth(const Pose& T_world_cam) {
   cv::Mat depth(kCamera.height, kCamera.width, CV_32F);
   for (int y = 0; y < depth.rows; ++y) {
     for (int x = 0; x < depth.cols; ++x) {
-      const Eigen::Vector3d ray = T_world_cam.linear() * Eigen::Vector3d((x - kCamera.cx) / kCamera.fx, (y - kCamera.cy) / kCamera.fy, 1.0);
+      const Eigen::Vector3d ray =
+          T_world_cam.linear() *
+          Eigen::Vector3d((x - kCamera.cx) / kCamera.fx, (y - kCamera.cy) / kCamera.fy, 1.0);
       depth.at<float>(y, x) = static_cast<float>(traceDepth(T_world_cam.translation(), ray));
     }
   }
@@ -211,7 +215,8 @@ TEST(Openings, AnOpeningTooLowButBorderedByTheUnknownIsDeferred) {
   for (double u = -2.0; u < 2.0; u += 0.05) {
     for (double v = 0.0; v < 1.0; v += 0.05) {
       const bool inside = u > 0.2 && u < 1.1;
-      for (int k = 0; k < 4; ++k) ev.add(u + 0.025, v + 0.025, inside ? RayOutcome::kSeeThrough : RayOutcome::kSolid);
+      for (int k = 0; k < 4; ++k)
+        ev.add(u + 0.025, v + 0.025, inside ? RayOutcome::kSeeThrough : RayOutcome::kSolid);
     }
   }
   const auto openings = findOpenings(ev, {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
@@ -238,11 +243,13 @@ TEST(Openings, AnOpeningWithNoWallSeenBelowItIsNoWindow) {
     }
     return ev;
   };
-  const auto doorway = findOpenings(evidence(false), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  const auto doorway =
+      findOpenings(evidence(false), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
   ASSERT_EQ(doorway.size(), 1u);
   EXPECT_NE(doorway[0].verdict, OpeningVerdict::kWindow);
   EXPECT_EQ(doorway[0].sill, 0.0);
-  const auto window = findOpenings(evidence(true), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  const auto window =
+      findOpenings(evidence(true), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
   ASSERT_EQ(window.size(), 1u);
   EXPECT_EQ(window[0].verdict, OpeningVerdict::kWindow);
   EXPECT_EQ(window[0].sill, 1.0);
@@ -255,7 +262,8 @@ WallEvidence doorwayPastTheRange(double foot, bool floor_seen) {
   for (double u = -2.0; u < 2.0; u += 0.05) {
     for (double v = 0.0; v < 2.7; v += 0.05) {
       RayOutcome outcome = RayOutcome::kSolid;
-      if (u > 0.2 && u < 1.1 && v < 2.0) outcome = v < foot && floor_seen ? RayOutcome::kSeeThrough : RayOutcome::kDark;
+      if (u > 0.2 && u < 1.1 && v < 2.0)
+        outcome = v < foot && floor_seen ? RayOutcome::kSeeThrough : RayOutcome::kDark;
       for (int k = 0; k < 4; ++k) ev.add(u + 0.025, v + 0.025, outcome);
     }
   }
@@ -263,7 +271,8 @@ WallEvidence doorwayPastTheRange(double foot, bool floor_seen) {
 }
 
 TEST(Openings, ADoorwayWhoseUpperPartIsDarkTakesItsHeightFromTheDarkCells) {
-  const auto openings = findOpenings(doorwayPastTheRange(0.7, true), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  const auto openings = findOpenings(doorwayPastTheRange(0.7, true), {-2.0, 2.0, 0.0, 2.7, false},
+                                     0.0, PassageOptions{});
   ASSERT_EQ(openings.size(), 1u);
   EXPECT_EQ(openings[0].verdict, OpeningVerdict::kPassage);
   EXPECT_NEAR(openings[0].extent.u_min, 0.2, 0.06);
@@ -275,15 +284,17 @@ TEST(Openings, ADoorwayWhoseUpperPartIsDarkTakesItsHeightFromTheDarkCells) {
 // An opening x in [0.2, 1.6] whose top is `top(x)`: see-through below it, solid above (rays
 // ended on the lintel or the arch's underside) up to `seen_above` over the top, unobserved
 // higher; `hidden(x, z)` cells were occluded instead.
-WallEvidence openingWithTop(const std::function<double(double)>& top,
-                            const std::function<bool(double, double)>& hidden = [](double, double) { return false; },
-                            double seen_above = 10.0) {
+WallEvidence openingWithTop(
+    const std::function<double(double)>& top,
+    const std::function<bool(double, double)>& hidden = [](double, double) { return false; },
+    double seen_above = 10.0) {
   WallEvidence ev(kWallPlane, Eigen::Vector3d::UnitX(), kUp, 0.05);
   for (double u = -1.0; u < 2.8; u += 0.05) {
     for (double v = 0.0; v < 2.7; v += 0.05) {
       const double x = u + 0.025, z = v + 0.025;
       if (x > 0.2 && x < 1.6 && z > top(x) + seen_above) continue;  // never observed
-      RayOutcome outcome = x > 0.2 && x < 1.6 && z < top(x) ? RayOutcome::kSeeThrough : RayOutcome::kSolid;
+      RayOutcome outcome =
+          x > 0.2 && x < 1.6 && z < top(x) ? RayOutcome::kSeeThrough : RayOutcome::kSolid;
       if (hidden(x, z)) outcome = RayOutcome::kOccluded;
       for (int k = 0; k < 4; ++k) ev.add(x, z, outcome);
     }
@@ -308,7 +319,8 @@ TEST(Openings, RaysStoppedInFrontOfTheWallDoNotOutvoteTheDirectOnes) {
   for (double u = -2.0; u < 2.0; u += 0.05) {
     for (double v = 0.0; v < 2.7; v += 0.05) {
       const bool doorway = u > 0.2 && u < 1.1 && v < 2.0;
-      for (int k = 0; k < 4; ++k) ev.add(u + 0.025, v + 0.025, doorway ? RayOutcome::kSeeThrough : RayOutcome::kSolid);
+      for (int k = 0; k < 4; ++k)
+        ev.add(u + 0.025, v + 0.025, doorway ? RayOutcome::kSeeThrough : RayOutcome::kSolid);
       for (int k = 0; k < 10; ++k) ev.add(u + 0.025, v + 0.025, RayOutcome::kOccluded);
     }
   }
@@ -322,17 +334,22 @@ TEST(Openings, RaysStoppedInFrontOfTheWallDoNotOutvoteTheDirectOnes) {
 
 TEST(Openings, AnArchedTopIsAnArchwayAFlatOneIsNot) {
   // Spring at 1.9 m, apex 2.4 m over the 1.4 m span (the simulator's archways).
-  const auto arch = [](double x) { const double t = (x - 0.9) / 0.7; return 1.9 + 0.5 * std::sqrt(std::max(0.0, 1 - t * t)); };
-  const auto openings = findOpenings(openingWithTop(arch), {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{});
+  const auto arch = [](double x) {
+    const double t = (x - 0.9) / 0.7;
+    return 1.9 + 0.5 * std::sqrt(std::max(0.0, 1 - t * t));
+  };
+  const auto openings =
+      findOpenings(openingWithTop(arch), {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{});
   const auto a = thePassage(openings);
   ASSERT_TRUE(a.has_value());
   EXPECT_EQ(a->top, TopShape::kArched);
-  const auto flat = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }), {-1.0, 2.8, 0.0, 2.7, false},
-                                                0.0, PassageOptions{}));
+  const auto flat = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }),
+                                            {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
   ASSERT_TRUE(flat.has_value());
   EXPECT_EQ(flat->top, TopShape::kFlat);
   // Seen from below, only the arch's underside (one row of wall) above the opening: still one.
-  const auto thin = thePassage(findOpenings(openingWithTop(arch, [](double, double) { return false; }, 0.05),
+  const auto thin = thePassage(findOpenings(openingWithTop(
+                                                arch, [](double, double) { return false; }, 0.05),
                                             {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
   ASSERT_TRUE(thin.has_value());
   EXPECT_EQ(thin->top, TopShape::kArched);
@@ -343,20 +360,21 @@ TEST(Openings, AHiddenCornerLeavesADoorwayFlatAHiddenTopLeavesItUnseen) {
   // corner's open cells end lower, but the solid top above them is still the lintel.
   const auto hidden = [](double x, double z) { return x < 0.6 && z > 1.6 && z < 2.15; };
   const auto d = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }, hidden),
-                                             {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
+                                         {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
   ASSERT_TRUE(d.has_value());
   EXPECT_EQ(d->top, TopShape::kFlat);
   // Its whole top hidden (seen only from the next room, through another wall): not known.
   const auto top_hidden = [](double, double z) { return z > 1.9 && z < 2.3; };
   const auto u = thePassage(findOpenings(openingWithTop([](double) { return 2.1; }, top_hidden),
-                                             {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
+                                         {-1.0, 2.8, 0.0, 2.7, false}, 0.0, PassageOptions{}));
   ASSERT_TRUE(u.has_value());
   EXPECT_EQ(u->top, TopShape::kUnseen);
 }
 
 TEST(Openings, ADarkGapThatNeverShowedTheFloorIsNoPassage) {
   // The same gap all dark (glass to the floor, or nothing seen through it): not open.
-  for (const auto& o : findOpenings(doorwayPastTheRange(0.7, false), {-2.0, 2.0, 0.0, 2.7, false}, 0.0, PassageOptions{})) {
+  for (const auto& o : findOpenings(doorwayPastTheRange(0.7, false), {-2.0, 2.0, 0.0, 2.7, false},
+                                    0.0, PassageOptions{})) {
     EXPECT_NE(o.verdict, OpeningVerdict::kPassage);
   }
 }
@@ -385,7 +403,8 @@ perception::PlaneSegment closedDoorSegment() {
   perception::PlaneSegment s;
   s.cls = SemanticClass::kDoor;
   for (double x = 1.42; x <= 2.18; x += 0.04) {
-    for (double z = 0.02; z <= 2.0; z += 0.04) s.points.push_back(Eigen::Vector3f(static_cast<float>(x), 2.0f, static_cast<float>(z)));
+    for (double z = 0.02; z <= 2.0; z += 0.04)
+      s.points.push_back(Eigen::Vector3f(static_cast<float>(x), 2.0f, static_cast<float>(z)));
   }
   s.plane = Plane{Eigen::Vector3d(0, -1, 0), 2.0};
   s.centroid = Eigen::Vector3d(1.8, 2, 1.0);
@@ -399,7 +418,8 @@ perception::PlaneSegment partlySeenOpenLeaf() {
   perception::PlaneSegment s;
   s.cls = SemanticClass::kDoor;
   for (double y = 2.37; y <= 2.89; y += 0.04) {
-    for (double z = 0.82; z <= 1.99; z += 0.04) s.points.push_back(Eigen::Vector3f(0.2f, static_cast<float>(y), static_cast<float>(z)));
+    for (double z = 0.82; z <= 1.99; z += 0.04)
+      s.points.push_back(Eigen::Vector3f(0.2f, static_cast<float>(y), static_cast<float>(z)));
   }
   s.plane = Plane{Eigen::Vector3d(1, 0, 0), -0.2};
   s.centroid = Eigen::Vector3d(0.2, 2.63, 1.4);
@@ -517,7 +537,8 @@ TEST(PassageDetector, AnOpenDoorSeenInPartTakesTheExtentOfItsOpening) {
 TEST(PassageDetector, EvidenceFollowsItsWallToANewUp) {
   mapping::StructuralMap map{mapping::MappingOptions{}};
   PassageDetector detector(kCamera, PassageOptions{});
-  walkThroughTheDoorway(map, detector, 0.65, {}, Eigen::AngleAxisd(degToRad(10.0), Eigen::Vector3d::UnitX()) * kUp);
+  walkThroughTheDoorway(map, detector, 0.65, {},
+                        Eigen::AngleAxisd(degToRad(10.0), Eigen::Vector3d::UnitX()) * kUp);
   const auto passages = detector.passages(map);
   ASSERT_EQ(passages.size(), 1u);
   EXPECT_TRUE(passages[0].opening);

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "../sim/sim_fixtures.hpp"
 #include "lintel/perception/organized_planes.hpp"
 #include "lintel/sim/renderer.hpp"
-#include "../sim/sim_fixtures.hpp"
 
 namespace lintel::perception {
 namespace {
@@ -20,7 +20,8 @@ TEST(OrganizedPlanes, FindsTheWallsFloorAndCeilingOfARoom) {
   std::vector<PlaneSegment> planes;
   for (double pitch : {30.0, -30.0}) {
     Pose T = test::levelCamera({1.5, 1.2, 1.4}, std::atan2(1.5, 2.2));
-    T.linear() = T.linear() * Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    T.linear() = T.linear() *
+                 Eigen::AngleAxisd(pitch * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
     const sim::RenderedFrame f = renderer.render(T, 0);
     for (auto& s : extractOrganizedPlanes(f.depth, cam, T)) planes.push_back(std::move(s));
   }
@@ -29,7 +30,9 @@ TEST(OrganizedPlanes, FindsTheWallsFloorAndCeilingOfARoom) {
     double d;
     bool found;
   };
-  std::vector<Expected> expected = {{{1, 0, 0}, -3.94, false}, {{0, 1, 0}, -2.94, false}, {{0, 0, 1}, 0.0, false},
+  std::vector<Expected> expected = {{{1, 0, 0}, -3.94, false},
+                                    {{0, 1, 0}, -2.94, false},
+                                    {{0, 0, 1}, 0.0, false},
                                     {{0, 0, 1}, -2.7, false}};
   for (const auto& s : planes) {
     for (auto& e : expected) {
@@ -37,7 +40,8 @@ TEST(OrganizedPlanes, FindsTheWallsFloorAndCeilingOfARoom) {
     }
     // Every plane found is one of the room's surfaces.
     bool known = false;
-    for (const auto& e : expected) known |= areCoplanar(s.plane, Plane{e.n, e.d}, 5.0 * M_PI / 180, 0.06);
+    for (const auto& e : expected)
+      known |= areCoplanar(s.plane, Plane{e.n, e.d}, 5.0 * M_PI / 180, 0.06);
     EXPECT_TRUE(known) << s.plane.n.transpose() << " " << s.plane.d;
   }
   for (const auto& e : expected) EXPECT_TRUE(e.found) << e.n.transpose() << " " << e.d;

@@ -10,14 +10,16 @@ namespace {
 
 // Points on a rectangle of the plane through `origin` spanned by a and b, with Gaussian noise
 // along the normal.
-Points sampleRectangle(const Eigen::Vector3d& origin, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                       double la, double lb, double step, double noise, unsigned seed) {
+Points sampleRectangle(const Eigen::Vector3d& origin, const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& b, double la, double lb, double step, double noise,
+                       unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   const Eigen::Vector3d n = a.cross(b).normalized();
   Points out;
   for (double s = 0; s <= la; s += step)
-    for (double t = 0; t <= lb; t += step) out.push_back((origin + s * a + t * b + noise * n01(rng) * n).cast<float>());
+    for (double t = 0; t <= lb; t += step)
+      out.push_back((origin + s * a + t * b + noise * n01(rng) * n).cast<float>());
   return out;
 }
 
@@ -31,7 +33,8 @@ TEST(PlaneSegments, FitPlaneRecoversAKnownPlane) {
 }
 
 TEST(PlaneSegments, VoxelDownsampleKeepsOneCentroidPerVoxel) {
-  const Points pts = {{0.01f, 0.01f, 0.01f}, {0.03f, 0.01f, 0.01f}, {0.05f, 0.01f, 0.01f}, {0.07f, 0.03f, 0.01f}};
+  const Points pts = {
+      {0.01f, 0.01f, 0.01f}, {0.03f, 0.01f, 0.01f}, {0.05f, 0.01f, 0.01f}, {0.07f, 0.03f, 0.01f}};
   const Points out = voxelDownsample(pts, 0.04);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_NEAR(out[0].x(), 0.02f, 1e-6);
@@ -42,12 +45,16 @@ TEST(PlaneSegments, VoxelDownsampleKeepsOneCentroidPerVoxel) {
 TEST(PlaneSegments, PeelsPlanesAndSplitsSeparateClusters) {
   PerceptionOptions o;
   // A wall x = 0 (4 x 2.5 m) and, on one plane y = 3, two doors 1.5 m apart.
-  Points pts = sampleRectangle({0, 0, 0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 4.0, 2.5, 0.04, 0.004, 2);
-  const Points door_a = sampleRectangle({1, 3, 0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), 0.9, 2.0, 0.04, 0.004, 3);
-  const Points door_b = sampleRectangle({3.4, 3, 0}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), 0.9, 2.0, 0.04, 0.004, 4);
+  Points pts = sampleRectangle({0, 0, 0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 4.0,
+                               2.5, 0.04, 0.004, 2);
+  const Points door_a = sampleRectangle({1, 3, 0}, Eigen::Vector3d::UnitX(),
+                                        Eigen::Vector3d::UnitZ(), 0.9, 2.0, 0.04, 0.004, 3);
+  const Points door_b = sampleRectangle({3.4, 3, 0}, Eigen::Vector3d::UnitX(),
+                                        Eigen::Vector3d::UnitZ(), 0.9, 2.0, 0.04, 0.004, 4);
   pts.insert(pts.end(), door_a.begin(), door_a.end());
   pts.insert(pts.end(), door_b.begin(), door_b.end());
-  const auto segments = extractPlanes(pts, SemanticClass::kWall, 80, o, 7, Eigen::Vector3f(2, 1.5, 1.4));
+  const auto segments =
+      extractPlanes(pts, SemanticClass::kWall, 80, o, 7, Eigen::Vector3f(2, 1.5, 1.4));
   ASSERT_EQ(segments.size(), 3u);
   int on_x0 = 0, on_y3 = 0;
   for (const auto& s : segments) {
@@ -69,7 +76,8 @@ TEST(PlaneSegments, PeelsPlanesAndSplitsSeparateClusters) {
 TEST(PlaneSegments, ThinStripsAreNotPlanes) {
   PerceptionOptions o;
   // A 10 cm wide vertical strip: wide enough in points, too narrow to be a wall.
-  const Points strip = sampleRectangle({0, 0, 0}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 0.1, 2.5, 0.01, 0.002, 5);
+  const Points strip = sampleRectangle({0, 0, 0}, Eigen::Vector3d::UnitY(),
+                                       Eigen::Vector3d::UnitZ(), 0.1, 2.5, 0.01, 0.002, 5);
   EXPECT_TRUE(extractPlanes(strip, SemanticClass::kWall, 80, o, 1).empty());
 }
 

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "lintel/pipeline/config.hpp"
 #include "../test_util.hpp"
+#include "lintel/pipeline/config.hpp"
 
 namespace lintel::pipeline {
 namespace {
@@ -34,7 +34,8 @@ TEST(Config, PartialFileKeepsOtherDefaults) {
 TEST(Config, OutOfRangeRoomAndPassageKeysAreNamed) {
   test::TempDir dir;
   test::writeText(dir / "rooms.yaml", "rooms:\n  storey_min_height: 0\n");
-  test::expectErrorMentions<ConfigError>([&] { loadConfig(dir / "rooms.yaml"); }, {"rooms.yaml", "storey_min_height"});
+  test::expectErrorMentions<ConfigError>([&] { loadConfig(dir / "rooms.yaml"); },
+                                         {"rooms.yaml", "storey_min_height"});
   test::writeText(dir / "passages.yaml", "passages:\n  dark_max_incidence_deg: 120\n");
   test::expectErrorMentions<ConfigError>([&] { loadConfig(dir / "passages.yaml"); },
                                          {"passages.yaml", "dark_max_incidence_deg"});

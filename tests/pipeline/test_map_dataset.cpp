@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../io/box_room.hpp"
+#include "../test_util.hpp"
 #include "lintel/core/keyframe_rule.hpp"
 #include "lintel/eval/passage_metrics.hpp"
 #include "lintel/eval/structure_metrics.hpp"
@@ -16,8 +18,6 @@
 #include "lintel/pipeline/map_dataset.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
-#include "../io/box_room.hpp"
-#include "../test_util.hpp"
 
 namespace lintel::pipeline {
 namespace {
@@ -54,7 +54,8 @@ TEST(MapDataset, KeyframesFollowTheRuleOnTheTruePoses) {
   std::vector<Pose> expected;
   const KeyframeRule rule;  // the mapping defaults: 0.10 m, 10 degrees
   for (const auto& f : w.sequence->index().frames) {
-    if (expected.empty() || rule.due(expected.back(), *f.T_world_cam)) expected.push_back(*f.T_world_cam);
+    if (expected.empty() || rule.due(expected.back(), *f.T_world_cam))
+      expected.push_back(*f.T_world_cam);
   }
   const SceneGraph& g = w.map.graph;
   ASSERT_EQ(g.keyframes.size(), expected.size());
@@ -91,7 +92,9 @@ TEST(MapDataset, WallsDoorsAndPassagesAreWhereTheTruthHasThem) {
 TEST(MapDataset, EveryIdIsMintedOnceAndEveryEdgeEndExists) {
   const SceneGraph& g = officeWalk().map.graph;
   std::set<std::string> ids;
-  auto mint = [&](const std::string& id) { EXPECT_TRUE(ids.insert(id).second) << "duplicate id " << id; };
+  auto mint = [&](const std::string& id) {
+    EXPECT_TRUE(ids.insert(id).second) << "duplicate id " << id;
+  };
   for (const auto& n : g.keyframes) mint(n.id);
   for (const auto& n : g.walls) mint(n.id);
   for (const auto& n : g.grounds) mint(n.id);
@@ -111,7 +114,8 @@ TEST(MapDataset, OutputsReadBackAsTheSameGraph) {
   const MappedWalk& w = officeWalk();
   test::TempDir out;
   writeMapOutputs(out.path(), w.map);
-  for (const char* f : {"scene_graph.json", "scene_graph.dot", "floorplan.svg", "walls.ply", "trajectory.txt", "report.json"}) {
+  for (const char* f : {"scene_graph.json", "scene_graph.dot", "floorplan.svg", "walls.ply",
+                        "trajectory.txt", "report.json"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(out / f)) << f;
   }
   // Read back: the same nodes and relations; numbers as written (orientations and planes are
@@ -152,7 +156,8 @@ TEST(MapDataset, TheTrackerMapsTheWalkAsTheTruePosesDo) {
   EXPECT_LT(eval::evaluateTrajectory(tracked.trajectory, truth).ate_rmse, 0.03);
   const eval::StructureMetrics s = eval::evaluateStructure(tracked.graph, w.truth.ground_truth);
   // Within one wall of the map on the true poses, and nothing false.
-  const eval::StructureMetrics on_truth = eval::evaluateStructure(w.map.graph, w.truth.ground_truth);
+  const eval::StructureMetrics on_truth =
+      eval::evaluateStructure(w.map.graph, w.truth.ground_truth);
   EXPECT_EQ(s.walls.false_positives, 0);
   EXPECT_GE(s.walls.true_positives, on_truth.walls.true_positives - 1);
   EXPECT_EQ(s.doors.true_positives, 1);
@@ -172,7 +177,8 @@ TEST(MapDataset, TheTrackerMapsTheWalkAsTheTruePosesDo) {
   EXPECT_LT(eval::evaluateTrajectory(own.trajectory, truth).ate_rmse, 0.03);  // after alignment
   // Within one wall: in the first camera's frame a wall at the edge of acceptance can flip (the
   // map is not invariant to the world frame, docs/tracking.md "Failure modes").
-  EXPECT_NEAR(static_cast<double>(own.graph.walls.size()), static_cast<double>(tracked.graph.walls.size()), 1.0);
+  EXPECT_NEAR(static_cast<double>(own.graph.walls.size()),
+              static_cast<double>(tracked.graph.walls.size()), 1.0);
   EXPECT_EQ(own.graph.doors.size(), tracked.graph.doors.size());
   // A trajectory and --track together are refused.
   MapDatasetOptions both = track;
@@ -188,11 +194,13 @@ TEST(MapDataset, ASinglePairMapsTheWallsAndTheGroundItSees) {
   test::BoxRoomOptions room;
   room.camera = CameraIntrinsics::kinectDefault();
   room.frames = 2;
-  room.camera_height = 0.6;  // level, so the floor is in view only beyond 0.6 / tan(24.6 deg) = 1.3 m
+  room.camera_height =
+      0.6;  // level, so the floor is in view only beyond 0.6 / tan(24.6 deg) = 1.3 m
   room.yaw_rate = 0.25 * M_PI * room.fps;  // frame 1 looks at the corner (x = 2, y = 1.5)
   test::writeBoxRoomSequence(dir.path(), room);
   const io::FrameFiles f = io::openDataset(dir.path(), io::DatasetOptions{})->index().frames.at(1);
-  const auto pair = io::openRgbdPair({f.rgb, f.depth, "525,525,319.5,239.5,5000"}, io::DatasetOptions{});
+  const auto pair =
+      io::openRgbdPair({f.rgb, f.depth, "525,525,319.5,239.5,5000"}, io::DatasetOptions{});
   const MapDatasetResult map = mapDataset(*pair, Config{});
   const SceneGraph& g = map.graph;
   EXPECT_EQ(map.report.path, "geometric");

@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "lintel/core/error.hpp"
-#include "lintel/sim/floorplan_json.hpp"
-#include "lintel/io/json_io.hpp"
-#include "lintel/sim/presets.hpp"
 #include "../test_util.hpp"
+#include "lintel/core/error.hpp"
+#include "lintel/io/json_io.hpp"
+#include "lintel/sim/floorplan_json.hpp"
+#include "lintel/sim/presets.hpp"
 #include "sim_fixtures.hpp"
 
 namespace lintel::sim {

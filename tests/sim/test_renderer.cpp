@@ -28,7 +28,8 @@ TEST(Renderer, PixelFacingAPlaneHasExactDepth) {
   int on_wall = 0;
   for (int v = 0; v < kCam.height; ++v) {
     for (int u = 0; u < kCam.width; ++u) {
-      const Eigen::Vector3d p = test::levelCamera({1.0, 1.5, 1.4}, 0.0) * kCam.backProject(u, v, f.depth.at<float>(v, u));
+      const Eigen::Vector3d p =
+          test::levelCamera({1.0, 1.5, 1.4}, 0.0) * kCam.backProject(u, v, f.depth.at<float>(v, u));
       if (std::abs(p.x() - 3.94) < 1e-3) {
         EXPECT_NEAR(f.depth.at<float>(v, u), 2.94f, 1e-4f) << u << "," << v;
         ++on_wall;
@@ -57,7 +58,8 @@ TEST(Renderer, LabelsAgreeWithGeometry) {
         const bool wall = std::abs(p.x() - 0.06) < tol || std::abs(p.x() - 3.94) < tol ||
                           std::abs(p.y() - 0.06) < tol || std::abs(p.y() - 2.94) < tol;
         EXPECT_EQ(label == SemanticClass::kFloor, floor && !wall) << yaw << " " << u << "," << v;
-        EXPECT_EQ(label == SemanticClass::kCeiling, ceiling && !wall) << yaw << " " << u << "," << v;
+        EXPECT_EQ(label == SemanticClass::kCeiling, ceiling && !wall)
+            << yaw << " " << u << "," << v;
         if (label == SemanticClass::kWall) {
           EXPECT_TRUE(wall) << yaw << " " << u << "," << v;
         }
@@ -130,7 +132,8 @@ TEST(Renderer, MissedDoorsBecomeWall) {
   all_missed.erosion_px = 0;
   all_missed.blobs_per_frame = 0;
   const Pose T = test::levelCamera({1.5, 1.5, 1.2}, 0.0);
-  const RenderedFrame clean = Renderer(scene, kCam, noiseOff(), SegmentationOptions{}, 1).render(T, 0);
+  const RenderedFrame clean =
+      Renderer(scene, kCam, noiseOff(), SegmentationOptions{}, 1).render(T, 0);
   const RenderedFrame missed = Renderer(scene, kCam, noiseOff(), all_missed, 1).render(T, 0);
   const int door_label = static_cast<int>(SemanticClass::kDoor);
   EXPECT_GT(cv::countNonZero(clean.labels == door_label), 300);

@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../test_util.hpp"
 #include "lintel/io/frame_source.hpp"
 #include "lintel/sim/ground_truth_json.hpp"
 #include "lintel/sim/presets.hpp"
 #include "lintel/sim/simulate.hpp"
-#include "../test_util.hpp"
 
 namespace lintel::sim {
 namespace {
@@ -42,7 +42,8 @@ TEST(Simulate, SameSeedGivesByteIdenticalOutput) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), a.path());
     EXPECT_EQ(readAll(e.path()), readAll(b / rel.string())) << rel;
-    if (rel.parent_path() == "rgb" && readAll(e.path()) != readAll(c / rel.string())) ++differing_from_other_seed;
+    if (rel.parent_path() == "rgb" && readAll(e.path()) != readAll(c / rel.string()))
+      ++differing_from_other_seed;
     ++files;
   }
   EXPECT_GT(files, 4u * 31u);
@@ -94,10 +95,14 @@ TEST(Simulate, GroundTruthRoundTripsAndDescribesThePlan) {
   EXPECT_EQ(corridors, 1);
   // Closed doors lie in their wall's plane; open ones do not.
   for (const auto& d : gt.doors) {
-    const auto& w = *std::find_if(gt.walls.begin(), gt.walls.end(), [&](const GtWall& x) { return x.id == d.wall; });
-    const double dist = std::abs(w.plane[0] * d.centroid.x() + w.plane[1] * d.centroid.y() + w.plane[3]);
-    if (d.state == DoorState::kClosed) EXPECT_LT(dist, 1e-9) << d.id;
-    else EXPECT_GT(dist, 0.3) << d.id;
+    const auto& w = *std::find_if(gt.walls.begin(), gt.walls.end(),
+                                  [&](const GtWall& x) { return x.id == d.wall; });
+    const double dist =
+        std::abs(w.plane[0] * d.centroid.x() + w.plane[1] * d.centroid.y() + w.plane[3]);
+    if (d.state == DoorState::kClosed)
+      EXPECT_LT(dist, 1e-9) << d.id;
+    else
+      EXPECT_GT(dist, 0.3) << d.id;
   }
 }
 

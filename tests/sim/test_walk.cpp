@@ -9,9 +9,11 @@ namespace {
 
 // Checks every step of the walk against every wall: a step that crosses a wall's centreline
 // must do so inside a traversable opening, clear of its edges.
-void expectCrossesOnlyThroughOpenings(const FloorPlan& plan, const Walk& walk, const std::string& what) {
+void expectCrossesOnlyThroughOpenings(const FloorPlan& plan, const Walk& walk,
+                                      const std::string& what) {
   for (std::size_t i = 0; i + 1 < walk.poses.size(); ++i) {
-    const Eigen::Vector2d a = walk.poses[i].translation().head<2>(), b = walk.poses[i + 1].translation().head<2>();
+    const Eigen::Vector2d a = walk.poses[i].translation().head<2>(),
+                          b = walk.poses[i + 1].translation().head<2>();
     for (std::size_t wi = 0; wi < plan.walls.size(); ++wi) {
       const Wall& w = plan.walls[wi];
       const double sa = w.normal().dot(a - w.start), sb = w.normal().dot(b - w.start);
@@ -21,9 +23,11 @@ void expectCrossesOnlyThroughOpenings(const FloorPlan& plan, const Walk& walk, c
       if (u < -w.thickness / 2 || u > w.length() + w.thickness / 2) continue;
       bool through_opening = false;
       for (const auto& o : plan.openings) {
-        through_opening |= o.wall == wi && o.traversable() && std::abs(u - o.offset) < o.width / 2 - 0.1;
+        through_opening |=
+            o.wall == wi && o.traversable() && std::abs(u - o.offset) < o.width / 2 - 0.1;
       }
-      EXPECT_TRUE(through_opening) << what << ": frame " << i << " crosses wall " << w.id << " at u = " << u;
+      EXPECT_TRUE(through_opening)
+          << what << ": frame " << i << " crosses wall " << w.id << " at u = " << u;
     }
   }
 }
@@ -47,7 +51,8 @@ TEST(Walk, SpeedHeightAndOrientationStayNatural) {
   const Walk walk = planWalk(plan, WalkOptions{}, 30.0, 3);
   double max_speed = 0, path = 0;
   for (std::size_t i = 0; i + 1 < walk.poses.size(); ++i) {
-    const double step = (walk.poses[i + 1].translation() - walk.poses[i].translation()).head<2>().norm();
+    const double step =
+        (walk.poses[i + 1].translation() - walk.poses[i].translation()).head<2>().norm();
     max_speed = std::max(max_speed, step * 30.0);
     path += step;
   }

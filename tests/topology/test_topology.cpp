@@ -16,15 +16,16 @@ namespace {
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 
 // A vertical wall patch from a to b (from z0 to `height` above it), points every 4 cm.
-perception::PlaneSegment wallPatch(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z0 = 0,
-                                   double height = 2.5) {
+perception::PlaneSegment wallPatch(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                   double z0 = 0, double height = 2.5) {
   perception::PlaneSegment s;
   s.cls = SemanticClass::kWall;
   const Eigen::Vector2d d = b - a;
   for (double t = 0; t <= d.norm() + 1e-9; t += 0.04) {
     for (double z = z0; z <= z0 + height; z += 0.04) {
       const Eigen::Vector2d p = a + t * d.normalized();
-      s.points.push_back(Eigen::Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(z)));
+      s.points.push_back(Eigen::Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                         static_cast<float>(z)));
     }
   }
   const Eigen::Vector3d n = Eigen::Vector3d(-d.y(), d.x(), 0).normalized();
@@ -37,7 +38,9 @@ perception::PlaneSegment floorPatch(double x0, double x1, double y0, double y1, 
   perception::PlaneSegment s;
   s.cls = SemanticClass::kFloor;
   for (double x = x0; x <= x1; x += 0.08)
-    for (double y = y0; y <= y1; y += 0.08) s.points.push_back(Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)));
+    for (double y = y0; y <= y1; y += 0.08)
+      s.points.push_back(
+          Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)));
   s.plane = Plane{kUp, -z};
   s.centroid = Eigen::Vector3d((x0 + x1) / 2, (y0 + y1) / 2, z);
   return s;
@@ -70,7 +73,9 @@ struct TwoRooms {
   }
   int wallAt(double x) const {
     for (const auto& w : map.walls()) {
-      if (std::abs(std::abs(w.plane.n.x()) - 1) < 1e-3 && std::abs(w.plane.signedDistance({x, 1.5, 1})) < 0.05) return w.id;
+      if (std::abs(std::abs(w.plane.n.x()) - 1) < 1e-3 &&
+          std::abs(w.plane.signedDistance({x, 1.5, 1})) < 0.05)
+        return w.id;
     }
     return -1;
   }
@@ -79,7 +84,8 @@ struct TwoRooms {
 TEST(Rooms, AWallWithADoorwaySplitsTwoRoomsAndThePassageJoinsThem) {
   TwoRooms world;
   ASSERT_GE(world.passages[0].wall, 0);
-  const RoomSegmentation seg = segmentRooms(world.map, world.passages, world.cameras, kUp, RoomOptions{});
+  const RoomSegmentation seg =
+      segmentRooms(world.map, world.passages, world.cameras, kUp, RoomOptions{});
   ASSERT_EQ(seg.rooms.size(), 2u);
   for (const Room& r : seg.rooms) {
     EXPECT_NEAR(r.area, 12.0, 1.5);  // 4 x 3 m, less the walls' half thickness
@@ -102,9 +108,10 @@ TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
   EXPECT_EQ(segmentRooms(world.map, {}, world.cameras, kUp, RoomOptions{}).rooms.size(), 2u);
   mapping::StructuralMap open_plan{mapping::MappingOptions{}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    open_plan.integrate({wallPatch({0, 0}, {8, 0}), wallPatch({0, 3}, {8, 3}), wallPatch({0, 0}, {0, 3}),
-                         wallPatch({8, 0}, {8, 3}), floorPatch(0.1, 7.9, 0.1, 2.9)},
-                        kf, world.cameras[kf % 2], kUp);
+    open_plan.integrate(
+        {wallPatch({0, 0}, {8, 0}), wallPatch({0, 3}, {8, 3}), wallPatch({0, 0}, {0, 3}),
+         wallPatch({8, 0}, {8, 3}), floorPatch(0.1, 7.9, 0.1, 2.9)},
+        kf, world.cameras[kf % 2], kUp);
   }
   const auto one = segmentRooms(open_plan, {}, world.cameras, kUp, RoomOptions{});
   ASSERT_EQ(one.rooms.size(), 1u);
@@ -112,9 +119,11 @@ TEST(Rooms, WithoutTheDoorwayCutTheRoomsWouldLeakIntoOne) {
   // 8 x 3 m: a corridor when rooms this elongated count as corridors, a room otherwise.
   RoomOptions options;
   options.corridor_aspect = 2.0;
-  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, RoomKind::kCorridor);
+  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind,
+            RoomKind::kCorridor);
   options.corridor_aspect = 3.5;
-  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind, RoomKind::kRoom);
+  EXPECT_EQ(segmentRooms(open_plan, {}, world.cameras, kUp, options).rooms[0].kind,
+            RoomKind::kRoom);
 }
 
 // Issue 11: apartment seed 3 walked for 45 s merged two rooms across a partial wall: the wall
@@ -125,9 +134,11 @@ TEST(Rooms, AGapBetweenTwoWallsOnOneLineKeepsTheRoomsApart) {
   auto segment = [&](double bridge_gap) {
     mapping::StructuralMap map{mapping::MappingOptions{}};
     for (std::size_t kf = 0; kf < 3; ++kf) {
-      map.integrate({wallPatch({0, 0}, {8, 0}), wallPatch({0, 3}, {8, 3}), wallPatch({0, 0}, {0, 3}), wallPatch({8, 0}, {8, 3}),
-                     wallPatch({4, 0}, {4, 0.6}), wallPatch({4, 3}, {4, 2.4}), floorPatch(0.1, 7.9, 0.1, 2.9)},
-                    kf, cameras[kf % 2], kUp);
+      map.integrate(
+          {wallPatch({0, 0}, {8, 0}), wallPatch({0, 3}, {8, 3}), wallPatch({0, 0}, {0, 3}),
+           wallPatch({8, 0}, {8, 3}), wallPatch({4, 0}, {4, 0.6}), wallPatch({4, 3}, {4, 2.4}),
+           floorPatch(0.1, 7.9, 0.1, 2.9)},
+          kf, cameras[kf % 2], kUp);
     }
     EXPECT_EQ(map.reportedWalls().size(), 6u);  // 1.8 m apart, the pieces stay two walls
     RoomOptions options;
@@ -201,9 +212,10 @@ TEST(Rooms, PiecesOfFloorWithNothingBetweenThemAreOneRoom) {
   mapping::StructuralMap map{mapping::MappingOptions{}};
   const std::vector<Eigen::Vector3d> cameras{{4.5, 2.0, 1.4}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    map.integrate({wallPatch({0, 0}, {6, 0}), wallPatch({0, 4}, {6, 4}), wallPatch({0, 0}, {0, 4}), wallPatch({6, 0}, {6, 4}),
-                   floorPatch(0.1, 1.6, 0.1, 3.9), floorPatch(3.2, 5.9, 0.1, 3.9)},
-                  kf, cameras[0], kUp);
+    map.integrate(
+        {wallPatch({0, 0}, {6, 0}), wallPatch({0, 4}, {6, 4}), wallPatch({0, 0}, {0, 4}),
+         wallPatch({6, 0}, {6, 4}), floorPatch(0.1, 1.6, 0.1, 3.9), floorPatch(3.2, 5.9, 0.1, 3.9)},
+        kf, cameras[0], kUp);
   }
   const auto seg = segmentRooms(map, {}, cameras, kUp, RoomOptions{});
   ASSERT_EQ(seg.rooms.size(), 1u);
@@ -211,9 +223,11 @@ TEST(Rooms, PiecesOfFloorWithNothingBetweenThemAreOneRoom) {
   // The same pieces with a wall between them (x = 2.4) stay two rooms.
   mapping::StructuralMap parted{mapping::MappingOptions{}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    parted.integrate({wallPatch({0, 0}, {6, 0}), wallPatch({0, 4}, {6, 4}), wallPatch({0, 0}, {0, 4}), wallPatch({6, 0}, {6, 4}),
-                      wallPatch({2.4, 0}, {2.4, 4}), floorPatch(0.1, 1.6, 0.1, 3.9), floorPatch(3.2, 5.9, 0.1, 3.9)},
-                     kf, cameras[0], kUp);
+    parted.integrate(
+        {wallPatch({0, 0}, {6, 0}), wallPatch({0, 4}, {6, 4}), wallPatch({0, 0}, {0, 4}),
+         wallPatch({6, 0}, {6, 4}), wallPatch({2.4, 0}, {2.4, 4}), floorPatch(0.1, 1.6, 0.1, 3.9),
+         floorPatch(3.2, 5.9, 0.1, 3.9)},
+        kf, cameras[0], kUp);
   }
   EXPECT_EQ(segmentRooms(parted, {}, cameras, kUp, RoomOptions{}).rooms.size(), 2u);
 }
@@ -225,8 +239,9 @@ TEST(Rooms, ARoomItsWallsEncloseIsAllTheFloorInside) {
   auto segment = [&](bool west_wall) {
     mapping::StructuralMap map{mapping::MappingOptions{}};
     for (std::size_t kf = 0; kf < 3; ++kf) {
-      std::vector<perception::PlaneSegment> seen{wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({4, 0}, {4, 3}),
-                                                 floorPatch(0.1, 1.9, 0.1, 2.9)};
+      std::vector<perception::PlaneSegment> seen{
+          wallPatch({0, 0}, {4, 0}), wallPatch({0, 3}, {4, 3}), wallPatch({4, 0}, {4, 3}),
+          floorPatch(0.1, 1.9, 0.1, 2.9)};
       if (west_wall) seen.push_back(wallPatch({0, 0}, {0, 3}));
       map.integrate(seen, kf, cameras[0], kUp);
     }
@@ -250,9 +265,10 @@ TEST(Rooms, ARoomDoesNotReachPastTheWallsThatCloseIt) {
   mapping::StructuralMap map{mapping::MappingOptions{}};
   const std::vector<Eigen::Vector3d> cameras{{3, 1, 1.4}, {7, 1, 1.4}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    map.integrate({wallPatch({2, 0}, {8, 0}), wallPatch({2, 2}, {8, 2}), floorPatch(0.1, 9.9, 0.1, 1.9),
-                   floorPatch(0.1, 1.9, -0.8, 2.8), floorPatch(8.1, 9.9, -0.8, 2.8)},
-                  kf, cameras[kf % 2], kUp);
+    map.integrate(
+        {wallPatch({2, 0}, {8, 0}), wallPatch({2, 2}, {8, 2}), floorPatch(0.1, 9.9, 0.1, 1.9),
+         floorPatch(0.1, 1.9, -0.8, 2.8), floorPatch(8.1, 9.9, -0.8, 2.8)},
+        kf, cameras[kf % 2], kUp);
   }
   auto bounds = [](const Room& room) {
     Eigen::Vector2d lo = room.polygon[0], hi = lo;
@@ -272,8 +288,9 @@ TEST(Rooms, ARoomDoesNotReachPastTheWallsThatCloseIt) {
   // A wall on one side only closes nothing: the floor past its ends and beside it stays.
   mapping::StructuralMap one_wall{mapping::MappingOptions{}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    one_wall.integrate({wallPatch({1, 0}, {5, 0}), wallPatch({1, 0}, {1, 1}), floorPatch(0.1, 5.9, 0.1, 2.9)}, kf,
-                       {3, 1.5, 1.4}, kUp);
+    one_wall.integrate(
+        {wallPatch({1, 0}, {5, 0}), wallPatch({1, 0}, {1, 1}), floorPatch(0.1, 5.9, 0.1, 2.9)}, kf,
+        {3, 1.5, 1.4}, kUp);
   }
   const auto open = segmentRooms(one_wall, {}, {{3, 1.5, 1.4}}, kUp, RoomOptions{});
   ASSERT_EQ(open.rooms.size(), 1u);
@@ -286,10 +303,11 @@ TEST(Rooms, ARoomDoesNotReachPastTheWallsThatCloseIt) {
   // a third of the room, not a spill: it stays.
   mapping::StructuralMap l_room{mapping::MappingOptions{}};
   for (std::size_t kf = 0; kf < 3; ++kf) {
-    l_room.integrate({wallPatch({0, 0}, {4, 0}), wallPatch({4, 0}, {4, 2}), wallPatch({2, 2}, {4, 2}),
-                      wallPatch({0, 4}, {2, 4}), wallPatch({0, 0}, {0, 4}), floorPatch(0.1, 3.9, 0.1, 1.9),
-                      floorPatch(0.1, 1.9, 1.9, 3.9)},
-                     kf, {1, 1, 1.4}, kUp);
+    l_room.integrate(
+        {wallPatch({0, 0}, {4, 0}), wallPatch({4, 0}, {4, 2}), wallPatch({2, 2}, {4, 2}),
+         wallPatch({0, 4}, {2, 4}), wallPatch({0, 0}, {0, 4}), floorPatch(0.1, 3.9, 0.1, 1.9),
+         floorPatch(0.1, 1.9, 1.9, 3.9)},
+        kf, {1, 1, 1.4}, kUp);
   }
   const auto l_seg = segmentRooms(l_room, {}, {{1, 1, 1.4}}, kUp, RoomOptions{});
   ASSERT_EQ(l_seg.rooms.size(), 1u);
@@ -303,7 +321,8 @@ TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
   // floor: a wall at x = 4 with a passage in it parts two 4 x 3 m rooms. Each storey's walls
   // divide only its own rooms, and the passage joins the first floor's.
   mapping::StructuralMap map{mapping::MappingOptions{}};
-  const std::vector<Eigen::Vector3d> cameras{{1, 1.5, 1.4}, {6, 1.5, 1.4}, {2, 1.5, 4.4}, {6, 1.5, 4.4}};
+  const std::vector<Eigen::Vector3d> cameras{
+      {1, 1.5, 1.4}, {6, 1.5, 1.4}, {2, 1.5, 4.4}, {6, 1.5, 4.4}};
   for (std::size_t kf = 0; kf < 4; ++kf) {
     std::vector<perception::PlaneSegment> seen;
     for (double z0 : {0.0, 3.0}) {
@@ -330,7 +349,8 @@ TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
 
   int upper_wall = -1;
   for (const auto& w : map.walls()) {
-    if (std::abs(w.plane.signedDistance({4, 1.5, 4})) < 0.05 && w.extent().v_min > 2.5) upper_wall = w.id;
+    if (std::abs(w.plane.signedDistance({4, 1.5, 4})) < 0.05 && w.extent().v_min > 2.5)
+      upper_wall = w.id;
   }
   ASSERT_GE(upper_wall, 0);
   passages::Passage door;
@@ -359,7 +379,8 @@ TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
   EXPECT_GE(above.passage_rooms[0][0], 0);
   EXPECT_GE(above.passage_rooms[0][1], 0);
   EXPECT_NE(above.passage_rooms[0][0], above.passage_rooms[0][1]);
-  EXPECT_EQ(segmentRooms(map, {}, cameras, kUp, RoomOptions{}).rooms.size(), 3u);  // both at once: x = 2 and 4 cut
+  EXPECT_EQ(segmentRooms(map, {}, cameras, kUp, RoomOptions{}).rooms.size(),
+            3u);  // both at once: x = 2 and 4 cut
 
   // The whole map: a storey per well-supported ground, each with its rooms, the passage joining
   // the two first-floor rooms only.
@@ -378,8 +399,9 @@ TEST(Rooms, EachStoreyIsSegmentedOnItsOwn) {
 }
 
 TEST(PlanFrame, RightHandedForAnyUpAndWorldXYForZUp) {
-  for (const Eigen::Vector3d& up : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0),
-                                    Eigen::Vector3d(0.1, 0.99, 0.05).normalized()}) {
+  for (const Eigen::Vector3d& up :
+       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0),
+        Eigen::Vector3d(0.1, 0.99, 0.05).normalized()}) {
     const PlanFrame f(up);
     EXPECT_NEAR(f.e1.norm(), 1.0, 1e-12);
     EXPECT_NEAR(f.e1.dot(up), 0.0, 1e-12);
@@ -407,15 +429,23 @@ SceneGraph threeRooms() {
   wall("w3", {8, 0, 0}, {8, 4, 0});
   for (int i = 0; i < 3; ++i) {
     const double x0 = 4.0 * i;
-    g.rooms.push_back({"r" + std::to_string(i), {{x0 + 0.1, 0.1}, {x0 + 3.9, 0.1}, {x0 + 3.9, 3.9}, {x0 + 0.1, 3.9}},
-                       {x0 + 2, 2}, 14.4, RoomKind::kRoom, i == 2 ? "lab" : ""});
+    g.rooms.push_back({"r" + std::to_string(i),
+                       {{x0 + 0.1, 0.1}, {x0 + 3.9, 0.1}, {x0 + 3.9, 3.9}, {x0 + 0.1, 3.9}},
+                       {x0 + 2, 2},
+                       14.4,
+                       RoomKind::kRoom,
+                       i == 2 ? "lab" : ""});
   }
   SgPassage q0;
-  q0.id = "q0", q0.centroid = {4, 3, 1}, q0.width = 1.0, q0.height = 2.0, q0.kind = PassageKind::kDoorway, q0.traversable = true, q0.wall = "w2";
+  q0.id = "q0", q0.centroid = {4, 3, 1}, q0.width = 1.0, q0.height = 2.0,
+  q0.kind = PassageKind::kDoorway, q0.traversable = true, q0.wall = "w2";
   SgPassage q1 = q0;
   q1.id = "q1", q1.centroid = {8, 1, 1}, q1.traversable = false, q1.wall = "w3", q1.door = "d0";
   g.passages = {q0, q1};
-  g.edges = {{"q0", "r0", Relation::kJoins}, {"q0", "r1", Relation::kJoins}, {"q1", "r1", Relation::kJoins}, {"q1", "r2", Relation::kJoins}};
+  g.edges = {{"q0", "r0", Relation::kJoins},
+             {"q0", "r1", Relation::kJoins},
+             {"q1", "r1", Relation::kJoins},
+             {"q1", "r2", Relation::kJoins}};
   return g;
 }
 

@@ -20,7 +20,8 @@ struct Blocks {
 };
 Blocks blocksOf(const Pose& T) {
   const Eigen::Quaterniond q(T.linear());
-  return {{q.x(), q.y(), q.z(), q.w()}, {T.translation().x(), T.translation().y(), T.translation().z()}};
+  return {{q.x(), q.y(), q.z(), q.w()},
+          {T.translation().x(), T.translation().y(), T.translation().z()}};
 }
 
 Pose randomPose(std::mt19937& rng, double translation, double angle) {
@@ -116,8 +117,10 @@ TEST(LocalBundleAdjustment, RecoversAToyProblem) {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> u(-1.5, 1.5), z(1.5, 4.0);
   std::normal_distribution<double> n(0.0, 1.0);
-  std::vector<Pose> truth = {Pose::Identity(), retract(Pose::Identity(), (Vector6d() << 0.3, 0, 0.1, 0, 0.1, 0).finished()),
-                             retract(Pose::Identity(), (Vector6d() << 0.6, 0.05, 0.15, 0.02, 0.2, 0).finished())};
+  std::vector<Pose> truth = {
+      Pose::Identity(),
+      retract(Pose::Identity(), (Vector6d() << 0.3, 0, 0.1, 0, 0.1, 0).finished()),
+      retract(Pose::Identity(), (Vector6d() << 0.6, 0.05, 0.15, 0.02, 0.2, 0).finished())};
   BaProblem problem;
   problem.camera = kCamera;
   problem.iterations = 30;
@@ -152,7 +155,8 @@ TEST(LocalBundleAdjustment, RecoversAToyProblem) {
     EXPECT_LT(translationDistance(r.poses[k], truth[k]), 1e-5) << k;
     EXPECT_LT(rotationAngle(r.poses[k], truth[k]), 1e-6) << k;
   }
-  for (std::size_t i = 0; i < points_truth.size(); ++i) EXPECT_LT((r.points[i] - points_truth[i]).norm(), 1e-5);
+  for (std::size_t i = 0; i < points_truth.size(); ++i)
+    EXPECT_LT((r.points[i] - points_truth[i]).norm(), 1e-5);
   EXPECT_TRUE(r.outliers.empty());
 }
 
@@ -161,7 +165,8 @@ TEST(LocalBundleAdjustment, OdometryFactorSetsTheRelativePose) {
   BaProblem problem;
   problem.camera = kCamera;
   problem.keyframe_ids = {0, 1};
-  Pose measured = retract(Pose::Identity(), (Vector6d() << 0.1, 0.0, 0.05, 0.0, 0.08, 0.0).finished());
+  Pose measured =
+      retract(Pose::Identity(), (Vector6d() << 0.1, 0.0, 0.05, 0.0, 0.08, 0.0).finished());
   problem.poses = {Pose::Identity(), Pose::Identity()};
   problem.fixed = {1, 0};
   problem.odometry.push_back({0, 1, measured, Matrix6d::Identity() * 1e4});

@@ -41,8 +41,8 @@ Eigen::MatrixXd numericJacobian(const std::function<Eigen::VectorXd(const Pose&)
 void expectClose(const Eigen::MatrixXd& analytic, const Eigen::MatrixXd& numeric, double rel) {
   const double scale = std::max(1.0, numeric.cwiseAbs().maxCoeff());
   EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), rel * scale) << "analytic\n"
-                                                                      << analytic << "\nnumeric\n"
-                                                                      << numeric;
+                                                                     << analytic << "\nnumeric\n"
+                                                                     << numeric;
 }
 
 TEST(Se3, RetractAndLocalCoordinatesAreInverse) {
@@ -58,7 +58,8 @@ TEST(PoseRefinementJacobians, Reprojection) {
   std::mt19937 rng(2);
   for (int i = 0; i < 20; ++i) {
     const Pose T = randomPose(rng, 0.5, 0.3);
-    const Eigen::Vector3d p_world = T * Eigen::Vector3d(0.3 * (i % 5 - 2), 0.2 * (i % 3 - 1), 1.0 + 0.2 * i);
+    const Eigen::Vector3d p_world =
+        T * Eigen::Vector3d(0.3 * (i % 5 - 2), 0.2 * (i % 3 - 1), 1.0 + 0.2 * i);
     const Eigen::Vector2d uv(300.0, 200.0);
     Eigen::Vector2d r;
     Eigen::Matrix<double, 2, 6> J;
@@ -174,7 +175,8 @@ cv::Mat cornerDepth(const CameraIntrinsics& cam, const Pose& T_room_cam) {
   cv::Mat depth(cam.height, cam.width, CV_32FC1, cv::Scalar(0));
   const Pose T_cam_room = T_room_cam.inverse();
   // Planes x = 0, y = 0 (walls), z = 0 (floor) of the room, as n . p = 0.
-  const Eigen::Vector3d normals[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  const Eigen::Vector3d normals[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                      Eigen::Vector3d::UnitZ()};
   for (int v = 0; v < cam.height; ++v) {
     for (int u = 0; u < cam.width; ++u) {
       const Eigen::Vector3d ray_cam = cam.backProject(u, v, 1.0);
@@ -199,7 +201,8 @@ TEST(RefinePose, IcpAlignsARoomCorner) {
   const CameraIntrinsics cam{160, 120, 131.25, 131.25, 79.5, 59.5, 5000.0};
   // Looking into the corner from (2.5, 2.2, 1.4), down and towards the origin.
   const Eigen::Vector3d eye(2.5, 2.2, 1.4), target(0.2, 0.2, 0.3);
-  const Eigen::Vector3d z = (target - eye).normalized(), x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d z = (target - eye).normalized(),
+                        x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
   Pose T_ref = Pose::Identity();
   T_ref.linear() << x, z.cross(x), z;
   T_ref.translation() = eye;
@@ -209,7 +212,8 @@ TEST(RefinePose, IcpAlignsARoomCorner) {
   TrackingOptions o;
   OrganisedCloud ref = OrganisedCloud::fromDepth(cornerDepth(cam, T_ref), cam, 0.1, 10.0, 0.2);
   ref.computeNormals(0.2);
-  const OrganisedCloud cur = OrganisedCloud::fromDepth(cornerDepth(cam, T_cur), cam, 0.1, 10.0, 0.2);
+  const OrganisedCloud cur =
+      OrganisedCloud::fromDepth(cornerDepth(cam, T_cur), cam, 0.1, 10.0, 0.2);
   const std::vector<Eigen::Vector3d> points = cur.sample(1);
   const DenseReference dense{&ref, T_ref, nullptr};
   RefinementInputs in;

@@ -143,7 +143,7 @@ TEST(RgbdTrackerBadInput, DuplicatedTimestampIsSkipped) {
 TEST(RgbdTrackerBadInput, FrameWithoutDepthIsTrackedFromColourOrReportedLost) {
   Frame f = officeClip().frames[30];
   f.depth = cv::Mat(f.depth.size(), CV_32FC1, cv::Scalar(0));  // new data: the clip's is shared
-  f.timestamp -= 1e-3;  // keeps frame 30 itself for after
+  f.timestamp -= 1e-3;                                         // keeps frame 30 itself for after
   const BadInputRun run = runWithBadFrame(f);
   EXPECT_TRUE(run.bad.has(TrackEvent::kNoDepth));
   EXPECT_EQ(run.stats.no_depth, 1u);
@@ -250,7 +250,8 @@ TEST(RgbdTrackerBadInput, JumpToAnUnseenPlaceIsLostThenReinitialised) {
   EXPECT_LT(positionError(jumped[o.reinit_after_lost].T_world_cam, last), 0.2);
   // ... and the same view again is tracked in it without moving.
   EXPECT_EQ(jumped.back().status, TrackStatus::kOk);
-  EXPECT_LT(positionError(jumped.back().T_world_cam, jumped[o.reinit_after_lost].T_world_cam), 0.01);
+  EXPECT_LT(positionError(jumped.back().T_world_cam, jumped[o.reinit_after_lost].T_world_cam),
+            0.01);
   EXPECT_EQ(tracker.keyframePoses().back().segment, 1);
 }
 

@@ -48,11 +48,14 @@ TEST(FrameChecks, DepthRatioFindsAConsistentFactorOnly) {
   // Depths that disagree in no consistent way (a wrong prediction, not a unit error).
   cv::Mat scattered(120, 160, CV_32FC1);
   for (int v = 0; v < 120; ++v) {
-    for (int u = 0; u < 160; ++u) scattered.at<float>(v, u) = (u + v) % 3 == 0 ? 0.5f : (u + v) % 3 == 1 ? 1.7f : 5.0f;
+    for (int u = 0; u < 160; ++u)
+      scattered.at<float>(v, u) = (u + v) % 3 == 0 ? 0.5f : (u + v) % 3 == 1 ? 1.7f : 5.0f;
   }
   EXPECT_GT(depthRatio(ref, T_cam_ref, scattered, kCamera, 2).log_mad, 0.3);
   // No depth at all: no samples.
-  EXPECT_EQ(depthRatio(ref, T_cam_ref, cv::Mat(120, 160, CV_32FC1, cv::Scalar(0.0f)), kCamera, 2).samples, 0);
+  EXPECT_EQ(
+      depthRatio(ref, T_cam_ref, cv::Mat(120, 160, CV_32FC1, cv::Scalar(0.0f)), kCamera, 2).samples,
+      0);
 }
 
 TEST(Features, HammingDistanceCountsBits) {

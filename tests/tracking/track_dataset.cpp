@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <spdlog/spdlog.h>
+#include <Eigen/Geometry>
 
 #include "lintel/io/frame_source.hpp"
 #include "lintel/io/trajectory.hpp"
@@ -25,7 +25,8 @@ struct Metrics {
 };
 
 // Pairs estimate and ground truth by frame index; ATE after a rigid alignment, RPE over 1 s.
-Metrics evaluate(const std::vector<std::pair<double, Pose>>& est, const std::vector<std::optional<Pose>>& gt,
+Metrics evaluate(const std::vector<std::pair<double, Pose>>& est,
+                 const std::vector<std::optional<Pose>>& gt,
                  const std::vector<std::size_t>& index) {
   Metrics m;
   std::vector<Eigen::Vector3d> a, b;
@@ -74,19 +75,25 @@ Metrics evaluate(const std::vector<std::pair<double, Pose>>& est, const std::vec
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s DATASET OUT_PREFIX [--config FILE] [--frames N] [--quiet]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s DATASET OUT_PREFIX [--config FILE] [--frames N] [--quiet]\n",
+                 argv[0]);
     return 2;
   }
   std::string config_file;
   std::size_t max_frames = 0;
   for (int i = 3; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--config") && i + 1 < argc) config_file = argv[++i];
-    else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) max_frames = std::stoul(argv[++i]);
-    else if (!std::strcmp(argv[i], "--quiet")) spdlog::set_level(spdlog::level::err);
-    else if (!std::strcmp(argv[i], "--debug")) spdlog::set_level(spdlog::level::debug);
+    if (!std::strcmp(argv[i], "--config") && i + 1 < argc)
+      config_file = argv[++i];
+    else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
+      max_frames = std::stoul(argv[++i]);
+    else if (!std::strcmp(argv[i], "--quiet"))
+      spdlog::set_level(spdlog::level::err);
+    else if (!std::strcmp(argv[i], "--debug"))
+      spdlog::set_level(spdlog::level::debug);
   }
   try {
-    const pipeline::Config config = config_file.empty() ? pipeline::Config{} : pipeline::loadConfig(config_file);
+    const pipeline::Config config =
+        config_file.empty() ? pipeline::Config{} : pipeline::loadConfig(config_file);
     const auto seq = io::openDataset(argv[1], config.dataset);
     const std::size_t n = max_frames ? std::min(max_frames, seq->size()) : seq->size();
     std::vector<std::optional<Pose>> gt(n);
@@ -107,18 +114,21 @@ int main(int argc, char** argv) {
       frame.instances.release();
       const auto t0 = std::chrono::steady_clock::now();
       const tracking::TrackResult r = tracker.track(frame);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ++statuses[static_cast<int>(r.status)];
       // Error against the dataset's pose, in the world frame the tracker started in.
       double err_t = -1, err_r = -1;
       if (gt[i]) {
         err_t = (r.T_world_cam.translation() - gt[i]->translation()).norm();
-        err_r = Eigen::AngleAxisd(r.T_world_cam.linear().transpose() * gt[i]->linear()).angle() * 180 / M_PI;
+        err_r = Eigen::AngleAxisd(r.T_world_cam.linear().transpose() * gt[i]->linear()).angle() *
+                180 / M_PI;
       }
       std::string events;
       for (auto e : r.events) events += std::string(tracking::toString(e)) + ",";
-      std::fprintf(log, "%zu\t%s\t%d\t%d\t%d\t%.1f\t%.4f\t%.3f\t%s\n", i, tracking::toString(r.status),
-                   r.keyframe, r.inliers, r.dense_matches, ms.back(), err_t, err_r, events.c_str());
+      std::fprintf(log, "%zu\t%s\t%d\t%d\t%d\t%.1f\t%.4f\t%.3f\t%s\n", i,
+                   tracking::toString(r.status), r.keyframe, r.inliers, r.dense_matches, ms.back(),
+                   err_t, err_r, events.c_str());
       if (r.tracked() || r.status == tracking::TrackStatus::kReinitialised) {
         realtime.emplace_back(frame.timestamp, r.T_world_cam);
         realtime_index.push_back(i);
@@ -147,16 +157,20 @@ int main(int argc, char** argv) {
                 sorted[n / 2], sorted[n * 95 / 100], sorted.back());
     std::printf("status ok %d lost %d relocalised %d reinitialised %d skipped %d\n", statuses[0],
                 statuses[1], statuses[2], statuses[3], statuses[4]);
-    std::printf("keyframes %zu  BA %zu  dense-only %zu  feature-only %zu  jumps %zu  no_depth %zu  black %zu  depth_scale %zu\n",
-                s.keyframes, s.bundle_adjustments, s.dense_only_frames, s.feature_only_frames, s.jumps,
-                s.no_depth, s.black_colour, s.depth_scale);
+    std::printf(
+        "keyframes %zu  BA %zu  dense-only %zu  feature-only %zu  jumps %zu  no_depth %zu  black "
+        "%zu  depth_scale %zu\n",
+        s.keyframes, s.bundle_adjustments, s.dense_only_frames, s.feature_only_frames, s.jumps,
+        s.no_depth, s.black_colour, s.depth_scale);
     const auto& tm = tracker.timings();
-    std::printf("BA solve ms total %.0f max %.1f  wait ms total %.1f max %.1f\n", tm.ba_solve_ms_total,
-                tm.ba_solve_ms_max, tm.ba_wait_ms_total, tm.ba_wait_ms_max);
+    std::printf("BA solve ms total %.0f max %.1f  wait ms total %.1f max %.1f\n",
+                tm.ba_solve_ms_total, tm.ba_solve_ms_max, tm.ba_wait_ms_total, tm.ba_wait_ms_max);
     const Metrics a = evaluate(realtime, gt, realtime_index);
     const Metrics b = evaluate(refined, gt, refined_index);
-    std::printf("realtime ATE %.4f m  RPE(1s) %.4f m %.3f deg  (%d poses)\n", a.ate, a.rpe_t, a.rpe_r_deg, a.n);
-    std::printf("refined  ATE %.4f m  RPE(1s) %.4f m %.3f deg  (%d poses)\n", b.ate, b.rpe_t, b.rpe_r_deg, b.n);
+    std::printf("realtime ATE %.4f m  RPE(1s) %.4f m %.3f deg  (%d poses)\n", a.ate, a.rpe_t,
+                a.rpe_r_deg, a.n);
+    std::printf("refined  ATE %.4f m  RPE(1s) %.4f m %.3f deg  (%d poses)\n", b.ate, b.rpe_t,
+                b.rpe_r_deg, b.n);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

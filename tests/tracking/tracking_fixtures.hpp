@@ -21,9 +21,9 @@ namespace lintel::test {
 
 struct SimClip {
   CameraIntrinsics camera;
-  std::vector<Frame> frames;   ///< 3 s of the walk
-  std::vector<Pose> truth;     ///< T_world_cam per frame
-  Frame elsewhere;             ///< a view of another room
+  std::vector<Frame> frames;  ///< 3 s of the walk
+  std::vector<Pose> truth;    ///< T_world_cam per frame
+  Frame elsewhere;            ///< a view of another room
   Pose elsewhere_truth;
 };
 
@@ -51,7 +51,8 @@ inline const SimClip& officeClip() {
     const sim::Walk walk = sim::planWalk(plan, walk_options, 30.0, kSeed);
     SimClip c;
     c.camera = smallCamera();
-    const sim::Renderer renderer(scene, c.camera, sim::SensorOptions{}, sim::SegmentationOptions{}, kSeed);
+    const sim::Renderer renderer(scene, c.camera, sim::SensorOptions{}, sim::SegmentationOptions{},
+                                 kSeed);
     for (int i = kFirst; i < kFirst + kFrames; ++i) {
       c.frames.push_back(toFrame(renderer.render(walk.poses[i], i), i, walk.timestamps[i]));
       c.truth.push_back(walk.poses[i]);
@@ -71,7 +72,8 @@ inline double ateRmse(const std::vector<Pose>& estimate, const std::vector<Pose>
     b.col(static_cast<long>(i)) = truth[i].translation();
   }
   const Eigen::Matrix4d T = Eigen::umeyama(a, b, false);
-  const Eigen::Matrix3Xd aligned = (T.topLeftCorner<3, 3>() * a).colwise() + T.topRightCorner<3, 1>();
+  const Eigen::Matrix3Xd aligned =
+      (T.topLeftCorner<3, 3>() * a).colwise() + T.topRightCorner<3, 1>();
   return std::sqrt((aligned - b).colwise().squaredNorm().mean());
 }
 

@@ -11,7 +11,7 @@ namespace lintel {
 
 /// One RGB-D frame as read from a sequence.
 struct Frame {
-  std::size_t index = 0;  ///< position in its sequence
+  std::size_t index = 0;   ///< position in its sequence
   double timestamp = 0.0;  ///< seconds
   std::string name;        ///< a short name for messages (the colour file's stem)
   cv::Mat rgb;             ///< CV_8UC3, OpenCV's BGR channel order

@@ -7,7 +7,8 @@
 namespace lintel {
 
 struct PlanFrame {
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), e1 = Eigen::Vector3d::UnitX(), e2 = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), e1 = Eigen::Vector3d::UnitX(),
+                  e2 = Eigen::Vector3d::UnitY();
   explicit PlanFrame(const Eigen::Vector3d& up_in) : up(up_in.normalized()) {
     Eigen::Vector3d right = Eigen::Vector3d::UnitX() - up * up.x();
     if (right.norm() < 0.3) right = Eigen::Vector3d::UnitY() - up * up.y();

@@ -42,7 +42,8 @@ bool areCoplanar(const Plane& a, const Plane& b, double max_angle, double max_of
   return std::abs(a.d - b_aligned.d) < max_offset;
 }
 
-bool areCoplanar(const Plane& a, const Plane& b, double max_angle, double max_offset, const Eigen::Vector3d& at) {
+bool areCoplanar(const Plane& a, const Plane& b, double max_angle, double max_offset,
+                 const Eigen::Vector3d& at) {
   if (angleBetween(a, b) >= max_angle) return false;
   const Plane b_aligned = b.orientedTowards(a.n);
   return std::abs(a.signedDistance(at) - b_aligned.signedDistance(at)) < max_offset;

@@ -40,6 +40,7 @@ bool areCoplanar(const Plane& a, const Plane& b, double max_angle, double max_of
 /// The same test with the offsets compared at `at` (the planes' distances from that point)
 /// rather than at the origin: near the point that matters, a small tilt of a normal is not
 /// amplified by the point's distance from the world origin (0.5 degrees 13 m away is 0.11 m).
-bool areCoplanar(const Plane& a, const Plane& b, double max_angle, double max_offset, const Eigen::Vector3d& at);
+bool areCoplanar(const Plane& a, const Plane& b, double max_angle, double max_offset,
+                 const Eigen::Vector3d& at);
 
 }  // namespace lintel

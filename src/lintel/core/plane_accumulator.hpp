@@ -15,9 +15,7 @@ struct PlaneAccumulator {
     outer += p * p.transpose();
     count += 1;
   }
-  void merge(const PlaneAccumulator& o) {
-    sum += o.sum, outer += o.outer, count += o.count;
-  }
+  void merge(const PlaneAccumulator& o) { sum += o.sum, outer += o.outer, count += o.count; }
   Eigen::Vector3d mean() const { return sum / count; }
 
   /// The least-squares plane: unit normal n (smallest eigenvector of the covariance, either

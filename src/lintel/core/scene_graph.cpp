@@ -24,7 +24,8 @@ const T& orThrow(const T* node, const std::string& id, const char* kind) {
 }  // namespace
 
 Eigen::Vector3d SceneGraph::up() const {
-  if (gravity_up && gravity_up->norm() > 1e-9 && gravity_up->allFinite()) return gravity_up->normalized();
+  if (gravity_up && gravity_up->norm() > 1e-9 && gravity_up->allFinite())
+    return gravity_up->normalized();
   if (grounds.empty()) return Eigen::Vector3d::UnitZ();
   Plane ground = grounds.front().plane;
   const double n = ground.n.norm();
@@ -41,25 +42,49 @@ Eigen::Vector3d SceneGraph::up() const {
 }
 
 bool SceneGraph::hasNode(const std::string& id) const {
-  return findKeyframe(id) || findWall(id) || findGround(id) || findDoor(id) || findPassage(id) || findWindow(id) ||
-         findRoom(id) || findFloor(id);
+  return findKeyframe(id) || findWall(id) || findGround(id) || findDoor(id) || findPassage(id) ||
+         findWindow(id) || findRoom(id) || findFloor(id);
 }
 
-const SgKeyframe* SceneGraph::findKeyframe(const std::string& id) const { return findById(keyframes, id); }
+const SgKeyframe* SceneGraph::findKeyframe(const std::string& id) const {
+  return findById(keyframes, id);
+}
 const SgWall* SceneGraph::findWall(const std::string& id) const { return findById(walls, id); }
-const SgGround* SceneGraph::findGround(const std::string& id) const { return findById(grounds, id); }
+const SgGround* SceneGraph::findGround(const std::string& id) const {
+  return findById(grounds, id);
+}
 const SgDoor* SceneGraph::findDoor(const std::string& id) const { return findById(doors, id); }
-const SgPassage* SceneGraph::findPassage(const std::string& id) const { return findById(passages, id); }
-const SgWindow* SceneGraph::findWindow(const std::string& id) const { return findById(windows, id); }
+const SgPassage* SceneGraph::findPassage(const std::string& id) const {
+  return findById(passages, id);
+}
+const SgWindow* SceneGraph::findWindow(const std::string& id) const {
+  return findById(windows, id);
+}
 const SgRoom* SceneGraph::findRoom(const std::string& id) const { return findById(rooms, id); }
 const SgFloor* SceneGraph::findFloor(const std::string& id) const { return findById(floors, id); }
-const SgKeyframe& SceneGraph::getKeyframe(const std::string& id) const { return orThrow(findKeyframe(id), id, "keyframe"); }
-const SgWall& SceneGraph::getWall(const std::string& id) const { return orThrow(findWall(id), id, "wall"); }
-const SgGround& SceneGraph::getGround(const std::string& id) const { return orThrow(findGround(id), id, "ground"); }
-const SgDoor& SceneGraph::getDoor(const std::string& id) const { return orThrow(findDoor(id), id, "door"); }
-const SgPassage& SceneGraph::getPassage(const std::string& id) const { return orThrow(findPassage(id), id, "passage"); }
-const SgWindow& SceneGraph::getWindow(const std::string& id) const { return orThrow(findWindow(id), id, "window"); }
-const SgRoom& SceneGraph::getRoom(const std::string& id) const { return orThrow(findRoom(id), id, "room"); }
-const SgFloor& SceneGraph::getFloor(const std::string& id) const { return orThrow(findFloor(id), id, "floor"); }
+const SgKeyframe& SceneGraph::getKeyframe(const std::string& id) const {
+  return orThrow(findKeyframe(id), id, "keyframe");
+}
+const SgWall& SceneGraph::getWall(const std::string& id) const {
+  return orThrow(findWall(id), id, "wall");
+}
+const SgGround& SceneGraph::getGround(const std::string& id) const {
+  return orThrow(findGround(id), id, "ground");
+}
+const SgDoor& SceneGraph::getDoor(const std::string& id) const {
+  return orThrow(findDoor(id), id, "door");
+}
+const SgPassage& SceneGraph::getPassage(const std::string& id) const {
+  return orThrow(findPassage(id), id, "passage");
+}
+const SgWindow& SceneGraph::getWindow(const std::string& id) const {
+  return orThrow(findWindow(id), id, "window");
+}
+const SgRoom& SceneGraph::getRoom(const std::string& id) const {
+  return orThrow(findRoom(id), id, "room");
+}
+const SgFloor& SceneGraph::getFloor(const std::string& id) const {
+  return orThrow(findFloor(id), id, "floor");
+}
 
 }  // namespace lintel

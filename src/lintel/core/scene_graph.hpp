@@ -28,7 +28,7 @@ struct SgWall {
   std::string id;
   Plane plane;
   std::array<Eigen::Vector3d, 2> segment{};  ///< the wall's bottom edge, end points (world)
-  double bottom = 0, top = 0;                 ///< heights of its extent along up
+  double bottom = 0, top = 0;                ///< heights of its extent along up
   double length = 0;
   int support_cells = 0;
   int keyframes = 0;
@@ -48,7 +48,7 @@ struct SgDoor {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double width = 0, height = 0;
   DoorState state = DoorState::kClosed;
-  std::string wall;   ///< host wall id ("" when none)
+  std::string wall;  ///< host wall id ("" when none)
   Plane plane;
   int closed_votes = 0, open_votes = 0;  ///< votes weighted by the points of each view
   int keyframes = 0;
@@ -89,7 +89,9 @@ struct SgFloor {
 };
 
 /// A node id in the layer-letter scheme: nodeId('w', 3) is "w3".
-inline std::string nodeId(char layer, int index) { return std::string(1, layer) + std::to_string(index); }
+inline std::string nodeId(char layer, int index) {
+  return std::string(1, layer) + std::to_string(index);
+}
 
 struct SgEdge {
   std::string from, to;

@@ -8,7 +8,9 @@ namespace lintel {
 class ScopedTimer {
  public:
   explicit ScopedTimer(double& milliseconds) : out_(milliseconds), start_(Clock::now()) {}
-  ~ScopedTimer() { out_ += std::chrono::duration<double, std::milli>(Clock::now() - start_).count(); }
+  ~ScopedTimer() {
+    out_ += std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
+  }
   ScopedTimer(const ScopedTimer&) = delete;
   ScopedTimer& operator=(const ScopedTimer&) = delete;
 

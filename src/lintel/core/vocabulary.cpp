@@ -11,10 +11,13 @@ namespace {
 template <typename E, std::size_t N>
 using Words = std::array<std::pair<E, std::string_view>, N>;
 
-constexpr Words<DoorState, 2> kDoorStates{{{DoorState::kClosed, "closed"}, {DoorState::kOpen, "open"}}};
-constexpr Words<PassageKind, 3> kPassageKinds{
-    {{PassageKind::kDoorway, "doorway"}, {PassageKind::kArchway, "archway"}, {PassageKind::kUnknown, "unknown"}}};
-constexpr Words<RoomKind, 2> kRoomKinds{{{RoomKind::kRoom, "room"}, {RoomKind::kCorridor, "corridor"}}};
+constexpr Words<DoorState, 2> kDoorStates{
+    {{DoorState::kClosed, "closed"}, {DoorState::kOpen, "open"}}};
+constexpr Words<PassageKind, 3> kPassageKinds{{{PassageKind::kDoorway, "doorway"},
+                                               {PassageKind::kArchway, "archway"},
+                                               {PassageKind::kUnknown, "unknown"}}};
+constexpr Words<RoomKind, 2> kRoomKinds{
+    {{RoomKind::kRoom, "room"}, {RoomKind::kCorridor, "corridor"}}};
 constexpr Words<Relation, 8> kRelations{{{Relation::kObserves, "observes"},
                                          {Relation::kDoorInWall, "door_in_wall"},
                                          {Relation::kPassageInWall, "passage_in_wall"},
@@ -47,7 +50,9 @@ std::string_view toString(PassageKind v) { return wordOf(kPassageKinds, v); }
 std::string_view toString(RoomKind v) { return wordOf(kRoomKinds, v); }
 std::string_view toString(Relation v) { return wordOf(kRelations, v); }
 std::optional<DoorState> parseDoorState(std::string_view w) { return valueOf(kDoorStates, w); }
-std::optional<PassageKind> parsePassageKind(std::string_view w) { return valueOf(kPassageKinds, w); }
+std::optional<PassageKind> parsePassageKind(std::string_view w) {
+  return valueOf(kPassageKinds, w);
+}
 std::optional<RoomKind> parseRoomKind(std::string_view w) { return valueOf(kRoomKinds, w); }
 std::optional<Relation> parseRelation(std::string_view w) { return valueOf(kRelations, w); }
 

@@ -17,10 +17,12 @@ struct MatchCandidate {
 
 /// Greedy one-to-one assignment by increasing cost; ties go to the lower indices, so the result
 /// does not depend on the order of the candidates.
-inline std::vector<std::pair<std::size_t, std::size_t>> greedyAssign(std::vector<MatchCandidate> candidates) {
-  std::sort(candidates.begin(), candidates.end(), [](const MatchCandidate& a, const MatchCandidate& b) {
-    return std::tie(a.cost, a.detected, a.truth) < std::tie(b.cost, b.detected, b.truth);
-  });
+inline std::vector<std::pair<std::size_t, std::size_t>> greedyAssign(
+    std::vector<MatchCandidate> candidates) {
+  std::sort(candidates.begin(), candidates.end(),
+            [](const MatchCandidate& a, const MatchCandidate& b) {
+              return std::tie(a.cost, a.detected, a.truth) < std::tie(b.cost, b.detected, b.truth);
+            });
   std::vector<bool> used_detected, used_truth;
   std::vector<std::pair<std::size_t, std::size_t>> out;
   for (const MatchCandidate& c : candidates) {

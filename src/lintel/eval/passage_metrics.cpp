@@ -111,8 +111,8 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
     }
   }
   std::vector<bool> detection_matched(graph.passages.size(), false);
-  std::vector<double> centroid_errors, width_errors, width_errors_opening, height_errors, open_door_width_errors,
-      open_door_height_errors;
+  std::vector<double> centroid_errors, width_errors, width_errors_opening, height_errors,
+      open_door_width_errors, open_door_height_errors;
   int traversable_correct = 0, matched_unobserved = 0, kind_correct = 0;
   for (auto [i, j] : greedyAssign(std::move(candidates))) {
     const SgPassage& d = graph.passages[i];
@@ -129,7 +129,8 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
     // Only kinds the openings decided: a door's passage is a doorway by construction.
     if (d.kind != PassageKind::kUnknown && !d.door) {
       ++s.kind_known;
-      kind_correct += d.kind == (g.kind == "archway" ? PassageKind::kArchway : PassageKind::kDoorway);
+      kind_correct +=
+          d.kind == (g.kind == "archway" ? PassageKind::kArchway : PassageKind::kDoorway);
     }
     centroid_errors.push_back((d.centroid - g.centroid).norm());
     width_errors.push_back(std::abs(d.width - g.width));
@@ -139,7 +140,8 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
       open_door_width_errors.push_back(width_errors.back());
       open_door_height_errors.push_back(height_errors.back());
     }
-    m.passage_extents.push_back({d.id, g.id, g.kind, d.width, g.width, d.height, g.height, centroid_errors.back()});
+    m.passage_extents.push_back(
+        {d.id, g.id, g.kind, d.width, g.width, d.height, g.height, centroid_errors.back()});
     s.matched_with_traversals += d.traversals > 0;
     s.matched_with_opening += d.opening;
   }

@@ -19,15 +19,15 @@ namespace lintel::eval {
 /// ratio below whose denominator is zero, and every median of nothing, is not measured
 /// (kNotMeasured, as in DetectionScore and DoorScore).
 struct PassageScore : DetectionScore {
-  int gt_observed = 0;                    ///< observed GT passages (visible or crossed)
-  int gt_crossed = 0;                     ///< ... of them crossed by the walk
-  int found_crossed = 0;                  ///< ... of those matched
-  int gt_uncrossed = 0;                   ///< observed GT passages the walk did not cross
-  int found_uncrossed = 0;                ///< ... of those matched
+  int gt_observed = 0;                         ///< observed GT passages (visible or crossed)
+  int gt_crossed = 0;                          ///< ... of them crossed by the walk
+  int found_crossed = 0;                       ///< ... of those matched
+  int gt_uncrossed = 0;                        ///< observed GT passages the walk did not cross
+  int found_uncrossed = 0;                     ///< ... of those matched
   double traversable_accuracy = kNotMeasured;  ///< true positives whose traversable flag is right
-  int kind_known = 0;                     ///< true positives without a door whose kind is not unknown
-  double kind_accuracy = kNotMeasured;    ///< ... whose kind is right: archway for an archway,
-                                          ///< doorway for a doorway or a door (open or closed)
+  int kind_known = 0;                   ///< true positives without a door whose kind is not unknown
+  double kind_accuracy = kNotMeasured;  ///< ... whose kind is right: archway for an archway,
+                                        ///< doorway for a doorway or a door (open or closed)
   double centroid_error_median = kNotMeasured;       ///< 3D, over true positives
   double width_error_median = kNotMeasured;          ///< over true positives
   double width_error_median_opening = kNotMeasured;  ///< over those found as openings (strategy II)

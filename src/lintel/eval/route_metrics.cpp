@@ -26,7 +26,8 @@ Eigen::Vector2d areaCentroid(const std::vector<Eigen::Vector2d>& poly) {
     c += cross * (p + q);
     mean += p;
   }
-  if (std::abs(a2) < 1e-12) return poly.empty() ? mean : Eigen::Vector2d(mean / static_cast<double>(poly.size()));
+  if (std::abs(a2) < 1e-12)
+    return poly.empty() ? mean : Eigen::Vector2d(mean / static_cast<double>(poly.size()));
   return c / (3.0 * a2);
 }
 }  // namespace
@@ -36,7 +37,8 @@ SceneGraph truthSceneGraph(const sim::GroundTruth& truth) {
   for (const auto& w : truth.walls) {
     SgWall s;
     s.id = w.id;
-    s.segment = {Eigen::Vector3d(w.segment[0], w.segment[1], 0), Eigen::Vector3d(w.segment[2], w.segment[3], 0)};
+    s.segment = {Eigen::Vector3d(w.segment[0], w.segment[1], 0),
+                 Eigen::Vector3d(w.segment[2], w.segment[3], 0)};
     s.plane = Plane{Eigen::Vector3d(w.plane[0], w.plane[1], w.plane[2]), w.plane[3]};
     s.length = (s.segment[1] - s.segment[0]).norm();
     g.walls.push_back(s);
@@ -77,8 +79,10 @@ RouteScore evaluateRoutes(const SceneGraph& graph, const sim::GroundTruth& truth
   std::vector<double> ratios;
   for (std::size_t i = 0; i < observed.size(); ++i) {
     for (std::size_t j = i + 1; j < observed.size(); ++j) {
-      const topology::Route truth_route = topology::planRoute(gt_graph, observed[i]->id, observed[j]->id);
-      if (!truth_route.found) continue;  // the truth does not connect them (or only through closed doors)
+      const topology::Route truth_route =
+          topology::planRoute(gt_graph, observed[i]->id, observed[j]->id);
+      if (!truth_route.found)
+        continue;  // the truth does not connect them (or only through closed doors)
       ++score.pairs;
       const auto a = detected_of.find(observed[i]->id), b = detected_of.find(observed[j]->id);
       if (a == detected_of.end() || b == detected_of.end()) continue;

@@ -14,9 +14,9 @@
 namespace lintel::eval {
 
 struct RouteScore {
-  int pairs = 0;              ///< observed GT room pairs the truth connects
-  int found = 0;              ///< ... with a route between their matched rooms
-  int within_tolerance = 0;   ///< ... whose length is within 20 % of the truth's
+  int pairs = 0;                                 ///< observed GT room pairs the truth connects
+  int found = 0;                                 ///< ... with a route between their matched rooms
+  int within_tolerance = 0;                      ///< ... whose length is within 20 % of the truth's
   double length_ratio_median = kNotMeasured;     ///< detected / truth length over found routes
   double length_ratio_max_error = kNotMeasured;  ///< max |ratio - 1| (not measured: none found)
 };

@@ -23,7 +23,7 @@ double polygonIoU(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen
 /// Room detection: true positives are detected rooms matched (IoU >= options.room_min_iou) to
 /// observed GT rooms; a detection matched to an unobserved GT room is neither TP nor FP.
 struct RoomScore : DetectionScore {
-  int gt_observed = 0;    ///< GT rooms with observed_frames >= options.min_observed_frames
+  int gt_observed = 0;  ///< GT rooms with observed_frames >= options.min_observed_frames
   double iou_median = kNotMeasured;  ///< over true positives (not measured without any)
 };
 
@@ -32,9 +32,9 @@ struct RoomScore : DetectionScore {
 /// unmatched room or mapped onto two observed GT rooms the truth does not join; false_negatives:
 /// GT pairs between observed rooms with no detected pair between their matches.
 struct ConnectivityScore : DetectionScore {
-  int detected_edges = 0;           ///< room pairs in the scene graph (after collapsing)
-  int gt_edges_observed = 0;        ///< GT room pairs between two observed GT rooms
-  bool exact = false;               ///< no FP, no FN edge and every observed GT room matched
+  int detected_edges = 0;     ///< room pairs in the scene graph (after collapsing)
+  int gt_edges_observed = 0;  ///< GT room pairs between two observed GT rooms
+  bool exact = false;         ///< no FP, no FN edge and every observed GT room matched
   double traversable_accuracy = kNotMeasured;  ///< true positives whose traversable flag is right
 };
 

@@ -52,7 +52,8 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
 
 void writeBytesAtomically(const fs::path& path, std::span<const unsigned char> bytes) {
   writeFileAtomically(path, [&](std::ostream& out) {
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
   });
 }
 

@@ -110,7 +110,8 @@ IntrinsicsSpec parseIntrinsicsOption(const std::string& text) {
       values.push_back(std::stod(item, &used));
       if (used != item.size() || !std::isfinite(values.back())) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw ConfigError("--intrinsics: '" + item + "' is not a number (expected fx,fy,cx,cy[,depth_scale])");
+      throw ConfigError("--intrinsics: '" + item +
+                        "' is not a number (expected fx,fy,cx,cy[,depth_scale])");
     }
   }
   if (values.size() != 4 && values.size() != 5) {
@@ -126,7 +127,8 @@ IntrinsicsSpec parseIntrinsicsOption(const std::string& text) {
     spec.camera.depth_scale = values[4];
     spec.has_depth_scale = true;
   }
-  if (!spec.camera.isValid()) throw ConfigError("--intrinsics: fx, fy and depth_scale must be positive");
+  if (!spec.camera.isValid())
+    throw ConfigError("--intrinsics: fx, fy and depth_scale must be positive");
   return spec;
 }
 
@@ -139,7 +141,8 @@ CameraIntrinsics readIntrinsicsMatrixFile(const fs::path& file) {
   double k[3][3];
   for (int r = 0; r < 3; ++r) {
     expectTokenCount(lines[r], 3, file, "k0 k1 k2");
-    for (int c = 0; c < 3; ++c) k[r][c] = parseFiniteDouble(lines[r].tokens[c], file, lines[r].number, "matrix entry");
+    for (int c = 0; c < 3; ++c)
+      k[r][c] = parseFiniteDouble(lines[r].tokens[c], file, lines[r].number, "matrix entry");
   }
   CameraIntrinsics cam;
   cam.fx = k[0][0];

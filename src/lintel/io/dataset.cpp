@@ -49,8 +49,8 @@ std::vector<StampedFile> readStampedFileList(const fs::path& list) {
   std::vector<StampedFile> out;
   for (const auto& line : readTokenLines(list)) {
     expectTokenCount(line, 2, list, "timestamp filename");
-    out.push_back({parseFiniteDouble(line.tokens[0], list, line.number, "timestamp"), line.tokens[1],
-                   line.number});
+    out.push_back({parseFiniteDouble(line.tokens[0], list, line.number, "timestamp"),
+                   line.tokens[1], line.number});
   }
   return out;
 }
@@ -234,8 +234,9 @@ SequenceIndex indexFrameFolder(const fs::path& root, const fs::path& frames_dir,
     const std::string number = stem.substr(std::string(kFramePrefix).size());
     char* end = nullptr;
     const double frame_number = std::strtod(number.c_str(), &end);
-    f.timestamp = (end && *end == '\0') ? frame_number / options.frame_folder_fps
-                                        : static_cast<double>(index.frames.size()) / options.frame_folder_fps;
+    f.timestamp = (end && *end == '\0')
+                      ? frame_number / options.frame_folder_fps
+                      : static_cast<double>(index.frames.size()) / options.frame_folder_fps;
     const fs::path pose = frames_dir / (stem + ".pose.txt");
     if (isFile(pose)) {
       f.T_world_cam = readPoseMatrixFile(pose);
@@ -330,7 +331,8 @@ void attachLabels(SequenceIndex& index, const DatasetOverrides& overrides) {
     if (class_map.empty() && isFile(c)) class_map = c;
   }
   if (class_map.empty()) {
-    throw IoError(where(dir) + ": label images need a class map: pass --class-map FILE or put "
+    throw IoError(where(dir) +
+                  ": label images need a class map: pass --class-map FILE or put "
                   "class_map.yaml in the labels folder");
   }
   index.class_map = readClassMap(class_map);
@@ -361,7 +363,8 @@ void attachLabels(SequenceIndex& index, const DatasetOverrides& overrides) {
 // Image size from the first frame, checked against camera.yaml if that gave one.
 void readImageSize(SequenceIndex& index) {
   const auto& first = index.frames.front();
-  const cv::Mat depth = readDepthImage(first.depth, index.intrinsics.depth_scale, index.depth_encoding);
+  const cv::Mat depth =
+      readDepthImage(first.depth, index.intrinsics.depth_scale, index.depth_encoding);
   if (index.intrinsics.width > 0 &&
       (index.intrinsics.width != depth.cols || index.intrinsics.height != depth.rows)) {
     throw DataError(where(first.depth) + ": image is " + std::to_string(depth.cols) + "x" +
@@ -421,16 +424,20 @@ Frame FileSequence::read(std::size_t i) const {
   return frame;
 }
 
-std::unique_ptr<FileSequence> openRgbdPair(const RgbdPairFiles& files, const DatasetOptions& options) {
+std::unique_ptr<FileSequence> openRgbdPair(const RgbdPairFiles& files,
+                                           const DatasetOptions& options) {
   options.validate();
-  for (const auto& [file, option] : {std::pair{files.rgb, "--rgb"}, std::pair{files.depth, "--depth"}}) {
+  for (const auto& [file, option] :
+       {std::pair{files.rgb, "--rgb"}, std::pair{files.depth, "--depth"}}) {
     if (!isFile(file)) {
-      throw IoError(where(file) + (fs::exists(file) ? ": not a file (" : ": file not found (") + option + ")");
+      throw IoError(where(file) + (fs::exists(file) ? ": not a file (" : ": file not found (") +
+                    option + ")");
     }
   }
   if (files.intrinsics.empty()) {
-    throw ConfigError("--rgb/--depth need --intrinsics fx,fy,cx,cy[,depth_scale]: a single frame carries no "
-                      "calibration");
+    throw ConfigError(
+        "--rgb/--depth need --intrinsics fx,fy,cx,cy[,depth_scale]: a single frame carries no "
+        "calibration");
   }
   SequenceIndex index;
   index.format = "rgbd-pair";
@@ -438,11 +445,13 @@ std::unique_ptr<FileSequence> openRgbdPair(const RgbdPairFiles& files, const Dat
   index.depth_encoding = files.depth_encoding;
   const IntrinsicsSpec spec = parseIntrinsicsOption(files.intrinsics);
   if (spec.has_depth_scale && files.depth_encoding != DepthEncoding::kLinear) {
-    throw ConfigError(std::string("--intrinsics: a depth scale does not apply to --depth-encoding ") +
-                      toString(files.depth_encoding) + ", whose units are fixed");
+    throw ConfigError(
+        std::string("--intrinsics: a depth scale does not apply to --depth-encoding ") +
+        toString(files.depth_encoding) + ", whose units are fixed");
   }
   index.intrinsics = spec.camera;
-  index.intrinsics.depth_scale = spec.has_depth_scale ? spec.camera.depth_scale : options.pair_depth_scale;
+  index.intrinsics.depth_scale =
+      spec.has_depth_scale ? spec.camera.depth_scale : options.pair_depth_scale;
   index.intrinsics_source = "--intrinsics";
   index.notes.push_back("one RGB-D pair at the identity pose; intrinsics from --intrinsics");
   FrameFiles f;
@@ -468,13 +477,16 @@ std::unique_ptr<FileSequence> openRgbdPair(const RgbdPairFiles& files, const Dat
     if (*it > 0.0f) valid.push_back(*it);
   }
   if (!valid.empty()) {
-    std::nth_element(valid.begin(), valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2), valid.end());
+    std::nth_element(valid.begin(), valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2),
+                     valid.end());
     const double median = valid[valid.size() / 2];
     if (median < 0.7 || median > 8.0) {
-      spdlog::warn("{}: median depth {:.2f} m (depth scale {}, encoding {}): a room is rarely so {}; check the depth "
-                   "scale (--intrinsics' fifth value) or --depth-encoding",
-                   f.depth.string(), median, index.intrinsics.depth_scale, toString(index.depth_encoding),
-                   median < 0.7 ? "shallow" : "deep");
+      spdlog::warn(
+          "{}: median depth {:.2f} m (depth scale {}, encoding {}): a room is rarely so {}; check "
+          "the depth "
+          "scale (--intrinsics' fifth value) or --depth-encoding",
+          f.depth.string(), median, index.intrinsics.depth_scale, toString(index.depth_encoding),
+          median < 0.7 ? "shallow" : "deep");
     }
   }
   return std::make_unique<FileSequence>(std::move(index));
@@ -484,11 +496,13 @@ std::unique_ptr<FileSequence> openDataset(const fs::path& path, const DatasetOpt
                                           const DatasetOverrides& overrides) {
   options.validate();
   if (!isDir(path)) {
-    throw IoError(where(path) + (fs::exists(path) ? ": not a folder" : ": dataset folder not found"));
+    throw IoError(where(path) +
+                  (fs::exists(path) ? ": not a folder" : ": dataset folder not found"));
   }
   // The simulator writes ground_truth.json last: a simulated folder without it is half-written.
   if (isFile(path / "floorplan.json") && !isFile(path / "ground_truth.json")) {
-    throw DataError(where(path) + ": a simulated dataset without ground_truth.json, which the simulator writes "
+    throw DataError(where(path) +
+                    ": a simulated dataset without ground_truth.json, which the simulator writes "
                     "last: its simulation did not finish; simulate it again");
   }
   SequenceIndex index;
@@ -497,7 +511,8 @@ std::unique_ptr<FileSequence> openDataset(const fs::path& path, const DatasetOpt
   } else if (auto frames_dir = findFrameFolder(path)) {
     index = indexFrameFolder(path, *frames_dir, options, overrides);
   } else {
-    throw DataError(where(path) + ": no dataset found (expected rgb.txt + depth.txt of TUM RGB-D, "
+    throw DataError(where(path) +
+                    ": no dataset found (expected rgb.txt + depth.txt of TUM RGB-D, "
                     "or frame-XXXXXX.color.png files of 3DMatch / 7-Scenes)");
   }
   if (index.frames.empty()) throw DataError(where(path) + ": the sequence has no frames");

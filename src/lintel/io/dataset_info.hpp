@@ -14,9 +14,9 @@ struct DatasetSummary {
   CameraIntrinsics intrinsics;
   std::size_t posed_frames = 0;
   bool labels = false;
-  std::size_t sampled_frames = 0;      ///< frames read for the depth statistics
+  std::size_t sampled_frames = 0;        ///< frames read for the depth statistics
   std::size_t frames_without_depth = 0;  ///< sampled frames with no valid depth (skipped)
-  double valid_fraction = 0.0;         ///< valid depth pixels / all pixels of the sampled frames
+  double valid_fraction = 0.0;           ///< valid depth pixels / all pixels of the sampled frames
   double depth_min = 0.0, depth_median = 0.0, depth_max = 0.0;  ///< metres, over valid pixels
   double duration = 0.0;  ///< seconds from the first to the last timestamp
 };

@@ -38,7 +38,8 @@ struct DatasetOptions {
     v("frame_folder_fps", frame_folder_fps,
       "Hz; frame folders carry no timestamps: frame i is stamped i / fps");
     v("pair_depth_scale", pair_depth_scale,
-      "raw depth units per metre of `lintel map --rgb --depth` when --intrinsics gives none (millimetres)");
+      "raw depth units per metre of `lintel map --rgb --depth` when --intrinsics gives none "
+      "(millimetres)");
     v("info_sample_frames", info_sample_frames,
       "frames `lintel info` reads for depth statistics, spread evenly (0 = all)");
   }

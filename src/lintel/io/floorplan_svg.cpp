@@ -398,13 +398,15 @@ class SvgWriter {
   /// drawing (the first offset when none does), each next line just under the one before (the
   /// boxes' half heights apart). The lines move together, so their order never changes. Returns
   /// where the first line went.
-  Vector2d labelLines(const Vector2d& anchor, const std::vector<Vector2d>& offsets, const std::vector<Line>& lines) {
+  Vector2d labelLines(const Vector2d& anchor, const std::vector<Vector2d>& offsets,
+                      const std::vector<Line>& lines) {
     const Box area{pr_.drawing_min, pr_.drawing_max};
     auto boxesAt = [&](const Vector2d& first) {
       std::vector<std::pair<Vector2d, Box>> out;
       Vector2d c = first;
       for (std::size_t i = 0; i < lines.size(); ++i) {
-        const Vector2d half(textWidth(lines[i].text, lines[i].font_px, lines[i].bold) / 2 + 2, lines[i].font_px * 0.62);
+        const Vector2d half(textWidth(lines[i].text, lines[i].font_px, lines[i].bold) / 2 + 2,
+                            lines[i].font_px * 0.62);
         if (i > 0) c.y() += lines[i - 1].font_px * 0.62 + half.y() + 1;
         out.push_back({c, Box{c - half, c + half}});
       }
@@ -413,7 +415,8 @@ class SvgWriter {
     auto fits = [&](const std::vector<std::pair<Vector2d, Box>>& boxes) {
       return std::all_of(boxes.begin(), boxes.end(), [&](const auto& cb) {
         return cb.second.inside(area) &&
-               std::none_of(placed_.begin(), placed_.end(), [&](const Box& p) { return p.overlaps(cb.second); });
+               std::none_of(placed_.begin(), placed_.end(),
+                            [&](const Box& p) { return p.overlaps(cb.second); });
       });
     };
     Vector2d at = anchor + (offsets.empty() ? Vector2d::Zero() : offsets.front());
@@ -497,7 +500,8 @@ void labelRooms(SvgWriter& w, const SceneGraph& g) {
     }
     if (!finite(c)) continue;
     const Vector2d at = w.px(c);
-    const std::vector<Vector2d> offs = {{0, 0}, {0, -18}, {0, 18}, {-40, 0}, {40, 0}, {0, -36}, {0, 36}};
+    const std::vector<Vector2d> offs = {{0, 0},  {0, -18}, {0, 18}, {-40, 0},
+                                        {40, 0}, {0, -36}, {0, 36}};
     // A corridor's kind sits under its id: the two move together, so it never goes above.
     std::vector<SvgWriter::Line> lines = {{r.id, kRoomFontPx, true}};
     if (r.kind == RoomKind::kCorridor) lines.push_back({"corridor", kLabelFontPx});
@@ -573,8 +577,8 @@ void drawDoors(SvgWriter& w, const SceneGraph& g, const SvgProjection& pr, doubl
   w.out() << "<g id=\"doors\">\n";
   for (const SgDoor& d : g.doors) {
     if (!(d.width > 0)) continue;
-    const std::string what = "door " + std::string(toString(d.state)) + ", " + metres(d.width) + " wide" +
-                             (d.wall.empty() ? "" : ", wall " + d.wall);
+    const std::string what = "door " + std::string(toString(d.state)) + ", " + metres(d.width) +
+                             " wide" + (d.wall.empty() ? "" : ", wall " + d.wall);
     if (d.state == DoorState::kClosed) {
       const auto host = hostLine(g, d.wall, pr);
       std::pair<Vector2d, Vector2d> span;

@@ -95,7 +95,8 @@ struct RgbdPairFiles {
 /// frame. Throws IoError for a missing file, DataError when the two images differ in size,
 /// ConfigError for missing or impossible intrinsics, ParseError for unreadable images; warns
 /// when the depth's median is implausible for a room (a wrong depth scale or encoding).
-std::unique_ptr<FileSequence> openRgbdPair(const RgbdPairFiles& files, const DatasetOptions& options);
+std::unique_ptr<FileSequence> openRgbdPair(const RgbdPairFiles& files,
+                                           const DatasetOptions& options);
 
 /// Detects the format of `path` (a TUM RGB-D folder, or a 3DMatch / 7-Scenes frame folder, also
 /// one level down) and indexes it. Throws IoError / ParseError / DataError naming the file.

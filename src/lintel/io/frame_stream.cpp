@@ -12,7 +12,8 @@ namespace {
 
 // One frame from disk; an unreadable one (a corrupt or missing image) is recorded and skipped
 // with a warning, or rethrown when `strict`.
-std::optional<Frame> readOrSkip(const FrameSource& source, std::size_t index, bool strict, SkippedFrames& skipped) {
+std::optional<Frame> readOrSkip(const FrameSource& source, std::size_t index, bool strict,
+                                SkippedFrames& skipped) {
   try {
     return source.read(index);
   } catch (const ParseError& e) {

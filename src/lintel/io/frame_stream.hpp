@@ -12,7 +12,7 @@ namespace lintel::io {
 /// Frames that were not processed, and why.
 struct SkippedFrames {
   std::vector<std::string> no_valid_depth;  ///< names of frames whose depth is entirely invalid
-  std::vector<std::string> unreadable;      ///< why each unreadable frame was skipped (names its file)
+  std::vector<std::string> unreadable;  ///< why each unreadable frame was skipped (names its file)
   std::size_t count() const { return no_valid_depth.size() + unreadable.size(); }
 };
 

@@ -120,17 +120,22 @@ cv::Mat readColorImage(const fs::path& file) {
 }
 
 DepthEncoding parseDepthEncoding(const std::string& name) {
-  for (const DepthEncoding e : {DepthEncoding::kLinear, DepthEncoding::kSunRgbd, DepthEncoding::kNyuRaw}) {
+  for (const DepthEncoding e :
+       {DepthEncoding::kLinear, DepthEncoding::kSunRgbd, DepthEncoding::kNyuRaw}) {
     if (name == toString(e)) return e;
   }
-  throw ConfigError("unknown depth encoding '" + name + "'; the encodings are linear, sun-rgbd, nyu-raw");
+  throw ConfigError("unknown depth encoding '" + name +
+                    "'; the encodings are linear, sun-rgbd, nyu-raw");
 }
 
 const char* toString(DepthEncoding encoding) {
   switch (encoding) {
-    case DepthEncoding::kLinear: return "linear";
-    case DepthEncoding::kSunRgbd: return "sun-rgbd";
-    case DepthEncoding::kNyuRaw: return "nyu-raw";
+    case DepthEncoding::kLinear:
+      return "linear";
+    case DepthEncoding::kSunRgbd:
+      return "sun-rgbd";
+    case DepthEncoding::kNyuRaw:
+      return "nyu-raw";
   }
   return "linear";
 }
@@ -203,8 +208,8 @@ void writePng(const fs::path& file, const cv::Mat& image, int compression) {
   std::vector<unsigned char> bytes;
   // zlib's RLE strategy: on these images it is both the fastest and the smallest at level 1
   // (bench/sim: 28 ms and 0.71 MB for a frame's four PNGs, against 38 ms and 0.78 MB).
-  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY,
-                                   cv::IMWRITE_PNG_STRATEGY_RLE};
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, compression,
+                                   cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE};
   if (!cv::imencode(".png", image, bytes, params)) {
     throw IoError(where(file) + ": PNG encoding failed");
   }

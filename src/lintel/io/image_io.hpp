@@ -8,7 +8,7 @@ namespace lintel::io {
 
 /// How a 16-bit depth image's raw values become metres (docs/datasets.md).
 enum class DepthEncoding {
-  kLinear,  ///< raw / depth_scale: TUM, 3DMatch, 7-Scenes, most sensors' PNGs; 0 and 65535 invalid
+  kLinear,   ///< raw / depth_scale: TUM, 3DMatch, 7-Scenes, most sensors' PNGs; 0 and 65535 invalid
   kSunRgbd,  ///< SUN RGB-D: bits rotated, millimetres = (raw >> 3) | (raw << 13); 0 invalid
   /// NYU Depth V2 raw frames: Kinect disparity in a PGM whose bytes are swapped,
   /// metres = 351.3 / (1092.5 - d) with d the byte-swapped value; 2047 (no data) invalid

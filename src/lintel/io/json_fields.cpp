@@ -89,7 +89,8 @@ const nlohmann::json& JsonFields::array(const std::string& key, bool required) c
 
 std::vector<double> JsonFields::numbers(const std::string& key, std::size_t count) const {
   const auto& v = get(key);
-  if (!v.is_array() || v.size() != count) fail(key, "must be an array of " + std::to_string(count) + " numbers");
+  if (!v.is_array() || v.size() != count)
+    fail(key, "must be an array of " + std::to_string(count) + " numbers");
   std::vector<double> out;
   for (const auto& x : v) {
     if (!x.is_number() || !std::isfinite(x.get<double>())) fail(key, "must hold finite numbers");

@@ -40,7 +40,9 @@ class JsonFields {
     return {v[0], v[1], v[2]};
   }
 
-  std::string pathOf(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string pathOf(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
   /// Throws ConfigError naming the first key that no accessor asked for.
   void rejectUnknownKeys() const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
@@ -65,7 +67,8 @@ E vocabularyWord(const JsonFields& f, const std::string& key, Parse parse, const
 /// Calls read(fields) for every object of the required array `key` of `parent`, each with its
 /// JSON path ("walls[3]"), then rejects the keys read did not ask for.
 template <typename Fn>
-void forEachObject(const JsonFields& parent, const char* key, const std::filesystem::path& file, Fn&& read) {
+void forEachObject(const JsonFields& parent, const char* key, const std::filesystem::path& file,
+                   Fn&& read) {
   const nlohmann::json& items = parent.array(key, true);
   for (std::size_t i = 0; i < items.size(); ++i) {
     JsonFields fields(items[i], parent.pathOf(key) + "[" + std::to_string(i) + "]", file);

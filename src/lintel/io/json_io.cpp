@@ -26,7 +26,8 @@ nlohmann::json readJson(const std::filesystem::path& file) {
   } catch (const nlohmann::json::parse_error& e) {
     // Turn the byte offset into a line number for the message.
     const std::size_t upto = std::min<std::size_t>(e.byte, s.size());
-    const std::size_t line = 1 + static_cast<std::size_t>(std::count(s.begin(), s.begin() + static_cast<long>(upto), '\n'));
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(
+                                     s.begin(), s.begin() + static_cast<long>(upto), '\n'));
     throw ParseError(where(file, line) + ": malformed JSON");
   } catch (const nlohmann::json::exception& e) {
     // A number too large for a double ("1e999"): nlohmann gives no offset, but says which.

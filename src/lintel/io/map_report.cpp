@@ -8,7 +8,8 @@ namespace lintel::io {
 
 void writeMapReport(const std::filesystem::path& file, const MapReport& r) {
   nlohmann::json per_keyframe = nlohmann::json::object();
-  for (const auto& [stage, ms] : r.per_keyframe) per_keyframe[stage] = {{"median_ms", ms.median}, {"p99_ms", ms.p99}};
+  for (const auto& [stage, ms] : r.per_keyframe)
+    per_keyframe[stage] = {{"median_ms", ms.median}, {"p99_ms", ms.p99}};
   nlohmann::json report = {
       {"format", kMapReportFormat},
       {"version", kMapReportVersion},
@@ -19,7 +20,8 @@ void writeMapReport(const std::filesystem::path& file, const MapReport& r) {
       {"counts", r.counts},
       {"passage_evidence", r.passage_evidence},
       {"gravity", {{"up", {r.up.x(), r.up.y(), r.up.z()}}, {"from_ground", r.up_from_ground}}},
-      {"skipped_frames", {{"no_valid_depth", r.skipped_no_valid_depth}, {"unreadable", r.skipped_unreadable}}},
+      {"skipped_frames",
+       {{"no_valid_depth", r.skipped_no_valid_depth}, {"unreadable", r.skipped_unreadable}}},
       {"seconds", r.seconds},
       {"rooms_ms", r.rooms_ms},
       {"per_keyframe", per_keyframe}};

@@ -34,20 +34,21 @@ struct TrackingSummary {
 };
 
 struct MapReport {
-  std::string dataset;        ///< the dataset folder
-  std::size_t frames = 0;     ///< frames in the dataset
+  std::string dataset;     ///< the dataset folder
+  std::size_t frames = 0;  ///< frames in the dataset
   std::size_t keyframes = 0;
-  std::string path;           ///< "semantic" (labels) or "geometric"
+  std::string path;  ///< "semantic" (labels) or "geometric"
   /// Nodes of the scene graph by kind: walls, grounds, doors, passages, windows, rooms.
   std::map<std::string, std::size_t> counts;
   /// The passage detector's evidence: crossings, openings, windows, deferred and rejected openings.
   std::map<std::string, int> passage_evidence;
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   bool up_from_ground = false;  ///< the up direction came from a ground plane (not the prior)
-  std::vector<std::string> skipped_no_valid_depth;  ///< names of the frames skipped without valid depth
-  std::vector<std::string> skipped_unreadable;      ///< why each unreadable frame was skipped
-  double seconds = 0;   ///< reading and mapping every frame
-  double rooms_ms = 0;  ///< the room segmentation of the scene graph
+  std::vector<std::string>
+      skipped_no_valid_depth;                   ///< names of the frames skipped without valid depth
+  std::vector<std::string> skipped_unreadable;  ///< why each unreadable frame was skipped
+  double seconds = 0;                           ///< reading and mapping every frame
+  double rooms_ms = 0;                          ///< the room segmentation of the scene graph
   /// Per-keyframe milliseconds by stage: total, extract, downsample, planes, integrate,
   /// passages, passage_rays.
   std::map<std::string, StageMilliseconds> per_keyframe;

@@ -14,18 +14,25 @@ namespace {
 
 template <typename T>
 constexpr const char* typeName() {
-  if constexpr (std::is_same_v<T, bool>) return "true or false";
-  else if constexpr (std::is_integral_v<T>) return "an integer";
-  else if constexpr (std::is_floating_point_v<T>) return "a number";
-  else return "a string";
+  if constexpr (std::is_same_v<T, bool>)
+    return "true or false";
+  else if constexpr (std::is_integral_v<T>)
+    return "an integer";
+  else if constexpr (std::is_floating_point_v<T>)
+    return "a number";
+  else
+    return "a string";
 }
 
 template <typename T>
 std::string formatValue(const T& value) {
   std::ostringstream out;
-  if constexpr (std::is_same_v<T, bool>) out << (value ? "true" : "false");
-  else if constexpr (std::is_same_v<T, std::string>) out << '"' << value << '"';
-  else out << value;
+  if constexpr (std::is_same_v<T, bool>)
+    out << (value ? "true" : "false");
+  else if constexpr (std::is_same_v<T, std::string>)
+    out << '"' << value << '"';
+  else
+    out << value;
   return out.str();
 }
 
@@ -52,7 +59,8 @@ void forEachField(const OptionSection& section, F f) {
 // Reads one section's keys from `node`, rejecting keys the section does not have.
 void readSection(const fs::path& file, const OptionSection& section, const YAML::Node& node) {
   if (!node.IsMap()) {
-    throw ConfigError(yamlWhere(file, node) + ": section '" + section.key + "' must be a map of keys");
+    throw ConfigError(yamlWhere(file, node) + ": section '" + section.key +
+                      "' must be a map of keys");
   }
   std::set<std::string> known;
   forEachField(section, [&](const char* key, auto& field, const char*) {
@@ -65,7 +73,8 @@ void readSection(const fs::path& file, const OptionSection& section, const YAML:
   for (const auto& kv : node) {
     const std::string key = kv.first.Scalar();
     if (!known.contains(key)) {
-      throw ConfigError(yamlWhere(file, kv.first) + ": unknown key '" + section.key + "." + key + "'");
+      throw ConfigError(yamlWhere(file, kv.first) + ": unknown key '" + section.key + "." + key +
+                        "'");
     }
   }
 }
@@ -90,7 +99,8 @@ void readOptionsYaml(const fs::path& file, const std::vector<OptionSection>& sec
   }
   for (const auto& kv : root) {
     if (!keys.contains(kv.first.Scalar())) {
-      throw ConfigError(yamlWhere(file, kv.first) + ": unknown section '" + kv.first.Scalar() + "'");
+      throw ConfigError(yamlWhere(file, kv.first) + ": unknown section '" + kv.first.Scalar() +
+                        "'");
     }
   }
 }
@@ -107,13 +117,16 @@ std::string optionsYaml(const std::vector<OptionSection>& sections, const std::s
   return out.str();
 }
 
-std::string optionsMarkdown(const std::vector<OptionSection>& sections, const std::string& preamble) {
+std::string optionsMarkdown(const std::vector<OptionSection>& sections,
+                            const std::string& preamble) {
   std::ostringstream out;
   out << preamble;
   for (const OptionSection& section : sections) {
-    out << "\n## `" << section.key << "`: " << section.title << "\n\n| key | default | meaning |\n|---|---|---|\n";
+    out << "\n## `" << section.key << "`: " << section.title
+        << "\n\n| key | default | meaning |\n|---|---|---|\n";
     forEachField(section, [&](const char* key, auto& field, const char* doc) {
-      out << "| `" << section.key << "." << key << "` | " << formatValue(field) << " | " << doc << " |\n";
+      out << "| `" << section.key << "." << key << "` | " << formatValue(field) << " | " << doc
+          << " |\n";
     });
   }
   return out.str();

@@ -32,7 +32,8 @@ template <typename Options>
 OptionSection optionSection(const char* key, const char* title, Options& options) {
   return {key, title,
           [&options](OptionFields& f) {
-            options.visit([&f](const char* k, auto& value, const char* doc) { f.field(k, value, doc); });
+            options.visit(
+                [&f](const char* k, auto& value, const char* doc) { f.field(k, value, doc); });
           },
           [&options] { options.validate(); }};
 }
@@ -46,6 +47,7 @@ void readOptionsYaml(const std::filesystem::path& file, const std::vector<Option
 std::string optionsYaml(const std::vector<OptionSection>& sections, const std::string& header);
 
 /// The reference of every key as Markdown tables, one per section, after `preamble`.
-std::string optionsMarkdown(const std::vector<OptionSection>& sections, const std::string& preamble);
+std::string optionsMarkdown(const std::vector<OptionSection>& sections,
+                            const std::string& preamble);
 
 }  // namespace lintel::io

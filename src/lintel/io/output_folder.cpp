@@ -20,14 +20,16 @@ namespace {
 constexpr std::string_view kStagingTag = ".lintel-staging.";
 
 fs::path stagingPathFor(const fs::path& dir, long pid) {
-  return dir.parent_path() / ("." + dir.filename().string() + std::string(kStagingTag) + std::to_string(pid));
+  return dir.parent_path() /
+         ("." + dir.filename().string() + std::string(kStagingTag) + std::to_string(pid));
 }
 
 // Staging folders of runs that died before committing (their process is gone) are removed.
 void removeStaleStaging(const fs::path& dir) {
   std::error_code ec;
   const std::string prefix = "." + dir.filename().string() + std::string(kStagingTag);
-  for (const auto& e : fs::directory_iterator(dir.parent_path().empty() ? "." : dir.parent_path(), ec)) {
+  for (const auto& e :
+       fs::directory_iterator(dir.parent_path().empty() ? "." : dir.parent_path(), ec)) {
     const std::string name = e.path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
     char* end = nullptr;
@@ -45,7 +47,8 @@ bool isEmptyFolder(const fs::path& dir) {
 
 }  // namespace
 
-OutputFolder::OutputFolder(fs::path dir, const std::string& marker, bool replace_any) : dir_(std::move(dir)) {
+OutputFolder::OutputFolder(fs::path dir, const std::string& marker, bool replace_any)
+    : dir_(std::move(dir)) {
   if (dir_.empty()) throw IoError("output folder: the path is empty");
   dir_ = fs::absolute(dir_).lexically_normal();
   if (dir_.filename().empty()) dir_ = dir_.parent_path();  // "out/" is "out"
@@ -54,9 +57,10 @@ OutputFolder::OutputFolder(fs::path dir, const std::string& marker, bool replace
     if (!fs::is_directory(dir_, ec)) throw IoError(where(dir_) + ": exists and is not a folder");
     const bool earlier_run = !marker.empty() && fs::exists(dir_ / marker, ec);
     if (!replace_any && !earlier_run && !isEmptyFolder(dir_)) {
-      throw IoError(where(dir_) + ": the folder is not empty" +
-                    (marker.empty() ? std::string() : " and holds no " + marker + " of an earlier run") +
-                    "; choose an empty folder or pass --force to replace it");
+      throw IoError(
+          where(dir_) + ": the folder is not empty" +
+          (marker.empty() ? std::string() : " and holds no " + marker + " of an earlier run") +
+          "; choose an empty folder or pass --force to replace it");
     }
   }
   createDirectories(dir_.parent_path());
@@ -80,7 +84,8 @@ void OutputFolder::commit() {
   std::error_code ec;
   if (!fs::exists(dir_, ec)) {
     if (::rename(staging_.c_str(), dir_.c_str()) != 0) {
-      throw IoError(where(dir_) + ": cannot move the outputs into place (" + std::strerror(errno) + ")");
+      throw IoError(where(dir_) + ": cannot move the outputs into place (" + std::strerror(errno) +
+                    ")");
     }
     committed_ = true;
     return;

@@ -74,7 +74,9 @@ PointCloud readPly(const fs::path& file) {
     if (has_color) in.read(reinterpret_cast<char*>(cloud.colors[i].data()), 3);
     if (has_label) in.read(reinterpret_cast<char*>(&cloud.labels[i]), 2);
   }
-  if (!in) throw ParseError(where(file) + ": truncated PLY data (" + std::to_string(n) + " points expected)");
+  if (!in)
+    throw ParseError(where(file) + ": truncated PLY data (" + std::to_string(n) +
+                     " points expected)");
   return cloud;
 }
 

@@ -106,50 +106,84 @@ json sceneGraphToJson(const SceneGraph& g) {
   j["keyframes"] = json::array();
   for (const auto& k : g.keyframes) {
     const Eigen::Quaterniond q(k.T_world_cam.linear());
-    j["keyframes"].push_back({{"id", k.id}, {"timestamp", k.timestamp}, {"position", vec3(k.T_world_cam.translation())},
+    j["keyframes"].push_back({{"id", k.id},
+                              {"timestamp", k.timestamp},
+                              {"position", vec3(k.T_world_cam.translation())},
                               {"orientation", {q.x(), q.y(), q.z(), q.w()}}});
   }
   j["walls"] = json::array();
   for (const auto& w : g.walls) {
-    j["walls"].push_back({{"id", w.id}, {"plane", plane(w.plane)}, {"segment", {vec3(w.segment[0]), vec3(w.segment[1])}},
-                          {"bottom", w.bottom}, {"top", w.top}, {"length", w.length}, {"thickness", w.thickness},
+    j["walls"].push_back({{"id", w.id},
+                          {"plane", plane(w.plane)},
+                          {"segment", {vec3(w.segment[0]), vec3(w.segment[1])}},
+                          {"bottom", w.bottom},
+                          {"top", w.top},
+                          {"length", w.length},
+                          {"thickness", w.thickness},
                           {"support_cells", w.support_cells},
                           {"keyframes", w.keyframes}});
   }
   j["grounds"] = json::array();
   for (const auto& gr : g.grounds) {
-    j["grounds"].push_back({{"id", gr.id}, {"plane", plane(gr.plane)}, {"height", gr.height}, {"area", gr.area},
+    j["grounds"].push_back({{"id", gr.id},
+                            {"plane", plane(gr.plane)},
+                            {"height", gr.height},
+                            {"area", gr.area},
                             {"keyframes", gr.keyframes}});
   }
   j["doors"] = json::array();
   for (const auto& d : g.doors) {
-    j["doors"].push_back({{"id", d.id}, {"centroid", vec3(d.centroid)}, {"width", d.width}, {"height", d.height},
-                          {"state", word(toString(d.state))}, {"wall", nullable(d.wall)}, {"plane", plane(d.plane)},
-                          {"closed_votes", d.closed_votes}, {"open_votes", d.open_votes}, {"keyframes", d.keyframes}});
+    j["doors"].push_back({{"id", d.id},
+                          {"centroid", vec3(d.centroid)},
+                          {"width", d.width},
+                          {"height", d.height},
+                          {"state", word(toString(d.state))},
+                          {"wall", nullable(d.wall)},
+                          {"plane", plane(d.plane)},
+                          {"closed_votes", d.closed_votes},
+                          {"open_votes", d.open_votes},
+                          {"keyframes", d.keyframes}});
   }
   j["passages"] = json::array();
   for (const auto& p : g.passages) {
-    j["passages"].push_back({{"id", p.id}, {"centroid", vec3(p.centroid)}, {"width", p.width}, {"height", p.height},
-                             {"kind", word(toString(p.kind))}, {"traversable", p.traversable}, {"wall", p.wall},
-                             {"door", nullable(p.door)}, {"confidence", p.confidence},
-                             {"evidence", {{"traversals", p.traversals}, {"opening", p.opening},
-                                           {"door", p.door.has_value()}}}});
+    j["passages"].push_back(
+        {{"id", p.id},
+         {"centroid", vec3(p.centroid)},
+         {"width", p.width},
+         {"height", p.height},
+         {"kind", word(toString(p.kind))},
+         {"traversable", p.traversable},
+         {"wall", p.wall},
+         {"door", nullable(p.door)},
+         {"confidence", p.confidence},
+         {"evidence",
+          {{"traversals", p.traversals}, {"opening", p.opening}, {"door", p.door.has_value()}}}});
   }
   j["windows"] = json::array();
   for (const auto& w : g.windows) {
-    j["windows"].push_back({{"id", w.id}, {"centroid", vec3(w.centroid)}, {"width", w.width}, {"height", w.height}, {"wall", w.wall}});
+    j["windows"].push_back({{"id", w.id},
+                            {"centroid", vec3(w.centroid)},
+                            {"width", w.width},
+                            {"height", w.height},
+                            {"wall", w.wall}});
   }
   j["rooms"] = json::array();
   for (const auto& r : g.rooms) {
     json poly = json::array();
     for (const auto& p : r.polygon) poly.push_back({p.x(), p.y()});
-    j["rooms"].push_back({{"id", r.id}, {"polygon", poly}, {"centroid", {r.centroid.x(), r.centroid.y()}},
-                          {"area", r.area}, {"kind", word(toString(r.kind))}, {"name", nullable(r.name)}});
+    j["rooms"].push_back({{"id", r.id},
+                          {"polygon", poly},
+                          {"centroid", {r.centroid.x(), r.centroid.y()}},
+                          {"area", r.area},
+                          {"kind", word(toString(r.kind))},
+                          {"name", nullable(r.name)}});
   }
   j["floors"] = json::array();
   for (const auto& f : g.floors) j["floors"].push_back({{"id", f.id}, {"height", f.height}});
   j["edges"] = json::array();
-  for (const auto& e : g.edges) j["edges"].push_back({{"from", e.from}, {"to", e.to}, {"relation", word(toString(e.relation))}});
+  for (const auto& e : g.edges)
+    j["edges"].push_back(
+        {{"from", e.from}, {"to", e.to}, {"relation", word(toString(e.relation))}});
   return j;
 }
 
@@ -165,7 +199,8 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     k.id = f.text("id");
     k.timestamp = f.number("timestamp");
     const auto q = f.numbers("orientation", 4);
-    k.T_world_cam = poseFromTranslationQuaternion(f.vector3("position"), Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
+    k.T_world_cam = poseFromTranslationQuaternion(f.vector3("position"),
+                                                  Eigen::Quaterniond(q[3], q[0], q[1], q[2]));
     g.keyframes.push_back(k);
   });
   forEachObject(top, "walls", file, [&](const JsonFields& f) {
@@ -176,7 +211,8 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     if (seg.size() != 2) f.fail("segment", "must hold two points");
     for (std::size_t k = 0; k < 2; ++k) {
       const json& p = seg[k];
-      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
+      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+          !p[2].is_number()) {
         f.fail("segment", "must hold two [x, y, z] points");
       }
       w.segment[k] = {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
@@ -193,7 +229,8 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     g.walls.push_back(w);
   });
   forEachObject(top, "grounds", file, [&](const JsonFields& f) {
-    g.grounds.push_back({f.text("id"), readPlane(f, "plane"), f.number("height"), f.number("area"), f.integer("keyframes", 0)});
+    g.grounds.push_back({f.text("id"), readPlane(f, "plane"), f.number("height"), f.number("area"),
+                         f.integer("keyframes", 0)});
   });
   forEachObject(top, "doors", file, [&](const JsonFields& f) {
     SgDoor d;
@@ -215,7 +252,8 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     p.centroid = f.vector3("centroid");
     p.width = f.number("width");
     p.height = f.number("height");
-    p.kind = vocabularyWord<PassageKind>(f, "kind", parsePassageKind, "doorway, archway or unknown");
+    p.kind =
+        vocabularyWord<PassageKind>(f, "kind", parsePassageKind, "doorway, archway or unknown");
     p.traversable = f.boolean("traversable", false);
     p.wall = f.text("wall");
     p.door = f.optionalText("door");
@@ -235,7 +273,8 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     g.passages.push_back(p);
   });
   forEachObject(top, "windows", file, [&](const JsonFields& f) {
-    g.windows.push_back({f.text("id"), f.vector3("centroid"), f.number("width"), f.number("height"), f.text("wall")});
+    g.windows.push_back({f.text("id"), f.vector3("centroid"), f.number("width"), f.number("height"),
+                         f.text("wall")});
   });
   forEachObject(top, "rooms", file, [&](const JsonFields& f) {
     SgRoom r;
@@ -248,12 +287,15 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     if (f.has("name")) r.name = f.optionalText("name").value_or("");
     g.rooms.push_back(r);
   });
-  forEachObject(top, "floors", file, [&](const JsonFields& f) { g.floors.push_back({f.text("id"), f.number("height")}); });
+  forEachObject(top, "floors", file, [&](const JsonFields& f) {
+    g.floors.push_back({f.text("id"), f.number("height")});
+  });
   forEachObject(top, "edges", file, [&](const JsonFields& f) {
     g.edges.push_back({f.text("from"), f.text("to"),
-                       vocabularyWord<Relation>(f, "relation", parseRelation,
-                                                "observes, door_in_wall, passage_in_wall, passage_door, window_in_wall, "
-                                                "joins, room_bounded_by or floor_has_room")});
+                       vocabularyWord<Relation>(
+                           f, "relation", parseRelation,
+                           "observes, door_in_wall, passage_in_wall, passage_door, window_in_wall, "
+                           "joins, room_bounded_by or floor_has_room")});
   });
   top.rejectUnknownKeys();
   checkReferences(g, file);
@@ -262,17 +304,31 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
 
 SceneGraph readSceneGraph(const fs::path& file) { return sceneGraphFromJson(readJson(file), file); }
 
-void writeSceneGraph(const fs::path& file, const SceneGraph& graph) { writeJson(file, sceneGraphToJson(graph)); }
+void writeSceneGraph(const fs::path& file, const SceneGraph& graph) {
+  writeJson(file, sceneGraphToJson(graph));
+}
 
 void writeSceneGraphDot(const fs::path& file, const SceneGraph& g) {
   std::ostringstream out;
   out << "// Lintel scene graph; render with: dot -Tsvg scene_graph.dot > scene_graph.svg\n"
       << "digraph lintel {\n  rankdir=BT;\n  node [fontname=\"Helvetica\"];\n";
-  for (const auto& w : g.walls) out << "  " << w.id << " [shape=box, label=\"" << w.id << "\\nwall " << static_cast<int>(w.length * 100) / 100.0 << " m\"];\n";
-  for (const auto& gr : g.grounds) out << "  " << gr.id << " [shape=box, style=filled, fillcolor=\"#e0e0e0\", label=\"" << gr.id << "\\nground\"];\n";
-  for (const auto& d : g.doors) out << "  " << d.id << " [shape=box, style=filled, fillcolor=\"" << (d.state == DoorState::kClosed ? "#f4a582" : "#92c5de") << "\", label=\"" << d.id << "\\ndoor " << toString(d.state) << "\"];\n";
-  for (const auto& p : g.passages) out << "  " << p.id << " [shape=ellipse, label=\"" << p.id << "\\n" << toString(p.kind) << "\"];\n";
-  for (const auto& r : g.rooms) out << "  " << r.id << " [shape=ellipse, style=filled, fillcolor=\"#d9f0a3\", label=\"" << r.id << "\\n" << toString(r.kind) << "\"];\n";
+  for (const auto& w : g.walls)
+    out << "  " << w.id << " [shape=box, label=\"" << w.id << "\\nwall "
+        << static_cast<int>(w.length * 100) / 100.0 << " m\"];\n";
+  for (const auto& gr : g.grounds)
+    out << "  " << gr.id << " [shape=box, style=filled, fillcolor=\"#e0e0e0\", label=\"" << gr.id
+        << "\\nground\"];\n";
+  for (const auto& d : g.doors)
+    out << "  " << d.id << " [shape=box, style=filled, fillcolor=\""
+        << (d.state == DoorState::kClosed ? "#f4a582" : "#92c5de") << "\", label=\"" << d.id
+        << "\\ndoor " << toString(d.state) << "\"];\n";
+  for (const auto& p : g.passages)
+    out << "  " << p.id << " [shape=ellipse, label=\"" << p.id << "\\n"
+        << toString(p.kind) << "\"];\n";
+  for (const auto& r : g.rooms)
+    out << "  " << r.id << " [shape=ellipse, style=filled, fillcolor=\"#d9f0a3\", label=\"" << r.id
+        << "\\n"
+        << toString(r.kind) << "\"];\n";
   for (const auto& w : g.windows) {
     out << "  " << w.id << " [shape=box, style=dashed, label=\"" << w.id << "\\nwindow\"];\n";
   }

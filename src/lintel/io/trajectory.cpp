@@ -123,18 +123,22 @@ Pose readPoseMatrixFile(const fs::path& file) {
     }
   }
   const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
-  const double orthogonality = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (!m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-9) || orthogonality > kRotationTolerance ||
-      R.determinant() < 0.0) {
-    throw ParseError(where(file, lines[0].number) + ": not a rigid transform (rotation block not orthonormal or last row not 0 0 0 1)");
+  const double orthogonality =
+      (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-9) ||
+      orthogonality > kRotationTolerance || R.determinant() < 0.0) {
+    throw ParseError(
+        where(file, lines[0].number) +
+        ": not a rigid transform (rotation block not orthonormal or last row not 0 0 0 1)");
   }
   // Re-orthonormalise the rotation, which text files store to a few digits only.
   return poseFromTranslationQuaternion(m.topRightCorner<3, 1>(), Eigen::Quaterniond(R));
 }
 
 long nearestPoseIndex(const std::vector<StampedPose>& poses, double t, double max_dt) {
-  auto it = std::lower_bound(poses.begin(), poses.end(), t,
-                             [](const StampedPose& p, double value) { return p.timestamp < value; });
+  auto it = std::lower_bound(poses.begin(), poses.end(), t, [](const StampedPose& p, double value) {
+    return p.timestamp < value;
+  });
   long best = -1;
   double best_dt = max_dt;
   for (auto cand : {it, it == poses.begin() ? it : std::prev(it)}) {

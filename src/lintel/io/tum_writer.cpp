@@ -32,7 +32,8 @@ void TumFolderWriter::write(const Frame& frame) {
   writePng(dir_ / "rgb" / name, frame.rgb, png_compression_);
   writePng(dir_ / "depth" / name, depthToRaw16(frame.depth, camera_.depth_scale), png_compression_);
   if (!frame.labels.empty()) writePng(dir_ / "semantic" / name, frame.labels, png_compression_);
-  if (!frame.instances.empty()) writePng(dir_ / "instance" / name, frame.instances, png_compression_);
+  if (!frame.instances.empty())
+    writePng(dir_ / "instance" / name, frame.instances, png_compression_);
   std::lock_guard lock(mutex_);
   frames_[frame.index] = {frame.timestamp, frame.T_world_cam};
   labels_ = labels_ || !frame.labels.empty();
@@ -41,7 +42,8 @@ void TumFolderWriter::write(const Frame& frame) {
 void TumFolderWriter::finish() {
   std::ostringstream rgb, depth, assoc;
   rgb << "# color images\n# timestamp filename\n";
-  depth << "# depth maps (16-bit PNG, " << camera_.depth_scale << " per metre)\n# timestamp filename\n";
+  depth << "# depth maps (16-bit PNG, " << camera_.depth_scale
+        << " per metre)\n# timestamp filename\n";
   std::vector<StampedPose> poses;
   for (const auto& [index, entry] : frames_) {
     const std::string t = stampName(entry.timestamp);

@@ -16,7 +16,8 @@ namespace lintel::io {
 class TumFolderWriter final : public FrameSink {
  public:
   /// Creates the folders under `dir`; PNGs are compressed at zlib level `png_compression`.
-  TumFolderWriter(std::filesystem::path dir, const CameraIntrinsics& camera, int png_compression = 1);
+  TumFolderWriter(std::filesystem::path dir, const CameraIntrinsics& camera,
+                  int png_compression = 1);
 
   /// Writes the frame's PNGs, named by its timestamp; thread-safe.
   void write(const Frame& frame) override;

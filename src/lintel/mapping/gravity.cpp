@@ -31,7 +31,8 @@ void Gravity::updateFromCamera(const Pose& T_world_cam) {
 void Gravity::updateFromPlanes(const std::vector<perception::PlaneSegment>& segments) {
   if (from_ground_ || segments.empty()) return;
   const Eigen::Vector3d guess = plane_sum_.norm() > 0 ? plane_sum_.normalized() : up_;
-  const double cos_parallel = std::cos(degToRad(10.0)), sin_perpendicular = std::sin(degToRad(10.0));
+  const double cos_parallel = std::cos(degToRad(10.0)),
+               sin_perpendicular = std::sin(degToRad(10.0));
   auto score = [&](const Eigen::Vector3d& c) {
     double total = 0;
     for (const auto& s : segments) {
@@ -56,7 +57,8 @@ std::optional<std::string> Gravity::update(const std::vector<perception::PlaneSe
                                            const Eigen::Vector3d& camera) {
   const perception::PlaneSegment* largest = nullptr;
   for (const auto& s : segments) {
-    if (s.cls == SemanticClass::kFloor && (!largest || s.points.size() > largest->points.size())) largest = &s;
+    if (s.cls == SemanticClass::kFloor && (!largest || s.points.size() > largest->points.size()))
+      largest = &s;
   }
   if (!largest) return std::nullopt;
   Eigen::Vector3d n = largest->plane.n;
@@ -70,8 +72,8 @@ std::optional<std::string> Gravity::update(const std::vector<perception::PlaneSe
   const double disagreement = radToDeg(std::acos(std::clamp(up_.dot(*prior_), -1.0, 1.0)));
   if (disagreement > 30.0) {
     std::ostringstream msg;
-    msg << "gravity: the ground's normal (" << up_.x() << ", " << up_.y() << ", " << up_.z() << ") is "
-        << disagreement << " degrees from mapping.gravity_prior; using the ground";
+    msg << "gravity: the ground's normal (" << up_.x() << ", " << up_.y() << ", " << up_.z()
+        << ") is " << disagreement << " degrees from mapping.gravity_prior; using the ground";
     return msg.str();
   }
   return std::nullopt;

@@ -13,8 +13,9 @@
 namespace lintel::mapping {
 
 /// The geometric path's naming of unlabelled planes by orientation under `up`.
-void classifyGeometricPlanes(std::vector<perception::PlaneSegment>& segments, const Eigen::Vector3d& camera,
-                             const Eigen::Vector3d& up, double tolerance_deg);
+void classifyGeometricPlanes(std::vector<perception::PlaneSegment>& segments,
+                             const Eigen::Vector3d& camera, const Eigen::Vector3d& up,
+                             double tolerance_deg);
 
 class Mapper {
  public:

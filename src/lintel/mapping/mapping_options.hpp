@@ -42,7 +42,8 @@ struct MappingOptions {
     bool known = false;
     for (const char* p : kPriors) known |= gravity_prior == p;
     if (!known) {
-      throw ConfigError("mapping.gravity_prior must be one of auto +x -x +y -y +z -z, got '" + gravity_prior + "'");
+      throw ConfigError("mapping.gravity_prior must be one of auto +x -x +y -y +z -z, got '" +
+                        gravity_prior + "'");
     }
     if (!(support_cell > 0) || !(wall_offset > 0) || !(wall_gap >= 0) || !(door_tau_d > 0)) {
       throw ConfigError("mapping distances must be positive");
@@ -53,14 +54,20 @@ struct MappingOptions {
     if (!(wall_off_axis_deg >= 0 && wall_off_axis_deg <= 45)) {
       throw ConfigError("mapping.wall_off_axis_deg must be in [0, 45]");
     }
-    if (!(wall_off_axis_min_fill >= 0 && wall_off_axis_min_fill <= 1) || !(wall_off_axis_min_area >= 0)) {
-      throw ConfigError("mapping.wall_off_axis_min_fill must be in [0, 1] and wall_off_axis_min_area >= 0");
+    if (!(wall_off_axis_min_fill >= 0 && wall_off_axis_min_fill <= 1) ||
+        !(wall_off_axis_min_area >= 0)) {
+      throw ConfigError(
+          "mapping.wall_off_axis_min_fill must be in [0, 1] and wall_off_axis_min_area >= 0");
     }
-    if (!(furniture_min_height >= 0) || !(furniture_max_height > furniture_min_height) || !(furniture_front_depth > 0)) {
-      throw ConfigError("mapping.furniture_min_height must be >= 0, below furniture_max_height, and furniture_front_depth positive");
+    if (!(furniture_min_height >= 0) || !(furniture_max_height > furniture_min_height) ||
+        !(furniture_front_depth > 0)) {
+      throw ConfigError(
+          "mapping.furniture_min_height must be >= 0, below furniture_max_height, and "
+          "furniture_front_depth positive");
     }
     if (!(wall_top_band > 0) || !(wall_top_see_through > 0 && wall_top_see_through <= 1)) {
-      throw ConfigError("mapping.wall_top_band must be positive and wall_top_see_through in (0, 1]");
+      throw ConfigError(
+          "mapping.wall_top_band must be positive and wall_top_see_through in (0, 1]");
     }
     if (!(wall_min_length >= 0) || !(tall_furniture_max_height >= 0)) {
       throw ConfigError("mapping.wall_min_length and tall_furniture_max_height must be >= 0");
@@ -68,32 +75,69 @@ struct MappingOptions {
   }
   template <typename V>
   void visit(V&& v) {
-    v("keyframe_translation", keyframe_translation, "m; a frame becomes a keyframe after this much motion");
+    v("keyframe_translation", keyframe_translation,
+      "m; a frame becomes a keyframe after this much motion");
     v("keyframe_rotation_deg", keyframe_rotation_deg, "deg; ... or after this much rotation");
-    v("gravity_prior", gravity_prior, "world up until the ground is seen: auto (from the data: the camera held upright, then the planes and the ground), or an axis +x -x +y -y +z -z that you know; only a given axis that the ground contradicts is warned about");
-    v("vertical_tolerance_deg", vertical_tolerance_deg, "deg; walls and doors are planes within this of vertical, grounds within this of horizontal");
-    v("wall_angle_deg", wall_angle_deg, "deg; an observed plane joins a map wall within this angle ...");
+    v("gravity_prior", gravity_prior,
+      "world up until the ground is seen: auto (from the data: the camera held upright, then the "
+      "planes and the ground), or an axis +x -x +y -y +z -z that you know; only a given axis that "
+      "the ground contradicts is warned about");
+    v("vertical_tolerance_deg", vertical_tolerance_deg,
+      "deg; walls and doors are planes within this of vertical, grounds within this of horizontal");
+    v("wall_angle_deg", wall_angle_deg,
+      "deg; an observed plane joins a map wall within this angle ...");
     v("wall_offset", wall_offset, "m; ... and this distance (at the observation's centroid) ...");
-    v("wall_gap", wall_gap, "m; ... when its extent along the wall overlaps the wall's or leaves a gap narrower than this (a doorway or archway: up to 1.6 m); farther apart, collinear walls stay separate");
-    v("support_cell", support_cell, "m; cell of the bounded-memory support grid of each wall, ground and door");
-    v("door_tau_theta_deg", door_tau_theta_deg, "deg; a door is closed when its normal is within this of its wall's ...");
+    v("wall_gap", wall_gap,
+      "m; ... when its extent along the wall overlaps the wall's or leaves a gap narrower than "
+      "this (a doorway or archway: up to 1.6 m); farther apart, collinear walls stay separate");
+    v("support_cell", support_cell,
+      "m; cell of the bounded-memory support grid of each wall, ground and door");
+    v("door_tau_theta_deg", door_tau_theta_deg,
+      "deg; a door is closed when its normal is within this of its wall's ...");
     v("door_tau_d", door_tau_d, "m; ... and its offset within this of the wall's (eq. 1)");
-    v("door_association_distance", door_association_distance, "m; an observed door joins a map door on the same wall within this distance");
-    v("door_host_distance", door_host_distance, "m; a door edge must lie this close to a wall plane, and along it within 0.3 m of the wall's extent (when no wall has it so, within wall_gap of its end: the stretch on the hinge's side unmapped), for the wall to host the door; a door with no reported host is not reported");
+    v("door_association_distance", door_association_distance,
+      "m; an observed door joins a map door on the same wall within this distance");
+    v("door_host_distance", door_host_distance,
+      "m; a door edge must lie this close to a wall plane, and along it within 0.3 m of the wall's "
+      "extent (when no wall has it so, within wall_gap of its end: the stretch on the hinge's side "
+      "unmapped), for the wall to host the door; a door with no reported host is not reported");
     v("door_min_width", door_min_width, "m; narrower doors are not reported");
     v("door_min_height", door_min_height, "m; lower doors are not reported");
-    v("door_min_keyframes", door_min_keyframes, "keyframes that must observe a door before it is reported");
-    v("wall_min_keyframes", wall_min_keyframes, "keyframes that must observe a wall before it is reported");
-    v("wall_off_axis_deg", wall_off_axis_deg, "deg; a wall more than this off the building's dominant directions (modulo a right angle) ...");
-    v("wall_off_axis_min_fill", wall_off_axis_min_fill, "... is reported only when this share of its extent has support ...");
-    v("wall_off_axis_min_area", wall_off_axis_min_area, "m^2; ... and its extent is at least this large (planes fitted across several surfaces are off-axis and sparse)");
+    v("door_min_keyframes", door_min_keyframes,
+      "keyframes that must observe a door before it is reported");
+    v("wall_min_keyframes", wall_min_keyframes,
+      "keyframes that must observe a wall before it is reported");
+    v("wall_off_axis_deg", wall_off_axis_deg,
+      "deg; a wall more than this off the building's dominant directions (modulo a right angle) "
+      "...");
+    v("wall_off_axis_min_fill", wall_off_axis_min_fill,
+      "... is reported only when this share of its extent has support ...");
+    v("wall_off_axis_min_area", wall_off_axis_min_area,
+      "m^2; ... and its extent is at least this large (planes fitted across several surfaces are "
+      "off-axis and sparse)");
     v("furniture_min_height", furniture_min_height, "m; a horizontal plane between this ...");
-    v("furniture_max_height", furniture_max_height, "m; ... and this height above a better-supported floor is the top of furniture, not a ground; a vertical plane ending below this height above its floor ...");
-    v("furniture_front_depth", furniture_front_depth, "m; ... within this distance in front of a taller parallel wall is the front of furniture (a cabinet, a counter), not a wall");
-    v("wall_top_band", wall_top_band, "m; on the geometric path (no labels), the band just above a wall's top edge (and just below its bottom edge when that is more than 0.3 m above its floor) in which ...");
-    v("wall_top_see_through", wall_top_see_through, "... rays that went on past the wall's line to a surface beyond, over at least this share of the band along the wall's length, show that the plane ends there (the front or side of furniture) or floats (a desk panel, a wall cabinet): not a wall (labelled walls are trusted)");
-    v("wall_min_length", wall_min_length, "m; on the geometric path, shorter vertical planes are not walls (posts, legs, the narrow sides of furniture)");
-    v("tall_furniture_max_height", tall_furniture_max_height, "m; on the geometric path, a vertical plane ending below this height above its floor and at least 0.3 m below a wall it stands in front of (within furniture_front_depth) or abuts at right angles (when at most furniture_front_depth long) is the front or side of tall furniture (a shelf, a wardrobe)");
+    v("furniture_max_height", furniture_max_height,
+      "m; ... and this height above a better-supported floor is the top of furniture, not a "
+      "ground; a vertical plane ending below this height above its floor ...");
+    v("furniture_front_depth", furniture_front_depth,
+      "m; ... within this distance in front of a taller parallel wall is the front of furniture (a "
+      "cabinet, a counter), not a wall");
+    v("wall_top_band", wall_top_band,
+      "m; on the geometric path (no labels), the band just above a wall's top edge (and just below "
+      "its bottom edge when that is more than 0.3 m above its floor) in which ...");
+    v("wall_top_see_through", wall_top_see_through,
+      "... rays that went on past the wall's line to a surface beyond, over at least this share of "
+      "the band along the wall's length, show that the plane ends there (the front or side of "
+      "furniture) or floats (a desk panel, a wall cabinet): not a wall (labelled walls are "
+      "trusted)");
+    v("wall_min_length", wall_min_length,
+      "m; on the geometric path, shorter vertical planes are not walls (posts, legs, the narrow "
+      "sides of furniture)");
+    v("tall_furniture_max_height", tall_furniture_max_height,
+      "m; on the geometric path, a vertical plane ending below this height above its floor and at "
+      "least 0.3 m below a wall it stands in front of (within furniture_front_depth) or abuts at "
+      "right angles (when at most furniture_front_depth long) is the front or side of tall "
+      "furniture (a shelf, a wardrobe)");
   }
 };
 

@@ -8,7 +8,6 @@
 
 namespace lintel::mapping {
 
-
 namespace {
 
 // The plane made vertical (normal projected onto the horizontal) and oriented towards `towards`.
@@ -32,7 +31,8 @@ VerticalEntity observationOf(const perception::PlaneSegment& s, const Eigen::Vec
 }
 
 // Range of the points' coordinate along `axis`.
-std::pair<double, double> rangeAlong(const perception::Points& points, const Eigen::Vector3d& axis) {
+std::pair<double, double> rangeAlong(const perception::Points& points,
+                                     const Eigen::Vector3d& axis) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto& p : points) {
     const double s = axis.dot(p.cast<double>());
@@ -44,8 +44,9 @@ std::pair<double, double> rangeAlong(const perception::Points& points, const Eig
 }  // namespace
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> groundAxes(const Eigen::Vector3d& up) {
-  const Eigen::Vector3d a =
-      (std::abs(up.z()) < 0.9 ? up.cross(Eigen::Vector3d::UnitZ()) : up.cross(Eigen::Vector3d::UnitX())).normalized();
+  const Eigen::Vector3d a = (std::abs(up.z()) < 0.9 ? up.cross(Eigen::Vector3d::UnitZ())
+                                                    : up.cross(Eigen::Vector3d::UnitX()))
+                                .normalized();
   return {a, up.cross(a)};
 }
 
@@ -90,7 +91,8 @@ void VerticalEntity::refit() {
   if (front) n += sums.count * faceNormal(sums);
   if (back) n += back_sums.count * faceNormal(back_sums);
   n.normalize();
-  const double d_front = front ? -n.dot(sums.mean()) : 0.0, d_back = back ? -n.dot(back_sums.mean()) : 0.0;
+  const double d_front = front ? -n.dot(sums.mean()) : 0.0,
+               d_back = back ? -n.dot(back_sums.mean()) : 0.0;
   plane.n = n;
   plane.d = front && back ? (d_front + d_back) / 2 : (front ? d_front : d_back);
   thickness = front && back ? std::abs(d_front - d_back) : 0.0;
@@ -100,7 +102,8 @@ void VerticalEntity::refit() {
   if (a.dot(axis_u) < std::cos(degToRad(1.0))) {
     for (SupportGrid* g : {&grid, &see_through}) {
       SupportGrid rebased(g->cell());
-      g->forEachCell([&](double u, double v, std::uint32_t count) { rebased.add(a.dot(at(u, v)), v, count); });
+      g->forEachCell(
+          [&](double u, double v, std::uint32_t count) { rebased.add(a.dot(at(u, v)), v, count); });
       *g = std::move(rebased);
     }
     axis_u = a;
@@ -110,7 +113,8 @@ void VerticalEntity::refit() {
 void VerticalEntity::setUp(const Eigen::Vector3d& new_up) {
   if (up.dot(new_up) >= std::cos(degToRad(0.5))) return;
   const WorldCells cells = worldCells(grid), through = worldCells(see_through);
-  const Eigen::Vector3d centre = cells.empty() ? Eigen::Vector3d(-plane.d * plane.n) : extentCentre();
+  const Eigen::Vector3d centre =
+      cells.empty() ? Eigen::Vector3d(-plane.d * plane.n) : extentCentre();
   up = new_up;
   Eigen::Vector3d n = plane.n - plane.n.dot(up) * up;
   n.normalize();
@@ -126,7 +130,9 @@ void VerticalEntity::setUp(const Eigen::Vector3d& new_up) {
 
 VerticalEntity::WorldCells VerticalEntity::worldCells(const SupportGrid& g) const {
   WorldCells cells;
-  g.forEachCell([&](double u_grid, double v_grid, std::uint32_t count) { cells.emplace_back(at(u_grid, v_grid), count); });
+  g.forEachCell([&](double u_grid, double v_grid, std::uint32_t count) {
+    cells.emplace_back(at(u_grid, v_grid), count);
+  });
   return cells;
 }
 
@@ -155,8 +161,9 @@ const MapWall* StructuralMap::findWall(int id) const {
   return nullptr;
 }
 
-IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSegment>& segments, std::size_t kf,
-                                          const Eigen::Vector3d& camera, const Eigen::Vector3d& up, bool labelled) {
+IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSegment>& segments,
+                                          std::size_t kf, const Eigen::Vector3d& camera,
+                                          const Eigen::Vector3d& up, bool labelled) {
   IntegrationStats stats;
   for (auto& w : walls_) w.setUp(up);
   for (auto& d : doors_) d.setUp(up);
@@ -188,7 +195,8 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
     if (wall < 0 || wall == d.wall) continue;
     d.wall = wall;
     auto& [closed, open] = d.votes[d.wall];
-    (doorCoplanarWithWall(d.plane, d.extentCentre(), *findWall(d.wall)) ? closed : open) += static_cast<int>(d.sums.count + d.back_sums.count);
+    (doorCoplanarWithWall(d.plane, d.extentCentre(), *findWall(d.wall)) ? closed : open) +=
+        static_cast<int>(d.sums.count + d.back_sums.count);
   }
   for (const auto& s : segments) {
     if (s.cls != SemanticClass::kDoor) continue;
@@ -204,8 +212,9 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
   return stats;
 }
 
-bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
-                                  const Eigen::Vector3d& up, bool labelled) {
+bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t kf,
+                                  const Eigen::Vector3d& camera, const Eigen::Vector3d& up,
+                                  bool labelled) {
   const Plane observed = verticalPlane(s.plane, s.centroid, up, camera);
   MapWall* best = nullptr;
   double best_distance = options_.wall_offset;
@@ -240,14 +249,16 @@ bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t
   return created;
 }
 
-void StructuralMap::integrateGround(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& up) {
+void StructuralMap::integrateGround(const perception::PlaneSegment& s, std::size_t kf,
+                                    const Eigen::Vector3d& up) {
   const double height = up.dot(s.centroid);
   MapGround* ground = nullptr;
   for (auto& g : grounds_) {
     if (std::abs(g.height() - height) < options_.wall_offset) ground = &g;
   }
   if (!ground) {
-    grounds_.push_back(MapGround{next_ground_id_++, Plane{up, -height}, SupportGrid(2 * options_.support_cell), {}, {}});
+    grounds_.push_back(MapGround{
+        next_ground_id_++, Plane{up, -height}, SupportGrid(2 * options_.support_cell), {}, {}});
     ground = &grounds_.back();
   }
   const auto [a, b] = groundAxes(up);
@@ -260,10 +271,12 @@ void StructuralMap::integrateGround(const perception::PlaneSegment& s, std::size
   if (ground->keyframes.empty() || ground->keyframes.back() != kf) ground->keyframes.push_back(kf);
 }
 
-bool StructuralMap::doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at, const MapWall& wall) const {
+bool StructuralMap::doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at,
+                                         const MapWall& wall) const {
   // Offsets are compared at the door: compared at the world origin, a fraction of a degree of
   // normal error on a door 13 m away already exceeds tau_d.
-  return areCoplanar(wall.plane, door, degToRad(options_.door_tau_theta_deg), options_.door_tau_d, at);
+  return areCoplanar(wall.plane, door, degToRad(options_.door_tau_theta_deg), options_.door_tau_d,
+                     at);
 }
 
 int StructuralMap::hostWallOf(const VerticalEntity& door) const {
@@ -285,7 +298,8 @@ int StructuralMap::hostWallOf(const VerticalEntity& door) const {
       // A host is longer than its door: this keeps out the jambs of the opening, narrow wall
       // pieces that an open leaf is coplanar with.
       if (w.extent().width() < std::max(1.0, door.extent().width() + 0.3)) continue;
-      const bool parallel = angleBetween(w.plane, door.plane) < 2 * degToRad(options_.door_tau_theta_deg);
+      const bool parallel =
+          angleBetween(w.plane, door.plane) < 2 * degToRad(options_.door_tau_theta_deg);
       if (parallel && !doorCoplanarWithWall(door.plane, door.extentCentre(), w)) continue;
       const Extent2d we = w.extent();
       for (double u : {de.u_min, de.u_max}) {
@@ -310,8 +324,8 @@ int StructuralMap::hostWallOf(const VerticalEntity& door) const {
   return -1;
 }
 
-void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
-                                  const Eigen::Vector3d& up) {
+void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t kf,
+                                  const Eigen::Vector3d& camera, const Eigen::Vector3d& up) {
   const VerticalEntity observed = observationOf(s, camera, up, options_.support_cell);
   const Eigen::Vector3d centre = observed.extentCentre();
   // The same leaf: a similar plane, and centres close along the floor (a partial view of a door
@@ -347,9 +361,11 @@ void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t
   // Each view votes with the number of its points: a large, clear view of the leaf outweighs
   // glimpses of its edge, whose planes are poorly constrained.
   const Extent2d seen = observed.extent();
-  if (const MapWall* wall = findWall(door->wall); wall && seen.width() >= 0.3 && seen.height() >= 0.6) {
+  if (const MapWall* wall = findWall(door->wall);
+      wall && seen.width() >= 0.3 && seen.height() >= 0.6) {
     auto& [closed, open] = door->votes[door->wall];
-    (doorCoplanarWithWall(observed.plane, centre, *wall) ? closed : open) += static_cast<int>(s.points.size());
+    (doorCoplanarWithWall(observed.plane, centre, *wall) ? closed : open) +=
+        static_cast<int>(s.points.size());
   }
 }
 
@@ -433,9 +449,11 @@ void StructuralMap::decideReported() {
   reported_grounds_.clear();
   for (std::size_t i = 0; i < grounds_.size(); ++i) {
     const MapGround& g = grounds_[i];
-    const bool furniture_top = std::any_of(grounds_.begin(), grounds_.end(), [&](const MapGround& floor) {
-      return floor.grid.cellCount() > g.grid.cellCount() && isFurnitureTop(g.height(), floor.height(), options_);
-    });
+    const bool furniture_top =
+        std::any_of(grounds_.begin(), grounds_.end(), [&](const MapGround& floor) {
+          return floor.grid.cellCount() > g.grid.cellCount() &&
+                 isFurnitureTop(g.height(), floor.height(), options_);
+        });
     if (!furniture_top) reported_grounds_.push_back(i);
   }
   const std::vector<const MapGround*> floors = floorGrounds();
@@ -449,7 +467,8 @@ void StructuralMap::decideReported() {
     candidates.push_back(wallCandidate(walls_[i], floors));
   }
   reported_walls_.clear();
-  for (std::size_t c : acceptedWalls(candidates, options_)) reported_walls_.push_back(seen_enough[c]);
+  for (std::size_t c : acceptedWalls(candidates, options_))
+    reported_walls_.push_back(seen_enough[c]);
 }
 
 namespace {
@@ -468,9 +487,12 @@ double seenThrough(const MapWall& w, const Extent2d& e, double lo, double hi) {
 
 }  // namespace
 
-WallCandidate StructuralMap::wallCandidate(const MapWall& w, const std::vector<const MapGround*>& floors) const {
+WallCandidate StructuralMap::wallCandidate(const MapWall& w,
+                                           const std::vector<const MapGround*>& floors) const {
   const auto [axis_a, axis_b] = groundAxes(up_);
-  const auto plan = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d(axis_a.dot(p), axis_b.dot(p)); };
+  const auto plan = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector2d(axis_a.dot(p), axis_b.dot(p));
+  };
   const Extent2d e = w.extent();
   WallCandidate c;
   c.normal = plan(w.plane.n).normalized();
@@ -494,7 +516,8 @@ WallCandidate StructuralMap::wallCandidate(const MapWall& w, const std::vector<c
   }
   if (std::isfinite(best)) c.floor = best;
   c.see_through_above = seenThrough(w, e, e.v_max, e.v_max + options_.wall_top_band);
-  c.see_through_below = seenThrough(w, e, std::max(c.floor, e.v_min - options_.wall_top_band), e.v_min);
+  c.see_through_below =
+      seenThrough(w, e, std::max(c.floor, e.v_min - options_.wall_top_band), e.v_min);
   return c;
 }
 
@@ -505,7 +528,8 @@ std::vector<const MapWall*> StructuralMap::reportedWalls() const {
 }
 
 bool StructuralMap::wallReported(int id) const {
-  return std::any_of(reported_walls_.begin(), reported_walls_.end(), [&](std::size_t i) { return walls_[i].id == id; });
+  return std::any_of(reported_walls_.begin(), reported_walls_.end(),
+                     [&](std::size_t i) { return walls_[i].id == id; });
 }
 
 std::vector<const MapGround*> StructuralMap::reportedGrounds() const {
@@ -516,7 +540,8 @@ std::vector<const MapGround*> StructuralMap::reportedGrounds() const {
 
 std::vector<const MapGround*> StructuralMap::floorGrounds() const {
   std::size_t most_cells = 0;
-  for (const MapGround* g : reportedGrounds()) most_cells = std::max(most_cells, g->grid.cellCount());
+  for (const MapGround* g : reportedGrounds())
+    most_cells = std::max(most_cells, g->grid.cellCount());
   std::vector<const MapGround*> out;
   for (const MapGround* g : reportedGrounds()) {
     if (10 * g->grid.cellCount() >= most_cells) out.push_back(g);
@@ -531,8 +556,8 @@ std::vector<const MapDoor*> StructuralMap::reportedDoors() const {
     // A door needs a host wall that is reported: a leaf with none would float in the room.
     const MapWall* host = findWall(d.wall);
     if (!host || static_cast<int>(host->keyframes.size()) < options_.wall_min_keyframes) continue;
-    if (static_cast<int>(d.keyframes.size()) >= options_.door_min_keyframes && e.width() >= options_.door_min_width &&
-        e.height() >= options_.door_min_height) {
+    if (static_cast<int>(d.keyframes.size()) >= options_.door_min_keyframes &&
+        e.width() >= options_.door_min_width && e.height() >= options_.door_min_height) {
       out.push_back(&d);
     }
   }

@@ -76,12 +76,13 @@ struct VerticalEntity {
 };
 
 struct MapWall : VerticalEntity {
-  bool geometric = false;  ///< some observation of it was named a wall by orientation, not by labels
+  bool geometric =
+      false;  ///< some observation of it was named a wall by orientation, not by labels
 };
 
 struct MapGround {
   int id = 0;
-  Plane plane;  ///< normal = up
+  Plane plane;       ///< normal = up
   SupportGrid grid;  ///< over two horizontal axes
   PlaneAccumulator sums;
   std::vector<std::size_t> keyframes;
@@ -117,7 +118,8 @@ class StructuralMap {
   /// also record where rays went past them (VerticalEntity::see_through); labelled walls are
   /// trusted and record nothing.
   IntegrationStats integrate(const std::vector<perception::PlaneSegment>& segments, std::size_t kf,
-                             const Eigen::Vector3d& camera, const Eigen::Vector3d& up, bool labelled = true);
+                             const Eigen::Vector3d& camera, const Eigen::Vector3d& up,
+                             bool labelled = true);
 
   const std::vector<MapWall>& walls() const { return walls_; }
   const std::vector<MapGround>& grounds() const { return grounds_; }
@@ -136,30 +138,34 @@ class StructuralMap {
   std::vector<const MapGround*> floorGrounds() const;
   /// True when the door's plane agrees with its host wall's (the paper's equation 1), offsets
   /// compared at the door's centre `at`.
-  bool doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at, const MapWall& wall) const;
+  bool doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at,
+                            const MapWall& wall) const;
   const MapWall* findWall(int id) const;
   /// Every wall merge so far, in order: (merged wall id, id of the wall it went into). Layers
   /// that key state by wall id replay it.
   const std::vector<std::pair<int, int>>& wallMerges() const { return wall_merges_; }
 
  private:
-  bool integrateWall(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
-                     const Eigen::Vector3d& up, bool labelled);
-  void integrateGround(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& up);
-  void integrateDoor(const perception::PlaneSegment& s, std::size_t kf, const Eigen::Vector3d& camera,
-                     const Eigen::Vector3d& up);
+  bool integrateWall(const perception::PlaneSegment& s, std::size_t kf,
+                     const Eigen::Vector3d& camera, const Eigen::Vector3d& up, bool labelled);
+  void integrateGround(const perception::PlaneSegment& s, std::size_t kf,
+                       const Eigen::Vector3d& up);
+  void integrateDoor(const perception::PlaneSegment& s, std::size_t kf,
+                     const Eigen::Vector3d& camera, const Eigen::Vector3d& up);
   int hostWallOf(const VerticalEntity& door_observation) const;
   int mergeWalls();
-  void recordRaysPastWalls(const std::vector<perception::PlaneSegment>& segments, const Eigen::Vector3d& camera);
+  void recordRaysPastWalls(const std::vector<perception::PlaneSegment>& segments,
+                           const Eigen::Vector3d& camera);
   void decideReported();
-  WallCandidate wallCandidate(const MapWall& wall, const std::vector<const MapGround*>& floors) const;
+  WallCandidate wallCandidate(const MapWall& wall,
+                              const std::vector<const MapGround*>& floors) const;
 
   MappingOptions options_;
   std::vector<MapWall> walls_;
   std::vector<MapGround> grounds_;
   std::vector<MapDoor> doors_;
   std::vector<std::pair<int, int>> wall_merges_;
-  Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ();  ///< the up of the last integrate()
+  Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ();               ///< the up of the last integrate()
   std::vector<std::size_t> reported_walls_, reported_grounds_;  ///< indices, by decideReported()
   int next_wall_id_ = 0, next_ground_id_ = 0, next_door_id_ = 0;
 };

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace lintel::mapping {
 
 void SupportGrid::add(double u, double v, std::uint32_t count) {
@@ -15,7 +14,8 @@ void SupportGrid::add(double u, double v, std::uint32_t count) {
 }
 
 std::uint32_t SupportGrid::countAt(double u, double v) const {
-  const auto it = cells_.find(key(static_cast<std::int32_t>(std::floor(u / cell_)), static_cast<std::int32_t>(std::floor(v / cell_))));
+  const auto it = cells_.find(key(static_cast<std::int32_t>(std::floor(u / cell_)),
+                                  static_cast<std::int32_t>(std::floor(v / cell_))));
   return it == cells_.end() ? 0 : it->second;
 }
 
@@ -44,10 +44,12 @@ Extent2d SupportGrid::robustExtent(double fraction, double min_sum) const {
   Extent2d e;
   if (cells_.empty()) return e;
   // False when no column (row) reaches min_sum: then nothing is supported well enough.
-  auto range = [&](const std::unordered_map<std::int32_t, std::uint64_t>& sums, double& lo, double& hi) {
+  auto range = [&](const std::unordered_map<std::int32_t, std::uint64_t>& sums, double& lo,
+                   double& hi) {
     std::uint64_t peak = 0;
     for (const auto& [i, c] : sums) peak = std::max(peak, c);
-    std::int32_t first = std::numeric_limits<std::int32_t>::max(), last = std::numeric_limits<std::int32_t>::min();
+    std::int32_t first = std::numeric_limits<std::int32_t>::max(),
+                 last = std::numeric_limits<std::int32_t>::min();
     for (const auto& [i, c] : sums) {
       if (static_cast<double>(c) >= std::max(min_sum, fraction * static_cast<double>(peak))) {
         first = std::min(first, i), last = std::max(last, i);

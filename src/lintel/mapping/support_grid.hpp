@@ -37,14 +37,16 @@ class SupportGrid {
   template <typename F>
   void forEachCell(F&& f) const {
     for (const auto& [key, count] : cells_) {
-      const auto iu = static_cast<std::int32_t>(key >> 32), iv = static_cast<std::int32_t>(key & 0xFFFFFFFFu);
+      const auto iu = static_cast<std::int32_t>(key >> 32),
+                 iv = static_cast<std::int32_t>(key & 0xFFFFFFFFu);
       f((iu + 0.5) * cell_, (iv + 0.5) * cell_, count);
     }
   }
 
  private:
   static std::uint64_t key(std::int32_t iu, std::int32_t iv) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(iu)) << 32) | static_cast<std::uint32_t>(iv);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(iu)) << 32) |
+           static_cast<std::uint32_t>(iv);
   }
   double cell_;
   std::unordered_map<std::uint64_t, std::uint32_t> cells_;

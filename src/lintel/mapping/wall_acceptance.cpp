@@ -31,7 +31,8 @@ double quarterDistance(double a, double b) {
 
 double azimuth(const Eigen::Vector2d& n) { return std::atan2(n.y(), n.x()); }
 
-bool offAxisWithoutStrongEvidence(const WallCandidate& c, std::optional<double> dominant, const MappingOptions& o) {
+bool offAxisWithoutStrongEvidence(const WallCandidate& c, std::optional<double> dominant,
+                                  const MappingOptions& o) {
   if (!dominant || offAxisAngle(c.normal, *dominant) <= degToRad(o.wall_off_axis_deg)) return false;
   return c.fill() < o.wall_off_axis_min_fill || c.area() < o.wall_off_axis_min_area;
 }
@@ -39,7 +40,8 @@ bool offAxisWithoutStrongEvidence(const WallCandidate& c, std::optional<double> 
 // How high a candidate may top out and still be furniture: furniture_max_height for every
 // plane, tall_furniture_max_height (shelves, wardrobes) for planes named by geometry alone.
 double furnitureTopLimit(const WallCandidate& c, const MappingOptions& o) {
-  return c.geometric ? std::max(o.furniture_max_height, o.tall_furniture_max_height) : o.furniture_max_height;
+  return c.geometric ? std::max(o.furniture_max_height, o.tall_furniture_max_height)
+                     : o.furniture_max_height;
 }
 
 // Overlap of c's stretch with w's, both projected on w's direction, m.
@@ -51,13 +53,15 @@ double overlapAlong(const WallCandidate& c, const WallCandidate& w) {
 
 // A plane that ends at furniture height shortly in front of a taller parallel candidate, along
 // the same stretch: the front of a cabinet, counter or shelf standing against that wall.
-bool isFurnitureFront(const WallCandidate& c, const std::vector<WallCandidate>& all, const MappingOptions& o) {
+bool isFurnitureFront(const WallCandidate& c, const std::vector<WallCandidate>& all,
+                      const MappingOptions& o) {
   if (c.top - c.floor > furnitureTopLimit(c, o)) return false;
   const Eigen::Vector2d centre = 0.5 * (c.a + c.b);
   for (const WallCandidate& w : all) {
     if (&w == &c || w.top < c.top + kWallAboveFront) continue;
     if (std::abs(w.normal.dot(c.normal)) < std::cos(degToRad(o.wall_angle_deg))) continue;
-    // The wall stands behind the front: on the side its normal (towards the camera) points away from.
+    // The wall stands behind the front: on the side its normal (towards the camera) points away
+    // from.
     if (c.normal.dot(w.a - centre) >= 0) continue;
     const double gap = std::abs(w.normal.dot(centre - w.a));
     if (gap < kMinFrontGap || gap > o.furniture_front_depth) continue;
@@ -68,8 +72,11 @@ bool isFurnitureFront(const WallCandidate& c, const std::vector<WallCandidate>& 
 
 // A short plane at right angles to a taller wall, one end against it, ending well below it: the
 // side of a shelf or wardrobe standing against that wall. Only for planes named by geometry.
-bool isFurnitureSide(const WallCandidate& c, const std::vector<WallCandidate>& all, const MappingOptions& o) {
-  if (!c.geometric || c.length() > o.furniture_front_depth || c.top - c.floor > furnitureTopLimit(c, o)) return false;
+bool isFurnitureSide(const WallCandidate& c, const std::vector<WallCandidate>& all,
+                     const MappingOptions& o) {
+  if (!c.geometric || c.length() > o.furniture_front_depth ||
+      c.top - c.floor > furnitureTopLimit(c, o))
+    return false;
   constexpr double kTouch = 0.15;  // m between the side's end and the wall's plane
   for (const WallCandidate& w : all) {
     if (&w == &c || w.top < c.top + kWallAboveFront) continue;
@@ -84,7 +91,9 @@ bool isFurnitureSide(const WallCandidate& c, const std::vector<WallCandidate>& a
 }
 
 // Named by geometry and narrower than any wall piece: a post, a leg, a box's narrow side.
-bool tooShort(const WallCandidate& c, const MappingOptions& o) { return c.geometric && c.length() < o.wall_min_length; }
+bool tooShort(const WallCandidate& c, const MappingOptions& o) {
+  return c.geometric && c.length() < o.wall_min_length;
+}
 
 // Seen over: rays passed just above its top edge to surfaces beyond, so it ends there.
 bool endsBelowTheCeiling(const WallCandidate& c, const MappingOptions& o) {
@@ -112,13 +121,15 @@ std::optional<double> dominantDirection(const std::vector<WallCandidate>& walls)
     const double centre = kQuarterTurn * b / kBins;
     double score = 0;
     for (const WallCandidate& w : walls) {
-      score += w.support_area * std::max(0.0, 1.0 - quarterDistance(azimuth(w.normal), centre) / window);
+      score +=
+          w.support_area * std::max(0.0, 1.0 - quarterDistance(azimuth(w.normal), centre) / window);
     }
     if (score > best_score) best_score = score, best = centre;
   }
   double sum = 0, weight = 0;
   for (const WallCandidate& w : walls) {
-    const double d = modQuarter(azimuth(w.normal) - best + kQuarterTurn / 2) - kQuarterTurn / 2;  // signed
+    const double d =
+        modQuarter(azimuth(w.normal) - best + kQuarterTurn / 2) - kQuarterTurn / 2;  // signed
     if (std::abs(d) > window) continue;
     sum += w.support_area * d, weight += w.support_area;
   }
@@ -129,13 +140,15 @@ double offAxisAngle(const Eigen::Vector2d& normal, double dominant) {
   return quarterDistance(azimuth(normal), dominant);
 }
 
-std::vector<std::size_t> acceptedWalls(const std::vector<WallCandidate>& candidates, const MappingOptions& o) {
+std::vector<std::size_t> acceptedWalls(const std::vector<WallCandidate>& candidates,
+                                       const MappingOptions& o) {
   const std::optional<double> dominant = dominantDirection(candidates);
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const WallCandidate& c = candidates[i];
-    if (offAxisWithoutStrongEvidence(c, dominant, o) || tooShort(c, o) || isFurnitureFront(c, candidates, o) ||
-        isFurnitureSide(c, candidates, o) || endsBelowTheCeiling(c, o) || floatsAboveTheFloor(c, o)) {
+    if (offAxisWithoutStrongEvidence(c, dominant, o) || tooShort(c, o) ||
+        isFurnitureFront(c, candidates, o) || isFurnitureSide(c, candidates, o) ||
+        endsBelowTheCeiling(c, o) || floatsAboveTheFloor(c, o)) {
       continue;
     }
     out.push_back(i);

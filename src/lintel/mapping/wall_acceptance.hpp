@@ -34,11 +34,11 @@ namespace lintel::mapping {
 
 /// A vertical plane as the rules see it, in the plan frame (PlanFrame of the map's up).
 struct WallCandidate {
-  Eigen::Vector2d normal = Eigen::Vector2d::UnitX();  ///< unit, horizontal
+  Eigen::Vector2d normal = Eigen::Vector2d::UnitX();                         ///< unit, horizontal
   Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();  ///< ends of its extent
-  double bottom = 0, top = 0;  ///< extent along up
-  double support_area = 0;     ///< m^2 of support cells inside the extent
-  double floor = 0;            ///< height of the floor it stands on
+  double bottom = 0, top = 0;                                                ///< extent along up
+  double support_area = 0;  ///< m^2 of support cells inside the extent
+  double floor = 0;         ///< height of the floor it stands on
   /// Share of the band just above its top (mapping.wall_top_band high, along its length) where
   /// rays went past its line to a surface beyond; 0 without such evidence (labelled walls).
   double see_through_above = 0;
@@ -60,7 +60,8 @@ std::optional<double> dominantDirection(const std::vector<WallCandidate>& walls)
 double offAxisAngle(const Eigen::Vector2d& normal, double dominant);
 
 /// The candidates that are walls (indices into `candidates`, in order), by the rules above.
-std::vector<std::size_t> acceptedWalls(const std::vector<WallCandidate>& candidates, const MappingOptions& options);
+std::vector<std::size_t> acceptedWalls(const std::vector<WallCandidate>& candidates,
+                                       const MappingOptions& options);
 
 /// True when a horizontal plane at `height` is the top of furniture over a floor at `floor`.
 bool isFurnitureTop(double height, double floor, const MappingOptions& options);

@@ -18,7 +18,9 @@ constexpr double kJambTolerance = 0.15;
 // off) is pulled back onto it; farther, the face is not where the leaf meets the wall.
 constexpr double kMaxOvershoot = 0.1;
 
-Eigen::Vector3d horizontal(const Eigen::Vector3d& v, const Eigen::Vector3d& up) { return v - v.dot(up) * up; }
+Eigen::Vector3d horizontal(const Eigen::Vector3d& v, const Eigen::Vector3d& up) {
+  return v - v.dot(up) * up;
+}
 
 // See-through cells of `e` in a u / v window: which side of a hinge an open door's opening lies.
 int seeThroughCells(const WallEvidence& e, double u0, double u1, double v0, double v1) {
@@ -38,7 +40,8 @@ const Opening* openingAtHinge(const std::vector<Opening>& openings, double u_hin
   double best_gap = kJambTolerance;
   for (const Opening& o : openings) {
     if (o.verdict != OpeningVerdict::kPassage) continue;
-    const double gap = std::min(std::abs(o.extent.u_min - u_hinge), std::abs(o.extent.u_max - u_hinge));
+    const double gap =
+        std::min(std::abs(o.extent.u_min - u_hinge), std::abs(o.extent.u_max - u_hinge));
     if (gap < best_gap) best_gap = gap, best = &o;
   }
   return best;
@@ -46,8 +49,9 @@ const Opening* openingAtHinge(const std::vector<Opening>& openings, double u_hin
 
 }  // namespace
 
-DoorExtent measureDoor(const mapping::MapDoor& door, const mapping::MapWall& wall, const WallEvidence& ev,
-                       const std::vector<Opening>& openings, double ground) {
+DoorExtent measureDoor(const mapping::MapDoor& door, const mapping::MapWall& wall,
+                       const WallEvidence& ev, const std::vector<Opening>& openings,
+                       double ground) {
   const Eigen::Vector3d& up = door.up;
   const mapping::Extent2d de = door.extent();
   const double v_mid = (de.v_min + de.v_max) / 2;
@@ -64,7 +68,8 @@ DoorExtent measureDoor(const mapping::MapDoor& door, const mapping::MapWall& wal
     out.u_hi = out.u_lo + out.width;
   } else {
     // The hinge end is the one nearer the wall; the leaf runs from it to its free edge.
-    const bool a_near = std::abs(wall.plane.signedDistance(a)) < std::abs(wall.plane.signedDistance(b));
+    const bool a_near =
+        std::abs(wall.plane.signedDistance(a)) < std::abs(wall.plane.signedDistance(b));
     const Eigen::Vector3d near = a_near ? a : b, far = a_near ? b : a;
     const Eigen::Vector3d t = horizontal(far - near, up).normalized();
     // The leaf hangs on the face on its own side of the wall (the centreline when only one face

@@ -24,7 +24,7 @@ struct DoorExtent {
   /// The doorway along the host wall, in its evidence grid's u: from the hinge, `width` towards
   /// the opening (open doors), or the closed leaf's span.
   double u_lo = 0, u_hi = 0;
-  bool opening = false;  ///< a validated opening in the wall confirmed the doorway
+  bool opening = false;        ///< a validated opening in the wall confirmed the doorway
   bool hinge_on_wall = false;  ///< the leaf was extended to the wall's face
 };
 
@@ -32,7 +32,8 @@ struct DoorExtent {
 /// openings are `openings`, standing on the ground at height `ground` (along up). Each source
 /// is a lower bound when seen in part (a leaf's unseen end, an opening's hidden jamb), so the
 /// width and height are the largest that the sources agree on.
-DoorExtent measureDoor(const mapping::MapDoor& door, const mapping::MapWall& wall, const WallEvidence& evidence,
-                       const std::vector<Opening>& openings, double ground);
+DoorExtent measureDoor(const mapping::MapDoor& door, const mapping::MapWall& wall,
+                       const WallEvidence& evidence, const std::vector<Opening>& openings,
+                       double ground);
 
 }  // namespace lintel::passages

@@ -10,7 +10,8 @@ namespace lintel::passages {
 namespace {
 
 constexpr double kWindowLintel = 0.1;  // m of wall a window needs above it
-constexpr double kWindowSillColumns = 0.5;  // fraction of a window's columns with wall seen below it
+constexpr double kWindowSillColumns =
+    0.5;  // fraction of a window's columns with wall seen below it
 
 enum class Cell : std::uint8_t { kUnknown, kSolid, kOccluded, kSeeThrough, kDark };
 
@@ -21,11 +22,13 @@ Cell classify(const CellEvidence* e, const PassageOptions& o) {
   // this one, seen from the next room) says nothing about the cell: the direct rays decide, and
   // the cell is occluded only when too few of them reached it.
   if (e->occluded > 0 && solid + through + dark < o.min_see_through_rays) return Cell::kOccluded;
-  if (through >= o.min_see_through_rays && solid < o.tau_rho * (solid + through)) return Cell::kSeeThrough;
+  if (through >= o.min_see_through_rays && solid < o.tau_rho * (solid + through))
+    return Cell::kSeeThrough;
   // No return where the wall should be: glass (a window), or a view past the sensor's range.
   // Alone such cells make only windows; a doorway's dark upper part counts only above a
   // see-through foot (floorOpeningBox).
-  if (dark > through && through + dark >= o.min_see_through_rays && solid < o.tau_rho * (solid + through + dark)) {
+  if (dark > through && through + dark >= o.min_see_through_rays &&
+      solid < o.tau_rho * (solid + through + dark)) {
     return Cell::kDark;
   }
   if (solid > 0) return Cell::kSolid;
@@ -38,21 +41,25 @@ struct Raster {
   double cell = 0.05;
   std::vector<Cell> cells;
   Cell at(int c, int r) const {
-    return c < 0 || r < 0 || c >= cols || r >= rows ? Cell::kSolid : cells[static_cast<std::size_t>(r * cols + c)];
+    return c < 0 || r < 0 || c >= cols || r >= rows ? Cell::kSolid
+                                                    : cells[static_cast<std::size_t>(r * cols + c)];
   }
 };
 
-Raster rasterise(const WallEvidence& evidence, const mapping::Extent2d& extent, const PassageOptions& o) {
+Raster rasterise(const WallEvidence& evidence, const mapping::Extent2d& extent,
+                 const PassageOptions& o) {
   Raster r;
   r.cell = evidence.cell();
   r.u0 = evidence.index(extent.u_min + 1e-9);
   r.v0 = evidence.index(extent.v_min + 1e-9);
   r.cols = std::max(0, evidence.index(extent.u_max - 1e-9) - r.u0 + 1);
   r.rows = std::max(0, evidence.index(extent.v_max - 1e-9) - r.v0 + 1);
-  r.cells.assign(static_cast<std::size_t>(r.cols) * static_cast<std::size_t>(r.rows), Cell::kUnknown);
+  r.cells.assign(static_cast<std::size_t>(r.cols) * static_cast<std::size_t>(r.rows),
+                 Cell::kUnknown);
   for (int row = 0; row < r.rows; ++row) {
     for (int col = 0; col < r.cols; ++col) {
-      r.cells[static_cast<std::size_t>(row * r.cols + col)] = classify(evidence.find(r.u0 + col, r.v0 + row), o);
+      r.cells[static_cast<std::size_t>(row * r.cols + col)] =
+          classify(evidence.find(r.u0 + col, r.v0 + row), o);
     }
   }
   return r;
@@ -109,12 +116,15 @@ struct Box {
   int c0, c1, r0, r1;  // inclusive
 };
 
-Box trimmedBox(const std::vector<std::pair<int, int>>& region, const Raster& r, bool see_through_only) {
+Box trimmedBox(const std::vector<std::pair<int, int>>& region, const Raster& r,
+               bool see_through_only) {
   int c_min = r.cols, c_max = -1, r_min = r.rows, r_max = -1;
   for (const auto& [c, row] : region) {
-    c_min = std::min(c_min, c), c_max = std::max(c_max, c), r_min = std::min(r_min, row), r_max = std::max(r_max, row);
+    c_min = std::min(c_min, c), c_max = std::max(c_max, c), r_min = std::min(r_min, row),
+    r_max = std::max(r_max, row);
   }
-  std::vector<int> per_col(static_cast<std::size_t>(c_max - c_min + 1), 0), per_row(static_cast<std::size_t>(r_max - r_min + 1), 0);
+  std::vector<int> per_col(static_cast<std::size_t>(c_max - c_min + 1), 0),
+      per_row(static_cast<std::size_t>(r_max - r_min + 1), 0);
   for (const auto& [c, row] : region) {
     if (see_through_only && r.at(c, row) != Cell::kSeeThrough) continue;
     ++per_col[static_cast<std::size_t>(c - c_min)];
@@ -171,7 +181,8 @@ TopShape topShape(const Box& box, const Raster& r, double rise) {
     }
     // Half the band at least: a few columns seen past an occluder's edge are not its top.
     if (tops.empty() || 2 * static_cast<int>(tops.size()) < to - from + 1) return std::nullopt;
-    std::nth_element(tops.begin(), tops.begin() + static_cast<std::ptrdiff_t>(tops.size() / 2), tops.end());
+    std::nth_element(tops.begin(), tops.begin() + static_cast<std::ptrdiff_t>(tops.size() / 2),
+                     tops.end());
     return tops[tops.size() / 2];
   };
   const int band = std::max(1, width / 5), mid = box.c0 + width / 2;
@@ -219,14 +230,15 @@ OpeningVerdict judge(const Opening& o, double bottom, double below_top, const Pa
   const bool deferrable = o.unknown_border >= opt.deferred_unknown_fraction;
   if (bottom <= opt.floor_contact) {
     if (o.width() > opt.opening_max_width) return OpeningVerdict::kRejected;
-    if (o.width() >= opt.opening_min_width && o.height() >= opt.opening_min_height) return OpeningVerdict::kPassage;
+    if (o.width() >= opt.opening_min_width && o.height() >= opt.opening_min_height)
+      return OpeningVerdict::kPassage;
     return deferrable ? OpeningVerdict::kDeferred : OpeningVerdict::kRejected;
   }
   if (bottom >= opt.window_min_sill) {
     // A window has wall above it as well as below: a dark band under the ceiling is not one, and
     // neither is the upper part of a doorway whose foot nobody saw (no sill under it).
-    if (o.width() >= opt.window_min_size && o.height() >= opt.window_min_size && below_top >= kWindowLintel &&
-        o.sill >= kWindowSillColumns) {
+    if (o.width() >= opt.window_min_size && o.height() >= opt.window_min_size &&
+        below_top >= kWindowLintel && o.sill >= kWindowSillColumns) {
       return OpeningVerdict::kWindow;
     }
     return deferrable ? OpeningVerdict::kDeferred : OpeningVerdict::kRejected;
@@ -236,16 +248,20 @@ OpeningVerdict judge(const Opening& o, double bottom, double below_top, const Pa
 
 }  // namespace
 
-std::vector<Opening> findOpenings(const WallEvidence& evidence, const mapping::Extent2d& wall_extent, double ground,
+std::vector<Opening> findOpenings(const WallEvidence& evidence,
+                                  const mapping::Extent2d& wall_extent, double ground,
                                   const PassageOptions& options) {
   std::vector<Opening> out;
   if (wall_extent.empty) return out;
   const Raster r = rasterise(evidence, wall_extent, options);
   for (const auto& region : regions(r)) {
     if (region.size() < 4) continue;
-    const std::size_t see_through = static_cast<std::size_t>(std::count_if(
-        region.begin(), region.end(), [&](const auto& cr) { return r.at(cr.first, cr.second) == Cell::kSeeThrough; }));
-    // A region at the floor can only be a passage, and its see-through foot shows it (floorOpeningBox).
+    const std::size_t see_through =
+        static_cast<std::size_t>(std::count_if(region.begin(), region.end(), [&](const auto& cr) {
+          return r.at(cr.first, cr.second) == Cell::kSeeThrough;
+        }));
+    // A region at the floor can only be a passage, and its see-through foot shows it
+    // (floorOpeningBox).
     Box box = trimmedBox(region, r, false);
     const double bottom = (r.v0 + box.r0) * r.cell - ground;
     const bool at_floor = bottom <= options.floor_contact;

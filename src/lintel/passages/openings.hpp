@@ -33,7 +33,8 @@ struct Opening {
 
 /// The openings of one wall within `wall_extent` (grid coordinates), judged against the ground
 /// at height `ground` (along up).
-std::vector<Opening> findOpenings(const WallEvidence& evidence, const mapping::Extent2d& wall_extent, double ground,
+std::vector<Opening> findOpenings(const WallEvidence& evidence,
+                                  const mapping::Extent2d& wall_extent, double ground,
                                   const PassageOptions& options);
 
 }  // namespace lintel::passages

@@ -13,7 +13,7 @@ namespace lintel::passages {
 namespace {
 
 constexpr double kCollinearAngle = degToRad(10.0);  // walls on one line: normals within this ...
-constexpr double kCollinearOffset = 0.15;                // ... and planes within this at the crossing
+constexpr double kCollinearOffset = 0.15;           // ... and planes within this at the crossing
 constexpr int kSolidCrossingRays = 20;  // solid rays around a crossing that make it implausible
 
 // A passage under construction: an interval along its wall (evidence-grid u) and heights.
@@ -28,7 +28,9 @@ struct Candidate {
   double width() const { return u_hi - u_lo; }
 };
 
-double overlap(double a0, double a1, double b0, double b1) { return std::min(a1, b1) - std::max(a0, b0); }
+double overlap(double a0, double a1, double b0, double b1) {
+  return std::min(a1, b1) - std::max(a0, b0);
+}
 
 // Confidence grows with every independent kind of evidence: a door, a validated opening, each
 // crossing (the first counts most).
@@ -57,7 +59,8 @@ double outside(double x, double lo, double hi) { return std::max({0.0, lo - x, x
 
 }  // namespace
 
-bool PassageDetector::ownsGapCrossing(const mapping::StructuralMap& map, const mapping::MapWall& wall,
+bool PassageDetector::ownsGapCrossing(const mapping::StructuralMap& map,
+                                      const mapping::MapWall& wall,
                                       const Eigen::Vector3d& point) const {
   // A crossing past the end of a wall is still a passage when a collinear wall continues on the
   // other side of it: the camera went through the gap between two wall pieces (a doorway whose
@@ -70,7 +73,8 @@ bool PassageDetector::ownsGapCrossing(const mapping::StructuralMap& map, const m
     const double theirs = outside(other->u(point), oe.u_min, oe.u_max);
     if (theirs <= 0 || own + theirs > options_.opening_max_width + 0.2) continue;
     // The two pieces must lie on opposite sides of the crossing.
-    const Eigen::Vector3d to_own = wall.extentCentre() - point, to_other = other->extentCentre() - point;
+    const Eigen::Vector3d to_own = wall.extentCentre() - point,
+                          to_other = other->extentCentre() - point;
     if (to_own.dot(to_other) >= 0) continue;
     if (own < theirs || (own == theirs && wall.id < other->id)) return true;
   }
@@ -90,7 +94,8 @@ void PassageDetector::replayMerges(const mapping::StructuralMap& map) {
     traversals_.mergeWall(from, into);
     const auto it = evidence_.find(from);
     if (it == evidence_.end()) continue;
-    if (auto target = evidence_.find(into); target != evidence_.end()) target->second.absorb(it->second);
+    if (auto target = evidence_.find(into); target != evidence_.end())
+      target->second.absorb(it->second);
     evidence_.erase(it);
     openings_.erase(from);
   }
@@ -105,7 +110,8 @@ mapping::Extent2d PassageDetector::evidenceExtent(const mapping::MapWall& wall) 
   return {std::min(u0, u1), std::max(u0, u1), e.v_min, e.v_max, false};
 }
 
-double PassageDetector::groundHeight(const mapping::StructuralMap& map, const mapping::MapWall& wall) const {
+double PassageDetector::groundHeight(const mapping::StructuralMap& map,
+                                     const mapping::MapWall& wall) const {
   // The nearest floor ground below the wall's middle (the floor it stands on, not the storey
   // below); the wall's own bottom when none is known.
   const mapping::Extent2d e = wall.extent();
@@ -117,7 +123,8 @@ double PassageDetector::groundHeight(const mapping::StructuralMap& map, const ma
   return best ? best->height() : e.v_min;
 }
 
-PassageTiming PassageDetector::addKeyframe(std::size_t kf, const Frame& frame, const Pose& T_world_cam,
+PassageTiming PassageDetector::addKeyframe(std::size_t kf, const Frame& frame,
+                                           const Pose& T_world_cam,
                                            const mapping::StructuralMap& map) {
   PassageTiming timing;
   {
@@ -134,7 +141,8 @@ void PassageDetector::update(std::size_t kf, const Frame& frame, const Pose& T_w
   {
     ScopedTimer timer(timing.traversal);
     for (const auto& w : map.walls()) {
-      auto [it, created] = evidence_.try_emplace(w.id, w.plane, w.axis_u, w.up, options_.evidence_cell);
+      auto [it, created] =
+          evidence_.try_emplace(w.id, w.plane, w.axis_u, w.up, options_.evidence_cell);
       // A wall whose up moved (the ground seen at last) moves its evidence, and its openings
       // are judged again in the grid's new coordinates.
       const bool moved = !created && it->second.setUp(w.up);
@@ -170,8 +178,11 @@ void PassageDetector::update(std::size_t kf, const Frame& frame, const Pose& T_w
   ScopedTimer timer(timing.openings);
   for (const int id : target_walls) {
     const mapping::MapWall& w = *map.findWall(id);
-    if (w.plane.signedDistance(camera) == 0 || std::abs(w.plane.signedDistance(camera)) > options_.ray_max_range) continue;
-    openings_[id] = findOpenings(evidence_.at(id), evidenceExtent(w), groundHeight(map, w), options_);
+    if (w.plane.signedDistance(camera) == 0 ||
+        std::abs(w.plane.signedDistance(camera)) > options_.ray_max_range)
+      continue;
+    openings_[id] =
+        findOpenings(evidence_.at(id), evidenceExtent(w), groundHeight(map, w), options_);
   }
 }
 
@@ -179,7 +190,8 @@ namespace {
 
 // Doors hosted by the wall, at their extents: a closed one blocks its doorway, an open one
 // leaves it free.
-std::vector<Candidate> doorCandidates(const std::vector<DoorExtent>& doors, int wall, double ground) {
+std::vector<Candidate> doorCandidates(const std::vector<DoorExtent>& doors, int wall,
+                                      double ground) {
   std::vector<Candidate> found;
   for (const DoorExtent& d : doors) {
     if (d.wall != wall) continue;
@@ -232,7 +244,9 @@ void addOpenings(std::vector<Candidate>& found, const std::vector<Opening>& open
     c.u_lo = o.extent.u_min, c.u_hi = o.extent.u_max;
     c.v_lo = ground, c.v_hi = o.extent.v_max;
     // A doorway or an archway by the shape of its top; unknown when the top was not seen.
-    c.kind = o.top == TopShape::kArched ? PassageKind::kArchway : o.top == TopShape::kFlat ? PassageKind::kDoorway : PassageKind::kUnknown;
+    c.kind = o.top == TopShape::kArched ? PassageKind::kArchway
+             : o.top == TopShape::kFlat ? PassageKind::kDoorway
+                                        : PassageKind::kUnknown;
     c.opening = true;
     found.push_back(c);
   }
@@ -240,7 +254,8 @@ void addOpenings(std::vector<Candidate>& found, const std::vector<Opening>& open
 
 // Crossings (positions along the wall) grouped: those within traversal_merge_distance of each
 // other are one passage, which joins a candidate it falls in or near, or stands as `unknown`.
-void addCrossings(std::vector<Candidate>& found, std::vector<double> us, double ground, const PassageOptions& options) {
+void addCrossings(std::vector<Candidate>& found, std::vector<double> us, double ground,
+                  const PassageOptions& options) {
   std::sort(us.begin(), us.end());
   for (std::size_t i = 0; i < us.size();) {
     std::size_t j = i + 1;
@@ -285,7 +300,8 @@ Passage toPassage(const Candidate& c, int wall, const WallEvidence& ev) {
 }  // namespace
 
 std::vector<Eigen::Vector2d> PassageDetector::crossingsOf(const mapping::StructuralMap& map,
-                                                         const mapping::MapWall& wall, double ground) const {
+                                                          const mapping::MapWall& wall,
+                                                          double ground) const {
   // Crossings of the wall within its extent (or in a gap it owns) and at a plausible height.
   const WallEvidence& ev = evidence_.at(wall.id);
   const mapping::Extent2d extent = evidenceExtent(wall);
@@ -294,7 +310,8 @@ std::vector<Eigen::Vector2d> PassageDetector::crossingsOf(const mapping::Structu
   for (const Crossing& x : traversals_.crossings()) {
     if (x.wall != wall.id) continue;
     const double u = ev.u(x.point), v = ev.v(x.point);
-    if ((u < extent.u_min - m || u > extent.u_max + m) && !ownsGapCrossing(map, wall, x.point)) continue;
+    if ((u < extent.u_min - m || u > extent.u_max + m) && !ownsGapCrossing(map, wall, x.point))
+      continue;
     if (v - ground < options_.traversal_min_height || v > extent.v_max) continue;
     out.emplace_back(u, v);
   }
@@ -311,7 +328,8 @@ std::vector<DoorExtent> PassageDetector::doorExtents(const mapping::StructuralMa
     const auto ev = evidence_.find(wall->id);
     if (ev == evidence_.end()) continue;
     const auto op = openings_.find(wall->id);
-    const std::vector<Opening>& openings = strategies.openings && op != openings_.end() ? op->second : kNone;
+    const std::vector<Opening>& openings =
+        strategies.openings && op != openings_.end() ? op->second : kNone;
     out.push_back(measureDoor(*d, *wall, ev->second, openings, groundHeight(map, *wall)));
   }
   return out;
@@ -320,7 +338,8 @@ std::vector<DoorExtent> PassageDetector::doorExtents(const mapping::StructuralMa
 std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map,
                                                const PassageStrategies& strategies) const {
   std::vector<Passage> out;
-  const std::vector<DoorExtent> doors = strategies.doors ? doorExtents(map, strategies) : std::vector<DoorExtent>{};
+  const std::vector<DoorExtent> doors =
+      strategies.doors ? doorExtents(map, strategies) : std::vector<DoorExtent>{};
   for (const mapping::MapWall* wall : map.reportedWalls()) {
     const auto ev_it = evidence_.find(wall->id);
     if (ev_it == evidence_.end()) continue;
@@ -329,7 +348,8 @@ std::vector<Passage> PassageDetector::passages(const mapping::StructuralMap& map
 
     std::vector<Candidate> found = doorCandidates(doors, wall->id, ground);
     if (strategies.openings) {
-      if (const auto op = openings_.find(wall->id); op != openings_.end()) addOpenings(found, op->second, ground, options_);
+      if (const auto op = openings_.find(wall->id); op != openings_.end())
+        addOpenings(found, op->second, ground, options_);
     }
     if (strategies.traversals) {
       std::vector<double> us;
@@ -363,11 +383,13 @@ std::vector<Window> PassageDetector::windows(const mapping::StructuralMap& map) 
     const std::vector<Eigen::Vector2d> crossed = crossingsOf(map, *wall, groundHeight(map, *wall));
     for (const Opening& o : op->second) {
       if (o.verdict != OpeningVerdict::kWindow) continue;
-      if (std::any_of(crossed.begin(), crossed.end(),
-                      [&](const Eigen::Vector2d& uv) { return uv.x() >= o.extent.u_min && uv.x() <= o.extent.u_max; })) {
+      if (std::any_of(crossed.begin(), crossed.end(), [&](const Eigen::Vector2d& uv) {
+            return uv.x() >= o.extent.u_min && uv.x() <= o.extent.u_max;
+          })) {
         continue;
       }
-      const double u = (o.extent.u_min + o.extent.u_max) / 2, v = (o.extent.v_min + o.extent.v_max) / 2;
+      const double u = (o.extent.u_min + o.extent.u_max) / 2,
+                   v = (o.extent.v_min + o.extent.v_max) / 2;
       out.push_back({wall->id, ev.at(u, v), o.width(), o.height()});
     }
   }
@@ -380,10 +402,18 @@ PassageStats PassageDetector::stats() const {
   for (const auto& [id, list] : openings_) {
     for (const Opening& o : list) {
       switch (o.verdict) {
-        case OpeningVerdict::kPassage: ++s.openings; break;
-        case OpeningVerdict::kWindow: ++s.windows; break;
-        case OpeningVerdict::kDeferred: ++s.deferred; break;
-        case OpeningVerdict::kRejected: ++s.rejected; break;
+        case OpeningVerdict::kPassage:
+          ++s.openings;
+          break;
+        case OpeningVerdict::kWindow:
+          ++s.windows;
+          break;
+        case OpeningVerdict::kDeferred:
+          ++s.deferred;
+          break;
+        case OpeningVerdict::kRejected:
+          ++s.rejected;
+          break;
       }
     }
   }

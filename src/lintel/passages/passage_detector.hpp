@@ -37,9 +37,9 @@ struct Passage {
   double width = 0, height = 0;
   PassageKind kind = PassageKind::kUnknown;
   bool traversable = true;
-  int door = -1;        ///< map door id, -1 when none
-  int traversals = 0;   ///< confirmed camera crossings (strategy I)
-  bool opening = false; ///< validated as a geometric opening (strategy II)
+  int door = -1;         ///< map door id, -1 when none
+  int traversals = 0;    ///< confirmed camera crossings (strategy I)
+  bool opening = false;  ///< validated as a geometric opening (strategy II)
   double confidence = 0;
 };
 
@@ -56,7 +56,8 @@ struct PassageStats {
 
 class PassageDetector {
  public:
-  PassageDetector(const CameraIntrinsics& camera, const PassageOptions& options, PassageStrategies strategies = {});
+  PassageDetector(const CameraIntrinsics& camera, const PassageOptions& options,
+                  PassageStrategies strategies = {});
 
   /// Updates the evidence with keyframe `kf` (its depth image at `T_world_cam`), after the
   /// structural map has integrated it.
@@ -65,28 +66,35 @@ class PassageDetector {
 
   /// One passage per physical opening on the map's reported walls, from the evidence of the
   /// detector's strategies, or of `strategies` (an ablation: evidence is gathered the same).
-  std::vector<Passage> passages(const mapping::StructuralMap& map) const { return passages(map, strategies_); }
-  std::vector<Passage> passages(const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
+  std::vector<Passage> passages(const mapping::StructuralMap& map) const {
+    return passages(map, strategies_);
+  }
+  std::vector<Passage> passages(const mapping::StructuralMap& map,
+                                const PassageStrategies& strategies) const;
   std::vector<Window> windows(const mapping::StructuralMap& map) const;
   /// The extent of every reported door on a wall with evidence, from its leaf, its wall and the
   /// openings in it (measureDoor); openings count only when `strategies` allows them.
-  std::vector<DoorExtent> doorExtents(const mapping::StructuralMap& map) const { return doorExtents(map, strategies_); }
-  std::vector<DoorExtent> doorExtents(const mapping::StructuralMap& map, const PassageStrategies& strategies) const;
+  std::vector<DoorExtent> doorExtents(const mapping::StructuralMap& map) const {
+    return doorExtents(map, strategies_);
+  }
+  std::vector<DoorExtent> doorExtents(const mapping::StructuralMap& map,
+                                      const PassageStrategies& strategies) const;
   PassageStats stats() const;
   const std::map<int, WallEvidence>& evidence() const { return evidence_; }
   const PassageStrategies& strategies() const { return strategies_; }
 
  private:
-  void update(std::size_t kf, const Frame& frame, const Pose& T_world_cam, const mapping::StructuralMap& map,
-              PassageTiming& timing);
+  void update(std::size_t kf, const Frame& frame, const Pose& T_world_cam,
+              const mapping::StructuralMap& map, PassageTiming& timing);
   void replayMerges(const mapping::StructuralMap& map);
   mapping::Extent2d evidenceExtent(const mapping::MapWall& wall) const;
   double groundHeight(const mapping::StructuralMap& map, const mapping::MapWall& wall) const;
-  bool ownsGapCrossing(const mapping::StructuralMap& map, const mapping::MapWall& wall, const Eigen::Vector3d& point) const;
+  bool ownsGapCrossing(const mapping::StructuralMap& map, const mapping::MapWall& wall,
+                       const Eigen::Vector3d& point) const;
   /// The wall's confirmed crossings as evidence-grid (u, v), kept when inside its extent (or a
   /// gap it owns) and at a plausible height above `ground`.
-  std::vector<Eigen::Vector2d> crossingsOf(const mapping::StructuralMap& map, const mapping::MapWall& wall,
-                                           double ground) const;
+  std::vector<Eigen::Vector2d> crossingsOf(const mapping::StructuralMap& map,
+                                           const mapping::MapWall& wall, double ground) const;
 
   CameraIntrinsics camera_;
   PassageOptions options_;

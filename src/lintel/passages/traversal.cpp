@@ -4,7 +4,8 @@
 
 namespace lintel::passages {
 
-void TraversalTracker::observe(int wall, const Plane& plane, const Eigen::Vector3d& camera, std::size_t kf) {
+void TraversalTracker::observe(int wall, const Plane& plane, const Eigen::Vector3d& camera,
+                               std::size_t kf) {
   WallTrack& track = tracks_[wall];
   const double s = plane.signedDistance(camera);
   if (track.has_last && s != 0.0) {

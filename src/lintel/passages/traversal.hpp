@@ -24,7 +24,9 @@ struct Crossing {
 
 class TraversalTracker {
  public:
-  explicit TraversalTracker(const PassageOptions& options) : options_(options) { options_.validate(); }
+  explicit TraversalTracker(const PassageOptions& options) : options_(options) {
+    options_.validate();
+  }
 
   /// The camera at `camera` in keyframe `kf`, against wall `wall` with plane `plane`. Call for
   /// every wall, keyframes in order.

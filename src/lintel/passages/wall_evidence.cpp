@@ -12,16 +12,25 @@ namespace {
 constexpr double kFloorBand = 0.06;  // m; a measured point this close to the ground lies on it
 
 std::uint16_t saturatingAdd(std::uint16_t a, std::uint16_t b) {
-  return static_cast<std::uint16_t>(std::min<int>(a + b, std::numeric_limits<std::uint16_t>::max()));
+  return static_cast<std::uint16_t>(
+      std::min<int>(a + b, std::numeric_limits<std::uint16_t>::max()));
 }
 }  // namespace
 
 void CellEvidence::add(RayOutcome o, std::uint16_t count) {
   switch (o) {
-    case RayOutcome::kSolid: solid = saturatingAdd(solid, count); break;
-    case RayOutcome::kSeeThrough: see_through = saturatingAdd(see_through, count); break;
-    case RayOutcome::kOccluded: occluded = saturatingAdd(occluded, count); break;
-    case RayOutcome::kDark: dark = saturatingAdd(dark, count); break;
+    case RayOutcome::kSolid:
+      solid = saturatingAdd(solid, count);
+      break;
+    case RayOutcome::kSeeThrough:
+      see_through = saturatingAdd(see_through, count);
+      break;
+    case RayOutcome::kOccluded:
+      occluded = saturatingAdd(occluded, count);
+      break;
+    case RayOutcome::kDark:
+      dark = saturatingAdd(dark, count);
+      break;
   }
 }
 
@@ -32,7 +41,8 @@ void CellEvidence::merge(const CellEvidence& o) {
   dark = saturatingAdd(dark, o.dark);
 }
 
-WallEvidence::WallEvidence(const Plane& plane, const Eigen::Vector3d& axis_u, const Eigen::Vector3d& up, double cell)
+WallEvidence::WallEvidence(const Plane& plane, const Eigen::Vector3d& axis_u,
+                           const Eigen::Vector3d& up, double cell)
     : plane_(plane), axis_u_(axis_u), up_(up), cell_(cell) {}
 
 Eigen::Vector3d WallEvidence::at(double u_grid, double v_grid) const {
@@ -83,7 +93,8 @@ std::size_t castRays(const cv::Mat& depth, const CameraIntrinsics& camera, const
   for (auto& t : targets) {
     const Plane& p = t.evidence->plane();
     const double s_cam = p.signedDistance(c);
-    if (std::abs(s_cam) < t.half_thickness + 0.05 || std::abs(s_cam) > options.ray_max_range) continue;
+    if (std::abs(s_cam) < t.half_thickness + 0.05 || std::abs(s_cam) > options.ray_max_range)
+      continue;
     prepared.push_back({&t, p.n, s_cam, s_cam > 0 ? 1.0 : -1.0});
   }
   if (prepared.empty()) return 0;
@@ -94,7 +105,8 @@ std::size_t castRays(const cv::Mat& depth, const CameraIntrinsics& camera, const
     const float* row = depth.ptr<float>(y);
     for (int x = stride / 2; x < depth.cols; x += stride) {
       // The ray with camera-frame z = 1, so its parameter is the depth at which it meets a plane.
-      const Eigen::Vector3d ray = R * Eigen::Vector3d((x - camera.cx) / camera.fx, (y - camera.cy) / camera.fy, 1.0);
+      const Eigen::Vector3d ray =
+          R * Eigen::Vector3d((x - camera.cx) / camera.fx, (y - camera.cy) / camera.fy, 1.0);
       const double z = row[x];
       const bool dark = !(z > 0) || !std::isfinite(z);
       for (auto& w : prepared) {
@@ -119,11 +131,16 @@ std::size_t castRays(const cv::Mat& depth, const CameraIntrinsics& camera, const
           // A ray through the bottom of a doorway meets the floor just behind the wall: on the
           // floor, any clear distance behind the wall is see-through.
           const bool on_floor = e.v(c + z * ray) - w.target->ground < kFloorBand;
-          if (on_floor && behind > h + options.solid_margin) outcome = RayOutcome::kSeeThrough;
-          else if (std::abs(behind) <= h + options.solid_margin) outcome = RayOutcome::kSolid;
-          else if (behind > h + options.see_through_margin) outcome = RayOutcome::kSeeThrough;
-          else if (behind < -(h + options.occluded_margin)) outcome = RayOutcome::kOccluded;
-          else continue;  // between the margins: no verdict
+          if (on_floor && behind > h + options.solid_margin)
+            outcome = RayOutcome::kSeeThrough;
+          else if (std::abs(behind) <= h + options.solid_margin)
+            outcome = RayOutcome::kSolid;
+          else if (behind > h + options.see_through_margin)
+            outcome = RayOutcome::kSeeThrough;
+          else if (behind < -(h + options.occluded_margin))
+            outcome = RayOutcome::kOccluded;
+          else
+            continue;  // between the margins: no verdict
         }
         if (outcome == RayOutcome::kSolid) {
           // Solid support goes where the ray ended, not where it met the centreline: a ray that

@@ -9,8 +9,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include <opencv2/core.hpp>
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 #include "lintel/core/camera.hpp"
 #include "lintel/core/plane.hpp"
@@ -34,7 +34,8 @@ struct CellEvidence {
 class WallEvidence {
  public:
   WallEvidence() = default;
-  WallEvidence(const Plane& plane, const Eigen::Vector3d& axis_u, const Eigen::Vector3d& up, double cell);
+  WallEvidence(const Plane& plane, const Eigen::Vector3d& axis_u, const Eigen::Vector3d& up,
+               double cell);
 
   double u(const Eigen::Vector3d& p) const { return axis_u_.dot(p); }
   double v(const Eigen::Vector3d& p) const { return up_.dot(p); }
@@ -56,12 +57,14 @@ class WallEvidence {
   std::size_t cellCount() const { return cells_.size(); }
   template <typename F>
   void forEachCell(F&& f) const {
-    for (const auto& [key, e] : cells_) f(static_cast<int>(key >> 32), static_cast<int>(key & 0xFFFFFFFFu), e);
+    for (const auto& [key, e] : cells_)
+      f(static_cast<int>(key >> 32), static_cast<int>(key & 0xFFFFFFFFu), e);
   }
 
  private:
   static std::uint64_t key(int iu, int iv) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(iu)) << 32) | static_cast<std::uint32_t>(iv);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(iu)) << 32) |
+           static_cast<std::uint32_t>(iv);
   }
   Plane plane_;
   Eigen::Vector3d axis_u_ = Eigen::Vector3d::UnitX(), up_ = Eigen::Vector3d::UnitZ();

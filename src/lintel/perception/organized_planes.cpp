@@ -7,7 +7,6 @@
 #include <cmath>
 #include <queue>
 
-
 namespace lintel::perception {
 
 namespace {
@@ -32,7 +31,8 @@ struct Cell {
 }  // namespace
 
 std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const CameraIntrinsics& cam,
-                                                 const Pose& T_world_cam, const OrganizedPlaneOptions& o) {
+                                                 const Pose& T_world_cam,
+                                                 const OrganizedPlaneOptions& o) {
   const int cols = depth.cols / o.cell_px, rows = depth.rows / o.cell_px;
   std::vector<Cell> cells(static_cast<std::size_t>(cols * rows));
   const int per_cell = (o.cell_px / o.sample_stride) * (o.cell_px / o.sample_stride);
@@ -61,7 +61,8 @@ std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const Cam
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (cells[i].planar) order.push_back(i);
   }
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return cells[a].rms < cells[b].rms; });
+  std::sort(order.begin(), order.end(),
+            [&](auto a, auto b) { return cells[a].rms < cells[b].rms; });
   const double cos_angle = std::cos(degToRad(o.max_angle_deg));
   struct Region {
     PlaneAccumulator moments;
@@ -88,7 +89,9 @@ std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const Cam
         Cell& c = cells[j];
         if (!c.planar || c.region >= 0) continue;
         const double offset_tol = o.max_offset * std::max(1.0, c.range * c.range);
-        if (std::abs(c.n.dot(r.n)) < cos_angle || std::abs(r.n.dot(c.moments.mean()) + r.d) > offset_tol) continue;
+        if (std::abs(c.n.dot(r.n)) < cos_angle ||
+            std::abs(r.n.dot(c.moments.mean()) + r.d) > offset_tol)
+          continue;
         c.region = id;
         r.cells.push_back(j);
         r.moments.merge(c.moments);
@@ -100,7 +103,8 @@ std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const Cam
     regions.push_back(std::move(r));
   }
   // 3. Merge coplanar regions (split by an occluder, or grown from two seeds), largest first.
-  std::sort(regions.begin(), regions.end(), [](const Region& a, const Region& b) { return a.cells.size() > b.cells.size(); });
+  std::sort(regions.begin(), regions.end(),
+            [](const Region& a, const Region& b) { return a.cells.size() > b.cells.size(); });
   std::vector<bool> absorbed(regions.size(), false);
   for (std::size_t a = 0; a < regions.size(); ++a) {
     if (absorbed[a] || static_cast<int>(regions[a].cells.size()) < 2) continue;
@@ -108,9 +112,12 @@ std::vector<PlaneSegment> extractOrganizedPlanes(const cv::Mat& depth, const Cam
       if (absorbed[b]) continue;
       const Eigen::Vector3d mb = regions[b].moments.mean();
       const double tol = o.max_offset * std::max(1.0, mb.squaredNorm());
-      if (std::abs(regions[a].n.dot(regions[b].n)) < cos_angle || std::abs(regions[a].n.dot(mb) + regions[a].d) > tol) continue;
+      if (std::abs(regions[a].n.dot(regions[b].n)) < cos_angle ||
+          std::abs(regions[a].n.dot(mb) + regions[a].d) > tol)
+        continue;
       regions[a].moments.merge(regions[b].moments);
-      regions[a].cells.insert(regions[a].cells.end(), regions[b].cells.begin(), regions[b].cells.end());
+      regions[a].cells.insert(regions[a].cells.end(), regions[b].cells.begin(),
+                              regions[b].cells.end());
       double rms;
       fitTowardsCamera(regions[a].moments, regions[a].n, regions[a].d, rms);
       absorbed[b] = true;

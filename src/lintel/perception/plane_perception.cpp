@@ -14,13 +14,18 @@ PlanePerception::PlanePerception(const CameraIntrinsics& camera, const Perceptio
   cells_.max_range = options_.max_range;
 }
 
-bool PlanePerception::semantic(const Frame& frame) const { return frame.hasLabels() && options_.labels != "off"; }
-
-PerceivedPlanes PlanePerception::perceive(const Frame& frame, const Pose& T_world_cam, std::size_t keyframe) const {
-  return semantic(frame) ? labelledPlanes(frame, T_world_cam, keyframe) : depthPlanes(frame, T_world_cam);
+bool PlanePerception::semantic(const Frame& frame) const {
+  return frame.hasLabels() && options_.labels != "off";
 }
 
-PerceivedPlanes PlanePerception::labelledPlanes(const Frame& frame, const Pose& T_world_cam, std::size_t keyframe) const {
+PerceivedPlanes PlanePerception::perceive(const Frame& frame, const Pose& T_world_cam,
+                                          std::size_t keyframe) const {
+  return semantic(frame) ? labelledPlanes(frame, T_world_cam, keyframe)
+                         : depthPlanes(frame, T_world_cam);
+}
+
+PerceivedPlanes PlanePerception::labelledPlanes(const Frame& frame, const Pose& T_world_cam,
+                                                std::size_t keyframe) const {
   PerceivedPlanes out;
   out.semantic = true;
   SemanticPoints points;
@@ -32,12 +37,14 @@ PerceivedPlanes PlanePerception::labelledPlanes(const Frame& frame, const Pose& 
   std::array<Points, kClasses.size()> reduced;
   {
     ScopedTimer timer(out.timing.downsample);
-    for (std::size_t i = 0; i < kClasses.size(); ++i) reduced[i] = voxelDownsample(points.of(kClasses[i]), options_.voxel_size);
+    for (std::size_t i = 0; i < kClasses.size(); ++i)
+      reduced[i] = voxelDownsample(points.of(kClasses[i]), options_.voxel_size);
   }
   {
     ScopedTimer timer(out.timing.planes);
     for (std::size_t i = 0; i < kClasses.size(); ++i) {
-      const int min_points = kClasses[i] == SemanticClass::kDoor ? options_.min_door_points : options_.min_plane_points;
+      const int min_points = kClasses[i] == SemanticClass::kDoor ? options_.min_door_points
+                                                                 : options_.min_plane_points;
       auto found = extractPlanes(reduced[i], kClasses[i], min_points, options_, keyframe,
                                  T_world_cam.translation().cast<float>());
       for (auto& s : found) out.segments.push_back(std::move(s));

@@ -37,7 +37,8 @@ class PlanePerception {
   PerceivedPlanes perceive(const Frame& frame, const Pose& T_world_cam, std::size_t keyframe) const;
 
  private:
-  PerceivedPlanes labelledPlanes(const Frame& frame, const Pose& T_world_cam, std::size_t keyframe) const;
+  PerceivedPlanes labelledPlanes(const Frame& frame, const Pose& T_world_cam,
+                                 std::size_t keyframe) const;
   PerceivedPlanes depthPlanes(const Frame& frame, const Pose& T_world_cam) const;
 
   CameraIntrinsics camera_;

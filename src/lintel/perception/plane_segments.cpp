@@ -21,13 +21,15 @@ std::uint64_t splitmix(std::uint64_t& state) {
 
 std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z = 0) {
   constexpr std::int64_t kOffset = 1 << 20;
-  return (static_cast<std::uint64_t>(x + kOffset) << 42) | (static_cast<std::uint64_t>(y + kOffset) << 21) |
-         static_cast<std::uint64_t>(z + kOffset);
+  return (static_cast<std::uint64_t>(x + kOffset) << 42) |
+         (static_cast<std::uint64_t>(y + kOffset) << 21) | static_cast<std::uint64_t>(z + kOffset);
 }
 
 // Two unit vectors spanning the plane.
 void planeBasis(const Eigen::Vector3d& n, Eigen::Vector3d& a, Eigen::Vector3d& b) {
-  a = (std::abs(n.z()) < 0.9 ? n.cross(Eigen::Vector3d::UnitZ()) : n.cross(Eigen::Vector3d::UnitX())).normalized();
+  a = (std::abs(n.z()) < 0.9 ? n.cross(Eigen::Vector3d::UnitZ())
+                             : n.cross(Eigen::Vector3d::UnitX()))
+          .normalized();
   b = n.cross(a);
 }
 
@@ -84,12 +86,13 @@ double extentAlong(const Points& points, const Eigen::Vector3d& axis) {
 
 }  // namespace
 
-SemanticPoints extractSemanticPoints(const Frame& frame, const CameraIntrinsics& cam, const Pose& T_world_cam,
-                                     const PerceptionOptions& options) {
+SemanticPoints extractSemanticPoints(const Frame& frame, const CameraIntrinsics& cam,
+                                     const Pose& T_world_cam, const PerceptionOptions& options) {
   SemanticPoints out;
   const Eigen::Matrix3f R = T_world_cam.linear().cast<float>();
   const Eigen::Vector3f t = T_world_cam.translation().cast<float>();
-  const float lo = static_cast<float>(options.min_range), hi = static_cast<float>(options.max_range);
+  const float lo = static_cast<float>(options.min_range),
+              hi = static_cast<float>(options.max_range);
   const bool labelled = frame.hasLabels();
   const float ifx = static_cast<float>(1.0 / cam.fx), ify = static_cast<float>(1.0 / cam.fy);
   for (int v = 0; v < frame.depth.rows; v += options.pixel_stride) {
@@ -98,8 +101,10 @@ SemanticPoints extractSemanticPoints(const Frame& frame, const CameraIntrinsics&
     for (int u = 0; u < frame.depth.cols; u += options.pixel_stride) {
       const float z = depth[u];
       if (!(z >= lo && z <= hi)) continue;
-      const Eigen::Vector3f p_cam((u - static_cast<float>(cam.cx)) * z * ifx, (v - static_cast<float>(cam.cy)) * z * ify, z);
-      const std::size_t cls = labelled ? std::min<std::size_t>(labels[u], kSemanticClassCount - 1) : 0;
+      const Eigen::Vector3f p_cam((u - static_cast<float>(cam.cx)) * z * ifx,
+                                  (v - static_cast<float>(cam.cy)) * z * ify, z);
+      const std::size_t cls =
+          labelled ? std::min<std::size_t>(labels[u], kSemanticClassCount - 1) : 0;
       out.by_class[cls].push_back(R * p_cam + t);
     }
   }
@@ -115,7 +120,8 @@ Points voxelDownsample(const Points& points, double voxel_size) {
   voxels.reserve(points.size() / 4 + 16);
   const float inv = static_cast<float>(1.0 / voxel_size);
   for (const auto& p : points) {
-    const auto key = cellKey(static_cast<std::int64_t>(std::floor(p.x() * inv)), static_cast<std::int64_t>(std::floor(p.y() * inv)),
+    const auto key = cellKey(static_cast<std::int64_t>(std::floor(p.x() * inv)),
+                             static_cast<std::int64_t>(std::floor(p.y() * inv)),
                              static_cast<std::int64_t>(std::floor(p.z() * inv)));
     Acc& a = voxels[key];
     a.sum += p;
@@ -153,7 +159,8 @@ std::vector<PlaneSegment> extractPlanes(const Points& input, SemanticClass cls, 
   std::vector<Eigen::Vector4f> remaining;
   remaining.reserve(input.size());
   for (const auto& p : input) {
-    const float eps = static_cast<float>(options.ransac_epsilon + options.ransac_epsilon_per_m2 * (p - camera).squaredNorm());
+    const float eps = static_cast<float>(options.ransac_epsilon + options.ransac_epsilon_per_m2 *
+                                                                      (p - camera).squaredNorm());
     remaining.emplace_back(p.x(), p.y(), p.z(), eps);
   }
   std::uint64_t rng = seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(cls);
@@ -161,7 +168,9 @@ std::vector<PlaneSegment> extractPlanes(const Points& input, SemanticClass cls, 
   auto isInlier = [](const Plane& plane, const Eigen::Vector4f& p) {
     return std::abs(plane.signedDistance(p.head<3>().cast<double>())) < p.w();
   };
-  for (int round = 0; round < options.max_planes_per_class && static_cast<int>(remaining.size()) >= min_points; ++round) {
+  for (int round = 0;
+       round < options.max_planes_per_class && static_cast<int>(remaining.size()) >= min_points;
+       ++round) {
     const std::size_t n = remaining.size();
     Plane best;
     std::size_t best_count = 0;
@@ -183,7 +192,8 @@ std::vector<PlaneSegment> extractPlanes(const Points& input, SemanticClass cls, 
         // Adaptive stop: iterations for 99 % confidence of one all-inlier sample.
         const double w = static_cast<double>(count) / static_cast<double>(n);
         const double needed = std::log(0.01) / std::log(std::max(1e-12, 1.0 - w * w * w));
-        iterations = std::min(options.ransac_max_iterations, std::max(it + 1, static_cast<int>(std::ceil(needed))));
+        iterations = std::min(options.ransac_max_iterations,
+                              std::max(it + 1, static_cast<int>(std::ceil(needed))));
       }
     }
     if (static_cast<int>(best_count) < min_points) break;
@@ -196,8 +206,10 @@ std::vector<PlaneSegment> extractPlanes(const Points& input, SemanticClass cls, 
     inliers.clear();
     std::vector<Eigen::Vector4f> outliers;
     for (const auto& p : remaining) {
-      if (isInlier(best, p)) inliers.push_back(xyz(p));
-      else outliers.push_back(p);
+      if (isInlier(best, p))
+        inliers.push_back(xyz(p));
+      else
+        outliers.push_back(p);
     }
     remaining = std::move(outliers);
     if (static_cast<int>(inliers.size()) < min_points) continue;
@@ -206,7 +218,9 @@ std::vector<PlaneSegment> extractPlanes(const Points& input, SemanticClass cls, 
     for (Points& cluster : clusterOnPlane(inliers, best, options.cluster_cell)) {
       if (static_cast<int>(cluster.size()) < min_points) continue;
       // Both directions: a plane that only grazes other surfaces leaves thin strips of inliers.
-      if (extentAlong(cluster, a) < options.min_cluster_extent || extentAlong(cluster, b) < options.min_cluster_extent) continue;
+      if (extentAlong(cluster, a) < options.min_cluster_extent ||
+          extentAlong(cluster, b) < options.min_cluster_extent)
+        continue;
       PlaneSegment s;
       s.cls = cls;
       s.plane = fitPlane(cluster);

@@ -4,16 +4,19 @@ namespace lintel::pipeline {
 
 std::vector<io::OptionSection> Config::sections() {
   using io::optionSection;
-  return {optionSection("dataset", "Reading datasets", dataset),
-          optionSection("perception", "Per-keyframe points and planes", perception),
-          optionSection("mapping", "Walls, grounds and doors", mapping),
-          optionSection("passages", "Passages: traversals, openings and their fusion (docs/passages.md)", passages),
-          optionSection("rooms", "Rooms and their connectivity (docs/topology.md)", rooms),
-          optionSection("tracking", "The RGB-D tracker (docs/tracking.md)", tracking),
-          optionSection("camera", "Simulated camera", camera),
-          optionSection("walk", "Simulated camera walks", walk),
-          optionSection("sensor", "Simulated depth and colour noise (Kinect v1-like)", sensor),
-          optionSection("segmentation", "Simulated segmentation imperfection (off by default)", segmentation)};
+  return {
+      optionSection("dataset", "Reading datasets", dataset),
+      optionSection("perception", "Per-keyframe points and planes", perception),
+      optionSection("mapping", "Walls, grounds and doors", mapping),
+      optionSection("passages",
+                    "Passages: traversals, openings and their fusion (docs/passages.md)", passages),
+      optionSection("rooms", "Rooms and their connectivity (docs/topology.md)", rooms),
+      optionSection("tracking", "The RGB-D tracker (docs/tracking.md)", tracking),
+      optionSection("camera", "Simulated camera", camera),
+      optionSection("walk", "Simulated camera walks", walk),
+      optionSection("sensor", "Simulated depth and colour noise (Kinect v1-like)", sensor),
+      optionSection("segmentation", "Simulated segmentation imperfection (off by default)",
+                    segmentation)};
 }
 
 Config loadConfig(const std::filesystem::path& file) {
@@ -24,7 +27,8 @@ Config loadConfig(const std::filesystem::path& file) {
 
 std::string dumpConfigYaml(const Config& config_in) {
   Config config = config_in;
-  return io::optionsYaml(config.sections(), "Lintel configuration (docs/config.md). Pass it back with --config FILE.");
+  return io::optionsYaml(config.sections(),
+                         "Lintel configuration (docs/config.md). Pass it back with --config FILE.");
 }
 
 std::string configMarkdown() {

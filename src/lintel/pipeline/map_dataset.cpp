@@ -9,8 +9,8 @@
 #include "lintel/core/error.hpp"
 #include "lintel/io/floorplan_svg.hpp"
 #include "lintel/io/label_folder.hpp"
-#include "lintel/io/segmenter_yaml.hpp"
 #include "lintel/io/scene_graph_json.hpp"
+#include "lintel/io/segmenter_yaml.hpp"
 #include "lintel/tracking/rgbd_tracker.hpp"
 
 namespace lintel::pipeline {
@@ -18,14 +18,18 @@ namespace fs = std::filesystem;
 
 const char* toString(PoseSource source) {
   switch (source) {
-    case PoseSource::kDataset: return "dataset";
-    case PoseSource::kTrajectory: return "trajectory";
-    case PoseSource::kTracker: return "tracker";
+    case PoseSource::kDataset:
+      return "dataset";
+    case PoseSource::kTrajectory:
+      return "trajectory";
+    case PoseSource::kTracker:
+      return "tracker";
   }
   return "?";
 }
 
-std::vector<Pose> framePoses(const io::FileSequence& seq, const fs::path& poses_file, double max_dt) {
+std::vector<Pose> framePoses(const io::FileSequence& seq, const fs::path& poses_file,
+                             double max_dt) {
   std::vector<Pose> poses;
   const auto& frames = seq.index().frames;
   if (!poses_file.empty()) return io::posesForFrames(poses_file, frames, max_dt);
@@ -48,7 +52,8 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
-std::map<std::string, io::StageMilliseconds> perKeyframe(const std::vector<PipelineTiming>& timings, bool segmented) {
+std::map<std::string, io::StageMilliseconds> perKeyframe(const std::vector<PipelineTiming>& timings,
+                                                         bool segmented) {
   std::map<std::string, std::vector<double>> ms;
   for (const auto& t : timings) {
     if (segmented) ms["segmentation"].push_back(t.segmentation);
@@ -61,11 +66,13 @@ std::map<std::string, io::StageMilliseconds> perKeyframe(const std::vector<Pipel
     ms["passage_rays"].push_back(t.passages.rays);
   }
   std::map<std::string, io::StageMilliseconds> out;
-  for (const auto& [stage, values] : ms) out[stage] = {percentile(values, 0.5), percentile(values, 0.99)};
+  for (const auto& [stage, values] : ms)
+    out[stage] = {percentile(values, 0.5), percentile(values, 0.99)};
   return out;
 }
 
-io::MapReport reportOf(const io::FileSequence& seq, const Config& config, const MapDatasetResult& r, double seconds) {
+io::MapReport reportOf(const io::FileSequence& seq, const Config& config, const MapDatasetResult& r,
+                       double seconds) {
   const SceneGraph& g = r.graph;
   const StructuralPipeline& p = *r.pipeline;
   const passages::PassageStats stats = p.passages().stats();
@@ -75,10 +82,13 @@ io::MapReport reportOf(const io::FileSequence& seq, const Config& config, const 
   report.keyframes = g.keyframes.size();
   const bool labelled = seq.hasLabels() || p.segmenter() != nullptr;
   report.path = labelled && config.perception.labels != "off" ? "semantic" : "geometric";
-  report.counts = {{"walls", g.walls.size()},       {"grounds", g.grounds.size()},  {"doors", g.doors.size()},
-                   {"passages", g.passages.size()}, {"windows", g.windows.size()}, {"rooms", g.rooms.size()}};
-  report.passage_evidence = {{"crossings", stats.crossings},       {"openings", stats.openings},
-                             {"windows", stats.windows},           {"deferred_openings", stats.deferred},
+  report.counts = {{"walls", g.walls.size()},     {"grounds", g.grounds.size()},
+                   {"doors", g.doors.size()},     {"passages", g.passages.size()},
+                   {"windows", g.windows.size()}, {"rooms", g.rooms.size()}};
+  report.passage_evidence = {{"crossings", stats.crossings},
+                             {"openings", stats.openings},
+                             {"windows", stats.windows},
+                             {"deferred_openings", stats.deferred},
                              {"rejected_openings", stats.rejected}};
   report.up = p.mapper().gravity().up();
   report.up_from_ground = p.mapper().gravity().fromGround();
@@ -96,11 +106,14 @@ namespace {
 
 PoseSource choosePoseSource(const io::FileSequence& seq, const MapDatasetOptions& options) {
   if (options.track && !options.poses_file.empty()) {
-    throw ConfigError("--track and --poses exclude each other: the tracker makes the poses that --poses would give");
+    throw ConfigError(
+        "--track and --poses exclude each other: the tracker makes the poses that --poses would "
+        "give");
   }
   if (!options.poses_file.empty()) return PoseSource::kTrajectory;
   const auto& frames = seq.index().frames;
-  const bool none_posed = std::none_of(frames.begin(), frames.end(), [](const auto& f) { return f.T_world_cam.has_value(); });
+  const bool none_posed = std::none_of(frames.begin(), frames.end(),
+                                       [](const auto& f) { return f.T_world_cam.has_value(); });
   return options.track || none_posed ? PoseSource::kTracker : PoseSource::kDataset;
 }
 
@@ -113,7 +126,8 @@ std::vector<std::size_t> allIndices(const io::FileSequence& seq) {
 // Every frame through the pipeline at its given pose.
 void mapAtPoses(const io::FileSequence& seq, const Config& config, const MapDatasetOptions& options,
                 MapDatasetResult& result) {
-  const std::vector<Pose> poses = framePoses(seq, options.poses_file, config.dataset.max_time_difference);
+  const std::vector<Pose> poses =
+      framePoses(seq, options.poses_file, config.dataset.max_time_difference);
   result.skipped = io::forEachFrame(
       seq, allIndices(seq),
       [&](const Frame& frame) {
@@ -123,8 +137,8 @@ void mapAtPoses(const io::FileSequence& seq, const Config& config, const MapData
       options.progress, options.strict);
 }
 
-io::TrackingSummary trackingSummary(const tracking::RgbdTracker& tracker, const std::vector<double>& track_ms,
-                                    std::size_t tracked) {
+io::TrackingSummary trackingSummary(const tracking::RgbdTracker& tracker,
+                                    const std::vector<double>& track_ms, std::size_t tracked) {
   const tracking::TrackingStats& s = tracker.stats();
   const tracking::TrackingTimings& t = tracker.timings();
   io::TrackingSummary out;
@@ -139,22 +153,28 @@ io::TrackingSummary trackingSummary(const tracking::RgbdTracker& tracker, const 
                 {"feature_only_frames", s.feature_only_frames},
                 {"bundle_adjustments", s.bundle_adjustments}};
   using tracking::TrackEvent;
-  for (TrackEvent e : {TrackEvent::kOutOfOrder, TrackEvent::kDuplicateTimestamp, TrackEvent::kNoDepth,
-                       TrackEvent::kBlackColour, TrackEvent::kDepthScale, TrackEvent::kJump}) {
+  for (TrackEvent e :
+       {TrackEvent::kOutOfOrder, TrackEvent::kDuplicateTimestamp, TrackEvent::kNoDepth,
+        TrackEvent::kBlackColour, TrackEvent::kDepthScale, TrackEvent::kJump}) {
     out.events[tracking::toString(e)] = s.count(e);
   }
-  out.ms = {{"per_frame_median", percentile(track_ms, 0.5)}, {"per_frame_p99", percentile(track_ms, 0.99)},
-            {"ba_solve_total", t.ba_solve_ms_total},          {"ba_solve_max", t.ba_solve_ms_max},
-            {"ba_wait_total", t.ba_wait_ms_total},            {"ba_wait_max", t.ba_wait_ms_max}};
+  out.ms = {{"per_frame_median", percentile(track_ms, 0.5)},
+            {"per_frame_p99", percentile(track_ms, 0.99)},
+            {"ba_solve_total", t.ba_solve_ms_total},
+            {"ba_solve_max", t.ba_solve_ms_max},
+            {"ba_wait_total", t.ba_wait_ms_total},
+            {"ba_wait_max", t.ba_wait_ms_max}};
   return out;
 }
 
 // Every frame through the tracker, then the pipeline at the tracked pose; lost frames are not
 // mapped (their pose is a guess).
-io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config, const MapDatasetOptions& options,
-                               MapDatasetResult& result) {
+io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config,
+                               const MapDatasetOptions& options, MapDatasetResult& result) {
   const auto& frames = seq.index().frames;
-  const Pose T_world_first = !frames.empty() && frames.front().T_world_cam ? *frames.front().T_world_cam : Pose::Identity();
+  const Pose T_world_first = !frames.empty() && frames.front().T_world_cam
+                                 ? *frames.front().T_world_cam
+                                 : Pose::Identity();
   tracking::RgbdTracker tracker(seq.intrinsics(), config.tracking, T_world_first);
   std::vector<double> track_ms;
   std::size_t tracked = 0;
@@ -163,7 +183,9 @@ io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config
       [&](const Frame& frame) {
         const auto start = std::chrono::steady_clock::now();
         const tracking::TrackResult r = tracker.track(frame);
-        track_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        track_ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
         if (!r.tracked()) return;
         ++tracked;
         result.pipeline->addFrame(frame, r.T_world_cam);
@@ -172,18 +194,21 @@ io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config
       options.progress, options.strict);
   const io::TrackingSummary summary = trackingSummary(tracker, track_ms, tracked);
   if (const std::size_t lost = summary.counts.at("frames_lost")) {
-    spdlog::warn("{}: the tracker lost {} of {} frames; they were not mapped (report.json, tracking)",
-                 seq.index().root.string(), lost, summary.counts.at("frames"));
+    spdlog::warn(
+        "{}: the tracker lost {} of {} frames; they were not mapped (report.json, tracking)",
+        seq.index().root.string(), lost, summary.counts.at("frames"));
   }
   return summary;
 }
 
 // The segmenter of `options`, or null; says when it replaces the dataset's own labels.
-std::unique_ptr<perception::Segmenter> makeSegmenter(const io::FileSequence& seq, const Config& config,
+std::unique_ptr<perception::Segmenter> makeSegmenter(const io::FileSequence& seq,
+                                                     const Config& config,
                                                      const MapDatasetOptions& options) {
   if (options.segmenter_file.empty()) {
     if (!options.save_labels_dir.empty()) {
-      throw ConfigError("--save-labels needs --segmenter: it writes the labels the segmenter makes");
+      throw ConfigError(
+          "--save-labels needs --segmenter: it writes the labels the segmenter makes");
     }
     return nullptr;
   }
@@ -191,20 +216,24 @@ std::unique_ptr<perception::Segmenter> makeSegmenter(const io::FileSequence& seq
     throw ConfigError(options.segmenter_file.string() +
                       ": a segmenter with perception.labels 'off', which would ignore its labels");
   }
-  auto segmenter = std::make_unique<perception::Segmenter>(io::readSegmenterYaml(options.segmenter_file));
+  auto segmenter =
+      std::make_unique<perception::Segmenter>(io::readSegmenterYaml(options.segmenter_file));
   if (seq.hasLabels()) {
-    spdlog::info("{}: the segmenter {} labels the keyframes; the dataset's own label images are not used",
-                 seq.index().root.string(), options.segmenter_file.string());
+    spdlog::info(
+        "{}: the segmenter {} labels the keyframes; the dataset's own label images are not used",
+        seq.index().root.string(), options.segmenter_file.string());
   }
   return segmenter;
 }
 
 }  // namespace
 
-MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, const MapDatasetOptions& options) {
+MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config,
+                            const MapDatasetOptions& options) {
   std::unique_ptr<perception::Segmenter> segmenter = makeSegmenter(seq, config, options);
   if (config.perception.labels == "required" && !seq.hasLabels() && !segmenter) {
-    throw DataError(seq.index().root.string() + ": perception.labels is 'required' but the dataset has no label images "
+    throw DataError(seq.index().root.string() +
+                    ": perception.labels is 'required' but the dataset has no label images "
                     "(pass --labels DIR and --class-map FILE)");
   }
   MapDatasetResult result;
@@ -216,12 +245,14 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, c
   mapping.wall_min_keyframes = std::min(mapping.wall_min_keyframes, frames);
   mapping.door_min_keyframes = std::min(mapping.door_min_keyframes, frames);
   result.pipeline = std::make_unique<StructuralPipeline>(
-      seq.intrinsics(), PipelineOptions{config.perception, mapping, config.passages, {}, config.rooms},
+      seq.intrinsics(),
+      PipelineOptions{config.perception, mapping, config.passages, {}, config.rooms},
       std::move(segmenter));
   std::optional<io::LabelFolderWriter> saved_labels;
   if (!options.save_labels_dir.empty()) {
     saved_labels.emplace(options.save_labels_dir);
-    result.pipeline->onSegmented([&saved_labels](const Frame& keyframe) { saved_labels->write(keyframe); });
+    result.pipeline->onSegmented(
+        [&saved_labels](const Frame& keyframe) { saved_labels->write(keyframe); });
   }
   const auto start = std::chrono::steady_clock::now();
   std::optional<io::TrackingSummary> tracking;
@@ -231,11 +262,14 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config, c
     mapAtPoses(seq, config, options, result);
   }
   if (result.pipeline->keyframes().empty()) {
-    spdlog::warn("{}: nothing was mapped: no frame of {} could be used ({} without valid depth, {} unreadable)",
-                 seq.index().root.string(), seq.size(), result.skipped.no_valid_depth.size(),
-                 result.skipped.unreadable.size());
+    spdlog::warn(
+        "{}: nothing was mapped: no frame of {} could be used ({} without valid depth, {} "
+        "unreadable)",
+        seq.index().root.string(), seq.size(), result.skipped.no_valid_depth.size(),
+        result.skipped.unreadable.size());
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (saved_labels) saved_labels->finish();
   result.pipeline->onSegmented({});  // the writer ends with this call
   result.graph = result.pipeline->sceneGraph();
@@ -248,7 +282,8 @@ io::PointCloud supportCloud(const mapping::StructuralMap& map) {
   io::PointCloud cloud;
   auto colour = [](int id, int layer) {
     const unsigned h = static_cast<unsigned>(id * 2654435761u + static_cast<unsigned>(layer) * 97u);
-    return std::array<std::uint8_t, 3>{static_cast<std::uint8_t>(60 + h % 180), static_cast<std::uint8_t>(60 + (h >> 8) % 180),
+    return std::array<std::uint8_t, 3>{static_cast<std::uint8_t>(60 + h % 180),
+                                       static_cast<std::uint8_t>(60 + (h >> 8) % 180),
                                        static_cast<std::uint8_t>(60 + (h >> 16) % 180)};
   };
   auto addVertical = [&](const mapping::VerticalEntity& e, SemanticClass cls) {

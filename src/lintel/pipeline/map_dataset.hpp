@@ -1,8 +1,8 @@
 #pragma once
 // "Map a dataset" as a library call: every frame of a sequence through the structural pipeline
 // at its pose (the dataset's own, a trajectory from any SLAM system, or Lintel's own tracker
-// when the dataset has none), then the scene graph and the report; writeMapOutputs() puts them on disk as `lintel map` does (docs/scene_graph.md,
-// docs/report.md).
+// when the dataset has none), then the scene graph and the report; writeMapOutputs() puts them on
+// disk as `lintel map` does (docs/scene_graph.md, docs/report.md).
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -51,7 +51,8 @@ struct MapDatasetResult {
   SceneGraph graph;
   io::MapReport report;
   PoseSource pose_source = PoseSource::kDataset;
-  std::vector<io::StampedPose> trajectory;  ///< the pose of every mapped frame (tracked frames only, when tracking)
+  std::vector<io::StampedPose>
+      trajectory;  ///< the pose of every mapped frame (tracked frames only, when tracking)
   io::SkippedFrames skipped;
   /// The pipeline after the last frame: its map, passage evidence and ablations.
   std::unique_ptr<StructuralPipeline> pipeline;
@@ -73,7 +74,8 @@ MapDatasetResult mapDataset(const io::FileSequence& sequence, const Config& conf
 /// The pose of every frame of `sequence`: from `poses_file` (nearest timestamp within `max_dt`)
 /// or from the sequence itself. A frame without one is a DataError naming it.
 /// (Used when the poses do not come from the tracker.)
-std::vector<Pose> framePoses(const io::FileSequence& sequence, const std::filesystem::path& poses_file, double max_dt);
+std::vector<Pose> framePoses(const io::FileSequence& sequence,
+                             const std::filesystem::path& poses_file, double max_dt);
 
 /// Support cells of every wall, door and ground as coloured, labelled points (walls.ply).
 io::PointCloud supportCloud(const mapping::StructuralMap& map);
@@ -81,6 +83,7 @@ io::PointCloud supportCloud(const mapping::StructuralMap& map);
 /// Writes scene_graph.json, scene_graph.dot, floorplan.svg, walls.ply, trajectory.txt and
 /// report.json into `out`; with `ablation`, also ablation/scene_graph.<strategies>.json, the
 /// passages of each subset of the strategies (docs/passages.md).
-void writeMapOutputs(const std::filesystem::path& out, const MapDatasetResult& result, bool ablation = false);
+void writeMapOutputs(const std::filesystem::path& out, const MapDatasetResult& result,
+                     bool ablation = false);
 
 }  // namespace lintel::pipeline

@@ -6,7 +6,8 @@ namespace {
 
 std::string keyframeId(std::size_t kf) { return nodeId('k', static_cast<int>(kf)); }
 
-void addObservations(SceneGraph& g, const std::vector<std::size_t>& keyframes, const std::string& id) {
+void addObservations(SceneGraph& g, const std::vector<std::size_t>& keyframes,
+                     const std::string& id) {
   for (std::size_t kf : keyframes) g.edges.push_back({keyframeId(kf), id, Relation::kObserves});
 }
 
@@ -34,7 +35,8 @@ void addGrounds(SceneGraph& g, const mapping::StructuralMap& map) {
     const mapping::MapGround& gr = *ground;
     const double cell = gr.grid.cell();
     const std::string id = nodeId('g', gr.id);
-    g.grounds.push_back({id, gr.plane, gr.height(), static_cast<double>(gr.grid.cellCount()) * cell * cell,
+    g.grounds.push_back({id, gr.plane, gr.height(),
+                         static_cast<double>(gr.grid.cellCount()) * cell * cell,
                          static_cast<int>(gr.keyframes.size())});
     addObservations(g, gr.keyframes, id);
   }
@@ -107,13 +109,15 @@ void addRooms(SceneGraph& g, const topology::MapRooms& rooms) {
       ++next_room;
       if (rooms.has_floors) g.edges.push_back({floor_id, s.id, Relation::kFloorHasRoom});
       for (int w : r.walls) {
-        if (g.findWall(nodeId('w', w))) g.edges.push_back({s.id, nodeId('w', w), Relation::kRoomBoundedBy});
+        if (g.findWall(nodeId('w', w)))
+          g.edges.push_back({s.id, nodeId('w', w), Relation::kRoomBoundedBy});
       }
     }
     const auto& sides = level.segmentation.passage_rooms;
     for (std::size_t i = 0; i < sides.size() && i < g.passages.size(); ++i) {
       for (int room : sides[i]) {
-        if (room >= 0) g.edges.push_back({g.passages[i].id, nodeId('r', first_room + room), Relation::kJoins});
+        if (room >= 0)
+          g.edges.push_back({g.passages[i].id, nodeId('r', first_room + room), Relation::kJoins});
       }
     }
   }

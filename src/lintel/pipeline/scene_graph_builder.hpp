@@ -22,12 +22,12 @@ struct KeyframeRecord {
 
 /// What the stages found, for the scene graph.
 struct StageResults {
-  const std::vector<KeyframeRecord>& keyframes;       ///< in order; k<i> is keyframes[i]
-  const mapping::StructuralMap& map;                  ///< walls, grounds, doors
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();      ///< the mapper's gravity
-  const std::vector<passages::Passage>& passages;     ///< q<i> is passages[i]
-  const std::vector<passages::Window>& windows;       ///< n<i> is windows[i]
-  const topology::MapRooms& rooms;                    ///< passage_rooms indexed like `passages`
+  const std::vector<KeyframeRecord>& keyframes;    ///< in order; k<i> is keyframes[i]
+  const mapping::StructuralMap& map;               ///< walls, grounds, doors
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();   ///< the mapper's gravity
+  const std::vector<passages::Passage>& passages;  ///< q<i> is passages[i]
+  const std::vector<passages::Window>& windows;    ///< n<i> is windows[i]
+  const topology::MapRooms& rooms;                 ///< passage_rooms indexed like `passages`
   /// Doors' extents from all their evidence (PassageDetector::doorExtents); a door without one
   /// keeps the extent of its leaf's support.
   const std::vector<passages::DoorExtent>& door_extents;

@@ -4,7 +4,8 @@
 
 namespace lintel::pipeline {
 
-StructuralPipeline::StructuralPipeline(const CameraIntrinsics& camera, const PipelineOptions& options,
+StructuralPipeline::StructuralPipeline(const CameraIntrinsics& camera,
+                                       const PipelineOptions& options,
                                        std::unique_ptr<perception::Segmenter> segmenter)
     : keyframe_rule_{options.mapping.keyframe_translation, options.mapping.keyframe_rotation_deg},
       segmenter_(std::move(segmenter)),
@@ -16,7 +17,8 @@ StructuralPipeline::StructuralPipeline(const CameraIntrinsics& camera, const Pip
 }
 
 bool StructuralPipeline::addFrame(const Frame& frame, const Pose& T_world_cam) {
-  if (!keyframes_.empty() && !keyframe_rule_.due(keyframes_.back().T_world_cam, T_world_cam)) return false;
+  if (!keyframes_.empty() && !keyframe_rule_.due(keyframes_.back().T_world_cam, T_world_cam))
+    return false;
   const std::size_t kf = keyframes_.size();
   keyframes_.push_back({frame.timestamp, T_world_cam});
   PipelineTiming& t = timings_.emplace_back();

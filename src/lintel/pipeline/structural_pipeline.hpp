@@ -1,11 +1,12 @@
 #pragma once
 // The per-frame step of the method, one call per stage in order: keyframe decision, the
-// segmenter's labels (when one is given, keyframes only), perception (planes), mapping (walls, grounds, doors), passages (traversals, ray evidence, openings). The
-// pose comes from the caller: the dataset, a trajectory from another SLAM system, or (issue 13)
-// Lintel's tracker, which runs before this step. Rooms and their connectivity are computed when
-// the scene graph is asked for: they need the whole map and cost a few milliseconds, so they do
-// not run per keyframe. Reads like KISS-ICP's RegisterFrame: a short function that composes the
-// stages; each stage lives in its own layer.
+// segmenter's labels (when one is given, keyframes only), perception (planes), mapping (walls,
+// grounds, doors), passages (traversals, ray evidence, openings). The pose comes from the caller:
+// the dataset, a trajectory from another SLAM system, or (issue 13) Lintel's tracker, which runs
+// before this step. Rooms and their connectivity are computed when the scene graph is asked for:
+// they need the whole map and cost a few milliseconds, so they do not run per keyframe. Reads like
+// KISS-ICP's RegisterFrame: a short function that composes the stages; each stage lives in its own
+// layer.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -46,7 +47,8 @@ class StructuralPipeline {
   StructuralPipeline(const CameraIntrinsics& camera, const PipelineOptions& options,
                      std::unique_ptr<perception::Segmenter> segmenter = nullptr);
 
-  /// Runs every stage on `frame`, seen at `T_world_cam`, if it is a keyframe; returns whether it was.
+  /// Runs every stage on `frame`, seen at `T_world_cam`, if it is a keyframe; returns whether it
+  /// was.
   bool addFrame(const Frame& frame, const Pose& T_world_cam);
 
   /// Called with each keyframe the segmenter labelled, its labels in place (for --save-labels).

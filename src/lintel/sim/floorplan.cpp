@@ -41,19 +41,26 @@ double casingTop(const Opening& o) { return o.top() + o.casing.width; }
 
 std::string_view openingKindName(OpeningKind kind) {
   switch (kind) {
-    case OpeningKind::kDoor: return "door";
-    case OpeningKind::kDoorway: return "doorway";
-    case OpeningKind::kArchway: return "archway";
-    case OpeningKind::kWindow: return "window";
+    case OpeningKind::kDoor:
+      return "door";
+    case OpeningKind::kDoorway:
+      return "doorway";
+    case OpeningKind::kArchway:
+      return "archway";
+    case OpeningKind::kWindow:
+      return "window";
   }
   return "doorway";
 }
 
 std::string_view objectClassName(ObjectClass cls) {
   switch (cls) {
-    case ObjectClass::kCabinet: return "cabinet";
-    case ObjectClass::kShelf: return "shelf";
-    case ObjectClass::kTable: return "table";
+    case ObjectClass::kCabinet:
+      return "cabinet";
+    case ObjectClass::kShelf:
+      return "shelf";
+    case ObjectClass::kTable:
+      return "table";
     case ObjectClass::kWardrobe:
       return "wardrobe";
     case ObjectClass::kTallCabinet:

@@ -54,7 +54,7 @@ struct Finish {
 /// wall's faces.
 struct DoorLeaf {
   DoorState state = DoorState::kClosed;
-  double angle_deg = 0.0;  ///< how far the leaf is swung from the wall (open doors)
+  double angle_deg = 0.0;     ///< how far the leaf is swung from the wall (open doors)
   bool hinge_at_end = false;  ///< hinge at the opening's edge nearer the wall's end (else start)
   int swing_side = +1;        ///< +1: into the wall's normal side, -1: the other side
   Finish finish;
@@ -77,8 +77,8 @@ struct Opening {
   OpeningKind kind = OpeningKind::kDoorway;
   double offset = 0.0;  ///< centre along the wall from its start, metres
   double width = 0.9;
-  double height = 2.1;  ///< doors, doorways, archways: from the floor to the top (apex)
-  double sill = 0.0;    ///< windows: bottom above the floor
+  double height = 2.1;         ///< doors, doorways, archways: from the floor to the top (apex)
+  double sill = 0.0;           ///< windows: bottom above the floor
   double spring_height = 0.0;  ///< archways: where the arch starts (0: height - width / 2)
   DoorLeaf leaf;               ///< doors only
   Casing casing;               ///< doors and doorways only
@@ -118,7 +118,7 @@ struct Decal {
   std::string id;
   std::string kind = "poster";
   std::size_t wall = 0;
-  int side = +1;  ///< which face of the wall (+1: the normal side)
+  int side = +1;        ///< which face of the wall (+1: the normal side)
   double offset = 0.0;  ///< centre along the wall
   double bottom = 1.0;
   double width = 0.6;

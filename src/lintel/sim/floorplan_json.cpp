@@ -10,9 +10,9 @@
 
 namespace lintel::sim {
 namespace fs = std::filesystem;
-using nlohmann::json;
-using io::JsonFields;
 using io::forEachObject;
+using io::JsonFields;
+using nlohmann::json;
 
 namespace {
 
@@ -93,7 +93,8 @@ int sideFrom(const JsonFields& f, const std::string& key, const std::string& fal
 
 OpeningKind kindFrom(const JsonFields& f) {
   const std::string k = f.text("kind");
-  for (auto kind : {OpeningKind::kDoor, OpeningKind::kDoorway, OpeningKind::kArchway, OpeningKind::kWindow}) {
+  for (auto kind :
+       {OpeningKind::kDoor, OpeningKind::kDoorway, OpeningKind::kArchway, OpeningKind::kWindow}) {
     if (openingKindName(kind) == k) return kind;
   }
   f.fail("kind", "unknown opening kind '" + k + "' (door, doorway, archway, window)");
@@ -304,25 +305,37 @@ FloorPlan floorPlanFromJson(const json& j, const fs::path& file) {
   return plan;
 }
 
-FloorPlan readFloorPlan(const fs::path& file) { return floorPlanFromJson(io::readJson(file), file); }
+FloorPlan readFloorPlan(const fs::path& file) {
+  return floorPlanFromJson(io::readJson(file), file);
+}
 
 json floorPlanToJson(const FloorPlan& plan) {
   auto side = [](int s) { return s > 0 ? "left" : "right"; };
   json j = {{"format", kFormat}, {"version", kVersion}, {"name", plan.name}};
   j["storeys"] = json::array();
   for (const auto& s : plan.storeys) {
-    j["storeys"].push_back({{"id", s.id}, {"elevation", s.elevation}, {"ceiling_height", s.ceiling_height}});
+    j["storeys"].push_back(
+        {{"id", s.id}, {"elevation", s.elevation}, {"ceiling_height", s.ceiling_height}});
   }
   j["walls"] = json::array();
   for (const auto& w : plan.walls) {
-    j["walls"].push_back({{"id", w.id}, {"storey", plan.storeys[w.storey].id}, {"x0", w.start.x()},
-                          {"y0", w.start.y()}, {"x1", w.end.x()}, {"y1", w.end.y()},
-                          {"thickness", w.thickness}, {"height", w.height}});
+    j["walls"].push_back({{"id", w.id},
+                          {"storey", plan.storeys[w.storey].id},
+                          {"x0", w.start.x()},
+                          {"y0", w.start.y()},
+                          {"x1", w.end.x()},
+                          {"y1", w.end.y()},
+                          {"thickness", w.thickness},
+                          {"height", w.height}});
   }
   j["openings"] = json::array();
   for (const auto& o : plan.openings) {
-    json jo = {{"id", o.id}, {"wall", plan.walls[o.wall].id}, {"kind", openingKindName(o.kind)},
-               {"offset", o.offset}, {"width", o.width}, {"height", o.height}};
+    json jo = {{"id", o.id},
+               {"wall", plan.walls[o.wall].id},
+               {"kind", openingKindName(o.kind)},
+               {"offset", o.offset},
+               {"width", o.width},
+               {"height", o.height}};
     if (o.kind == OpeningKind::kWindow) jo["sill"] = o.sill;
     if (o.kind == OpeningKind::kArchway) jo["spring_height"] = o.springHeight();
     if (o.kind == OpeningKind::kDoor) {
@@ -344,20 +357,28 @@ json floorPlanToJson(const FloorPlan& plan) {
     json ring = json::array();
     for (const auto& p : r.polygon) ring.push_back({p.x(), p.y()});
     ring.push_back({r.polygon.front().x(), r.polygon.front().y()});
-    j["rooms"].push_back({{"id", r.id}, {"name", r.name}, {"storey", plan.storeys[r.storey].id}, {"polygon", ring}});
+    j["rooms"].push_back(
+        {{"id", r.id}, {"name", r.name}, {"storey", plan.storeys[r.storey].id}, {"polygon", ring}});
   }
   j["objects"] = json::array();
   for (const auto& b : plan.objects) {
-    j["objects"].push_back({{"id", b.id}, {"class", objectClassName(b.cls)},
+    j["objects"].push_back({{"id", b.id},
+                            {"class", objectClassName(b.cls)},
                             {"center", {b.center.x(), b.center.y()}},
                             {"size", {b.size.x(), b.size.y(), b.size.z()}},
-                            {"yaw_deg", b.yaw_deg}, {"storey", plan.storeys[b.storey].id}});
+                            {"yaw_deg", b.yaw_deg},
+                            {"storey", plan.storeys[b.storey].id}});
   }
   j["decals"] = json::array();
   for (const auto& d : plan.decals) {
-    j["decals"].push_back({{"id", d.id}, {"kind", d.kind}, {"wall", plan.walls[d.wall].id},
-                           {"side", side(d.side)}, {"offset", d.offset}, {"bottom", d.bottom},
-                           {"width", d.width}, {"height", d.height}});
+    j["decals"].push_back({{"id", d.id},
+                           {"kind", d.kind},
+                           {"wall", plan.walls[d.wall].id},
+                           {"side", side(d.side)},
+                           {"offset", d.offset},
+                           {"bottom", d.bottom},
+                           {"width", d.width},
+                           {"height", d.height}});
   }
   j["niches"] = json::array();
   for (const auto& n : plan.niches) {

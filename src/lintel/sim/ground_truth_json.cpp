@@ -7,9 +7,9 @@
 
 namespace lintel::sim {
 namespace fs = std::filesystem;
-using nlohmann::json;
-using io::JsonFields;
 using io::forEachObject;
+using io::JsonFields;
+using nlohmann::json;
 
 namespace {
 
@@ -32,63 +32,101 @@ std::array<double, N> readArr(const JsonFields& f, const std::string& key) {
 }  // namespace
 
 json groundTruthToJson(const GroundTruth& gt) {
-  json j = {{"format", kGroundTruthFormat}, {"version", kGroundTruthVersion}, {"sequence", gt.sequence},
+  json j = {{"format", kGroundTruthFormat},
+            {"version", kGroundTruthVersion},
+            {"sequence", gt.sequence},
             {"frames", gt.frames}};
   j["walls"] = json::array();
   for (const auto& w : gt.walls) {
-    j["walls"].push_back({{"id", w.id}, {"instance", w.instance}, {"segment", arr(w.segment)}, {"plane", arr(w.plane)},
-                          {"height", w.height}, {"thickness", w.thickness}, {"observed_frames", w.observed_frames}});
+    j["walls"].push_back({{"id", w.id},
+                          {"instance", w.instance},
+                          {"segment", arr(w.segment)},
+                          {"plane", arr(w.plane)},
+                          {"height", w.height},
+                          {"thickness", w.thickness},
+                          {"observed_frames", w.observed_frames}});
   }
   j["doors"] = json::array();
   for (const auto& d : gt.doors) {
-    j["doors"].push_back({{"id", d.id}, {"instance", d.instance}, {"wall", d.wall}, {"centroid", vec(d.centroid)},
-                          {"opening_centroid", vec(d.opening_centroid)}, {"width", d.width}, {"height", d.height},
-                          {"state", std::string(toString(d.state))}, {"angle_deg", d.angle_deg}, {"leaf_plane", arr(d.leaf_plane)},
+    j["doors"].push_back({{"id", d.id},
+                          {"instance", d.instance},
+                          {"wall", d.wall},
+                          {"centroid", vec(d.centroid)},
+                          {"opening_centroid", vec(d.opening_centroid)},
+                          {"width", d.width},
+                          {"height", d.height},
+                          {"state", std::string(toString(d.state))},
+                          {"angle_deg", d.angle_deg},
+                          {"leaf_plane", arr(d.leaf_plane)},
                           {"observed_frames", d.observed_frames}});
   }
   j["passages"] = json::array();
   for (const auto& p : gt.passages) {
-    j["passages"].push_back({{"id", p.id}, {"kind", p.kind}, {"centroid", vec(p.centroid)}, {"width", p.width},
-                             {"height", p.height}, {"wall", p.wall}, {"door", optional(p.door)},
-                             {"traversable", p.traversable}, {"rooms", {optional(p.rooms[0]), optional(p.rooms[1])}},
-                             {"crossed", p.crossed}, {"visible_frames", p.visible_frames}});
+    j["passages"].push_back({{"id", p.id},
+                             {"kind", p.kind},
+                             {"centroid", vec(p.centroid)},
+                             {"width", p.width},
+                             {"height", p.height},
+                             {"wall", p.wall},
+                             {"door", optional(p.door)},
+                             {"traversable", p.traversable},
+                             {"rooms", {optional(p.rooms[0]), optional(p.rooms[1])}},
+                             {"crossed", p.crossed},
+                             {"visible_frames", p.visible_frames}});
   }
   j["windows"] = json::array();
   for (const auto& w : gt.windows) {
-    j["windows"].push_back({{"id", w.id}, {"instance", w.instance}, {"wall", w.wall}, {"centroid", vec(w.centroid)},
-                            {"width", w.width}, {"height", w.height}, {"sill", w.sill},
+    j["windows"].push_back({{"id", w.id},
+                            {"instance", w.instance},
+                            {"wall", w.wall},
+                            {"centroid", vec(w.centroid)},
+                            {"width", w.width},
+                            {"height", w.height},
+                            {"sill", w.sill},
                             {"visible_frames", w.visible_frames}});
   }
   j["objects"] = json::array();
   for (const auto& o : gt.objects) {
-    j["objects"].push_back({{"id", o.id}, {"instance", o.instance}, {"class", o.cls}, {"decal", o.decal},
-                            {"wall", optional(o.wall)}, {"centroid", vec(o.centroid)}, {"size", vec(o.size)},
+    j["objects"].push_back({{"id", o.id},
+                            {"instance", o.instance},
+                            {"class", o.cls},
+                            {"decal", o.decal},
+                            {"wall", optional(o.wall)},
+                            {"centroid", vec(o.centroid)},
+                            {"size", vec(o.size)},
                             {"observed_frames", o.observed_frames}});
   }
   j["rooms"] = json::array();
   for (const auto& r : gt.rooms) {
     json poly = json::array();
     for (const auto& p : r.polygon) poly.push_back({p.x(), p.y()});
-    j["rooms"].push_back({{"id", r.id}, {"name", r.name}, {"kind", std::string(toString(r.kind))}, {"polygon", poly}, {"area", r.area},
+    j["rooms"].push_back({{"id", r.id},
+                          {"name", r.name},
+                          {"kind", std::string(toString(r.kind))},
+                          {"polygon", poly},
+                          {"area", r.area},
                           {"observed_frames", r.observed_frames}});
   }
   j["connectivity"] = json::array();
   for (const auto& e : gt.connectivity) {
-    j["connectivity"].push_back({{"passage", e.passage}, {"from", e.from}, {"to", e.to}, {"traversable", e.traversable}});
+    j["connectivity"].push_back(
+        {{"passage", e.passage}, {"from", e.from}, {"to", e.to}, {"traversable", e.traversable}});
   }
   return j;
 }
 
 GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
   JsonFields top(j, "", file);
-  if (top.text("format") != kGroundTruthFormat) top.fail("format", "must be \"lintel-ground-truth\"");
+  if (top.text("format") != kGroundTruthFormat)
+    top.fail("format", "must be \"lintel-ground-truth\"");
   if (top.integer("version", 0) != kGroundTruthVersion) top.fail("version", "must be 1");
   GroundTruth gt;
   gt.sequence = top.text("sequence", "");
   gt.frames = top.integer("frames", 0);
   forEachObject(top, "walls", file, [&](const JsonFields& f) {
-    gt.walls.push_back({f.text("id"), f.integer("instance", 0), readArr<4>(f, "segment"), readArr<4>(f, "plane"),
-                        f.number("height"), f.number("thickness"), f.integer("observed_frames", 0)});
+    gt.walls.push_back({f.text("id"), f.integer("instance", 0), readArr<4>(f, "segment"),
+                        readArr<4>(f, "plane"), f.number("height"), f.number("thickness"),
+                        f.integer("observed_frames", 0)});
   });
   forEachObject(top, "doors", file, [&](const JsonFields& f) {
     GtDoor d;
@@ -125,8 +163,9 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
     gt.passages.push_back(p);
   });
   forEachObject(top, "windows", file, [&](const JsonFields& f) {
-    gt.windows.push_back({f.text("id"), f.integer("instance", 0), f.text("wall"), f.vector3("centroid"),
-                          f.number("width"), f.number("height"), f.number("sill"), f.integer("visible_frames", 0)});
+    gt.windows.push_back({f.text("id"), f.integer("instance", 0), f.text("wall"),
+                          f.vector3("centroid"), f.number("width"), f.number("height"),
+                          f.number("sill"), f.integer("visible_frames", 0)});
   });
   forEachObject(top, "objects", file, [&](const JsonFields& f) {
     GtObject o;
@@ -151,14 +190,19 @@ GroundTruth groundTruthFromJson(const json& j, const fs::path& file) {
     gt.rooms.push_back(r);
   });
   forEachObject(top, "connectivity", file, [&](const JsonFields& f) {
-    gt.connectivity.push_back({f.text("passage"), f.text("from"), f.text("to"), f.boolean("traversable", false)});
+    gt.connectivity.push_back(
+        {f.text("passage"), f.text("from"), f.text("to"), f.boolean("traversable", false)});
   });
   top.rejectUnknownKeys();
   return gt;
 }
 
-GroundTruth readGroundTruth(const fs::path& file) { return groundTruthFromJson(io::readJson(file), file); }
+GroundTruth readGroundTruth(const fs::path& file) {
+  return groundTruthFromJson(io::readJson(file), file);
+}
 
-void writeGroundTruth(const fs::path& file, const GroundTruth& gt) { io::writeJson(file, groundTruthToJson(gt)); }
+void writeGroundTruth(const fs::path& file, const GroundTruth& gt) {
+  io::writeJson(file, groundTruthToJson(gt));
+}
 
 }  // namespace lintel::sim

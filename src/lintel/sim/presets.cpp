@@ -78,8 +78,10 @@ struct Builder {
     return plan.walls.size() - 1;
   }
   void room(const std::string& name, double x0, double y0, double x1, double y1) {
-    plan.rooms.push_back({"r" + std::to_string(plan.rooms.size()), name,
-                          {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 0});
+    plan.rooms.push_back({"r" + std::to_string(plan.rooms.size()),
+                          name,
+                          {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}},
+                          0});
   }
   std::string nextOpeningId() const { return "o" + std::to_string(plan.openings.size()); }
 
@@ -127,8 +129,8 @@ struct Builder {
     plan.openings.push_back(o);
   }
   // A box standing flush against wall `w` on side `side`, centred at `offset` along it.
-  void againstWall(std::size_t w, int side, double offset, ObjectClass cls, double width, double depth,
-                   double height) {
+  void againstWall(std::size_t w, int side, double offset, ObjectClass cls, double width,
+                   double depth, double height) {
     const Wall& wall = plan.walls[w];
     Object b;
     b.id = "b" + std::to_string(plan.objects.size());
@@ -174,7 +176,8 @@ struct Builder {
   }
   void decal(std::size_t w, int side, double offset, const std::string& kind, double bottom,
              double width, double height) {
-    plan.decals.push_back({"p" + std::to_string(plan.decals.size()), kind, w, side, offset, bottom, width, height});
+    plan.decals.push_back(
+        {"p" + std::to_string(plan.decals.size()), kind, w, side, offset, bottom, width, height});
   }
   // A poster or whiteboard on a free stretch [lo, hi] of a wall face; sometimes door-sized at
   // floor level, the hardest look-alike of an opening.
@@ -203,9 +206,12 @@ std::vector<std::pair<OpeningKind, bool>> mixedKinds(Rng& rng, int n) {
                                                      {OpeningKind::kDoor, true},
                                                      {OpeningKind::kDoorway, false},
                                                      {OpeningKind::kArchway, false}};
-  while (static_cast<int>(kinds.size()) < n) kinds.push_back(kinds[static_cast<std::size_t>(rng.integer(0, 3))]);
+  while (static_cast<int>(kinds.size()) < n)
+    kinds.push_back(kinds[static_cast<std::size_t>(rng.integer(0, 3))]);
   kinds.resize(static_cast<std::size_t>(n));
-  for (std::size_t i = kinds.size(); i > 1; --i) std::swap(kinds[i - 1], kinds[static_cast<std::size_t>(rng.integer(0, static_cast<int>(i) - 1))]);
+  for (std::size_t i = kinds.size(); i > 1; --i)
+    std::swap(kinds[i - 1],
+              kinds[static_cast<std::size_t>(rng.integer(0, static_cast<int>(i) - 1))]);
   return kinds;
 }
 
@@ -224,7 +230,8 @@ FloorPlan office(std::uint64_t seed) {
   Rng& rng = b.rng;
   const int rooms = rng.integer(4, 8);
   const int south = (rooms + 1) / 2, north = rooms - south;
-  const double cw = rng.uniform(1.8, 2.2), depth_s = rng.uniform(3.6, 4.5), depth_n = rng.uniform(3.6, 4.5);
+  const double cw = rng.uniform(1.8, 2.2), depth_s = rng.uniform(3.6, 4.5),
+               depth_n = rng.uniform(3.6, 4.5);
   const double length = south * rng.uniform(3.4, 4.2);
   const std::size_t corridor_s = b.wall({0, 0}, {length, 0}, kInterior);
   const std::size_t corridor_n = b.wall({0, cw}, {length, cw}, kInterior);
@@ -254,26 +261,31 @@ FloorPlan office(std::uint64_t seed) {
       const double x0 = x, x1 = x + widths[static_cast<std::size_t>(i)];
       x = x1;
       const std::size_t east_side = i + 1 < n ? b.wall({x1, y_in}, {x1, y_out}, kInterior) : east;
-      b.room((is_south ? "south room " : "north room ") + std::to_string(i + 1), x0, std::min(y_in, y_out), x1, std::max(y_in, y_out));
+      b.room((is_south ? "south room " : "north room ") + std::to_string(i + 1), x0,
+             std::min(y_in, y_out), x1, std::max(y_in, y_out));
       const auto [kind, open] = kinds[kind_index++];
       const double slack = (x1 - x0) / 2 - 1.2;
       const double centre = (x0 + x1) / 2 + rng.uniform(-slack, slack);
       b.passage(host, centre, kind, open, room_side);
       const Opening o = b.plan.openings.back();  // a copy: more openings follow
-      (is_south ? corridor_openings_s : corridor_openings_n).push_back({o.offset - o.width / 2, o.offset + o.width / 2});
+      (is_south ? corridor_openings_s : corridor_openings_n)
+          .push_back({o.offset - o.width / 2, o.offset + o.width / 2});
       // A window in the outer wall, and a cabinet flush against the outer wall, sometimes in
       // front of that window.
       const double wx = (x0 + x1) / 2 + rng.uniform(-0.3, 0.3);
       b.window(outer, wx, x1 - x0 - 1.0);
       const double cab_w = rng.uniform(0.8, 1.2);
-      const double cab_x = rng.chance(0.35) ? wx : (rng.chance(0.5) ? x0 + 0.2 + cab_w / 2 : x1 - 0.2 - cab_w / 2);
+      const double cab_x =
+          rng.chance(0.35) ? wx : (rng.chance(0.5) ? x0 + 0.2 + cab_w / 2 : x1 - 0.2 - cab_w / 2);
       b.againstWall(outer, -room_side, cab_x, ObjectClass::kCabinet, cab_w, rng.uniform(0.4, 0.55),
                     rng.uniform(1.8, 2.0));
       // A poster or whiteboard on the room side of the corridor wall, clear of the opening.
       const double lo = x0, hi = o.offset - o.width / 2 - 0.2;
       const double lo2 = o.offset + o.width / 2 + 0.2, hi2 = x1;
-      if (hi - lo > hi2 - lo2) b.distractorDecal(host, room_side, lo + 0.1, hi);
-      else b.distractorDecal(host, room_side, lo2, hi2 - 0.1);
+      if (hi - lo > hi2 - lo2)
+        b.distractorDecal(host, room_side, lo + 0.1, hi);
+      else
+        b.distractorDecal(host, room_side, lo2, hi2 - 0.1);
       // Most rooms: a wardrobe or tall cabinet against a side wall, halfway between the
       // corridor and the outer wall (clear of the outer cabinet and of the walk's entry).
       if (b.look.chance(0.6)) {
@@ -299,9 +311,11 @@ FloorPlan office(std::uint64_t seed) {
   };
   auto free_s = freeStretches(corridor_openings_s), free_n = freeStretches(corridor_openings_n);
   if (!free_s.empty()) {
-    const Span s = free_s[static_cast<std::size_t>(rng.integer(0, static_cast<int>(free_s.size()) - 1))];
+    const Span s =
+        free_s[static_cast<std::size_t>(rng.integer(0, static_cast<int>(free_s.size()) - 1))];
     const double w = std::min(1.0, s.x1 - s.x0 - 0.2);
-    b.againstWall(corridor_s, +1, (s.x0 + s.x1) / 2, ObjectClass::kCabinet, w, 0.4, rng.uniform(1.8, 2.0));
+    b.againstWall(corridor_s, +1, (s.x0 + s.x1) / 2, ObjectClass::kCabinet, w, 0.4,
+                  rng.uniform(1.8, 2.0));
   }
   for (const auto& s : free_n) b.distractorDecal(corridor_n, -1, s.x0, s.x1);
   b.window(east, depth_s + cw / 2, cw - 0.6);
@@ -330,9 +344,11 @@ FloorPlan apartment(std::uint64_t seed) {
   // separates (the room graph is then the grid, a cycle when cols >= 2).
   std::vector<std::pair<std::size_t, double>> hosts;  // wall, centre of its span
   for (int i = 1; i < cols; ++i)
-    for (int j = 0; j < rows; ++j) hosts.emplace_back(b.wall({xs[i], ys[j]}, {xs[i], ys[j + 1]}, kInterior), 0.0);
+    for (int j = 0; j < rows; ++j)
+      hosts.emplace_back(b.wall({xs[i], ys[j]}, {xs[i], ys[j + 1]}, kInterior), 0.0);
   for (int j = 1; j < rows; ++j)
-    for (int i = 0; i < cols; ++i) hosts.emplace_back(b.wall({xs[i], ys[j]}, {xs[i + 1], ys[j]}, kInterior), 0.0);
+    for (int i = 0; i < cols; ++i)
+      hosts.emplace_back(b.wall({xs[i], ys[j]}, {xs[i + 1], ys[j]}, kInterior), 0.0);
   auto kinds = mixedKinds(rng, static_cast<int>(hosts.size()));
   // At most one closed door, so every room stays reachable.
   bool closed_used = false;
@@ -345,8 +361,8 @@ FloorPlan apartment(std::uint64_t seed) {
   for (std::size_t k = 0; k < hosts.size(); ++k) {
     const Wall& w = b.plan.walls[hosts[k].first];
     const double slack = w.length() / 2 - 1.2;
-    b.passage(hosts[k].first, w.length() / 2 + rng.uniform(-slack, slack), kinds[k].first, kinds[k].second,
-              rng.chance(0.5) ? 1 : -1);
+    b.passage(hosts[k].first, w.length() / 2 + rng.uniform(-slack, slack), kinds[k].first,
+              kinds[k].second, rng.chance(0.5) ? 1 : -1);
   }
   for (int i = 0; i < cols; ++i) {
     b.window(south, (xs[i] + xs[i + 1]) / 2, xs[i + 1] - xs[i] - 1.2);
@@ -385,7 +401,7 @@ FloorPlan singleRoom(std::uint64_t seed) {
   b.againstWall(n, -1, 0.3 + cab_w / 2, ObjectClass::kCabinet, cab_w, 0.45, rng.uniform(1.8, 2.0));
   b.againstWall(n, -1, X - 0.3 - 0.5, ObjectClass::kShelf, 1.0, 0.35, 1.9);
   b.againstWall(s, +1, X / 3, ObjectClass::kCabinet, 1.0, 0.45, 0.9);  // in front of a window
-  b.decal(n, -1, X / 2, "poster", 0.02, 0.9, 1.95);  // door-sized, on the ground
+  b.decal(n, -1, X / 2, "poster", 0.02, 0.9, 1.95);                    // door-sized, on the ground
   b.decal(w, -1, Y / 2, "whiteboard", 0.9, 1.6, 1.0);
   b.decal(e, +1, Y / 2 + 1.3, "poster", 1.1, 0.6, 0.8);  // beside the east window
   return b.plan;
@@ -400,10 +416,14 @@ const std::vector<std::string>& presetNames() {
 
 FloorPlan makePreset(const std::string& name, std::uint64_t seed) {
   FloorPlan plan;
-  if (name == "office") plan = office(seed);
-  else if (name == "apartment") plan = apartment(seed);
-  else if (name == "single-room") plan = singleRoom(seed);
-  else throw ConfigError("--preset: unknown preset '" + name + "' (office, apartment, single-room)");
+  if (name == "office")
+    plan = office(seed);
+  else if (name == "apartment")
+    plan = apartment(seed);
+  else if (name == "single-room")
+    plan = singleRoom(seed);
+  else
+    throw ConfigError("--preset: unknown preset '" + name + "' (office, apartment, single-room)");
   validateFloorPlan(plan);
   return plan;
 }

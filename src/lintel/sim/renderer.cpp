@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <opencv2/imgproc.hpp>
 
 #include "lintel/core/angles.hpp"
 #include "lintel/sim/random.hpp"
@@ -21,7 +21,8 @@ enum Stream : std::uint64_t { kRgb = 1, kBlob, kDoorMiss };
 
 // A 32-bit integer hash of a lattice point (textures need speed, not statistical quality).
 inline float lattice(int x, int y, int z) {
-  std::uint32_t h = static_cast<std::uint32_t>(x) * 0x8da6b343u ^ static_cast<std::uint32_t>(y) * 0xd8163841u ^
+  std::uint32_t h = static_cast<std::uint32_t>(x) * 0x8da6b343u ^
+                    static_cast<std::uint32_t>(y) * 0xd8163841u ^
                     static_cast<std::uint32_t>(z) * 0xcb1ab31fu;
   h ^= h >> 16;
   h *= 0x7feb352du;
@@ -36,7 +37,8 @@ float valueNoise(const Eigen::Vector2f& p) {
   auto smooth = [](float t) { return t * t * (3.0f - 2.0f * t); };
   const float tx = smooth(p.x() - fx), ty = smooth(p.y() - fy);
   auto lerp = [](float a, float b, float t) { return a + (b - a) * t; };
-  return lerp(lerp(lattice(x, y, 0), lattice(x + 1, y, 0), tx), lerp(lattice(x, y + 1, 0), lattice(x + 1, y + 1, 0), tx), ty);
+  return lerp(lerp(lattice(x, y, 0), lattice(x + 1, y, 0), tx),
+              lerp(lattice(x, y + 1, 0), lattice(x + 1, y + 1, 0), tx), ty);
 }
 
 // Texture coordinates of a point on a surface: the two world axes across its normal's
@@ -60,14 +62,16 @@ Eigen::Vector3f albedoAt(const Surface& s, const Eigen::Vector3f& p, const Eigen
     case Material::kFloor: {
       const float tx = fract(p.x() / 0.5f), ty = fract(p.y() / 0.5f);
       if (tx < 0.03f || ty < 0.03f) return s.albedo * 0.45f;  // grout
-      const float tile = lattice(static_cast<int>(std::floor(p.x() / 0.5f)), static_cast<int>(std::floor(p.y() / 0.5f)), 7);
+      const float tile = lattice(static_cast<int>(std::floor(p.x() / 0.5f)),
+                                 static_cast<int>(std::floor(p.y() / 0.5f)), 7);
       return s.albedo * (0.7f + 0.3f * tile + 0.15f * valueNoise(q * 18.0f));
     }
     case Material::kCeiling:
       return s.albedo * (0.9f + 0.1f * valueNoise(q * 5.0f));
     case Material::kWood:
     case Material::kTable: {
-      const float grain = 0.5f + 0.5f * std::sin((p.x() + p.y()) * 45.0f + 8.0f * valueNoise(q * 2.0f));
+      const float grain =
+          0.5f + 0.5f * std::sin((p.x() + p.y()) * 45.0f + 8.0f * valueNoise(q * 2.0f));
       return s.albedo * (0.75f + 0.25f * grain);
     }
     case Material::kCabinet: {
@@ -76,8 +80,12 @@ Eigen::Vector3f albedoAt(const Surface& s, const Eigen::Vector3f& p, const Eigen
     }
     case Material::kPoster: {
       const Eigen::Vector3f q = p * 7.0f;
-      const float a = lattice(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())), static_cast<int>(std::floor(q.z())));
-      return Eigen::Vector3f(s.albedo.x() * (0.4f + 0.6f * a), s.albedo.y() + 0.6f * (1 - a), s.albedo.z() + 0.5f * a).cwiseMin(1.0f);
+      const float a =
+          lattice(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())),
+                  static_cast<int>(std::floor(q.z())));
+      return Eigen::Vector3f(s.albedo.x() * (0.4f + 0.6f * a), s.albedo.y() + 0.6f * (1 - a),
+                             s.albedo.z() + 0.5f * a)
+          .cwiseMin(1.0f);
     }
     case Material::kWhiteboard:
       return valueNoise(q * 9.0f) > 0.78f ? Eigen::Vector3f(0.15f, 0.2f, 0.45f) : s.albedo;
@@ -124,8 +132,9 @@ void Renderer::castRows(const Pose& T_world_cam, int row0, int row1, RenderedFra
       for (int k = 0; k < 8; ++k) {
         const int u = u0 + k;
         active[k] = u < width;
-        const Eigen::Vector3f d = R * Eigen::Vector3f(static_cast<float>((u - camera_.cx) / camera_.fx),
-                                                      static_cast<float>((v - camera_.cy) / camera_.fy), 1.0f);
+        const Eigen::Vector3f d =
+            R * Eigen::Vector3f(static_cast<float>((u - camera_.cx) / camera_.fx),
+                                static_cast<float>((v - camera_.cy) / camera_.fy), 1.0f);
         dx[k] = d.x(), dy[k] = d.y(), dz[k] = d.z();
       }
       scene_.cast8(o, dx, dy, dz, active, hits);
@@ -151,7 +160,8 @@ void Renderer::castRows(const Pose& T_world_cam, int row0, int row1, RenderedFra
         out.exact_depth.at<float>(v, u) = z;
         out.incidence_cosine.at<float>(v, u) = cosine;
         out.depth.at<float>(v, u) = z;
-        const Eigen::Vector3f c = (albedoAt(s, p, h.normal) * (0.3f + 0.7f * cosine)).cwiseMin(1.0f) * 255.0f;
+        const Eigen::Vector3f c =
+            (albedoAt(s, p, h.normal) * (0.3f + 0.7f * cosine)).cwiseMin(1.0f) * 255.0f;
         bgr = cv::Vec3b(static_cast<std::uint8_t>(c.z()), static_cast<std::uint8_t>(c.y()),
                         static_cast<std::uint8_t>(c.x()));
         out.labels.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(s.cls);
@@ -176,8 +186,10 @@ void Renderer::applyDepthNoise(std::size_t frame, RenderedFrame& out) const {
         const std::uint64_t bits = mix64(frame_key + static_cast<std::uint64_t>(v) * W + u);
         const float lateral = static_cast<float>(sensor_.lateral_sigma_px);
         // Lateral noise: read the depth of a nearby pixel.
-        const int su = std::clamp(u + static_cast<int>(std::lround(lateral * gaussianFrom12Bits(bits))), 0, W - 1);
-        const int sv = std::clamp(v + static_cast<int>(std::lround(lateral * gaussianFrom12Bits(bits >> 12))), 0, H - 1);
+        const int su = std::clamp(
+            u + static_cast<int>(std::lround(lateral * gaussianFrom12Bits(bits))), 0, W - 1);
+        const int sv = std::clamp(
+            v + static_cast<int>(std::lround(lateral * gaussianFrom12Bits(bits >> 12))), 0, H - 1);
         float z = exact.at<float>(sv, su);
         if (z <= 0.0f || cosine.at<float>(sv, su) < cos_grazing) {
           out.depth.at<float>(v, u) = 0.0f;
@@ -194,10 +206,12 @@ void Renderer::applyDepthNoise(std::size_t frame, RenderedFrame& out) const {
           continue;
         }
         const double dz = z - sensor_.axial_z0;
-        double zn = z + (sensor_.axial_a + sensor_.axial_b * dz * dz) * gaussianFrom12Bits(bits >> 24);
+        double zn =
+            z + (sensor_.axial_a + sensor_.axial_b * dz * dz) * gaussianFrom12Bits(bits >> 24);
         if (sensor_.disparity_step_px > 0.0 && zn > 0.0) {
           const double disparity = bf / zn;
-          const double q = std::round(disparity / sensor_.disparity_step_px) * sensor_.disparity_step_px;
+          const double q =
+              std::round(disparity / sensor_.disparity_step_px) * sensor_.disparity_step_px;
           zn = q > 0.0 ? bf / q : 0.0;
         }
         out.depth.at<float>(v, u) =
@@ -230,7 +244,8 @@ void Renderer::applySegmentationNoise(std::size_t frame, RenderedFrame& out) con
   // Doors missed by the segmenter: the whole door instance reads as wall in this frame.
   for (int v = 0; v < labels.rows; ++v) {
     for (int u = 0; u < labels.cols; ++u) {
-      if (labels.at<std::uint8_t>(v, u) != static_cast<std::uint8_t>(SemanticClass::kDoor)) continue;
+      if (labels.at<std::uint8_t>(v, u) != static_cast<std::uint8_t>(SemanticClass::kDoor))
+        continue;
       const std::uint16_t id = out.instances.at<std::uint16_t>(v, u);
       if (uniform01(hashKey(seed_ ^ kDoorMiss, frame, id)) < segmentation_.door_miss_rate) {
         labels.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(SemanticClass::kWall);

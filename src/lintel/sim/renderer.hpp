@@ -12,10 +12,10 @@
 namespace lintel::sim {
 
 struct RenderedFrame {
-  cv::Mat rgb;        ///< CV_8UC3, BGR
-  cv::Mat depth;      ///< CV_32FC1, metres, 0 = no reading
-  cv::Mat labels;     ///< CV_8UC1, SemanticClass
-  cv::Mat instances;  ///< CV_16UC1, instance ids (scene.hpp)
+  cv::Mat rgb;               ///< CV_8UC3, BGR
+  cv::Mat depth;             ///< CV_32FC1, metres, 0 = no reading
+  cv::Mat labels;            ///< CV_8UC1, SemanticClass
+  cv::Mat instances;         ///< CV_16UC1, instance ids (scene.hpp)
   cv::Mat exact_depth;       ///< CV_32FC1, depth before the sensor model (0 = nothing / glass)
   cv::Mat incidence_cosine;  ///< CV_32FC1, |cos| of the angle between ray and surface normal
 };

@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kPaneThickness = 0.01;
 constexpr double kDecalThickness = 0.004;
-constexpr double kArchStep = 0.04;  // width of the steps that approximate an arch, metres
+constexpr double kArchStep = 0.04;    // width of the steps that approximate an arch, metres
 constexpr double kNicheSkin = 0.005;  // the back of a niche: a thin box with the niche's instance
 
 Eigen::Vector3f rgb(int r, int g, int b) { return Eigen::Vector3f(r, g, b) / 255.0f; }
@@ -237,8 +237,8 @@ void addOpeningContent(BoxBuilder& b, const FloorPlan& plan, std::size_t oi) {
   const Wall& w = plan.walls[o.wall];
   const double elevation = plan.storeys[w.storey].elevation;
   if (o.kind == OpeningKind::kWindow) {
-    const std::uint32_t s = b.surface({SemanticClass::kWindow, instance_id::opening(oi), Material::kGlass,
-                                       rgb(200, 225, 245)});
+    const std::uint32_t s = b.surface(
+        {SemanticClass::kWindow, instance_id::opening(oi), Material::kGlass, rgb(200, 225, 245)});
     const Eigen::Vector2d c = w.at(o.offset);
     b.add({c.x(), c.y(), elevation + o.sill + o.height / 2}, wallAxes(w),
           {o.width / 2, kPaneThickness / 2, o.height / 2}, s);
@@ -350,8 +350,8 @@ void addObject(BoxBuilder& b, const FloorPlan& plan, std::size_t i) {
   const std::uint32_t s =
       b.surface({SemanticClass::kFurniture, instance_id::object(i), look.material, look.albedo});
   const double elevation = plan.storeys[obj.storey].elevation;
-  b.add({obj.center.x(), obj.center.y(), elevation + obj.size.z() / 2}, yawAxes(degToRad(obj.yaw_deg)),
-        obj.size / 2, s);
+  b.add({obj.center.x(), obj.center.y(), elevation + obj.size.z() / 2},
+        yawAxes(degToRad(obj.yaw_deg)), obj.size / 2, s);
   if (obj.cls == ObjectClass::kWardrobe || obj.cls == ObjectClass::kTallCabinet) {
     const std::uint32_t metal = b.surface(
         {SemanticClass::kFurniture, instance_id::object(i), Material::kMetal, rgb(190, 190, 184)});
@@ -363,11 +363,13 @@ void addDecal(BoxBuilder& b, const FloorPlan& plan, std::size_t i) {
   const Decal& d = plan.decals[i];
   const Wall& w = plan.walls[d.wall];
   const bool board = d.kind == "whiteboard";
-  const Eigen::Vector3f color = board ? rgb(245, 245, 240)
-                                      : Eigen::Vector3f(rgb(200, 60, 50 + static_cast<int>(40 * (i % 5))));
+  const Eigen::Vector3f color =
+      board ? rgb(245, 245, 240)
+            : Eigen::Vector3f(rgb(200, 60, 50 + static_cast<int>(40 * (i % 5))));
   const std::uint32_t s = b.surface({SemanticClass::kOther, instance_id::decal(i),
                                      board ? Material::kWhiteboard : Material::kPoster, color});
-  const Eigen::Vector2d c = w.at(d.offset) + d.side * (w.thickness / 2 + kDecalThickness / 2 + 0.001) * w.normal();
+  const Eigen::Vector2d c =
+      w.at(d.offset) + d.side * (w.thickness / 2 + kDecalThickness / 2 + 0.001) * w.normal();
   const double elevation = plan.storeys[w.storey].elevation;
   b.add({c.x(), c.y(), elevation + d.bottom + d.height / 2}, wallAxes(w),
         {d.width / 2, kDecalThickness / 2, d.height / 2}, s);
@@ -387,9 +389,12 @@ void addFloorAndCeiling(BoxBuilder& b, const FloorPlan& plan, std::size_t si) {
   const Storey& st = plan.storeys[si];
   const Eigen::Vector2d c = (lo + hi) / 2, h = (hi - lo) / 2;
   constexpr double kSlab = 0.1;
-  const std::uint32_t fs = b.surface({SemanticClass::kFloor, instance_id::floor(si), Material::kFloor, rgb(150, 140, 128)});
-  const std::uint32_t cs = b.surface({SemanticClass::kCeiling, instance_id::ceiling(si), Material::kCeiling, rgb(236, 236, 232)});
-  b.add({c.x(), c.y(), st.elevation - kSlab / 2}, Eigen::Matrix3d::Identity(), {h.x(), h.y(), kSlab / 2}, fs);
+  const std::uint32_t fs = b.surface(
+      {SemanticClass::kFloor, instance_id::floor(si), Material::kFloor, rgb(150, 140, 128)});
+  const std::uint32_t cs = b.surface(
+      {SemanticClass::kCeiling, instance_id::ceiling(si), Material::kCeiling, rgb(236, 236, 232)});
+  b.add({c.x(), c.y(), st.elevation - kSlab / 2}, Eigen::Matrix3d::Identity(),
+        {h.x(), h.y(), kSlab / 2}, fs);
   b.add({c.x(), c.y(), st.elevation + st.ceiling_height + kSlab / 2}, Eigen::Matrix3d::Identity(),
         {h.x(), h.y(), kSlab / 2}, cs);
 }

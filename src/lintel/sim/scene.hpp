@@ -56,7 +56,7 @@ inline std::uint16_t ceiling(std::size_t i) { return static_cast<std::uint16_t>(
 
 struct RayHit {
   bool hit = false;
-  float t = 0.0f;                 ///< ray parameter: hit = origin + t * dir
+  float t = 0.0f;                   ///< ray parameter: hit = origin + t * dir
   Eigen::Vector3f normal{0, 0, 1};  ///< unit geometric normal (either orientation)
   std::uint32_t surface = 0;
 };

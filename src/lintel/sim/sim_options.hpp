@@ -52,7 +52,8 @@ struct WalkOptions {
 
   void validate() const {
     if (duration < 0) throw ConfigError("walk.duration must be >= 0");
-    if (!(speed >= 0.3 && speed <= 1.0)) throw ConfigError("walk.speed must be within 0.3..1.0 m/s");
+    if (!(speed >= 0.3 && speed <= 1.0))
+      throw ConfigError("walk.speed must be within 0.3..1.0 m/s");
     if (!(camera_height >= 1.2 && camera_height <= 1.6)) {
       throw ConfigError("walk.camera_height must be within 1.2..1.6 m");
     }
@@ -90,8 +91,10 @@ struct SensorOptions {
     if (axial_a < 0 || axial_b < 0 || lateral_sigma_px < 0 || rgb_sigma < 0) {
       throw ConfigError("sensor noise terms must be >= 0");
     }
-    if (!(min_depth >= 0 && max_depth > min_depth)) throw ConfigError("sensor.max_depth must exceed sensor.min_depth");
-    if (!(edge_dropout >= 0 && edge_dropout <= 1)) throw ConfigError("sensor.edge_dropout must be within 0..1");
+    if (!(min_depth >= 0 && max_depth > min_depth))
+      throw ConfigError("sensor.max_depth must exceed sensor.min_depth");
+    if (!(edge_dropout >= 0 && edge_dropout <= 1))
+      throw ConfigError("sensor.edge_dropout must be within 0..1");
   }
   template <typename V>
   void visit(V&& v) {
@@ -99,14 +102,19 @@ struct SensorOptions {
     v("axial_a", axial_a, "m; axial noise sigma_z(z) = a + b (z - z0)^2");
     v("axial_b", axial_b, "1/m; see axial_a");
     v("axial_z0", axial_z0, "m; see axial_a");
-    v("lateral_sigma_px", lateral_sigma_px, "px; lateral noise: each pixel reads depth from a neighbour this far (Gaussian)");
+    v("lateral_sigma_px", lateral_sigma_px,
+      "px; lateral noise: each pixel reads depth from a neighbour this far (Gaussian)");
     v("baseline", baseline, "m; projector-camera baseline for disparity quantisation");
-    v("disparity_step_px", disparity_step_px, "px; disparity quantisation step (Kinect: 1/8), 0 = off");
+    v("disparity_step_px", disparity_step_px,
+      "px; disparity quantisation step (Kinect: 1/8), 0 = off");
     v("min_depth", min_depth, "m; no depth nearer than this");
     v("max_depth", max_depth, "m; no depth farther than this");
-    v("grazing_angle_deg", grazing_angle_deg, "deg; no depth where the ray meets the surface more obliquely");
-    v("edge_jump", edge_jump, "m; a depth step to a neighbour larger than this marks a discontinuity");
-    v("edge_dropout", edge_dropout, "probability that a pixel on a depth discontinuity has no depth");
+    v("grazing_angle_deg", grazing_angle_deg,
+      "deg; no depth where the ray meets the surface more obliquely");
+    v("edge_jump", edge_jump,
+      "m; a depth step to a neighbour larger than this marks a discontinuity");
+    v("edge_dropout", edge_dropout,
+      "probability that a pixel on a depth discontinuity has no depth");
     v("rgb_sigma", rgb_sigma, "colour noise sigma, in 8-bit levels");
   }
 };

@@ -34,7 +34,8 @@ Eigen::Vector3d openingCentre(const FloorPlan& plan, const Opening& o) {
 }
 
 std::string passageKind(const Opening& o) {
-  if (o.kind == OpeningKind::kDoor) return o.leaf.state == DoorState::kOpen ? "open door" : "closed door";
+  if (o.kind == OpeningKind::kDoor)
+    return o.leaf.state == DoorState::kOpen ? "open door" : "closed door";
   return std::string(openingKindName(o.kind));
 }
 
@@ -48,7 +49,8 @@ bool walkCrosses(const FloorPlan& plan, const Opening& o, const Walk& walk) {
   const Wall& w = plan.walls[o.wall];
   const Eigen::Vector2d n = w.normal();
   for (std::size_t i = 0; i + 1 < walk.poses.size(); ++i) {
-    const Eigen::Vector2d a = walk.poses[i].translation().head<2>(), b = walk.poses[i + 1].translation().head<2>();
+    const Eigen::Vector2d a = walk.poses[i].translation().head<2>(),
+                          b = walk.poses[i + 1].translation().head<2>();
     const double sa = n.dot(a - w.start), sb = n.dot(b - w.start);
     if (sa * sb >= 0) continue;
     const Eigen::Vector2d x = a + (b - a) * (sa / (sa - sb));
@@ -59,8 +61,8 @@ bool walkCrosses(const FloorPlan& plan, const Opening& o, const Walk& walk) {
 }
 
 // Whether the opening is in view and unoccluded: any of five points spread over it.
-bool openingVisible(const FloorPlan& plan, const Opening& o, const Scene& scene, const Pose& T_world_cam,
-                    const CameraIntrinsics& cam, double max_depth) {
+bool openingVisible(const FloorPlan& plan, const Opening& o, const Scene& scene,
+                    const Pose& T_world_cam, const CameraIntrinsics& cam, double max_depth) {
   const Wall& w = plan.walls[o.wall];
   const Eigen::Vector3d c = openingCentre(plan, o);
   const Eigen::Vector3d t(w.direction().x(), w.direction().y(), 0.0);
@@ -80,7 +82,6 @@ bool openingVisible(const FloorPlan& plan, const Opening& o, const Scene& scene,
   return false;
 }
 
-
 }  // namespace
 
 CameraIntrinsics intrinsicsOf(const CameraOptions& c) {
@@ -94,15 +95,21 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
   for (std::size_t i = 0; i < plan.walls.size(); ++i) {
     const Wall& w = plan.walls[i];
     const Eigen::Vector3d n(w.normal().x(), w.normal().y(), 0.0);
-    gt.walls.push_back({w.id, instance_id::wall(i), {w.start.x(), w.start.y(), w.end.x(), w.end.y()},
-                        planeOf(n, {w.start.x(), w.start.y(), 0.0}), w.height, w.thickness, 0});
+    gt.walls.push_back({w.id,
+                        instance_id::wall(i),
+                        {w.start.x(), w.start.y(), w.end.x(), w.end.y()},
+                        planeOf(n, {w.start.x(), w.start.y(), 0.0}),
+                        w.height,
+                        w.thickness,
+                        0});
   }
   for (std::size_t i = 0; i < plan.openings.size(); ++i) {
     const Opening& o = plan.openings[i];
     const Wall& w = plan.walls[o.wall];
     const Eigen::Vector3d centre = openingCentre(plan, o);
     if (o.kind == OpeningKind::kWindow) {
-      gt.windows.push_back({o.id, instance_id::opening(i), w.id, centre, o.width, o.height, o.sill, 0});
+      gt.windows.push_back(
+          {o.id, instance_id::opening(i), w.id, centre, o.width, o.height, o.sill, 0});
       continue;
     }
     GtPassage p;
@@ -135,7 +142,8 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
       gt.doors.push_back(d);
     }
     gt.passages.push_back(p);
-    if (p.rooms[0] && p.rooms[1]) gt.connectivity.push_back({p.id, *p.rooms[0], *p.rooms[1], p.traversable});
+    if (p.rooms[0] && p.rooms[1])
+      gt.connectivity.push_back({p.id, *p.rooms[0], *p.rooms[1], p.traversable});
   }
   for (std::size_t i = 0; i < plan.objects.size(); ++i) {
     const Object& b = plan.objects[i];
@@ -146,16 +154,28 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
       if (dist < w.thickness / 2 + b.size.y() / 2 + 0.05 && u > 0 && u < w.length()) against = w.id;
     }
     const double z = plan.storeys[b.storey].elevation + b.size.z() / 2;
-    gt.objects.push_back({b.id, instance_id::object(i), std::string(objectClassName(b.cls)), false, against,
-                          {b.center.x(), b.center.y(), z}, b.size, 0});
+    gt.objects.push_back({b.id,
+                          instance_id::object(i),
+                          std::string(objectClassName(b.cls)),
+                          false,
+                          against,
+                          {b.center.x(), b.center.y(), z},
+                          b.size,
+                          0});
   }
   for (std::size_t i = 0; i < plan.decals.size(); ++i) {
     const Decal& d = plan.decals[i];
     const Wall& w = plan.walls[d.wall];
     const Eigen::Vector2d c = w.at(d.offset) + d.side * (w.thickness / 2) * w.normal();
-    gt.objects.push_back({d.id, instance_id::decal(i), d.kind, true, w.id,
-                          {c.x(), c.y(), plan.storeys[w.storey].elevation + d.bottom + d.height / 2},
-                          {d.width, 0.004, d.height}, 0});
+    gt.objects.push_back(
+        {d.id,
+         instance_id::decal(i),
+         d.kind,
+         true,
+         w.id,
+         {c.x(), c.y(), plan.storeys[w.storey].elevation + d.bottom + d.height / 2},
+         {d.width, 0.004, d.height},
+         0});
   }
   // A niche is a distractor: its centroid is the middle of its mouth on the wall's face, its
   // size [along the wall, depth, height].
@@ -179,14 +199,16 @@ GroundTruth groundTruthOf(const FloorPlan& plan, const Walk& walk) {
     const Eigen::Vector2d ext = hi - lo;
     const bool corridor = std::max(ext.x(), ext.y()) > 2.5 * std::min(ext.x(), ext.y());
     int inside = 0;
-    for (const auto& pose : walk.poses) inside += pointInPolygon(r.polygon, pose.translation().head<2>()) ? 1 : 0;
-    gt.rooms.push_back({r.id, r.name, corridor ? RoomKind::kCorridor : RoomKind::kRoom, r.polygon, polygonArea(r.polygon), inside});
+    for (const auto& pose : walk.poses)
+      inside += pointInPolygon(r.polygon, pose.translation().head<2>()) ? 1 : 0;
+    gt.rooms.push_back({r.id, r.name, corridor ? RoomKind::kCorridor : RoomKind::kRoom, r.polygon,
+                        polygonArea(r.polygon), inside});
   }
   return gt;
 }
 
-SimulateResult renderSequence(const FloorPlan& plan, const SimulateOptions& options, io::FrameSink& sink,
-                              const ProgressCallback& progress) {
+SimulateResult renderSequence(const FloorPlan& plan, const SimulateOptions& options,
+                              io::FrameSink& sink, const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
   options.camera.validate();
   const CameraIntrinsics cam = intrinsicsOf(options.camera);
@@ -200,7 +222,8 @@ SimulateResult renderSequence(const FloorPlan& plan, const SimulateOptions& opti
   const std::size_t n = walk.poses.size();
   std::vector<std::atomic<int>> observed(kMaxInstance);
   std::vector<std::atomic<int>> opening_visible(plan.openings.size());
-  const std::size_t min_pixels = static_cast<std::size_t>(kObservedPixelFraction * cam.width * cam.height);
+  const std::size_t min_pixels =
+      static_cast<std::size_t>(kObservedPixelFraction * cam.width * cam.height);
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
   const double timestamp0 = 1000.0;  // TUM-like timestamps, away from zero
@@ -218,20 +241,23 @@ SimulateResult renderSequence(const FloorPlan& plan, const SimulateOptions& opti
     std::vector<std::uint32_t> counts(kMaxInstance, 0);
     for (int v = 0; v < f.instances.rows; ++v) {
       const auto* row = f.instances.ptr<std::uint16_t>(v);
-      for (int u = 0; u < f.instances.cols; ++u) ++counts[std::min<std::size_t>(row[u], kMaxInstance - 1)];
+      for (int u = 0; u < f.instances.cols; ++u)
+        ++counts[std::min<std::size_t>(row[u], kMaxInstance - 1)];
     }
     for (std::size_t id = 1; id < kMaxInstance; ++id) {
       if (counts[id] >= min_pixels) observed[id].fetch_add(1, std::memory_order_relaxed);
     }
     for (std::size_t k = 0; k < plan.openings.size(); ++k) {
-      if (openingVisible(plan, plan.openings[k], scene, walk.poses[i], cam, options.sensor.max_depth)) {
+      if (openingVisible(plan, plan.openings[k], scene, walk.poses[i], cam,
+                         options.sensor.max_depth)) {
         opening_visible[k].fetch_add(1, std::memory_order_relaxed);
       }
     }
     Frame frame;
     frame.index = i;
     frame.timestamp = timestamp0 + walk.timestamps[i];
-    frame.rgb = f.rgb, frame.depth = f.depth, frame.labels = f.labels, frame.instances = f.instances;
+    frame.rgb = f.rgb, frame.depth = f.depth, frame.labels = f.labels,
+    frame.instances = f.instances;
     frame.T_world_cam = walk.poses[i];
     sink.write(frame);
     pool.push(std::move(buffer));
@@ -254,21 +280,25 @@ SimulateResult renderSequence(const FloorPlan& plan, const SimulateOptions& opti
   for (auto& o : gt.objects) o.observed_frames = observed[static_cast<std::size_t>(o.instance)];
   for (std::size_t k = 0; k < plan.openings.size(); ++k) {
     const std::string& id = plan.openings[k].id;
-    for (auto& w : gt.windows) if (w.id == id) w.visible_frames = opening_visible[k];
-    for (auto& p : gt.passages) if (p.id == "q" + std::to_string(k)) p.visible_frames = opening_visible[k];
+    for (auto& w : gt.windows)
+      if (w.id == id) w.visible_frames = opening_visible[k];
+    for (auto& p : gt.passages)
+      if (p.id == "q" + std::to_string(k)) p.visible_frames = opening_visible[k];
   }
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
-SimulateResult simulateSequence(const FloorPlan& plan, const SimulateOptions& options, const fs::path& out,
-                                const ProgressCallback& progress) {
+SimulateResult simulateSequence(const FloorPlan& plan, const SimulateOptions& options,
+                                const fs::path& out, const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
   io::TumFolderWriter folder(out, intrinsicsOf(options.camera), options.png_compression);
   SimulateResult result = renderSequence(plan, options, folder, progress);
   writeFloorPlan(out / "floorplan.json", plan);
   writeGroundTruth(out / "ground_truth.json", result.ground_truth);
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

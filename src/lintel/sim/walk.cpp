@@ -13,10 +13,10 @@ namespace lintel::sim {
 namespace {
 
 constexpr double kApproach = 1.05;  // m from a wall's centreline: beyond the reach of an open leaf
-constexpr double kFaceDoor = 1.0;     // m in front of a closed door, to look at it
+constexpr double kFaceDoor = 1.0;   // m in front of a closed door, to look at it
 constexpr double kSweepDeg = 40.0;  // look-around half angle on entering a room
-constexpr double kRamp = 0.5;         // s to reach cruise speed
-constexpr double kTurnRamp = 0.3;     // s to reach the cruise turn rate
+constexpr double kRamp = 0.5;       // s to reach cruise speed
+constexpr double kTurnRamp = 0.3;   // s to reach the cruise turn rate
 
 double wrapAngle(double a) {
   while (a > M_PI) a -= 2 * M_PI;
@@ -61,7 +61,8 @@ struct Segment {
 
 class TourBuilder {
  public:
-  TourBuilder(const WalkOptions& o, Eigen::Vector2d start, double yaw) : options_(o), pos_(start), yaw_(yaw) {}
+  TourBuilder(const WalkOptions& o, Eigen::Vector2d start, double yaw)
+      : options_(o), pos_(start), yaw_(yaw) {}
 
   void turnTo(double yaw) {
     const double delta = wrapAngle(yaw - yaw_);
@@ -70,14 +71,16 @@ class TourBuilder {
   }
   void turnBy(double delta) {
     const double rate = degToRad(options_.turn_rate_deg);
-    segments_.push_back({pos_, pos_, yaw_, yaw_ + delta, Profile(std::abs(delta), rate, kTurnRamp), true, 0.0});
+    segments_.push_back(
+        {pos_, pos_, yaw_, yaw_ + delta, Profile(std::abs(delta), rate, kTurnRamp), true, 0.0});
     yaw_ += delta;
   }
   void moveTo(const Eigen::Vector2d& p) {
     const Eigen::Vector2d d = p - pos_;
     if (d.norm() < 1e-3) return;
     turnTo(std::atan2(d.y(), d.x()));
-    segments_.push_back({pos_, p, yaw_, yaw_, Profile(d.norm(), options_.speed, kRamp), false, 0.0});
+    segments_.push_back(
+        {pos_, p, yaw_, yaw_, Profile(d.norm(), options_.speed, kRamp), false, 0.0});
     pos_ = p;
   }
   void hold(double seconds) {
@@ -138,8 +141,11 @@ struct Obstacles {
     for (int k = 0; k <= steps; ++k) {
       const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / steps);
       for (const auto& box : boxes) {
-        const Eigen::Vector3d q = box.axes.transpose() * (Eigen::Vector3d(p.x(), p.y(), box.center.z()) - box.center);
-        if (std::abs(q.x()) < box.half.x() + clearance && std::abs(q.y()) < box.half.y() + clearance) return true;
+        const Eigen::Vector3d q =
+            box.axes.transpose() * (Eigen::Vector3d(p.x(), p.y(), box.center.z()) - box.center);
+        if (std::abs(q.x()) < box.half.x() + clearance &&
+            std::abs(q.y()) < box.half.y() + clearance)
+          return true;
       }
     }
     return false;
@@ -172,7 +178,8 @@ class TourPlanner {
  private:
   bool hasTraversableOpening(std::size_t room) const {
     for (const auto& s : sides_) {
-      if ((s.room_plus == room || s.room_minus == room) && plan_.openings[s.opening].traversable()) return true;
+      if ((s.room_plus == room || s.room_minus == room) && plan_.openings[s.opening].traversable())
+        return true;
     }
     return false;
   }
@@ -190,7 +197,8 @@ class TourPlanner {
     constexpr double kClearance = 0.3;
     if (obstacles_.blocks(tour_.position(), p, kClearance)) {
       const Eigen::Vector2d middle = centroid(plan_.rooms[current_room_].polygon);
-      if (!obstacles_.blocks(tour_.position(), middle, kClearance) && !obstacles_.blocks(middle, p, kClearance)) {
+      if (!obstacles_.blocks(tour_.position(), middle, kClearance) &&
+          !obstacles_.blocks(middle, p, kClearance)) {
         tour_.moveTo(middle);
       }
     }
@@ -250,7 +258,8 @@ class TourPlanner {
 };
 
 Pose cameraPose(const Eigen::Vector3d& position, double yaw, double pitch, double roll) {
-  const Eigen::Vector3d forward(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
+  const Eigen::Vector3d forward(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch),
+                                std::sin(pitch));
   Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
   Eigen::Vector3d down = forward.cross(right);
   const Eigen::AngleAxisd rolled(roll, forward);
@@ -270,7 +279,8 @@ Walk planWalk(const FloorPlan& plan, const WalkOptions& options, double fps, std
               std::size_t start_room) {
   options.validate();
   if (plan.rooms.empty()) throw DataError("the floor plan has no rooms to walk through");
-  if (start_room >= plan.rooms.size()) throw DataError("walk: no room " + std::to_string(start_room));
+  if (start_room >= plan.rooms.size())
+    throw DataError("walk: no room " + std::to_string(start_room));
   const Eigen::Vector2d start = centroid(plan.rooms[start_room].polygon);
   TourBuilder tour(options, start, 0.0);
   TourPlanner(plan, tour).start(start_room);
@@ -301,31 +311,39 @@ Walk planWalk(const FloorPlan& plan, const WalkOptions& options, double fps, std
     double yaw = s.yaw_to;
     if (s.hold <= 0 && s.profile.length > 0) {
       const double f = s.profile.at(local) / s.profile.length;
-      if (s.turn) yaw = s.yaw_from + f * (s.yaw_to - s.yaw_from);
-      else p = s.from + f * (s.to - s.from);
+      if (s.turn)
+        yaw = s.yaw_from + f * (s.yaw_to - s.yaw_from);
+      else
+        p = s.from + f * (s.to - s.from);
     }
-    yaw += degToRad(options.yaw_sway_deg) * (0.7 * std::sin(2 * M_PI * 0.23 * t + phase_yaw) + 0.3 * std::sin(2 * M_PI * 0.61 * t));
-    const double pitch = -degToRad(options.pitch_down_deg) + degToRad(options.pitch_sway_deg) * std::sin(2 * M_PI * 0.17 * t + phase_pitch);
+    yaw += degToRad(options.yaw_sway_deg) *
+           (0.7 * std::sin(2 * M_PI * 0.23 * t + phase_yaw) + 0.3 * std::sin(2 * M_PI * 0.61 * t));
+    const double pitch =
+        -degToRad(options.pitch_down_deg) +
+        degToRad(options.pitch_sway_deg) * std::sin(2 * M_PI * 0.17 * t + phase_pitch);
     const double roll = degToRad(1.0) * std::sin(2 * M_PI * 0.29 * t + phase_roll);
-    const double z = elevation + options.camera_height + 0.02 * std::sin(2 * M_PI * 1.7 * t + phase_bob);
+    const double z =
+        elevation + options.camera_height + 0.02 * std::sin(2 * M_PI * 1.7 * t + phase_bob);
     walk.timestamps.push_back(t);
     walk.poses.push_back(cameraPose({p.x(), p.y(), z}, yaw, pitch, roll));
   }
   return walk;
 }
 
-void checkWalk(const Walk& walk, const std::vector<OrientedBox>& boxes, const std::vector<Surface>& surfaces,
-               double clearance) {
+void checkWalk(const Walk& walk, const std::vector<OrientedBox>& boxes,
+               const std::vector<Surface>& surfaces, double clearance) {
   for (std::size_t i = 0; i < walk.poses.size(); ++i) {
     const Eigen::Vector3d c = walk.poses[i].translation();
     for (const auto& box : boxes) {
       const Surface& s = surfaces[box.surface];
-      if (s.cls == SemanticClass::kFloor || s.cls == SemanticClass::kCeiling || s.cls == SemanticClass::kOther) continue;
+      if (s.cls == SemanticClass::kFloor || s.cls == SemanticClass::kCeiling ||
+          s.cls == SemanticClass::kOther)
+        continue;
       const Eigen::Vector3d q = box.axes.transpose() * (c - box.center);
       if ((q.cwiseAbs() - box.half).maxCoeff() < clearance) {
         std::ostringstream msg;
-        msg << "walk frame " << i << " at (" << c.x() << ", " << c.y() << ", " << c.z() << ") runs into "
-            << semanticClassName(s.cls) << " instance " << s.instance;
+        msg << "walk frame " << i << " at (" << c.x() << ", " << c.y() << ", " << c.z()
+            << ") runs into " << semanticClassName(s.cls) << " instance " << s.instance;
         throw DataError(msg.str());
       }
     }

@@ -21,7 +21,8 @@ struct Raster {
   double x0 = 0, y0 = 0, cell = 0.1;
   int cols = 0, rows = 0;
   cv::Point pixel(const Eigen::Vector2d& p) const {
-    return {static_cast<int>(std::floor((p.x() - x0) / cell)), static_cast<int>(std::floor((p.y() - y0) / cell))};
+    return {static_cast<int>(std::floor((p.x() - x0) / cell)),
+            static_cast<int>(std::floor((p.y() - y0) / cell))};
   }
   Eigen::Vector2d point(double col, double row) const { return {x0 + col * cell, y0 + row * cell}; }
   bool inside(const cv::Point& q) const { return q.x >= 0 && q.y >= 0 && q.x < cols && q.y < rows; }
@@ -33,12 +34,14 @@ struct WallLine {
   double thickness;
 };
 
-std::vector<WallLine> wallLines(const mapping::StructuralMap& map, const PlanFrame& frame, const Storey& storey) {
+std::vector<WallLine> wallLines(const mapping::StructuralMap& map, const PlanFrame& frame,
+                                const Storey& storey) {
   std::vector<WallLine> out;
   for (const mapping::MapWall* w : map.reportedWalls()) {
     const mapping::Extent2d e = w->extent();
     if (e.empty || !storey.holdsWall(e.v_min, e.v_max)) continue;
-    out.push_back({w->id, frame.project(w->at(e.u_min, e.v_min)), frame.project(w->at(e.u_max, e.v_min)), w->thickness});
+    out.push_back({w->id, frame.project(w->at(e.u_min, e.v_min)),
+                   frame.project(w->at(e.u_max, e.v_min)), w->thickness});
   }
   return out;
 }
@@ -80,8 +83,9 @@ void growLabels(cv::Mat& labels, const cv::Mat& barrier, int steps) {
 
 // The first label walking from `from` along `dir` between `near` and `far` metres that
 // `accept` takes (any label by default).
-int labelAlong(const cv::Mat& labels, const Raster& r, const Eigen::Vector2d& from, const Eigen::Vector2d& dir,
-               double near, double far, const std::function<bool(int)>& accept = [](int) { return true; }) {
+int labelAlong(
+    const cv::Mat& labels, const Raster& r, const Eigen::Vector2d& from, const Eigen::Vector2d& dir,
+    double near, double far, const std::function<bool(int)>& accept = [](int) { return true; }) {
   for (double d = near; d <= far + 1e-9; d += r.cell / 2) {
     const cv::Point q = r.pixel(from + d * dir);
     if (!r.inside(q)) return 0;
@@ -107,14 +111,15 @@ std::optional<cv::Point> nearestSet(const cv::Mat& mask, const cv::Point& at, in
 
 // Free space: the observed floor, closed over small holes (floor hidden under furniture), and a
 // disc around every camera position.
-cv::Mat freeSpace(const Raster& r, const std::vector<Eigen::Vector2d>& floor, const std::vector<Eigen::Vector2d>& cameras,
-                  const RoomOptions& options) {
+cv::Mat freeSpace(const Raster& r, const std::vector<Eigen::Vector2d>& floor,
+                  const std::vector<Eigen::Vector2d>& cameras, const RoomOptions& options) {
   cv::Mat free = cv::Mat::zeros(r.rows, r.cols, CV_8U);
   for (const auto& p : floor) {
     if (const cv::Point q = r.pixel(p); r.inside(q)) free.at<std::uint8_t>(q) = 255;
   }
   if (const int k = static_cast<int>(std::round(options.close_radius / r.cell)); k > 0) {
-    cv::morphologyEx(free, free, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
+    cv::morphologyEx(free, free, cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * k + 1, 2 * k + 1}));
   }
   const int camera_px = std::max(1, static_cast<int>(std::round(options.camera_radius / r.cell)));
   const cv::Mat floor_seen = free.clone();
@@ -124,7 +129,9 @@ cv::Mat freeSpace(const Raster& r, const std::vector<Eigen::Vector2d>& floor, co
     // A camera sees the floor ahead of it, not under it: when no observed floor lies under its
     // disc (a short sequence, the first keyframes), its rays passed over the free floor between
     // it and the nearest floor it saw.
-    if (const auto seen = nearestSet(floor_seen, at, camera_px, static_cast<int>(std::round(options.camera_floor_reach / r.cell)))) {
+    if (const auto seen =
+            nearestSet(floor_seen, at, camera_px,
+                       static_cast<int>(std::round(options.camera_floor_reach / r.cell)))) {
       cv::line(free, at, *seen, 255, 2 * camera_px + 1, cv::LINE_8);
     }
   }
@@ -133,11 +140,13 @@ cv::Mat freeSpace(const Raster& r, const std::vector<Eigen::Vector2d>& floor, co
 
 // Barriers: every wall over its whole extent (which runs across its doorways) and a cut across
 // every passage (a passage beyond a wall's mapped end still separates the rooms).
-cv::Mat barriers(const Raster& r, const std::vector<WallLine>& walls, const mapping::StructuralMap& map,
-                 const std::vector<passages::Passage>& passages, const PlanFrame& frame, const RoomOptions& options) {
+cv::Mat barriers(const Raster& r, const std::vector<WallLine>& walls,
+                 const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
+                 const PlanFrame& frame, const RoomOptions& options) {
   cv::Mat barrier = cv::Mat::zeros(r.rows, r.cols, CV_8U);
   auto draw = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double thickness) {
-    const int px = std::max(1, static_cast<int>(std::ceil(std::max(thickness, options.min_wall_thickness) / r.cell)));
+    const int px = std::max(
+        1, static_cast<int>(std::ceil(std::max(thickness, options.min_wall_thickness) / r.cell)));
     cv::line(barrier, r.pixel(a), r.pixel(b), 255, px, cv::LINE_8);
   };
   for (const auto& w : walls) draw(w.a, w.b, w.thickness);
@@ -154,7 +163,8 @@ cv::Mat barriers(const Raster& r, const std::vector<WallLine>& walls, const mapp
       const WallLine& o = walls[j];
       if ((o.b - o.a).norm() <= 0) continue;
       if (std::abs(t.dot((o.b - o.a).normalized())) < std::cos(kLineAngle)) continue;
-      if (std::abs(n.dot(o.a - w.a)) > kLineOffset || std::abs(n.dot(o.b - w.a)) > kLineOffset) continue;
+      if (std::abs(n.dot(o.a - w.a)) > kLineOffset || std::abs(n.dot(o.b - w.a)) > kLineOffset)
+        continue;
       // Along w (from w.a, which is at 0, to w.b, at `length`): o beyond w.b or before w.a.
       const double s0 = t.dot(o.a - w.a), s1 = t.dot(o.b - w.a);
       const Eigen::Vector2d& o_low = s0 < s1 ? o.a : o.b;
@@ -169,21 +179,24 @@ cv::Mat barriers(const Raster& r, const std::vector<WallLine>& walls, const mapp
     const mapping::MapWall* wall = map.findWall(p.wall);
     if (!wall) continue;
     const Eigen::Vector2d c = frame.project(p.centroid);
-    const Eigen::Vector2d along = frame.project(wall->at(1.0, 0.0) - wall->at(0.0, 0.0)).normalized();
+    const Eigen::Vector2d along =
+        frame.project(wall->at(1.0, 0.0) - wall->at(0.0, 0.0)).normalized();
     draw(c - (p.width / 2 + 0.1) * along, c + (p.width / 2 + 0.1) * along, wall->thickness);
   }
   return barrier;
 }
 
 // The walls a region reaches somewhere along their length.
-std::vector<int> boundingWalls(const cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls) {
+std::vector<int> boundingWalls(const cv::Mat& labels, int label, const Raster& r,
+                               const std::vector<WallLine>& walls) {
   std::vector<int> out;
   for (const auto& w : walls) {
     const Eigen::Vector2d d = (w.b - w.a);
     const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()).normalized();
     bool touches = false;
     for (double t = 0.05; t < 1.0 && !touches; t += 0.1) {
-      for (double side : {1.0, -1.0}) touches |= labelAlong(labels, r, w.a + t * d, side * n, 0.05, 0.4) == label;
+      for (double side : {1.0, -1.0})
+        touches |= labelAlong(labels, r, w.a + t * d, side * n, 0.05, 0.4) == label;
     }
     if (touches) out.push_back(w.id);
   }
@@ -191,9 +204,11 @@ std::vector<int> boundingWalls(const cv::Mat& labels, int label, const Raster& r
 }
 
 // Distance from p to the segment a-b.
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
   const Eigen::Vector2d d = b - a;
-  const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  const double t =
+      d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
   return (a + t * d - p).norm();
 }
 
@@ -210,7 +225,8 @@ void clipToWalls(cv::Mat& labels, int label, const Raster& r, const std::vector<
   cv::findNonZero(labels == label, cells);
   if (cells.empty()) return;
   std::vector<Eigen::Vector2d> at(cells.size());
-  for (std::size_t i = 0; i < cells.size(); ++i) at[i] = r.point(cells[i].x + 0.5, cells[i].y + 0.5);
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    at[i] = r.point(cells[i].x + 0.5, cells[i].y + 0.5);
   std::vector<bool> drop(cells.size(), false);
   for (std::size_t k = 0; k < walls.size(); ++k) {
     const WallLine& w = walls[k];
@@ -224,12 +240,14 @@ void clipToWalls(cv::Mat& labels, int label, const Raster& r, const std::vector<
       if (s >= 0 && s <= length && std::abs(h) <= 1.0) (h > 0 ? plus : minus)++;
     }
     if (plus + minus == 0 || 10 * std::min(plus, minus) > plus + minus) continue;
-    const double side = plus > minus ? 1.0 : -1.0, margin = std::max(w.thickness, 0.1) / 2 + r.cell / 2;
+    const double side = plus > minus ? 1.0 : -1.0,
+                 margin = std::max(w.thickness, 0.1) / 2 + r.cell / 2;
     for (const bool at_a : {true, false}) {
       const Eigen::Vector2d end = at_a ? w.a : w.b;
       bool free = true;
       for (std::size_t j = 0; j < walls.size() && free; ++j) {
-        free = j == k || distanceToSegment(end, walls[j].a, walls[j].b) > std::max(0.3, walls[j].thickness);
+        free = j == k ||
+               distanceToSegment(end, walls[j].a, walls[j].b) > std::max(0.3, walls[j].thickness);
       }
       if (!free) continue;
       std::vector<std::size_t> past;
@@ -269,7 +287,8 @@ std::optional<RegionShape> shapeOf(const cv::Mat& labels, int label, const Raste
     return cv::contourArea(a) < cv::contourArea(b);
   });
   const cv::RotatedRect box = cv::minAreaRect(s.outline);
-  s.long_side = std::max(box.size.width, box.size.height), s.short_side = std::min(box.size.width, box.size.height);
+  s.long_side = std::max(box.size.width, box.size.height),
+  s.short_side = std::min(box.size.width, box.size.height);
   return s;
 }
 
@@ -295,7 +314,8 @@ void mergeSmallRegions(cv::Mat& labels, int count, const Raster& r, const RoomOp
       if (row + 1 < labels.rows) meet(labels.at<int>(row, col), labels.at<int>(row + 1, col));
     }
   }
-  std::vector<int> into(static_cast<std::size_t>(count), 0), longest(static_cast<std::size_t>(count), 0);
+  std::vector<int> into(static_cast<std::size_t>(count), 0),
+      longest(static_cast<std::size_t>(count), 0);
   for (const auto& [pair, length] : border) {
     const auto small = static_cast<std::size_t>(pair.first);
     if (length > longest[small]) longest[small] = length, into[small] = pair.second;
@@ -310,7 +330,8 @@ void mergeSmallRegions(cv::Mat& labels, int count, const Raster& r, const RoomOp
 // room whose floor was seen in pieces, with unobserved floor between them (a short walk that
 // looked at two ends of a room). They become one region: the convex hull of the pieces, over
 // the cells no barrier and no other region holds.
-void mergeUnseparatedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, const Raster& r, const RoomOptions& options) {
+void mergeUnseparatedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, const Raster& r,
+                           const RoomOptions& options) {
   struct Piece {
     int label;
     cv::Point2d centroid;
@@ -333,10 +354,13 @@ void mergeUnseparatedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, c
   };
   std::vector<int> group(pieces.size());
   for (std::size_t i = 0; i < pieces.size(); ++i) group[i] = static_cast<int>(i);
-  std::function<int(int)> root = [&](int i) { return group[static_cast<std::size_t>(i)] == i ? i : root(group[static_cast<std::size_t>(i)]); };
+  std::function<int(int)> root = [&](int i) {
+    return group[static_cast<std::size_t>(i)] == i ? i : root(group[static_cast<std::size_t>(i)]);
+  };
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     for (std::size_t j = i + 1; j < pieces.size(); ++j) {
-      if (!separated(pieces[i], pieces[j])) group[static_cast<std::size_t>(root(static_cast<int>(j)))] = root(static_cast<int>(i));
+      if (!separated(pieces[i], pieces[j]))
+        group[static_cast<std::size_t>(root(static_cast<int>(j)))] = root(static_cast<int>(i));
     }
   }
   for (std::size_t i = 0; i < pieces.size(); ++i) {
@@ -362,7 +386,8 @@ void mergeUnseparatedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, c
     cv::fillConvexPoly(inside, hull, 255);
     for (int row = 0; row < labels.rows; ++row) {
       for (int col = 0; col < labels.cols; ++col) {
-        if (inside.at<std::uint8_t>(row, col) && !barrier.at<std::uint8_t>(row, col) && labels.at<int>(row, col) == 0) {
+        if (inside.at<std::uint8_t>(row, col) && !barrier.at<std::uint8_t>(row, col) &&
+            labels.at<int>(row, col) == 0) {
           labels.at<int>(row, col) = into;
         }
       }
@@ -375,7 +400,8 @@ void mergeUnseparatedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, c
 // the raster's edge) and that holds at most one room-sized region becomes one region, with the
 // pieces too small to be rooms in it. With several room-sized regions in it, or open to the
 // outside, the unseen floor stays unassigned beyond grow_distance.
-void fillEnclosedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, const Raster& r, const RoomOptions& options) {
+void fillEnclosedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, const Raster& r,
+                       const RoomOptions& options) {
   std::vector<char> sized(static_cast<std::size_t>(count), 0);
   for (int label = 1; label < count; ++label) {
     const auto shape = shapeOf(labels, label, r);
@@ -416,8 +442,8 @@ void fillEnclosedRooms(cv::Mat& labels, int count, const cv::Mat& barrier, const
 
 // The room a labelled region makes, with its outline, centroid, area, kind and walls; none when
 // it is too small or too narrow to be one.
-std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, const std::vector<WallLine>& walls,
-                           const RoomOptions& options) {
+std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r,
+                           const std::vector<WallLine>& walls, const RoomOptions& options) {
   const std::optional<RegionShape> shape = shapeOf(labels, label, r);
   if (!shape || !shape->roomSized(options, r.cell)) return std::nullopt;
   Room room;
@@ -428,7 +454,8 @@ std::optional<Room> roomOf(const cv::Mat& labels, int label, const Raster& r, co
   const cv::Moments m = cv::moments(shape->mask, true);
   room.centroid = r.point(m.m10 / m.m00 + 0.5, m.m01 / m.m00 + 0.5);
   room.area = shape->area;
-  const bool elongated = shape->short_side > 0 && shape->long_side / shape->short_side >= options.corridor_aspect;
+  const bool elongated =
+      shape->short_side > 0 && shape->long_side / shape->short_side >= options.corridor_aspect;
   room.kind = elongated ? RoomKind::kCorridor : RoomKind::kRoom;
   room.walls = boundingWalls(labels, label, r, walls);
   return room;
@@ -441,7 +468,8 @@ std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions
   // plane does not make a storey) storey_min_height or more above the last storey's floor;
   // every ground then belongs to the storey whose band holds it.
   std::vector<const mapping::MapGround*> floors = map.floorGrounds();
-  std::sort(floors.begin(), floors.end(), [](const auto* a, const auto* b) { return a->height() < b->height(); });
+  std::sort(floors.begin(), floors.end(),
+            [](const auto* a, const auto* b) { return a->height() < b->height(); });
   std::vector<Storey> out;
   for (const mapping::MapGround* g : floors) {
     if (out.empty() || g->height() - out.back().floor_height >= options.storey_min_height) {
@@ -452,8 +480,10 @@ std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions
   }
   constexpr double kBelowFloor = 0.5;  // m below a storey's floor that still belongs to it
   for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i].lo = i == 0 ? -std::numeric_limits<double>::infinity() : out[i].floor_height - kBelowFloor;
-    out[i].hi = i + 1 == out.size() ? std::numeric_limits<double>::infinity() : out[i + 1].floor_height - kBelowFloor;
+    out[i].lo =
+        i == 0 ? -std::numeric_limits<double>::infinity() : out[i].floor_height - kBelowFloor;
+    out[i].hi = i + 1 == out.size() ? std::numeric_limits<double>::infinity()
+                                    : out[i + 1].floor_height - kBelowFloor;
   }
   for (const mapping::MapGround* g : map.reportedGrounds()) {
     for (auto& s : out) {
@@ -463,9 +493,11 @@ std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions
   return out;
 }
 
-RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
-                              const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
-                              const RoomOptions& options, const Storey& storey) {
+RoomSegmentation segmentRooms(const mapping::StructuralMap& map,
+                              const std::vector<passages::Passage>& passages,
+                              const std::vector<Eigen::Vector3d>& camera_positions,
+                              const Eigen::Vector3d& up, const RoomOptions& options,
+                              const Storey& storey) {
   const auto start = std::chrono::steady_clock::now();
   RoomSegmentation out;
   out.passage_rooms.assign(passages.size(), {-1, -1});
@@ -474,8 +506,11 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
   // Everything the plan must hold: observed floor, walls, the camera path (of this storey).
   std::vector<Eigen::Vector2d> floor, cameras;
   for (const mapping::MapGround* g : map.reportedGrounds()) {
-    if (!storey.grounds.empty() && std::find(storey.grounds.begin(), storey.grounds.end(), g->id) == storey.grounds.end()) continue;
-    g->grid.forEachCell([&](double u, double v, std::uint32_t) { floor.push_back(frame.project(g->at(u, v))); });
+    if (!storey.grounds.empty() &&
+        std::find(storey.grounds.begin(), storey.grounds.end(), g->id) == storey.grounds.end())
+      continue;
+    g->grid.forEachCell(
+        [&](double u, double v, std::uint32_t) { floor.push_back(frame.project(g->at(u, v))); });
   }
   for (const auto& c : camera_positions) {
     if (storey.contains(up.dot(c))) cameras.push_back(frame.project(c));
@@ -523,16 +558,19 @@ RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vect
     const Eigen::Vector2d c = frame.project(here[k].centroid);
     const Eigen::Vector2d n = frame.project(wall->plane.n).normalized();
     for (int side = 0; side < 2; ++side) {
-      const int label = labelAlong(labels, r, c, side == 0 ? n : Eigen::Vector2d(-n), 0.1, options.side_probe, isRoom);
+      const int label = labelAlong(labels, r, c, side == 0 ? n : Eigen::Vector2d(-n), 0.1,
+                                   options.side_probe, isRoom);
       out.passage_rooms[here_index[k]][static_cast<std::size_t>(side)] =
           label > 0 ? room_of_label[static_cast<std::size_t>(label)] : -1;
     }
   }
-  out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 
-MapRooms segmentMapRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& found,
+MapRooms segmentMapRooms(const mapping::StructuralMap& map,
+                         const std::vector<passages::Passage>& found,
                          const std::vector<Eigen::Vector3d>& cameras, const Eigen::Vector3d& up,
                          const RoomOptions& options) {
   MapRooms out;
@@ -540,7 +578,8 @@ MapRooms segmentMapRooms(const mapping::StructuralMap& map, const std::vector<pa
   out.has_floors = !levels.empty();
   if (!out.has_floors) levels.emplace_back();
   for (const Storey& level : levels) {
-    StoreyRooms& s = out.storeys.emplace_back(StoreyRooms{level, segmentRooms(map, found, cameras, up, options, level)});
+    StoreyRooms& s = out.storeys.emplace_back(
+        StoreyRooms{level, segmentRooms(map, found, cameras, up, options, level)});
     out.milliseconds += s.segmentation.milliseconds;
   }
   return out;

@@ -44,7 +44,8 @@ struct RoomSegmentation {
 /// lowest storey and above the highest), and the grounds in that band (see storeys()).
 struct Storey {
   double floor_height = 0;  ///< the well-supported ground that starts it
-  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  double lo = -std::numeric_limits<double>::infinity(),
+         hi = std::numeric_limits<double>::infinity();
   std::vector<int> grounds;  ///< map ground ids; empty for "everything" (no storeys known)
   bool contains(double height) const { return height >= lo && height < hi; }
   /// A wall from `bottom` to `top` stands on this storey when it is there at body height above
@@ -61,9 +62,11 @@ std::vector<Storey> storeys(const mapping::StructuralMap& map, const RoomOptions
 /// Segments the explored ground into rooms. With a storey, only its grounds, the walls it holds
 /// (Storey::holdsWall) and the cameras and passage feet within its band take part (the other
 /// passages get no rooms).
-RoomSegmentation segmentRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
-                              const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
-                              const RoomOptions& options, const Storey& storey = {});
+RoomSegmentation segmentRooms(const mapping::StructuralMap& map,
+                              const std::vector<passages::Passage>& passages,
+                              const std::vector<Eigen::Vector3d>& camera_positions,
+                              const Eigen::Vector3d& up, const RoomOptions& options,
+                              const Storey& storey = {});
 
 /// The rooms of one storey.
 struct StoreyRooms {
@@ -82,8 +85,9 @@ struct MapRooms {
 
 /// Segments every storey of `map` (segmentRooms); passage_rooms of each storey follow the order
 /// of `passages`.
-MapRooms segmentMapRooms(const mapping::StructuralMap& map, const std::vector<passages::Passage>& passages,
-                         const std::vector<Eigen::Vector3d>& camera_positions, const Eigen::Vector3d& up,
-                         const RoomOptions& options);
+MapRooms segmentMapRooms(const mapping::StructuralMap& map,
+                         const std::vector<passages::Passage>& passages,
+                         const std::vector<Eigen::Vector3d>& camera_positions,
+                         const Eigen::Vector3d& up, const RoomOptions& options);
 
 }  // namespace lintel::topology

@@ -36,8 +36,10 @@ const SgRoom& findRoom(const SceneGraph& graph, const std::string& id_or_name) {
     if (r.id == id_or_name || (!r.name.empty() && r.name == id_or_name)) return r;
   }
   std::string known;
-  for (const auto& r : graph.rooms) known += (known.empty() ? "" : ", ") + r.id + (r.name.empty() ? "" : " (" + r.name + ")");
-  throw DataError("no room '" + id_or_name + "' in the scene graph; its rooms are: " + (known.empty() ? "none" : known));
+  for (const auto& r : graph.rooms)
+    known += (known.empty() ? "" : ", ") + r.id + (r.name.empty() ? "" : " (" + r.name + ")");
+  throw DataError("no room '" + id_or_name +
+                  "' in the scene graph; its rooms are: " + (known.empty() ? "none" : known));
 }
 
 namespace {
@@ -47,8 +49,9 @@ struct RoomPath {
 };
 
 // Dijkstra over rooms; a step costs the distance from room centroid to passage to room centroid.
-std::optional<RoomPath> roomPath(const SceneGraph& g, const PlanFrame& plan, const std::string& from,
-                                 const std::string& to, bool through_closed) {
+std::optional<RoomPath> roomPath(const SceneGraph& g, const PlanFrame& plan,
+                                 const std::string& from, const std::string& to,
+                                 bool through_closed) {
   std::map<std::string, Eigen::Vector2d> centre;
   for (const auto& r : g.rooms) centre[r.id] = r.centroid;
   std::map<std::string, Eigen::Vector2d> passage_at;
@@ -95,11 +98,15 @@ struct Grid {
   double x0 = 0, y0 = 0, cell = 0.05;
   cv::Mat blocked;  // CV_8U, 255 = not walkable
   cv::Point pixel(const Eigen::Vector2d& p) const {
-    return {static_cast<int>(std::floor((p.x() - x0) / cell)), static_cast<int>(std::floor((p.y() - y0) / cell))};
+    return {static_cast<int>(std::floor((p.x() - x0) / cell)),
+            static_cast<int>(std::floor((p.y() - y0) / cell))};
   }
-  Eigen::Vector2d point(const cv::Point& q) const { return {x0 + (q.x + 0.5) * cell, y0 + (q.y + 0.5) * cell}; }
+  Eigen::Vector2d point(const cv::Point& q) const {
+    return {x0 + (q.x + 0.5) * cell, y0 + (q.y + 0.5) * cell};
+  }
   bool free(const cv::Point& q) const {
-    return q.x >= 0 && q.y >= 0 && q.x < blocked.cols && q.y < blocked.rows && !blocked.at<std::uint8_t>(q);
+    return q.x >= 0 && q.y >= 0 && q.x < blocked.cols && q.y < blocked.rows &&
+           !blocked.at<std::uint8_t>(q);
   }
 };
 
@@ -117,7 +124,8 @@ void requireGridFits(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, doubl
 
 // Walkable space: the route's rooms (grown a little: room outlines stop short of walls), minus
 // the walls grown by the clearance, plus a corridor through each passage on the route.
-Grid walkable(const SceneGraph& g, const PlanFrame& plan, const RoomPath& route, const RouteOptions& o, double clearance) {
+Grid walkable(const SceneGraph& g, const PlanFrame& plan, const RoomPath& route,
+              const RouteOptions& o, double clearance) {
   Grid grid;
   grid.cell = o.cell;
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
@@ -130,7 +138,8 @@ Grid walkable(const SceneGraph& g, const PlanFrame& plan, const RoomPath& route,
   lo -= Eigen::Vector2d(1, 1), hi += Eigen::Vector2d(1, 1);
   requireGridFits(lo, hi, o.cell);
   grid.x0 = lo.x(), grid.y0 = lo.y();
-  const int cols = static_cast<int>(std::ceil((hi.x() - lo.x()) / o.cell)), rows = static_cast<int>(std::ceil((hi.y() - lo.y()) / o.cell));
+  const int cols = static_cast<int>(std::ceil((hi.x() - lo.x()) / o.cell)),
+            rows = static_cast<int>(std::ceil((hi.y() - lo.y()) / o.cell));
   cv::Mat inside = cv::Mat::zeros(rows, cols, CV_8U);
   for (const SgRoom* r : rooms) {
     std::vector<cv::Point> poly;
@@ -138,23 +147,30 @@ Grid walkable(const SceneGraph& g, const PlanFrame& plan, const RoomPath& route,
     if (poly.size() >= 3) cv::fillPoly(inside, std::vector<std::vector<cv::Point>>{poly}, 255);
   }
   const int grow = static_cast<int>(std::round(0.3 / o.cell));
-  cv::dilate(inside, inside, cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * grow + 1, 2 * grow + 1}));
+  cv::dilate(inside, inside,
+             cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * grow + 1, 2 * grow + 1}));
   cv::Mat walls = cv::Mat::zeros(rows, cols, CV_8U);
   constexpr double kWallThickness = 0.12;
-  const int px = std::max(1, static_cast<int>(std::ceil((kWallThickness + 2 * clearance) / o.cell)));
-  for (const auto& w : g.walls) cv::line(walls, grid.pixel(plan.project(w.segment[0])), grid.pixel(plan.project(w.segment[1])), 255, px);
+  const int px =
+      std::max(1, static_cast<int>(std::ceil((kWallThickness + 2 * clearance) / o.cell)));
+  for (const auto& w : g.walls)
+    cv::line(walls, grid.pixel(plan.project(w.segment[0])), grid.pixel(plan.project(w.segment[1])),
+             255, px);
   for (const auto& id : route.passages) {
     for (const auto& p : g.passages) {
       if (p.id != id) continue;
       const SgWall* wall = g.findWall(p.wall);
       if (!wall) continue;
       const Eigen::Vector2d c = plan.project(p.centroid);
-      const Eigen::Vector2d along = (plan.project(wall->segment[1]) - plan.project(wall->segment[0])).normalized();
+      const Eigen::Vector2d along =
+          (plan.project(wall->segment[1]) - plan.project(wall->segment[0])).normalized();
       const Eigen::Vector2d across(-along.y(), along.x());
       const double half = std::max(o.cell, p.width / 2 - std::min(clearance, p.width / 4));
       const double reach = 0.6 + clearance;
-      std::vector<cv::Point> box{grid.pixel(c - half * along - reach * across), grid.pixel(c + half * along - reach * across),
-                                 grid.pixel(c + half * along + reach * across), grid.pixel(c - half * along + reach * across)};
+      std::vector<cv::Point> box{grid.pixel(c - half * along - reach * across),
+                                 grid.pixel(c + half * along - reach * across),
+                                 grid.pixel(c + half * along + reach * across),
+                                 grid.pixel(c - half * along + reach * across)};
       cv::fillConvexPoly(walls, box, 0);
       cv::fillConvexPoly(inside, box, 255);
     }
@@ -168,7 +184,8 @@ std::vector<cv::Point> aStar(const Grid& grid, cv::Point start, cv::Point goal) 
   const int cols = grid.blocked.cols;
   auto index = [&](cv::Point q) { return q.y * cols + q.x; };
   auto h = [&](cv::Point q) { return std::hypot(q.x - goal.x, q.y - goal.y); };
-  std::vector<double> g(static_cast<std::size_t>(grid.blocked.total()), std::numeric_limits<double>::infinity());
+  std::vector<double> g(static_cast<std::size_t>(grid.blocked.total()),
+                        std::numeric_limits<double>::infinity());
   std::vector<int> came(g.size(), -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -194,7 +211,8 @@ std::vector<cv::Point> aStar(const Grid& grid, cv::Point start, cv::Point goal) 
   }
   if (!std::isfinite(g[static_cast<std::size_t>(index(goal))])) return {};
   std::vector<cv::Point> path;
-  for (int i = index(goal); i >= 0; i = came[static_cast<std::size_t>(i)]) path.push_back({i % cols, i / cols});
+  for (int i = index(goal); i >= 0; i = came[static_cast<std::size_t>(i)])
+    path.push_back({i % cols, i / cols});
   std::reverse(path.begin(), path.end());
   return path;
 }
@@ -205,7 +223,8 @@ std::optional<cv::Point> nearestFree(const Grid& grid, const Eigen::Vector2d& p)
   for (int r = 0; r < 40; ++r) {
     for (int dy = -r; dy <= r; ++dy) {
       for (int dx = -r; dx <= r; ++dx) {
-        if (std::max(std::abs(dx), std::abs(dy)) == r && grid.free({q.x + dx, q.y + dy})) return cv::Point(q.x + dx, q.y + dy);
+        if (std::max(std::abs(dx), std::abs(dy)) == r && grid.free({q.x + dx, q.y + dy}))
+          return cv::Point(q.x + dx, q.y + dy);
       }
     }
   }
@@ -235,8 +254,8 @@ std::vector<cv::Point> taut(const Grid& grid, const std::vector<cv::Point>& path
   return out;
 }
 
-std::vector<Eigen::Vector2d> metricPath(const SceneGraph& g, const PlanFrame& plan, const RoomPath& route,
-                                        const RouteOptions& o) {
+std::vector<Eigen::Vector2d> metricPath(const SceneGraph& g, const PlanFrame& plan,
+                                        const RoomPath& route, const RouteOptions& o) {
   std::vector<Eigen::Vector2d> waypoints{findRoom(g, route.rooms.front()).centroid};
   for (const auto& id : route.passages) {
     for (const auto& p : g.passages) {
@@ -273,13 +292,15 @@ std::vector<Eigen::Vector2d> metricPath(const SceneGraph& g, const PlanFrame& pl
 
 }  // namespace
 
-Route planRoute(const SceneGraph& graph, const std::string& from, const std::string& to, const RouteOptions& o) {
+Route planRoute(const SceneGraph& graph, const std::string& from, const std::string& to,
+                const RouteOptions& o) {
   const std::string a = findRoom(graph, from).id, b = findRoom(graph, to).id;
   const PlanFrame plan(graph.up());
   Route route;
   const auto rooms = roomPath(graph, plan, a, b, o.through_closed_doors);
   if (!rooms) {
-    route.exists_through_closed_doors = !o.through_closed_doors && roomPath(graph, plan, a, b, true).has_value();
+    route.exists_through_closed_doors =
+        !o.through_closed_doors && roomPath(graph, plan, a, b, true).has_value();
     return route;
   }
   route.found = true;
@@ -291,9 +312,14 @@ Route planRoute(const SceneGraph& graph, const std::string& from, const std::str
     }
   }
   route.path = metricPath(graph, plan, *rooms, o);
-  for (std::size_t i = 1; i < route.path.size(); ++i) route.length += (route.path[i] - route.path[i - 1]).norm();
-  const double floor = graph.grounds.empty() ? 0.0 : graph.up().dot(-graph.grounds.front().plane.d * graph.grounds.front().plane.n);
-  for (const auto& p : route.path) route.path_world.push_back(p.x() * plan.e1 + p.y() * plan.e2 + (floor + 1.0) * plan.up);
+  for (std::size_t i = 1; i < route.path.size(); ++i)
+    route.length += (route.path[i] - route.path[i - 1]).norm();
+  const double floor =
+      graph.grounds.empty()
+          ? 0.0
+          : graph.up().dot(-graph.grounds.front().plane.d * graph.grounds.front().plane.n);
+  for (const auto& p : route.path)
+    route.path_world.push_back(p.x() * plan.e1 + p.y() * plan.e2 + (floor + 1.0) * plan.up);
   return route;
 }
 

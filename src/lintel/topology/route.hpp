@@ -34,15 +34,17 @@ struct Route {
   bool found = false;
   std::vector<std::string> rooms;     ///< from, ..., to
   std::vector<std::string> passages;  ///< between consecutive rooms
-  std::vector<std::string> closed_doors;  ///< doors on the route that are closed (with through_closed_doors)
+  std::vector<std::string>
+      closed_doors;  ///< doors on the route that are closed (with through_closed_doors)
   std::vector<Eigen::Vector2d> path;  ///< metric path in the plan frame (world x, y for up = +z)
   std::vector<Eigen::Vector3d> path_world;  ///< the same at floor height + 1 m, world frame
-  double length = 0;                  ///< m, along the path
+  double length = 0;                        ///< m, along the path
   /// When no route was found: whether one exists through closed doors.
   bool exists_through_closed_doors = false;
 };
 
 /// The shortest route from room `from` to room `to` (ids).
-Route planRoute(const SceneGraph& graph, const std::string& from, const std::string& to, const RouteOptions& options = {});
+Route planRoute(const SceneGraph& graph, const std::string& from, const std::string& to,
+                const RouteOptions& options = {});
 
 }  // namespace lintel::topology

@@ -60,7 +60,8 @@ void OrganisedCloud::computeNormals(double edge_ratio) {
       const Eigen::Vector3f& r = points_[index(u + kStep, v)];
       const Eigen::Vector3f& t = points_[index(u, v - kStep)];
       const Eigen::Vector3f& b = points_[index(u, v + kStep)];
-      if (!continuous(p, l) || !continuous(p, r) || !continuous(p, t) || !continuous(p, b)) continue;
+      if (!continuous(p, l) || !continuous(p, r) || !continuous(p, t) || !continuous(p, b))
+        continue;
       Eigen::Vector3f n = (r - l).cross(b - t);
       const float norm = n.norm();
       if (!(norm > 0.0f)) continue;
@@ -112,7 +113,8 @@ void GreyImage::sample(double u, double v, double& value, Eigen::Vector2d& gradi
   gradient = {bilinear(gx_), bilinear(gy_)};
 }
 
-std::vector<PhotometricPoint> selectPhotometricPoints(const GreyImage& image, const OrganisedCloud& cloud,
+std::vector<PhotometricPoint> selectPhotometricPoints(const GreyImage& image,
+                                                      const OrganisedCloud& cloud,
                                                       double min_gradient, int per_cell) {
   constexpr int kCell = 8;
   std::vector<PhotometricPoint> out;
@@ -123,7 +125,8 @@ std::vector<PhotometricPoint> selectPhotometricPoints(const GreyImage& image, co
       for (int v = cy; v < cy + kCell; ++v) {
         for (int u = cx; u < cx + kCell; ++u) {
           const float g = image.gradientNormAt(u, v);
-          if (g >= min_gradient && cloud.hasPoint(u, v)) cell.emplace_back(-g, v * image.width() + u);
+          if (g >= min_gradient && cloud.hasPoint(u, v))
+            cell.emplace_back(-g, v * image.width() + u);
         }
       }
       const std::size_t n = std::min<std::size_t>(cell.size(), static_cast<std::size_t>(per_cell));
@@ -143,7 +146,8 @@ bool associate(const OrganisedCloud& ref, const Pose& T_ref_cam, const Eigen::Ve
   if (!(q.z() > 0.0)) return false;
   const Eigen::Vector2d uv = ref.camera().project(q);
   // floor(x + 0.5): the nearest cell, and much cheaper than lround in this hot loop.
-  const int u = static_cast<int>(std::floor(uv.x() + 0.5)), v = static_cast<int>(std::floor(uv.y() + 0.5));
+  const int u = static_cast<int>(std::floor(uv.x() + 0.5)),
+            v = static_cast<int>(std::floor(uv.y() + 0.5));
   if (u < 0 || v < 0 || u >= ref.width() || v >= ref.height() || !ref.hasNormal(u, v)) return false;
   const Eigen::Vector3d p = ref.point(u, v).cast<double>();
   if ((p - q).squaredNorm() > max_distance * max_distance) return false;

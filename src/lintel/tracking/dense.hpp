@@ -84,7 +84,8 @@ struct PhotometricPoint {
 
 /// The keyframe's pixels with the strongest gradients (at least min_gradient), the best
 /// `per_cell` of each 8 x 8 cell so that they cover the image, where the cloud has a point.
-std::vector<PhotometricPoint> selectPhotometricPoints(const GreyImage& image, const OrganisedCloud& cloud,
+std::vector<PhotometricPoint> selectPhotometricPoints(const GreyImage& image,
+                                                      const OrganisedCloud& cloud,
                                                       double min_gradient, int per_cell);
 
 /// The keyframe a frame is aligned to densely: its cloud (with normals), pose, and the pixels

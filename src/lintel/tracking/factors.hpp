@@ -29,8 +29,13 @@ struct ReprojectionDepthFactor {
 
   ReprojectionDepthFactor(const CameraIntrinsics& camera, const Eigen::Vector2d& uv,
                           double sigma_px, double depth, double depth_sigma)
-      : fx(camera.fx), fy(camera.fy), cx(camera.cx), cy(camera.cy), uv(uv),
-        inv_sigma_px(1.0 / sigma_px), depth(depth),
+      : fx(camera.fx),
+        fy(camera.fy),
+        cx(camera.cx),
+        cy(camera.cy),
+        uv(uv),
+        inv_sigma_px(1.0 / sigma_px),
+        depth(depth),
         inv_sigma_depth(depth > 0 ? 1.0 / depth_sigma : 0.0) {}
 
   template <typename T>

@@ -34,10 +34,12 @@ void FrameFeatures::buildGrid(int width, int height) {
   for (std::size_t c = 1; c < count.size(); ++c) cell_start_[c] = cell_start_[c - 1] + count[c];
   cell_index_.assign(features.size(), 0);
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < features.size(); ++i) cell_index_[fill[cell_of[i]]++] = static_cast<int>(i);
+  for (std::size_t i = 0; i < features.size(); ++i)
+    cell_index_[fill[cell_of[i]]++] = static_cast<int>(i);
 }
 
-void FrameFeatures::featuresNear(const Eigen::Vector2d& uv, double radius, std::vector<int>& out) const {
+void FrameFeatures::featuresNear(const Eigen::Vector2d& uv, double radius,
+                                 std::vector<int>& out) const {
   out.clear();
   if (cell_start_.empty()) return;
   const int x0 = std::max(0, static_cast<int>(std::floor((uv.x() - radius) / kCell)));
@@ -69,7 +71,8 @@ FeatureExtractor::FeatureExtractor(const CameraIntrinsics& camera, const Trackin
                          options.orb_levels, 19, 0, 2, cv::ORB::FAST_SCORE, 31,
                          options.orb_fast_threshold);
   level_scale_.resize(static_cast<std::size_t>(options.orb_levels));
-  for (int l = 0; l < options.orb_levels; ++l) level_scale_[l] = std::pow(options.orb_scale_factor, l);
+  for (int l = 0; l < options.orb_levels; ++l)
+    level_scale_[l] = std::pow(options.orb_scale_factor, l);
 }
 
 FeatureExtractor::~FeatureExtractor() = default;
@@ -80,12 +83,14 @@ double FeatureExtractor::levelScale(int level) const {
 
 // Best-first within each grid cell up to an even share, then the best of the rest: features on
 // a poster must not crowd out the few on a bare wall, which are what constrains the pose there.
-std::vector<cv::KeyPoint> FeatureExtractor::spreadOverGrid(std::vector<cv::KeyPoint> keypoints) const {
-  std::stable_sort(keypoints.begin(), keypoints.end(), [](const cv::KeyPoint& a, const cv::KeyPoint& b) {
-    if (a.response != b.response) return a.response > b.response;
-    if (a.pt.y != b.pt.y) return a.pt.y < b.pt.y;
-    return a.pt.x < b.pt.x;
-  });
+std::vector<cv::KeyPoint> FeatureExtractor::spreadOverGrid(
+    std::vector<cv::KeyPoint> keypoints) const {
+  std::stable_sort(keypoints.begin(), keypoints.end(),
+                   [](const cv::KeyPoint& a, const cv::KeyPoint& b) {
+                     if (a.response != b.response) return a.response > b.response;
+                     if (a.pt.y != b.pt.y) return a.pt.y < b.pt.y;
+                     return a.pt.x < b.pt.x;
+                   });
   const int cell = options_.grid_cell_px;
   const int cols = (camera_.width + cell - 1) / cell, rows = (camera_.height + cell - 1) / cell;
   const std::size_t target = static_cast<std::size_t>(options_.orb_features);

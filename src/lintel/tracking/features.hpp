@@ -24,9 +24,9 @@ using Descriptor = std::array<std::uint8_t, 32>;
 int hammingDistance(const Descriptor& a, const Descriptor& b);
 
 struct Feature {
-  Eigen::Vector2d uv = Eigen::Vector2d::Zero();  ///< pixel at pyramid level 0
-  int level = 0;                                 ///< ORB pyramid level it was found at
-  double depth = 0.0;                            ///< metres; 0 when unknown or on a depth edge
+  Eigen::Vector2d uv = Eigen::Vector2d::Zero();     ///< pixel at pyramid level 0
+  int level = 0;                                    ///< ORB pyramid level it was found at
+  double depth = 0.0;                               ///< metres; 0 when unknown or on a depth edge
   Eigen::Vector3d p_cam = Eigen::Vector3d::Zero();  ///< back-projected, valid when depth > 0
 
   bool hasDepth() const { return depth > 0.0; }
@@ -48,7 +48,8 @@ class FrameFeatures {
  private:
   static constexpr int kCell = 16;
   int cols_ = 0, rows_ = 0;
-  std::vector<int> cell_start_;  ///< features of cell c: cell_index_[cell_start_[c] .. cell_start_[c+1])
+  std::vector<int>
+      cell_start_;  ///< features of cell c: cell_index_[cell_start_[c] .. cell_start_[c+1])
   std::vector<int> cell_index_;
 };
 

@@ -51,7 +51,8 @@ DepthRatio depthRatio(const OrganisedCloud& ref, const Pose& T_cam_ref, const cv
       const Eigen::Vector3d q = T_cam_ref * ref.point(u, v).cast<double>();
       if (!(q.z() > 0.0)) continue;
       const Eigen::Vector2d uv = camera.project(q);
-      const int x = static_cast<int>(std::lround(uv.x())), y = static_cast<int>(std::lround(uv.y()));
+      const int x = static_cast<int>(std::lround(uv.x())),
+                y = static_cast<int>(std::lround(uv.y()));
       if (x < 0 || y < 0 || x >= depth.cols || y >= depth.rows) continue;
       const float z = depth.at<float>(y, x);
       if (std::isfinite(z) && z > 0.0f) logs.push_back(std::log(z / q.z()));

@@ -21,7 +21,8 @@ struct PoseBlocks {
 
 PoseBlocks toBlocks(const Pose& T) {
   const Eigen::Quaterniond q(T.linear());
-  return {{q.x(), q.y(), q.z(), q.w()}, {T.translation().x(), T.translation().y(), T.translation().z()}};
+  return {{q.x(), q.y(), q.z(), q.w()},
+          {T.translation().x(), T.translation().y(), T.translation().z()}};
 }
 
 Pose fromBlocks(const PoseBlocks& b) {
@@ -86,16 +87,20 @@ BaResult solveBundleAdjustment(const BaProblem& in) {
   out.initial_cost = summary.initial_cost;
   out.final_cost = summary.final_cost;
   out.iterations = static_cast<int>(summary.iterations.size());
-  out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.solve_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (!out.solved) return out;
   for (std::size_t k = 0; k < poses.size(); ++k) out.poses[k] = fromBlocks(poses[k]);
-  for (std::size_t i = 0; i < points.size(); ++i) out.points[i] = {points[i][0], points[i][1], points[i][2]};
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out.points[i] = {points[i][0], points[i][1], points[i][2]};
   for (std::size_t i = 0; i < in.observations.size(); ++i) {
     const BaObservation& o = in.observations[i];
     const ReprojectionDepthFactor f(in.camera, o.uv, o.sigma_px, o.depth, o.depth_sigma);
     double r[3];
-    const bool ok = f(poses[o.keyframe].q.data(), poses[o.keyframe].t.data(), points[o.point].data(), r);
-    if (!ok || r[0] * r[0] + r[1] * r[1] + r[2] * r[2] > kChi2ThreeDof) out.outliers.push_back(static_cast<int>(i));
+    const bool ok =
+        f(poses[o.keyframe].q.data(), poses[o.keyframe].t.data(), points[o.point].data(), r);
+    if (!ok || r[0] * r[0] + r[1] * r[1] + r[2] * r[2] > kChi2ThreeDof)
+      out.outliers.push_back(static_cast<int>(i));
   }
   return out;
 }

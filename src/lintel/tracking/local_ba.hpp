@@ -33,7 +33,8 @@ struct BaProblem {
   CameraIntrinsics camera;
   std::vector<int> keyframe_ids;  ///< map ids of the slots
   std::vector<Pose> poses;        ///< T_world_cam per slot
-  std::vector<char> fixed;        ///< per slot: held constant (the window's oldest, and keyframes outside it)
+  std::vector<char>
+      fixed;  ///< per slot: held constant (the window's oldest, and keyframes outside it)
   std::vector<int> point_ids;
   std::vector<Eigen::Vector3d> points;
   std::vector<BaObservation> observations;
@@ -43,9 +44,9 @@ struct BaProblem {
 
 struct BaResult {
   bool solved = false;
-  std::vector<Pose> poses;                 ///< per slot (fixed ones unchanged)
-  std::vector<Eigen::Vector3d> points;     ///< per point slot
-  std::vector<int> outliers;               ///< indices into observations, beyond the chi-square gate
+  std::vector<Pose> poses;              ///< per slot (fixed ones unchanged)
+  std::vector<Eigen::Vector3d> points;  ///< per point slot
+  std::vector<int> outliers;            ///< indices into observations, beyond the chi-square gate
   double initial_cost = 0.0, final_cost = 0.0;
   int iterations = 0;
   double solve_ms = 0.0;  ///< wall time of the solve (varies between runs; never feeds back)

@@ -4,7 +4,8 @@
 
 namespace lintel::tracking {
 
-int TrackerMap::addPoint(const Eigen::Vector3d& p_world, const Descriptor& d, int keyframe, int feature) {
+int TrackerMap::addPoint(const Eigen::Vector3d& p_world, const Descriptor& d, int keyframe,
+                         int feature) {
   MapPoint p;
   p.p_world = p_world;
   p.descriptor = d;
@@ -48,7 +49,8 @@ void TrackerMap::cullPoints(int newest, int age) {
   for (int p : keyframes[k].point_of_feature) {
     if (p < 0 || !points[p].alive || points[p].first_keyframe != k) continue;
     if (points[p].observations.size() >= 2) continue;
-    for (const auto& [kf, feature] : points[p].observations) keyframes[kf].point_of_feature[feature] = -1;
+    for (const auto& [kf, feature] : points[p].observations)
+      keyframes[kf].point_of_feature[feature] = -1;
     points[p].observations.clear();
     points[p].observations.shrink_to_fit();
     points[p].alive = false;

@@ -40,8 +40,8 @@ struct TrackerKeyframe {
   int parent = -1;  ///< the keyframe it was tracked against (-1: first of a segment)
   Pose T_world_cam = Pose::Identity();
   FrameFeatures features;
-  std::vector<int> point_of_feature;  ///< map point id per feature, -1 for none
-  cv::Mat thumbnail;                  ///< CV_32FC1, small, blurred, zero mean, unit norm
+  std::vector<int> point_of_feature;            ///< map point id per feature, -1 for none
+  cv::Mat thumbnail;                            ///< CV_32FC1, small, blurred, zero mean, unit norm
   std::shared_ptr<const OrganisedCloud> cloud;  ///< kept while it can be a dense reference
   std::shared_ptr<const std::vector<PhotometricPoint>> photometric;  ///< ... and its pixels
 

@@ -54,7 +54,8 @@ std::vector<Match> searchByProjection(const FrameFeatures& frame, const std::vec
     const Eigen::Vector3d p = T_cam_world * map.points[id].p_world;
     if (!(p.z() > o.min_depth * 0.5)) continue;
     const Eigen::Vector2d uv = camera.project(p);
-    if (uv.x() < 0 || uv.y() < 0 || uv.x() > camera.width - 1 || uv.y() > camera.height - 1) continue;
+    if (uv.x() < 0 || uv.y() < 0 || uv.x() > camera.width - 1 || uv.y() > camera.height - 1)
+      continue;
     frame.featuresNear(uv, window_px, near);
     Candidate c;
     for (int i : near) c.offer(hammingDistance(frame.descriptors[i], map.points[id].descriptor), i);
@@ -71,9 +72,11 @@ std::vector<Match> matchToKeyframe(const FrameFeatures& frame, const TrackerKeyf
     for (std::size_t k = 0; k < keyframe.features.size(); ++k) {
       const int point = keyframe.point_of_feature[k];
       if (point < 0 || !map.points[point].alive) continue;
-      c.offer(hammingDistance(frame.descriptors[i], keyframe.features.descriptors[k]), static_cast<int>(k));
+      c.offer(hammingDistance(frame.descriptors[i], keyframe.features.descriptors[k]),
+              static_cast<int>(k));
     }
-    if (c.passes(o)) all.push_back({static_cast<int>(i), keyframe.point_of_feature[c.index], c.best});
+    if (c.passes(o))
+      all.push_back({static_cast<int>(i), keyframe.point_of_feature[c.index], c.best});
   }
   // One feature per point as well: keep the closest feature of each point.
   std::stable_sort(all.begin(), all.end(), [](const Match& a, const Match& b) {
@@ -83,12 +86,14 @@ std::vector<Match> matchToKeyframe(const FrameFeatures& frame, const TrackerKeyf
   for (const Match& m : all) {
     if (unique.empty() || unique.back().point != m.point) unique.push_back(m);
   }
-  std::sort(unique.begin(), unique.end(), [](const Match& a, const Match& b) { return a.feature < b.feature; });
+  std::sort(unique.begin(), unique.end(),
+            [](const Match& a, const Match& b) { return a.feature < b.feature; });
   return unique;
 }
 
 PnpResult solvePnp(const FrameFeatures& frame, const std::vector<Match>& matches,
-                   const TrackerMap& map, const CameraIntrinsics& camera, const TrackingOptions& o) {
+                   const TrackerMap& map, const CameraIntrinsics& camera,
+                   const TrackingOptions& o) {
   PnpResult out;
   if (matches.size() < 6) return out;
   std::vector<cv::Point3d> object;
@@ -130,8 +135,10 @@ cv::Mat makeThumbnail(const cv::Mat& gray) {
   blurred.convertTo(f, CV_32F);
   f -= cv::mean(f)[0];
   const double norm = cv::norm(f);
-  if (norm > 1e-6) f /= norm;
-  else f.setTo(0.0f);
+  if (norm > 1e-6)
+    f /= norm;
+  else
+    f.setTo(0.0f);
   return f;
 }
 

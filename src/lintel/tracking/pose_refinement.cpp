@@ -11,9 +11,9 @@ namespace lintel::tracking {
 
 namespace {
 
-constexpr double kChi2TwoDof = 5.991;  // 95 % gate of a 2-D Gaussian residual
-constexpr double kHuberFeature = 2.447;  // sqrt(kChi2TwoDof), in sigmas
-constexpr double kHuberDense = 2.0;      // in sigmas
+constexpr double kChi2TwoDof = 5.991;      // 95 % gate of a 2-D Gaussian residual
+constexpr double kHuberFeature = 2.447;    // sqrt(kChi2TwoDof), in sigmas
+constexpr double kHuberDense = 2.0;        // in sigmas
 constexpr double kHuberPhotometric = 2.0;  // in sigmas
 // Gain and bias lean towards (1, 0) as if this many grey levels of spread were seen already,
 // so that a patch of nearly uniform grey cannot fit an absurd gain.
@@ -82,7 +82,8 @@ struct PhotometricSample {
 
 // Least-squares gain and bias of the frame's values against the keyframe's, over the samples
 // within 3 sigma of the current fit.
-void fitGainBias(const std::vector<PhotometricSample>& samples, double sigma, double& gain, double& bias) {
+void fitGainBias(const std::vector<PhotometricSample>& samples, double sigma, double& gain,
+                 double& bias) {
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (const auto& s : samples) {
     if (std::abs(s.value - (gain * s.ref_value + bias)) > 3.0 * sigma) continue;
@@ -102,7 +103,8 @@ void fitGainBias(const std::vector<PhotometricSample>& samples, double sigma, do
 
 // Adds the photometric terms at T; returns the samples within the robust gate.
 int addPhotometric(const Pose& T_world_cam, const RefinementInputs& in, const TrackingOptions& o,
-                   bool fit, double& gain, double& bias, NormalEquations& ne, Matrix6d* information) {
+                   bool fit, double& gain, double& bias, NormalEquations& ne,
+                   Matrix6d* information) {
   const Pose T_cam_ref = T_world_cam.inverse() * in.dense->T_world_ref;
   const CameraIntrinsics& cam = in.dense->cloud->camera();
   std::vector<PhotometricSample> samples;
@@ -121,7 +123,8 @@ int addPhotometric(const Pose& T_world_cam, const RefinementInputs& in, const Tr
   for (const auto& s : samples) {
     const double r = s.value - (gain * s.ref_value + bias);
     inliers += std::abs(r) <= 3.0 * sigma;
-    const double w = o.photometric_weight * huberWeight(std::abs(r) / sigma, kHuberPhotometric) / (sigma * sigma);
+    const double w = o.photometric_weight * huberWeight(std::abs(r) / sigma, kHuberPhotometric) /
+                     (sigma * sigma);
     ne.H.noalias() += w * s.J.transpose() * s.J;
     ne.g.noalias() += w * s.J.transpose() * r;
     if (information) information->noalias() += w * s.J.transpose() * s.J;
@@ -134,7 +137,8 @@ int countDense(const Pose& T_world_cam, const RefinementInputs& in, const Tracki
   const Pose T_ref_cam = in.dense->T_world_ref.inverse() * T_world_cam;
   int matches = 0;
   DenseMatch m;
-  for (const Eigen::Vector3d& p : *in.dense_points) matches += associate(*in.dense->cloud, T_ref_cam, p, o.icp_max_distance, m);
+  for (const Eigen::Vector3d& p : *in.dense_points)
+    matches += associate(*in.dense->cloud, T_ref_cam, p, o.icp_max_distance, m);
   return matches;
 }
 
@@ -224,7 +228,8 @@ PoseRefinement refinePose(const Pose& T_init, const CameraIntrinsics& camera,
   PoseRefinement out;
   out.T_world_cam = T_init;
   const bool has_features = in.features && !in.features->empty();
-  const bool has_dense = in.dense && in.dense->cloud && in.dense_points && !in.dense_points->empty();
+  const bool has_dense =
+      in.dense && in.dense->cloud && in.dense_points && !in.dense_points->empty();
   const bool has_photometric = in.dense && in.dense->cloud && in.dense->photometric &&
                                !in.dense->photometric->empty() && in.image && !in.image->empty() &&
                                o.photometric_weight > 0;
@@ -268,7 +273,8 @@ PoseRefinement refinePose(const Pose& T_init, const CameraIntrinsics& camera,
   }
   if (has_dense) out.dense_matches = addDense(T, in, o, other_terms, &out.dense_information);
   if (has_photometric) {
-    out.photometric_matches = addPhotometric(T, in, o, false, out.gain, out.bias, other_terms, nullptr);
+    out.photometric_matches =
+        addPhotometric(T, in, o, false, out.gain, out.bias, other_terms, nullptr);
   }
   if (in.prior) addPrior(T, *in.prior, o, other_terms);
   out.odometry_information = other_terms.H;

@@ -58,27 +58,27 @@ double depthSigma(double z, const TrackingOptions& options);
 /// What refinePose was given besides the features.
 struct RefinementInputs {
   const std::vector<FeatureObservation>* features = nullptr;
-  const DenseReference* dense = nullptr;                  ///< reference keyframe, or null
+  const DenseReference* dense = nullptr;                       ///< reference keyframe, or null
   const std::vector<Eigen::Vector3d>* dense_points = nullptr;  ///< the frame's sampled cloud
   const GreyImage* image = nullptr;  ///< the frame's half-resolution grey image, or null
-  const Pose* prior = nullptr;                            ///< constant-velocity prediction, or null
+  const Pose* prior = nullptr;       ///< constant-velocity prediction, or null
 };
 
 struct PoseRefinement {
   Pose T_world_cam = Pose::Identity();
   std::vector<char> feature_inlier;  ///< per feature: within the chi-square gate at the end
   int feature_inliers = 0;
-  int dense_points = 0;            ///< source points tried
-  int dense_matches_initial = 0;   ///< correspondences at the initial pose
-  int dense_matches = 0;           ///< correspondences at the final pose
-  int photometric_points = 0;      ///< keyframe pixels tried
-  int photometric_matches = 0;     ///< of them inside the frame and within the robust gate at the end
-  double gain = 1.0, bias = 0.0;   ///< frame grey value = gain * keyframe's + bias
+  int dense_points = 0;           ///< source points tried
+  int dense_matches_initial = 0;  ///< correspondences at the initial pose
+  int dense_matches = 0;          ///< correspondences at the final pose
+  int photometric_points = 0;     ///< keyframe pixels tried
+  int photometric_matches = 0;  ///< of them inside the frame and within the robust gate at the end
+  double gain = 1.0, bias = 0.0;                  ///< frame grey value = gain * keyframe's + bias
   Matrix6d dense_information = Matrix6d::Zero();  ///< the ICP term's J^T W J at the end
-  /// Every term but the features (ICP, photometric and prior): what the back end's odometry factor keeps,
-  /// while the features enter it as points of their own.
+  /// Every term but the features (ICP, photometric and prior): what the back end's odometry factor
+  /// keeps, while the features enter it as points of their own.
   Matrix6d odometry_information = Matrix6d::Zero();
-  Matrix6d information = Matrix6d::Zero();        ///< all terms
+  Matrix6d information = Matrix6d::Zero();  ///< all terms
   int iterations = 0;
 };
 

@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include <opencv2/imgproc.hpp>
 #include <spdlog/spdlog.h>
+#include <opencv2/imgproc.hpp>
 
 #include "lintel/core/angles.hpp"
 #include "lintel/core/error.hpp"
@@ -82,23 +82,34 @@ std::string frameName(const Frame& f) {
 
 const char* toString(TrackStatus status) {
   switch (status) {
-    case TrackStatus::kOk: return "ok";
-    case TrackStatus::kLost: return "lost";
-    case TrackStatus::kRelocalised: return "relocalised";
-    case TrackStatus::kReinitialised: return "reinitialised";
-    case TrackStatus::kSkipped: return "skipped";
+    case TrackStatus::kOk:
+      return "ok";
+    case TrackStatus::kLost:
+      return "lost";
+    case TrackStatus::kRelocalised:
+      return "relocalised";
+    case TrackStatus::kReinitialised:
+      return "reinitialised";
+    case TrackStatus::kSkipped:
+      return "skipped";
   }
   return "?";
 }
 
 const char* toString(TrackEvent event) {
   switch (event) {
-    case TrackEvent::kOutOfOrder: return "out_of_order";
-    case TrackEvent::kDuplicateTimestamp: return "duplicate_timestamp";
-    case TrackEvent::kNoDepth: return "no_depth";
-    case TrackEvent::kBlackColour: return "black_colour";
-    case TrackEvent::kDepthScale: return "depth_scale";
-    case TrackEvent::kJump: return "jump";
+    case TrackEvent::kOutOfOrder:
+      return "out_of_order";
+    case TrackEvent::kDuplicateTimestamp:
+      return "duplicate_timestamp";
+    case TrackEvent::kNoDepth:
+      return "no_depth";
+    case TrackEvent::kBlackColour:
+      return "black_colour";
+    case TrackEvent::kDepthScale:
+      return "depth_scale";
+    case TrackEvent::kJump:
+      return "jump";
   }
   return "?";
 }
@@ -109,12 +120,18 @@ bool TrackResult::has(TrackEvent e) const {
 
 std::size_t TrackingStats::count(TrackEvent e) const {
   switch (e) {
-    case TrackEvent::kOutOfOrder: return out_of_order;
-    case TrackEvent::kDuplicateTimestamp: return duplicate_timestamps;
-    case TrackEvent::kNoDepth: return no_depth;
-    case TrackEvent::kBlackColour: return black_colour;
-    case TrackEvent::kDepthScale: return depth_scale;
-    case TrackEvent::kJump: return jumps;
+    case TrackEvent::kOutOfOrder:
+      return out_of_order;
+    case TrackEvent::kDuplicateTimestamp:
+      return duplicate_timestamps;
+    case TrackEvent::kNoDepth:
+      return no_depth;
+    case TrackEvent::kBlackColour:
+      return black_colour;
+    case TrackEvent::kDepthScale:
+      return depth_scale;
+    case TrackEvent::kJump:
+      return jumps;
   }
   return 0;
 }
@@ -144,9 +161,11 @@ struct RgbdTracker::Impl {
   Pose predict(double t) const;
   Estimate estimate(const PreparedFrame& in, const Pose& T_pred, int reference_kf,
                     bool use_prior) const;
-  std::vector<Match> findMatches(const PreparedFrame& in, const Pose& T_pred, int reference_kf) const;
+  std::vector<Match> findMatches(const PreparedFrame& in, const Pose& T_pred,
+                                 int reference_kf) const;
   bool plausible(const Pose& T_new, double t) const;
-  int countInliers(const FrameFeatures& features, const std::vector<Match>& matches, const Pose& T) const;
+  int countInliers(const FrameFeatures& features, const std::vector<Match>& matches,
+                   const Pose& T) const;
   std::optional<Estimate> relocalise(const PreparedFrame& in) const;
   void accept(PreparedFrame& in, const Estimate& e, TrackResult& r);
   TrackResult lost(TrackResult r);
@@ -190,46 +209,67 @@ struct RgbdTracker::Impl {
 // Input
 
 void RgbdTracker::Impl::checkImages(const Frame& f) const {
-  auto fail = [&](const std::string& what) { throw DataError("tracking: " + frameName(f) + ": " + what); };
+  auto fail = [&](const std::string& what) {
+    throw DataError("tracking: " + frameName(f) + ": " + what);
+  };
   if (!f.rgb.empty()) {
-    if (f.rgb.type() != CV_8UC3 && f.rgb.type() != CV_8UC1) fail("colour must be CV_8UC3 (BGR) or CV_8UC1");
-    if (f.rgb.cols != camera.width || f.rgb.rows != camera.height) fail("colour size differs from the camera's");
+    if (f.rgb.type() != CV_8UC3 && f.rgb.type() != CV_8UC1)
+      fail("colour must be CV_8UC3 (BGR) or CV_8UC1");
+    if (f.rgb.cols != camera.width || f.rgb.rows != camera.height)
+      fail("colour size differs from the camera's");
   }
   if (!f.depth.empty()) {
     if (f.depth.type() != CV_32FC1) fail("depth must be CV_32FC1 metres");
-    if (f.depth.cols != camera.width || f.depth.rows != camera.height) fail("depth size differs from the camera's");
+    if (f.depth.cols != camera.width || f.depth.rows != camera.height)
+      fail("depth size differs from the camera's");
   }
 }
 
 std::optional<TrackEvent> RgbdTracker::Impl::checkTimestamp(const Frame& f) const {
   if (!std::isfinite(f.timestamp)) return TrackEvent::kOutOfOrder;
   if (!last_timestamp) return std::nullopt;
-  if (std::abs(f.timestamp - *last_timestamp) <= kSameTimestamp) return TrackEvent::kDuplicateTimestamp;
+  if (std::abs(f.timestamp - *last_timestamp) <= kSameTimestamp)
+    return TrackEvent::kDuplicateTimestamp;
   if (f.timestamp < *last_timestamp) return TrackEvent::kOutOfOrder;
   return std::nullopt;
 }
 
 void RgbdTracker::Impl::report(const Frame& f, TrackEvent e, const std::string& what) {
   switch (e) {
-    case TrackEvent::kOutOfOrder: ++stats.out_of_order; break;
-    case TrackEvent::kDuplicateTimestamp: ++stats.duplicate_timestamps; break;
-    case TrackEvent::kNoDepth: ++stats.no_depth; break;
-    case TrackEvent::kBlackColour: ++stats.black_colour; break;
-    case TrackEvent::kDepthScale: ++stats.depth_scale; break;
-    case TrackEvent::kJump: ++stats.jumps; break;
+    case TrackEvent::kOutOfOrder:
+      ++stats.out_of_order;
+      break;
+    case TrackEvent::kDuplicateTimestamp:
+      ++stats.duplicate_timestamps;
+      break;
+    case TrackEvent::kNoDepth:
+      ++stats.no_depth;
+      break;
+    case TrackEvent::kBlackColour:
+      ++stats.black_colour;
+      break;
+    case TrackEvent::kDepthScale:
+      ++stats.depth_scale;
+      break;
+    case TrackEvent::kJump:
+      ++stats.jumps;
+      break;
   }
   int& n = warnings[static_cast<int>(e)];
   if (n < options.max_warnings_per_kind) {
-    spdlog::warn("tracking: {}: {}{}", frameName(f), what,
-                 ++n == options.max_warnings_per_kind ? " (further such frames are only counted)" : "");
+    spdlog::warn(
+        "tracking: {}: {}{}", frameName(f), what,
+        ++n == options.max_warnings_per_kind ? " (further such frames are only counted)" : "");
   }
 }
 
 PreparedFrame RgbdTracker::Impl::prepare(const Frame& f) {
   PreparedFrame in;
   in.frame = &f;
-  if (f.rgb.channels() == 3) cv::cvtColor(f.rgb, in.gray, cv::COLOR_BGR2GRAY);
-  else in.gray = f.rgb;
+  if (f.rgb.channels() == 3)
+    cv::cvtColor(f.rgb, in.gray, cv::COLOR_BGR2GRAY);
+  else
+    in.gray = f.rgb;
   in.has_colour = !isBlack(in.gray, options.black_max_level);
   if (!in.has_colour) {
     in.events.push_back(TrackEvent::kBlackColour);
@@ -256,10 +296,12 @@ PreparedFrame RgbdTracker::Impl::prepare(const Frame& f) {
 // from the predicted pose, by one consistent factor. The check reads the raw depth: the cloud's
 // range filter would drop such depth entirely.
 void RgbdTracker::Impl::checkDepthScale(PreparedFrame& in, const Pose& T_world_pred) {
-  if (validDepthFraction(in.frame->depth) <= 0.0 || reference < 0 || !map.keyframes[reference].cloud) return;
+  if (validDepthFraction(in.frame->depth) <= 0.0 || reference < 0 ||
+      !map.keyframes[reference].cloud)
+    return;
   const TrackerKeyframe& ref = map.keyframes[reference];
-  const DepthRatio ratio = depthRatio(*ref.cloud, T_world_pred.inverse() * ref.T_world_cam,
-                                      in.frame->depth, camera, 4);
+  const DepthRatio ratio =
+      depthRatio(*ref.cloud, T_world_pred.inverse() * ref.T_world_cam, in.frame->depth, camera, 4);
   const double tol = options.depth_scale_tolerance;
   if (ratio.samples < kDepthScaleMinSamples || ratio.log_mad > kDepthScaleMaxLogMad) return;
   if (ratio.median <= tol && ratio.median >= 1.0 / tol) return;
@@ -286,9 +328,10 @@ TrackResult RgbdTracker::Impl::track(const Frame& frame) {
   ++stats.frames;
   checkImages(frame);
   if (const auto bad = checkTimestamp(frame)) {
-    report(frame, *bad, *bad == TrackEvent::kDuplicateTimestamp
-                            ? "timestamp equals the previous frame's; frame skipped"
-                            : "timestamp is before the previous frame's; frame skipped");
+    report(frame, *bad,
+           *bad == TrackEvent::kDuplicateTimestamp
+               ? "timestamp equals the previous frame's; frame skipped"
+               : "timestamp is before the previous frame's; frame skipped");
     ++stats.skipped_frames;
     TrackResult r;
     r.T_world_cam = T_world_last;
@@ -360,7 +403,8 @@ std::vector<Match> RgbdTracker::Impl::findMatches(const PreparedFrame& in, const
   matches = searchByProjection(in.features, local_points, map, T_pred, camera,
                                3.0 * options.match_window_px, options);
   if (static_cast<int>(matches.size()) >= 2 * options.min_inliers) return matches;
-  std::vector<Match> by_descriptor = matchToKeyframe(in.features, map.keyframes[reference_kf], map, options);
+  std::vector<Match> by_descriptor =
+      matchToKeyframe(in.features, map.keyframes[reference_kf], map, options);
   return by_descriptor.size() > matches.size() ? by_descriptor : matches;
 }
 
@@ -376,7 +420,8 @@ Estimate RgbdTracker::Impl::estimate(const PreparedFrame& in, const Pose& T_pred
     const PnpResult pnp = solvePnp(in.features, matches, map, camera, options);
     const int at_prediction = countInliers(in.features, matches, T_pred);
     const int by_pnp = pnp.ok ? static_cast<int>(pnp.inliers.size()) : 0;
-    if (by_pnp >= options.min_inliers && by_pnp > at_prediction + at_prediction / 2 + options.min_inliers) {
+    if (by_pnp >= options.min_inliers &&
+        by_pnp > at_prediction + at_prediction / 2 + options.min_inliers) {
       T0 = pnp.T_world_cam;
       std::vector<Match> inliers;
       for (int i : pnp.inliers) inliers.push_back(matches[i]);
@@ -392,8 +437,7 @@ Estimate RgbdTracker::Impl::estimate(const PreparedFrame& in, const Pose& T_pred
   observations.reserve(matches.size());
   for (const Match& m : matches) {
     const Feature& f = in.features.features[m.feature];
-    observations.push_back({map.points[m.point].p_world, f.uv,
-                            featureSigma(f.level)});
+    observations.push_back({map.points[m.point].p_world, f.uv, featureSigma(f.level)});
   }
   const TrackerKeyframe& ref = map.keyframes[reference_kf];
   DenseReference dense{ref.cloud.get(), ref.T_world_cam, ref.photometric.get()};
@@ -413,18 +457,19 @@ Estimate RgbdTracker::Impl::estimate(const PreparedFrame& in, const Pose& T_pred
   e.features_ok = e.refinement.feature_inliers >= options.min_inliers;
   const PoseRefinement& p = e.refinement;
   const double min_matches = options.dense_min_inlier_ratio * p.dense_points;
-  e.dense_ok = p.dense_points >= options.dense_min_points && p.dense_matches_initial >= min_matches &&
-               p.dense_matches >= min_matches;
+  e.dense_ok = p.dense_points >= options.dense_min_points &&
+               p.dense_matches_initial >= min_matches && p.dense_matches >= min_matches;
   return e;
 }
 
-int RgbdTracker::Impl::countInliers(const FrameFeatures& features, const std::vector<Match>& matches,
-                                    const Pose& T) const {
+int RgbdTracker::Impl::countInliers(const FrameFeatures& features,
+                                    const std::vector<Match>& matches, const Pose& T) const {
   int n = 0;
   Eigen::Vector2d r;
   const double gate2 = options.pnp_reprojection_px * options.pnp_reprojection_px;
   for (const Match& m : matches) {
-    n += reprojectionResidual(camera, T, map.points[m.point].p_world, features.features[m.feature].uv, r) &&
+    n += reprojectionResidual(camera, T, map.points[m.point].p_world,
+                              features.features[m.feature].uv, r) &&
          r.squaredNorm() <= gate2;
   }
   return n;
@@ -440,11 +485,13 @@ TrackResult RgbdTracker::Impl::trackFrame(PreparedFrame& in) {
   {
     const PoseRefinement& p = e.refinement;
     const Vector6d d = localCoordinates(T_pred, e.T_world_cam);
-    spdlog::debug("tracking: frame {} ref {}: features {} inliers {} dense {}/{}/{} photo {}/{} gain {:.3f} bias {:.1f} "
-                  "off-prediction {:.1f} mm {:.2f} deg, {} iterations",
-                  in.frame->index, reference, e.matches.size(), p.feature_inliers, p.dense_points,
-                  p.dense_matches_initial, p.dense_matches, p.photometric_points, p.photometric_matches,
-                  p.gain, p.bias, d.head<3>().norm() * 1000, radToDeg(d.tail<3>().norm()), p.iterations);
+    spdlog::debug(
+        "tracking: frame {} ref {}: features {} inliers {} dense {}/{}/{} photo {}/{} gain {:.3f} "
+        "bias {:.1f} "
+        "off-prediction {:.1f} mm {:.2f} deg, {} iterations",
+        in.frame->index, reference, e.matches.size(), p.feature_inliers, p.dense_points,
+        p.dense_matches_initial, p.dense_matches, p.photometric_points, p.photometric_matches,
+        p.gain, p.bias, d.head<3>().norm() * 1000, radToDeg(d.tail<3>().norm()), p.iterations);
   }
   if ((e.features_ok || e.dense_ok) && plausible(e.T_world_cam, t)) {
     accept(in, e, r);
@@ -495,8 +542,10 @@ std::optional<Estimate> RgbdTracker::Impl::relocalise(const PreparedFrame& in) c
   if (in.features.size() == 0 || map.keyframes.empty()) return std::nullopt;
   const cv::Mat thumb = makeThumbnail(in.gray);
   std::vector<std::pair<double, int>> ranked;
-  for (const TrackerKeyframe& kf : map.keyframes) ranked.emplace_back(-thumbnailSimilarity(thumb, kf.thumbnail), kf.id);
-  const std::size_t n = std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(options.reloc_candidates));
+  for (const TrackerKeyframe& kf : map.keyframes)
+    ranked.emplace_back(-thumbnailSimilarity(thumb, kf.thumbnail), kf.id);
+  const std::size_t n =
+      std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(options.reloc_candidates));
   std::partial_sort(ranked.begin(), ranked.begin() + static_cast<long>(n), ranked.end());
   for (std::size_t c = 0; c < n; ++c) {
     const TrackerKeyframe& kf = map.keyframes[ranked[c].second];
@@ -514,8 +563,7 @@ std::optional<Estimate> RgbdTracker::Impl::relocalise(const PreparedFrame& in) c
     std::vector<FeatureObservation> observations;
     for (const Match& m : guided) {
       const Feature& f = in.features.features[m.feature];
-      observations.push_back({map.points[m.point].p_world, f.uv,
-                              featureSigma(f.level)});
+      observations.push_back({map.points[m.point].p_world, f.uv, featureSigma(f.level)});
     }
     RefinementInputs inputs;
     inputs.features = &observations;
@@ -577,12 +625,15 @@ void RgbdTracker::Impl::accept(PreparedFrame& in, const Estimate& e, TrackResult
 bool RgbdTracker::Impl::wantsKeyframe(const PreparedFrame& in, const Estimate& e) const {
   if (!in.has_depth || !in.has_colour) return false;
   const Pose& T_ref = map.keyframes[reference].T_world_cam;
-  if (KeyframeRule{options.keyframe_translation, options.keyframe_rotation_deg}.due(T_ref, e.T_world_cam)) return true;
+  if (KeyframeRule{options.keyframe_translation, options.keyframe_rotation_deg}.due(T_ref,
+                                                                                    e.T_world_cam))
+    return true;
   const PoseRefinement& p = e.refinement;
-  if (p.dense_points > 0 && p.dense_matches < options.keyframe_min_tracked_ratio * p.dense_points) return true;
+  if (p.dense_points > 0 && p.dense_matches < options.keyframe_min_tracked_ratio * p.dense_points)
+    return true;
   const int ref_points = static_cast<int>(std::count_if(
-      map.keyframes[reference].point_of_feature.begin(), map.keyframes[reference].point_of_feature.end(),
-      [](int id) { return id >= 0; }));
+      map.keyframes[reference].point_of_feature.begin(),
+      map.keyframes[reference].point_of_feature.end(), [](int id) { return id >= 0; }));
   return ref_points >= 4 * options.min_inliers && p.feature_inliers < 2 * options.min_inliers;
 }
 
@@ -636,7 +687,8 @@ int RgbdTracker::Impl::createKeyframe(PreparedFrame& in, Pose& T_world_cam,
 
 std::vector<int> RgbdTracker::Impl::keyframeChain(int newest, int count) const {
   std::vector<int> chain;
-  for (int k = newest; k >= 0 && static_cast<int>(chain.size()) < count; k = map.keyframes[k].parent) {
+  for (int k = newest; k >= 0 && static_cast<int>(chain.size()) < count;
+       k = map.keyframes[k].parent) {
     chain.push_back(k);
   }
   return chain;
@@ -720,7 +772,9 @@ Pose RgbdTracker::Impl::applyPendingAdjustment() {
   if (!pending) return Pose::Identity();
   const auto wait_start = std::chrono::steady_clock::now();
   const BaResult& result = pending->result.get();
-  const double waited = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wait_start).count();
+  const double waited =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wait_start)
+          .count();
   // Inline (deferred) adjustments run inside get(): that is solve time, not waiting.
   if (options.ba_async) {
     timings.ba_wait_ms_total += waited;
@@ -815,7 +869,8 @@ std::vector<FramePose> RgbdTracker::framePoses() const {
   std::vector<FramePose> out;
   out.reserve(impl_->records.size());
   for (const FrameRecord& r : impl_->records) {
-    out.push_back({r.frame_index, r.timestamp, r.status, orthonormalised(poses[r.reference] * r.T_ref_cam)});
+    out.push_back(
+        {r.frame_index, r.timestamp, r.status, orthonormalised(poses[r.reference] * r.T_ref_cam)});
   }
   return out;
 }

@@ -19,11 +19,11 @@
 namespace lintel::tracking {
 
 enum class TrackStatus {
-  kOk,              ///< tracked
-  kLost,            ///< not tracked: T_world_cam is the last good pose, do not map with it
-  kRelocalised,     ///< tracking was lost (or jumped) and found again against an old keyframe
-  kReinitialised,   ///< lost too long: a new map segment starts here at the last good pose
-  kSkipped,         ///< bad input that cannot be tracked at all (timestamps): frame ignored
+  kOk,             ///< tracked
+  kLost,           ///< not tracked: T_world_cam is the last good pose, do not map with it
+  kRelocalised,    ///< tracking was lost (or jumped) and found again against an old keyframe
+  kReinitialised,  ///< lost too long: a new map segment starts here at the last good pose
+  kSkipped,        ///< bad input that cannot be tracked at all (timestamps): frame ignored
 };
 
 /// Something about a frame worth a warning; each kind is counted in TrackingStats.
@@ -53,13 +53,13 @@ struct TrackResult {
 };
 
 struct TrackingStats {
-  std::size_t frames = 0;             ///< frames passed to track()
+  std::size_t frames = 0;  ///< frames passed to track()
   std::size_t keyframes = 0;
-  std::size_t lost_frames = 0;        ///< frames with status kLost
+  std::size_t lost_frames = 0;  ///< frames with status kLost
   std::size_t relocalisations = 0;
   std::size_t reinitialisations = 0;
-  std::size_t skipped_frames = 0;     ///< status kSkipped
-  std::size_t dense_only_frames = 0;  ///< tracked with too few feature inliers: ICP carried them
+  std::size_t skipped_frames = 0;       ///< status kSkipped
+  std::size_t dense_only_frames = 0;    ///< tracked with too few feature inliers: ICP carried them
   std::size_t feature_only_frames = 0;  ///< tracked without the dense term (no usable depth)
   std::size_t bundle_adjustments = 0;
   // One counter per bad-input event kind.
@@ -78,8 +78,8 @@ struct TrackingStats {
 struct TrackingTimings {
   double ba_solve_ms_total = 0.0;  ///< time the worker spent in bundle adjustments
   double ba_solve_ms_max = 0.0;
-  double ba_wait_ms_total = 0.0;   ///< time track() waited for an adjustment to finish
-  double ba_wait_ms_max = 0.0;     ///< the longest such wait (0 when the worker always kept up)
+  double ba_wait_ms_total = 0.0;  ///< time track() waited for an adjustment to finish
+  double ba_wait_ms_max = 0.0;    ///< the longest such wait (0 when the worker always kept up)
 };
 
 /// A keyframe after the back end's refinement.

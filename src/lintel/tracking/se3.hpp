@@ -39,7 +39,8 @@ inline Eigen::Matrix3d rightJacobianInverseSo3(const Eigen::Vector3d& phi) {
   const double theta = phi.norm();
   const Eigen::Matrix3d W = skew(phi);
   if (theta < 1e-6) return Eigen::Matrix3d::Identity() + 0.5 * W;
-  const double c = 1.0 / (theta * theta) - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
+  const double c =
+      1.0 / (theta * theta) - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
   return Eigen::Matrix3d::Identity() + 0.5 * W + c * W * W;
 }
 

@@ -68,7 +68,8 @@ struct TrackingOptions {
       if (!(v > 0.0)) throw ConfigError("tracking." + std::string(key) + " must be positive");
     };
     auto atLeast = [](const char* key, int v, int lo) {
-      if (v < lo) throw ConfigError("tracking." + std::string(key) + " must be >= " + std::to_string(lo));
+      if (v < lo)
+        throw ConfigError("tracking." + std::string(key) + " must be >= " + std::to_string(lo));
     };
     atLeast("orb_features", orb_features, 50);
     atLeast("orb_levels", orb_levels, 1);
@@ -83,7 +84,8 @@ struct TrackingOptions {
     if (match_max_hamming < 1 || match_max_hamming > 256) {
       throw ConfigError("tracking.match_max_hamming must be within 1..256");
     }
-    if (!(match_ratio > 0 && match_ratio <= 1)) throw ConfigError("tracking.match_ratio must be within (0, 1]");
+    if (!(match_ratio > 0 && match_ratio <= 1))
+      throw ConfigError("tracking.match_ratio must be within (0, 1]");
     atLeast("local_map_keyframes", local_map_keyframes, 1);
     positive("pnp_reprojection_px", pnp_reprojection_px);
     atLeast("pnp_iterations", pnp_iterations, 1);
@@ -125,7 +127,8 @@ struct TrackingOptions {
       throw ConfigError("tracking.min_depth_fraction must be within [0, 1)");
     }
     positive("black_max_level", black_max_level);
-    if (!(depth_scale_tolerance > 1)) throw ConfigError("tracking.depth_scale_tolerance must exceed 1");
+    if (!(depth_scale_tolerance > 1))
+      throw ConfigError("tracking.depth_scale_tolerance must exceed 1");
     atLeast("max_warnings_per_kind", max_warnings_per_kind, 0);
   }
 
@@ -134,51 +137,94 @@ struct TrackingOptions {
     v("orb_features", orb_features, "ORB features kept per frame, spread over a grid");
     v("orb_levels", orb_levels, "ORB pyramid levels");
     v("orb_scale_factor", orb_scale_factor, "scale between ORB pyramid levels");
-    v("orb_fast_threshold", orb_fast_threshold, "FAST corner threshold, 8-bit levels (low: plaster and bare walls still give corners)");
-    v("grid_cell_px", grid_cell_px, "px; features are kept best-first per cell of this size, so that they cover the image");
+    v("orb_fast_threshold", orb_fast_threshold,
+      "FAST corner threshold, 8-bit levels (low: plaster and bare walls still give corners)");
+    v("grid_cell_px", grid_cell_px,
+      "px; features are kept best-first per cell of this size, so that they cover the image");
     v("min_depth", min_depth, "m; a feature or dense point nearer than this has no depth");
     v("max_depth", max_depth, "m; ... or farther than this");
-    v("depth_edge_ratio", depth_edge_ratio, "a feature whose 3 x 3 depth neighbourhood spans more than this fraction of its depth sits on an edge and gets no depth");
-    v("colour_registered", colour_registered, "colour and depth are registered (TUM, SUN3D, the simulator); false (7-Scenes): no photometric term, and features weigh a hundredth, so that depth carries the pose");
-    v("match_window_px", match_window_px, "px; a map point is searched this far around its predicted pixel (times the pyramid scale of the feature)");
-    v("match_max_hamming", match_max_hamming, "bits; largest descriptor distance of a match (of 256)");
-    v("match_ratio", match_ratio, "a match must be this much closer than the second best candidate");
-    v("local_map_keyframes", local_map_keyframes, "the local map holds the points seen by this many recent keyframes");
+    v("depth_edge_ratio", depth_edge_ratio,
+      "a feature whose 3 x 3 depth neighbourhood spans more than this fraction of its depth sits "
+      "on an edge and gets no depth");
+    v("colour_registered", colour_registered,
+      "colour and depth are registered (TUM, SUN3D, the simulator); false (7-Scenes): no "
+      "photometric term, and features weigh a hundredth, so that depth carries the pose");
+    v("match_window_px", match_window_px,
+      "px; a map point is searched this far around its predicted pixel (times the pyramid scale of "
+      "the feature)");
+    v("match_max_hamming", match_max_hamming,
+      "bits; largest descriptor distance of a match (of 256)");
+    v("match_ratio", match_ratio,
+      "a match must be this much closer than the second best candidate");
+    v("local_map_keyframes", local_map_keyframes,
+      "the local map holds the points seen by this many recent keyframes");
     v("pnp_reprojection_px", pnp_reprojection_px, "px; RANSAC inlier threshold of the PnP");
     v("pnp_iterations", pnp_iterations, "RANSAC iterations of the PnP");
     v("min_inliers", min_inliers, "feature inliers the features need to count as tracked");
-    v("refine_coarse_iterations", refine_coarse_iterations, "Gauss-Newton iterations on features, photometric term and prior before ICP joins (ICP alone holds the pose where it starts along directions the geometry leaves free)");
-    v("refine_iterations", refine_iterations, "Gauss-Newton iterations of the pose refinement with every term");
-    v("feature_sigma_px", feature_sigma_px, "px; reprojection noise of a feature at pyramid level 0");
-    v("dense_stride", dense_stride, "point-to-plane ICP uses every n-th pixel of the half-resolution depth");
-    v("icp_max_distance", icp_max_distance, "m; an ICP pair farther apart than this is no correspondence");
-    v("icp_weight", icp_weight, "weight of the ICP term against the features (its points are many and their errors correlated)");
-    v("photometric_weight", photometric_weight, "weight of the photometric term (0: off); it carries textured surfaces without corners, e.g. mottled plaster");
+    v("refine_coarse_iterations", refine_coarse_iterations,
+      "Gauss-Newton iterations on features, photometric term and prior before ICP joins (ICP alone "
+      "holds the pose where it starts along directions the geometry leaves free)");
+    v("refine_iterations", refine_iterations,
+      "Gauss-Newton iterations of the pose refinement with every term");
+    v("feature_sigma_px", feature_sigma_px,
+      "px; reprojection noise of a feature at pyramid level 0");
+    v("dense_stride", dense_stride,
+      "point-to-plane ICP uses every n-th pixel of the half-resolution depth");
+    v("icp_max_distance", icp_max_distance,
+      "m; an ICP pair farther apart than this is no correspondence");
+    v("icp_weight", icp_weight,
+      "weight of the ICP term against the features (its points are many and their errors "
+      "correlated)");
+    v("photometric_weight", photometric_weight,
+      "weight of the photometric term (0: off); it carries textured surfaces without corners, e.g. "
+      "mottled plaster");
     v("photometric_sigma", photometric_sigma, "grey levels; noise of a photometric residual");
-    v("photometric_min_gradient", photometric_min_gradient, "grey levels per half-resolution pixel; weaker keyframe pixels are not used");
-    v("photometric_per_cell", photometric_per_cell, "keyframe pixels used per 8 x 8 cell of the half-resolution image, strongest gradient first");
+    v("photometric_min_gradient", photometric_min_gradient,
+      "grey levels per half-resolution pixel; weaker keyframe pixels are not used");
+    v("photometric_per_cell", photometric_per_cell,
+      "keyframe pixels used per 8 x 8 cell of the half-resolution image, strongest gradient first");
     v("depth_sigma_a", depth_sigma_a, "m; depth noise sigma(z) = a + b z^2 ...");
     v("depth_sigma_b", depth_sigma_b, "1/m; ... (Kinect v1-like)");
-    v("prior_translation_sigma", prior_translation_sigma, "m; weak constant-velocity prior, which only decides directions that neither features nor geometry fix");
+    v("prior_translation_sigma", prior_translation_sigma,
+      "m; weak constant-velocity prior, which only decides directions that neither features nor "
+      "geometry fix");
     v("prior_rotation_sigma_deg", prior_rotation_sigma_deg, "deg; ... its rotation part");
-    v("dense_min_inlier_ratio", dense_min_inlier_ratio, "geometry counts as tracked when this fraction of the dense points has a correspondence, at the start and at the end");
+    v("dense_min_inlier_ratio", dense_min_inlier_ratio,
+      "geometry counts as tracked when this fraction of the dense points has a correspondence, at "
+      "the start and at the end");
     v("dense_min_points", dense_min_points, "... and at least this many");
-    v("keyframe_translation", keyframe_translation, "m; a new keyframe after this much motion since the last (the mapper's rule, mapping.keyframe_translation) ...");
-    v("keyframe_rotation_deg", keyframe_rotation_deg, "deg; ... or this much rotation (mapping.keyframe_rotation_deg) ...");
-    v("keyframe_min_tracked_ratio", keyframe_min_tracked_ratio, "... or when fewer than this fraction of the last keyframe's dense points still overlap the view");
-    v("ba_window", ba_window, "keyframes the local bundle adjustment moves (the oldest of them is held fixed)");
-    v("ba_iterations", ba_iterations, "Levenberg-Marquardt iterations of a local bundle adjustment (0: no back end)");
-    v("ba_async", ba_async, "run the bundle adjustment in a worker thread; the result is the same either way");
-    v("odometry_information_scale", odometry_information_scale, "scales the dense odometry factor between consecutive keyframes in the bundle adjustment");
+    v("keyframe_translation", keyframe_translation,
+      "m; a new keyframe after this much motion since the last (the mapper's rule, "
+      "mapping.keyframe_translation) ...");
+    v("keyframe_rotation_deg", keyframe_rotation_deg,
+      "deg; ... or this much rotation (mapping.keyframe_rotation_deg) ...");
+    v("keyframe_min_tracked_ratio", keyframe_min_tracked_ratio,
+      "... or when fewer than this fraction of the last keyframe's dense points still overlap the "
+      "view");
+    v("ba_window", ba_window,
+      "keyframes the local bundle adjustment moves (the oldest of them is held fixed)");
+    v("ba_iterations", ba_iterations,
+      "Levenberg-Marquardt iterations of a local bundle adjustment (0: no back end)");
+    v("ba_async", ba_async,
+      "run the bundle adjustment in a worker thread; the result is the same either way");
+    v("odometry_information_scale", odometry_information_scale,
+      "scales the dense odometry factor between consecutive keyframes in the bundle adjustment");
     v("max_speed", max_speed, "m/s; faster apparent motion is implausible (a jump)");
     v("max_angular_speed_deg", max_angular_speed_deg, "deg/s; ... or faster rotation");
-    v("reloc_candidates", reloc_candidates, "keyframes (most similar thumbnails first) a relocalisation tries");
+    v("reloc_candidates", reloc_candidates,
+      "keyframes (most similar thumbnails first) a relocalisation tries");
     v("reloc_min_inliers", reloc_min_inliers, "PnP inliers a relocalisation needs");
-    v("reinit_after_lost", reinit_after_lost, "lost frames after which the tracker starts a new map segment at the last pose");
-    v("min_depth_fraction", min_depth_fraction, "a frame with less valid depth than this fraction of its pixels is a frame without depth");
-    v("black_max_level", black_max_level, "8-bit levels; colour whose 99th percentile is below this is black");
-    v("depth_scale_tolerance", depth_scale_tolerance, "a frame whose depth differs from the map's by more than this factor (consistently) has its depth ignored");
-    v("max_warnings_per_kind", max_warnings_per_kind, "warnings logged per bad-input kind; later events are only counted");
+    v("reinit_after_lost", reinit_after_lost,
+      "lost frames after which the tracker starts a new map segment at the last pose");
+    v("min_depth_fraction", min_depth_fraction,
+      "a frame with less valid depth than this fraction of its pixels is a frame without depth");
+    v("black_max_level", black_max_level,
+      "8-bit levels; colour whose 99th percentile is below this is black");
+    v("depth_scale_tolerance", depth_scale_tolerance,
+      "a frame whose depth differs from the map's by more than this factor (consistently) has its "
+      "depth ignored");
+    v("max_warnings_per_kind", max_warnings_per_kind,
+      "warnings logged per bad-input kind; later events are only counted");
   }
 };
 
