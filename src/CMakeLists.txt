@@ -126,6 +126,7 @@ lintel_layer(tracking
 
 lintel_layer(mapping
   SOURCES
+    lintel/mapping/door_cues.cpp
     lintel/mapping/gravity.cpp
     lintel/mapping/mapper.cpp
     lintel/mapping/structural_map.cpp

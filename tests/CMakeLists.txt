@@ -21,6 +21,7 @@ add_executable(lintel_tests
   eval/test_trajectory_metrics.cpp
   io/test_scene_graph_versions.cpp
   io/test_writers.cpp
+  mapping/test_door_cues.cpp
   mapping/test_structural_map.cpp
   mapping/test_wall_acceptance.cpp
   passages/test_door_extent.cpp

@@ -85,9 +85,12 @@ void addEvalCommand(CLI::App& app) {
         metric(p.open_door_width_error_median).c_str(),
         metric(p.open_door_height_error_median).c_str(), p.matched_with_traversals,
         p.matched_with_opening);
-    std::printf("distractors: %d observed, %d with a false passage (rate %s)\n",
-                pm.distractors.count, pm.distractors.false_passages,
-                metric(pm.distractors.falsePassageRate()).c_str());
+    std::printf(
+        "distractors: %d observed, %d with a false passage (rate %s), %d with a false door (rate "
+        "%s)\n",
+        pm.distractors.count, pm.distractors.false_passages,
+        metric(pm.distractors.falsePassageRate()).c_str(), pm.distractors.false_doors,
+        metric(pm.distractors.falseDoorRate()).c_str());
     std::printf("rooms: median IoU %s over %d matched\n", metric(tm.rooms.iou_median).c_str(),
                 tm.rooms.true_positives);
     const eval::ConnectivityScore& c = tm.connectivity;

@@ -82,6 +82,28 @@ TEST(SceneGraphJson, DanglingReferencesAreNamedWithTheirPath) {
   }
 }
 
+TEST(SceneGraphJson, ADoorsEvidenceIsWrittenAsWordsInOrderAndReadBack) {
+  SceneGraph g = graphOfEveryLayer();
+  g.doors[0].evidence = bit(DoorEvidence::kHandle) | bit(DoorEvidence::kDepth);
+  const json j = sceneGraphToJson(g);
+  EXPECT_EQ(j["doors"][0]["evidence"], json({"depth", "handle"}));
+  EXPECT_EQ(sceneGraphFromJson(j, "sg.json").doors[0].evidence, g.doors[0].evidence);
+  // Files written before doors had evidence read as none recorded.
+  json old = j;
+  old["doors"][0].erase("evidence");
+  EXPECT_EQ(sceneGraphFromJson(old, "sg.json").doors[0].evidence, 0u);
+}
+
+TEST(SceneGraphJson, AnUnknownOrRepeatedEvidenceWordIsNamed) {
+  json bad = sceneGraphToJson(graphOfEveryLayer());
+  bad["doors"][0]["evidence"] = {"depth", "smell"};
+  expectErrorMentions<Error>([&] { sceneGraphFromJson(bad, "sg.json"); },
+                             {"sg.json", "doors[0].evidence[1]", "labels, depth, colour"});
+  bad["doors"][0]["evidence"] = {"depth", "depth"};
+  expectErrorMentions<Error>([&] { sceneGraphFromJson(bad, "sg.json"); },
+                             {"doors[0].evidence[1]", "repeats \"depth\""});
+}
+
 TEST(SceneGraphJson, DuplicateIdsAreNamedWithBothPaths) {
   const json good = sceneGraphToJson(graphOfEveryLayer());
   json bad = good;

@@ -52,6 +52,7 @@ struct SgDoor {
   Plane plane;
   int closed_votes = 0, open_votes = 0;  ///< votes weighted by the points of each view
   int keyframes = 0;
+  unsigned evidence = 0;  ///< DoorEvidence bits: the cues that found it (0: not recorded)
 };
 
 struct SgPassage {

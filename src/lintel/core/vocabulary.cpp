@@ -26,6 +26,11 @@ constexpr Words<Relation, 8> kRelations{{{Relation::kObserves, "observes"},
                                          {Relation::kJoins, "joins"},
                                          {Relation::kRoomBoundedBy, "room_bounded_by"},
                                          {Relation::kFloorHasRoom, "floor_has_room"}}};
+constexpr Words<DoorEvidence, 5> kDoorEvidenceWords{{{DoorEvidence::kLabels, "labels"},
+                                                     {DoorEvidence::kDepth, "depth"},
+                                                     {DoorEvidence::kColour, "colour"},
+                                                     {DoorEvidence::kCasing, "casing"},
+                                                     {DoorEvidence::kHandle, "handle"}}};
 
 template <typename E, std::size_t N>
 std::string_view wordOf(const Words<E, N>& words, E value) {
@@ -49,11 +54,15 @@ std::string_view toString(DoorState v) { return wordOf(kDoorStates, v); }
 std::string_view toString(PassageKind v) { return wordOf(kPassageKinds, v); }
 std::string_view toString(RoomKind v) { return wordOf(kRoomKinds, v); }
 std::string_view toString(Relation v) { return wordOf(kRelations, v); }
+std::string_view toString(DoorEvidence v) { return wordOf(kDoorEvidenceWords, v); }
 std::optional<DoorState> parseDoorState(std::string_view w) { return valueOf(kDoorStates, w); }
 std::optional<PassageKind> parsePassageKind(std::string_view w) {
   return valueOf(kPassageKinds, w);
 }
 std::optional<RoomKind> parseRoomKind(std::string_view w) { return valueOf(kRoomKinds, w); }
 std::optional<Relation> parseRelation(std::string_view w) { return valueOf(kRelations, w); }
+std::optional<DoorEvidence> parseDoorEvidence(std::string_view w) {
+  return valueOf(kDoorEvidenceWords, w);
+}
 
 }  // namespace lintel

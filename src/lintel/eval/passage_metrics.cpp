@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -89,6 +90,7 @@ double PassageScore::recallObservedUntraversed() const {
 }
 
 double DistractorScore::falsePassageRate() const { return ratio(false_passages, count); }
+double DistractorScore::falseDoorRate() const { return ratio(false_doors, count); }
 
 PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth& truth,
                                 const EvalOptions& o) {
@@ -157,16 +159,25 @@ PassageMetrics evaluatePassages(const SceneGraph& graph, const sim::GroundTruth&
   s.open_door_width_error_median = median(open_door_width_errors);
   s.open_door_height_error_median = median(open_door_height_errors);
 
-  // A distractor counts once however many unmatched detections sit near it.
+  // A distractor counts once however many unmatched detections sit near it. Doors are matched
+  // as the structure metrics match them.
+  std::set<std::string> matched_doors;
+  for (const auto& [detected, gt] : evaluateStructure(graph, truth, o).door_matches)
+    matched_doors.insert(detected);
   for (const Footprint& f : distractorFootprints(truth, o.min_observed_frames)) {
     ++m.distractors.count;
+    const auto near = [&](const Eigen::Vector3d& c) {
+      return f.distanceTo(c.head<2>()) < o.distractor_distance;
+    };
     for (std::size_t i = 0; i < graph.passages.size(); ++i) {
-      if (detection_matched[i]) continue;
-      if (f.distanceTo(graph.passages[i].centroid.head<2>()) < o.distractor_distance) {
+      if (!detection_matched[i] && near(graph.passages[i].centroid)) {
         ++m.distractors.false_passages;
         break;
       }
     }
+    m.distractors.false_doors += std::any_of(
+        graph.doors.begin(), graph.doors.end(),
+        [&](const SgDoor& d) { return !matched_doors.count(d.id) && near(d.centroid); });
   }
   return m;
 }
@@ -200,7 +211,9 @@ nlohmann::json metricsToJson(const StructureMetrics& structure, const PassageMet
                    {"matched_with_opening", s.matched_with_opening}};
   j["distractors"] = {{"count", pm.distractors.count},
                       {"false_passages", pm.distractors.false_passages},
-                      {"false_passage_rate", metricJson(pm.distractors.falsePassageRate())}};
+                      {"false_passage_rate", metricJson(pm.distractors.falsePassageRate())},
+                      {"false_doors", pm.distractors.false_doors},
+                      {"false_door_rate", metricJson(pm.distractors.falseDoorRate())}};
   j["passages"]["extents"] = extentsJson(pm.passage_extents, "truth_kind");
   j["matches"]["passages"] = pm.passage_matches;
   return j;

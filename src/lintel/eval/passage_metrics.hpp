@@ -47,8 +47,11 @@ struct PassageScore : DetectionScore {
 struct DistractorScore {
   int count = 0;           ///< observed cabinets, shelves, posters, whiteboards and windows
   int false_passages = 0;  ///< of them, how many have an unmatched detection within reach
+  int false_doors = 0;     ///< ... how many have a door that matches no GT door within reach
   /// false_passages / count (not measured without distractors).
   double falsePassageRate() const;
+  /// false_doors / count.
+  double falseDoorRate() const;
 };
 
 struct PassageMetrics {

@@ -26,6 +26,30 @@ json word(std::string_view w) { return std::string(w); }
 json nullable(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 json nullable(const std::optional<std::string>& s) { return s ? json(*s) : json(nullptr); }
 
+// A door's evidence bits as the words of docs/scene_graph.md, in their fixed order.
+json evidenceWords(unsigned bits) {
+  json words = json::array();
+  for (const DoorEvidence e : kDoorEvidences) {
+    if (bits & bit(e)) words.push_back(std::string(toString(e)));
+  }
+  return words;
+}
+
+// Optional (files written before it have none): a list of distinct evidence words.
+unsigned readDoorEvidence(const JsonFields& f) {
+  unsigned bits = 0;
+  const json& words = f.array("evidence");
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string key = "evidence[" + std::to_string(i) + "]";
+    const std::optional<DoorEvidence> e =
+        words[i].is_string() ? parseDoorEvidence(words[i].get<std::string>()) : std::nullopt;
+    if (!e) f.fail(key, "must be labels, depth, colour, casing or handle");
+    if (bits & bit(*e)) f.fail(key, "repeats \"" + std::string(toString(*e)) + "\"");
+    bits |= bit(*e);
+  }
+  return bits;
+}
+
 // Every node of a graph by id, with its layer and JSON path: ids are unique across layers
 // because edges name their ends by id alone.
 class NodeIndex {
@@ -142,7 +166,8 @@ json sceneGraphToJson(const SceneGraph& g) {
                           {"plane", plane(d.plane)},
                           {"closed_votes", d.closed_votes},
                           {"open_votes", d.open_votes},
-                          {"keyframes", d.keyframes}});
+                          {"keyframes", d.keyframes},
+                          {"evidence", evidenceWords(d.evidence)}});
   }
   j["passages"] = json::array();
   for (const auto& p : g.passages) {
@@ -244,6 +269,7 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     d.closed_votes = f.integer("closed_votes", 0);
     d.open_votes = f.integer("open_votes", 0);
     d.keyframes = f.integer("keyframes", 0);
+    d.evidence = readDoorEvidence(f);
     g.doors.push_back(d);
   });
   forEachObject(top, "passages", file, [&](const JsonFields& f) {

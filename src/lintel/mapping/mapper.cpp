@@ -51,4 +51,10 @@ void Mapper::integrate(perception::PerceivedPlanes planes, std::size_t kf,
   map_.integrate(planes.segments, kf, camera, gravity_.up(), planes.semantic);
 }
 
+void Mapper::integrateDoorLeaves(const std::vector<DoorLeafObservation>& leaves, std::size_t kf,
+                                 const Pose& T_world_cam) {
+  for (const DoorLeafObservation& leaf : leaves)
+    map_.integrateDoorObservation(leaf.segment, leaf.evidence, kf, T_world_cam.translation());
+}
+
 }  // namespace lintel::mapping

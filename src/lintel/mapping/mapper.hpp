@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lintel/core/pose.hpp"
+#include "lintel/mapping/door_cues.hpp"
 #include "lintel/mapping/gravity.hpp"
 #include "lintel/mapping/mapping_options.hpp"
 #include "lintel/mapping/structural_map.hpp"
@@ -23,6 +24,9 @@ class Mapper {
 
   /// Integrates the planes keyframe `kf` saw from `T_world_cam`.
   void integrate(perception::PerceivedPlanes planes, std::size_t kf, const Pose& T_world_cam);
+  /// Integrates the door leaves the geometric path's cues found in keyframe `kf`.
+  void integrateDoorLeaves(const std::vector<DoorLeafObservation>& leaves, std::size_t kf,
+                           const Pose& T_world_cam);
 
   const StructuralMap& map() const { return map_; }
   const Gravity& gravity() const { return gravity_; }

@@ -33,6 +33,19 @@ struct MappingOptions {
   double wall_top_see_through = 0.1;
   double wall_min_length = 0.35;
   double tall_furniture_max_height = 2.2;
+  // Doors on the geometric path (door_cues.hpp).
+  std::string door_cues = "both";
+  double door_cue_min_recess = 0.02;
+  double door_cue_max_recess = 0.12;
+  double door_cue_chroma = 0.04;
+  double door_cue_brightness = 1.6;
+  double door_cue_max_range = 4.0;
+  int door_cue_stride = 0;
+  double door_leaf_min_width = 0.6;
+  double door_leaf_max_width = 1.3;
+  double door_leaf_min_height = 1.8;
+  double door_leaf_max_height = 2.5;
+  double door_leaf_floor_gap = 0.15;
 
   void validate() const {
     if (!(keyframe_translation > 0) || !(keyframe_rotation_deg > 0)) {
@@ -71,6 +84,33 @@ struct MappingOptions {
     }
     if (!(wall_min_length >= 0) || !(tall_furniture_max_height >= 0)) {
       throw ConfigError("mapping.wall_min_length and tall_furniture_max_height must be >= 0");
+    }
+    validateDoorCues();
+  }
+  void validateDoorCues() const {
+    if (door_cues != "both" && door_cues != "depth" && door_cues != "colour" &&
+        door_cues != "off") {
+      throw ConfigError("mapping.door_cues must be one of both depth colour off, got '" +
+                        door_cues + "'");
+    }
+    if (!(door_cue_min_recess > 0) || !(door_cue_max_recess > door_cue_min_recess) ||
+        !(door_cue_max_recess <= 0.5)) {
+      throw ConfigError(
+          "mapping.door_cue_min_recess must be positive and below door_cue_max_recess (<= 0.5 m)");
+    }
+    if (!(door_cue_chroma > 0) || !(door_cue_brightness > 1)) {
+      throw ConfigError("mapping.door_cue_chroma must be positive and door_cue_brightness > 1");
+    }
+    if (!(door_cue_max_range > 0) || door_cue_stride < 0 || door_cue_stride > 64) {
+      throw ConfigError(
+          "mapping.door_cue_max_range must be positive and door_cue_stride in [0, 64]");
+    }
+    if (!(door_leaf_min_width > 0) || !(door_leaf_max_width > door_leaf_min_width) ||
+        !(door_leaf_min_height > 0) || !(door_leaf_max_height > door_leaf_min_height) ||
+        !(door_leaf_floor_gap >= 0)) {
+      throw ConfigError(
+          "mapping.door_leaf_min_width/height must be positive and below their max, "
+          "door_leaf_floor_gap >= 0");
     }
   }
   template <typename V>
@@ -138,6 +178,31 @@ struct MappingOptions {
       "least 0.3 m below a wall it stands in front of (within furniture_front_depth) or abuts at "
       "right angles (when at most furniture_front_depth long) is the front or side of tall "
       "furniture (a shelf, a wardrobe)");
+    v("door_cues", door_cues,
+      "which cues find doors on the geometric path (no labels): both (a leaf recessed in its "
+      "wall or of another colour, reported when a second cue agrees: its colour, recess, casing "
+      "or handle), depth or colour (that cue alone finds and reports doors: the ablation), off");
+    v("door_cue_min_recess", door_cue_min_recess,
+      "m; a closed leaf stands back from its wall's face by at least this ...");
+    v("door_cue_max_recess", door_cue_max_recess,
+      "m; ... and at most this (deeper is an opening or a niche behind the wall)");
+    v("door_cue_chroma", door_cue_chroma,
+      "a leaf's colour differs from its wall's when their chromaticities (r, g of r+g+b = 1) "
+      "are this far apart ...");
+    v("door_cue_brightness", door_cue_brightness,
+      "... or one is this many times brighter than the other");
+    v("door_cue_max_range", door_cue_max_range,
+      "m; pixels farther than this are too noisy to show a recess of a few cm");
+    v("door_cue_stride", door_cue_stride,
+      "px; every stride-th pixel of each row and column; 0: from the focal length, a sample "
+      "every 1.25 cm at 2 m (every 3rd pixel at 525 px), so that a 5 cm cell holds several "
+      "samples out to door_cue_max_range");
+    v("door_leaf_min_width", door_leaf_min_width,
+      "m; a door found by the cues is reported when it is this wide ...");
+    v("door_leaf_max_width", door_leaf_max_width, "m; ... at most this wide ...");
+    v("door_leaf_min_height", door_leaf_min_height, "m; ... this high ...");
+    v("door_leaf_max_height", door_leaf_max_height, "m; ... at most this high ...");
+    v("door_leaf_floor_gap", door_leaf_floor_gap, "m; ... and its bottom this close to the floor");
   }
 };
 

@@ -1,10 +1,12 @@
 #include "lintel/mapping/structural_map.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
 #include "lintel/core/angles.hpp"
+#include "lintel/core/vocabulary.hpp"
 
 namespace lintel::mapping {
 
@@ -154,6 +156,8 @@ int MapDoor::openVotes() const {
   return it == votes.end() ? 0 : it->second.second;
 }
 
+bool MapDoor::byCues() const { return !(evidence & bit(DoorEvidence::kLabels)); }
+
 const MapWall* StructuralMap::findWall(int id) const {
   for (const auto& w : walls_) {
     if (w.id == id) return &w;
@@ -182,9 +186,6 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
     }
   }
   stats.merged = mergeWalls();
-  // A door seen before its wall was mapped far enough has no host yet, or one too rarely seen to
-  // be reported: the walls just grown may hold it now. When its host changes, its state is read
-  // from all of it seen so far, as one vote.
   if (!labelled) recordRaysPastWalls(segments, camera);
   // A door seen before its wall was mapped far enough has no host yet: the walls just grown may
   // hold it now. Its state is then read from all of it seen so far, as one vote.
@@ -201,7 +202,7 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
   for (const auto& s : segments) {
     if (s.cls != SemanticClass::kDoor) continue;
     if (std::abs(s.plane.n.dot(up)) < sin_vertical) {
-      integrateDoor(s, kf, camera, up);
+      integrateDoor(s, kf, camera, up).evidence |= bit(DoorEvidence::kLabels);
       ++stats.doors;
     } else {
       ++stats.rejected;
@@ -324,8 +325,21 @@ int StructuralMap::hostWallOf(const VerticalEntity& door) const {
   return -1;
 }
 
-void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t kf,
-                                  const Eigen::Vector3d& camera, const Eigen::Vector3d& up) {
+void StructuralMap::integrateDoorObservation(const perception::PlaneSegment& leaf,
+                                             unsigned evidence, std::size_t kf,
+                                             const Eigen::Vector3d& camera) {
+  MapDoor& d = integrateDoor(leaf, kf, camera, up_);
+  ++d.cue_observations;
+  unsigned cues = 0;
+  for (std::size_t b = 0; b < d.cue_views.size(); ++b) {
+    d.cue_views[b] += (evidence >> b) & 1u;
+    if (d.cue_views[b] >= 2 && 10 * d.cue_views[b] >= d.cue_observations) cues |= 1u << b;
+  }
+  d.evidence = (d.evidence & bit(DoorEvidence::kLabels)) | cues;
+}
+
+MapDoor& StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t kf,
+                                      const Eigen::Vector3d& camera, const Eigen::Vector3d& up) {
   const VerticalEntity observed = observationOf(s, camera, up, options_.support_cell);
   const Eigen::Vector3d centre = observed.extentCentre();
   // The same leaf: a similar plane, and centres close along the floor (a partial view of a door
@@ -367,6 +381,7 @@ void StructuralMap::integrateDoor(const perception::PlaneSegment& s, std::size_t
     (doorCoplanarWithWall(observed.plane, centre, *wall) ? closed : open) +=
         static_cast<int>(s.points.size());
   }
+  return *door;
 }
 
 int StructuralMap::mergeWalls() {
@@ -473,6 +488,16 @@ void StructuralMap::decideReported() {
 
 namespace {
 
+// The highest of `floors` at most a little above `v`, or `v` without one.
+double highestFloorBelow(const std::vector<const MapGround*>& floors, double v) {
+  constexpr double kFootTolerance = 0.3;
+  double best = -std::numeric_limits<double>::infinity();
+  for (const MapGround* g : floors) {
+    if (g->height() <= v + kFootTolerance && g->height() > best) best = g->height();
+  }
+  return std::isfinite(best) ? best : v;
+}
+
 // Share of the band of heights (lo, hi], along the extent's length, where rays went through the
 // plane's line to something beyond.
 double seenThrough(const MapWall& w, const Extent2d& e, double lo, double hi) {
@@ -506,15 +531,7 @@ WallCandidate StructuralMap::wallCandidate(const MapWall& w,
   });
   c.support_area = static_cast<double>(inside) * w.grid.cell() * w.grid.cell();
   c.geometric = w.geometric;
-  // The floor it stands on: the highest floor at most a little above its foot (its lowest
-  // stretch may not have been seen); without one, its own foot.
-  constexpr double kFootTolerance = 0.3;
-  c.floor = c.bottom;
-  double best = -std::numeric_limits<double>::infinity();
-  for (const MapGround* g : floors) {
-    if (g->height() <= c.bottom + kFootTolerance && g->height() > best) best = g->height();
-  }
-  if (std::isfinite(best)) c.floor = best;
+  c.floor = highestFloorBelow(floors, c.bottom);
   c.see_through_above = seenThrough(w, e, e.v_max, e.v_max + options_.wall_top_band);
   c.see_through_below =
       seenThrough(w, e, std::max(c.floor, e.v_min - options_.wall_top_band), e.v_min);
@@ -549,6 +566,8 @@ std::vector<const MapGround*> StructuralMap::floorGrounds() const {
   return out;
 }
 
+double StructuralMap::floorBelow(double v) const { return highestFloorBelow(floorGrounds(), v); }
+
 std::vector<const MapDoor*> StructuralMap::reportedDoors() const {
   std::vector<const MapDoor*> out;
   for (const auto& d : doors_) {
@@ -556,12 +575,26 @@ std::vector<const MapDoor*> StructuralMap::reportedDoors() const {
     // A door needs a host wall that is reported: a leaf with none would float in the room.
     const MapWall* host = findWall(d.wall);
     if (!host || static_cast<int>(host->keyframes.size()) < options_.wall_min_keyframes) continue;
-    if (static_cast<int>(d.keyframes.size()) >= options_.door_min_keyframes &&
-        e.width() >= options_.door_min_width && e.height() >= options_.door_min_height) {
-      out.push_back(&d);
-    }
+    if (static_cast<int>(d.keyframes.size()) < options_.door_min_keyframes) continue;
+    if (e.width() < options_.door_min_width || e.height() < options_.door_min_height) continue;
+    if (d.byCues() && !cueDoorShaped(d)) continue;
+    out.push_back(&d);
   }
   return out;
+}
+
+// Labels name a door however much of it was seen; a door found by geometry and colour alone is
+// reported only once all of it seen is a leaf's size and stands on the floor: a recessed panel,
+// a niche, a poster or a cabinet front rarely is.
+bool StructuralMap::cueDoorShaped(const MapDoor& d) const {
+  // With every cue on, one is not enough: a niche is recessed like a leaf, a poster on the floor
+  // is another colour; a door shows a second cue (its colour, casing or handle).
+  if (options_.door_cues == "both" && std::popcount(d.evidence) < 2) return false;
+  const Extent2d e = d.extent();
+  return e.width() >= options_.door_leaf_min_width && e.width() <= options_.door_leaf_max_width &&
+         e.height() >= options_.door_leaf_min_height &&
+         e.height() <= options_.door_leaf_max_height &&
+         e.v_min <= floorBelow(e.v_min) + options_.door_leaf_floor_gap;
 }
 
 }  // namespace lintel::mapping

@@ -2,6 +2,7 @@
 // The global structural map: walls, grounds and doors accumulated over keyframes. Observed planes
 // join map entities by normal angle, offset and overlap of spatial extent; each entity keeps a
 // bounded support grid and constant-memory sums for its least-squares plane.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -102,6 +103,13 @@ struct MapDoor : VerticalEntity {
   int closedVotes() const;
   int openVotes() const;
   bool closed() const { return closedVotes() > openVotes(); }
+  /// DoorEvidence bits: labels when a labelled view saw it; a cue when it was seen in at least
+  /// two of the cue observations and a tenth of them (one noisy view does not make a handle).
+  unsigned evidence = 0;
+  std::array<int, 8> cue_views{};  ///< per evidence bit, the cue observations that showed it
+  int cue_observations = 0;
+  /// Found by the geometric path's cues alone (no labelled view).
+  bool byCues() const;
 };
 
 /// What one keyframe added, for the report.
@@ -121,6 +129,11 @@ class StructuralMap {
                              const Eigen::Vector3d& camera, const Eigen::Vector3d& up,
                              bool labelled = true);
 
+  /// Adds one door observation of keyframe `kf` that the geometric path's cues found
+  /// (door_cues.hpp), with the DoorEvidence bits that found it.
+  void integrateDoorObservation(const perception::PlaneSegment& leaf, unsigned evidence,
+                                std::size_t kf, const Eigen::Vector3d& camera);
+
   const std::vector<MapWall>& walls() const { return walls_; }
   const std::vector<MapGround>& grounds() const { return grounds_; }
   const std::vector<MapDoor>& doors() const { return doors_; }
@@ -136,6 +149,10 @@ class StructuralMap {
   /// Reported grounds with at least a tenth of the largest ground's support: floors a storey or
   /// a wall can stand on, not a stray floor-like patch.
   std::vector<const MapGround*> floorGrounds() const;
+  /// The height of the floor something whose lowest seen point is at height `v` stands on: the
+  /// highest floor ground at most 0.3 m above `v` (its lowest stretch may not have been seen);
+  /// `v` itself when there is none.
+  double floorBelow(double v) const;
   /// True when the door's plane agrees with its host wall's (the paper's equation 1), offsets
   /// compared at the door's centre `at`.
   bool doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at,
@@ -150,8 +167,9 @@ class StructuralMap {
                      const Eigen::Vector3d& camera, const Eigen::Vector3d& up, bool labelled);
   void integrateGround(const perception::PlaneSegment& s, std::size_t kf,
                        const Eigen::Vector3d& up);
-  void integrateDoor(const perception::PlaneSegment& s, std::size_t kf,
-                     const Eigen::Vector3d& camera, const Eigen::Vector3d& up);
+  MapDoor& integrateDoor(const perception::PlaneSegment& s, std::size_t kf,
+                         const Eigen::Vector3d& camera, const Eigen::Vector3d& up);
+  bool cueDoorShaped(const MapDoor& d) const;
   int hostWallOf(const VerticalEntity& door_observation) const;
   int mergeWalls();
   void recordRaysPastWalls(const std::vector<perception::PlaneSegment>& segments,

@@ -62,6 +62,7 @@ std::map<std::string, io::StageMilliseconds> perKeyframe(const std::vector<Pipel
     ms["downsample"].push_back(t.perception.downsample);
     ms["planes"].push_back(t.perception.planes);
     ms["integrate"].push_back(t.mapping);
+    ms["door_cues"].push_back(t.door_cues);
     ms["passages"].push_back(t.passages.total);
     ms["passage_rays"].push_back(t.passages.rays);
   }

@@ -59,6 +59,7 @@ void addDoors(SceneGraph& g, const StageResults& r) {
     s.closed_votes = d->closedVotes();
     s.open_votes = d->openVotes();
     s.keyframes = static_cast<int>(d->keyframes.size());
+    s.evidence = d->evidence;
     g.doors.push_back(s);
     if (!s.wall.empty()) g.edges.push_back({s.id, s.wall, Relation::kDoorInWall});
     addObservations(g, d->keyframes, s.id);

@@ -11,6 +11,7 @@ StructuralPipeline::StructuralPipeline(const CameraIntrinsics& camera,
       segmenter_(std::move(segmenter)),
       perception_(camera, options.perception),
       mapper_(options.mapping),
+      door_cues_(camera, options.mapping),
       passages_(camera, options.passages, options.strategies),
       rooms_(options.rooms) {
   rooms_.validate();
@@ -34,9 +35,15 @@ bool StructuralPipeline::addFrame(const Frame& frame, const Pose& T_world_cam) {
     }
     perception::PerceivedPlanes planes = perception_.perceive(keyframe, T_world_cam, kf);
     t.perception = planes.timing;
+    const bool labelled = planes.semantic;
     {
       ScopedTimer timer(t.mapping);
       mapper_.integrate(std::move(planes), kf, T_world_cam);
+    }
+    if (!labelled) {
+      ScopedTimer timer(t.door_cues);
+      mapper_.integrateDoorLeaves(door_cues_.find(keyframe, T_world_cam, mapper_.map()), kf,
+                                  T_world_cam);
     }
     t.passages = passages_.addKeyframe(kf, keyframe, T_world_cam, mapper_.map());
     // The back end's slot (issues 13-14): keyframe-level optimisation of poses and structure.

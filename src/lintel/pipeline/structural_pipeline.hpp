@@ -1,12 +1,12 @@
 #pragma once
 // The per-frame step of the method, one call per stage in order: keyframe decision, the
 // segmenter's labels (when one is given, keyframes only), perception (planes), mapping (walls,
-// grounds, doors), passages (traversals, ray evidence, openings). The pose comes from the caller:
-// the dataset, a trajectory from another SLAM system, or (issue 13) Lintel's tracker, which runs
-// before this step. Rooms and their connectivity are computed when the scene graph is asked for:
-// they need the whole map and cost a few milliseconds, so they do not run per keyframe. Reads like
-// KISS-ICP's RegisterFrame: a short function that composes the stages; each stage lives in its own
-// layer.
+// grounds, doors; without labels, doors from their depth and colour cues), passages (traversals,
+// ray evidence, openings). The pose comes from the caller: the dataset, a trajectory from another
+// SLAM system, or (issue 13) Lintel's tracker, which runs before this step. Rooms and their
+// connectivity are computed when the scene graph is asked for: they need the whole map and cost a
+// few milliseconds, so they do not run per keyframe. Reads like KISS-ICP's RegisterFrame: a short
+// function that composes the stages; each stage lives in its own layer.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -15,6 +15,7 @@
 #include "lintel/core/frame.hpp"
 #include "lintel/core/keyframe_rule.hpp"
 #include "lintel/core/scene_graph.hpp"
+#include "lintel/mapping/door_cues.hpp"
 #include "lintel/mapping/mapper.hpp"
 #include "lintel/passages/passage_detector.hpp"
 #include "lintel/perception/plane_perception.hpp"
@@ -37,6 +38,7 @@ struct PipelineTiming {
   double segmentation = 0;  ///< the segmenter's run (0 without one)
   perception::PerceptionTiming perception;
   double mapping = 0;
+  double door_cues = 0;  ///< the geometric path's door cues (0 on the semantic path)
   passages::PassageTiming passages;
   double total = 0;
 };
@@ -75,6 +77,7 @@ class StructuralPipeline {
   LabelsListener on_segmented_;
   perception::PlanePerception perception_;
   mapping::Mapper mapper_;
+  mapping::DoorCues door_cues_;
   passages::PassageDetector passages_;
   topology::RoomOptions rooms_;
   std::vector<KeyframeRecord> keyframes_;
