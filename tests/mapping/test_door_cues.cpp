@@ -6,9 +6,11 @@
 #include <limits>
 #include <optional>
 
+#include "lintel/core/angles.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/core/vocabulary.hpp"
 #include "lintel/mapping/door_cues.hpp"
+#include "lintel/mapping/mapper.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "plane_patches.hpp"
 
@@ -287,6 +289,76 @@ TEST(DoorCues, OptionsOutOfRangeAreNamed) {
   o = MappingOptions{};
   o.door_leaf_max_height = 1.0;  // below the minimum
   EXPECT_THROW(o.validate(), ConfigError);
+}
+
+}  // namespace
+}  // namespace lintel::mapping
+
+namespace lintel::mapping {
+namespace {
+
+// An open leaf 0.85 m wide, 2.02 m high, hinged at x = 0.5 on the wall y = 0 and swung 70
+// degrees out of it towards the camera.
+perception::PlaneSegment openLeaf(double width = 0.85, double top = 2.02) {
+  const Eigen::Vector3d t(std::cos(degToRad(110.0)), std::sin(degToRad(110.0)), 0);
+  return test::verticalPatch(SemanticClass::kWall, Eigen::Vector3d(0.5, 0.01, 0), t, width, 0.01,
+                             top);
+}
+
+SemanticClass namedAs(std::vector<perception::PlaneSegment> segments, const StructuralMap& map) {
+  nameOpenLeaves(segments, map, Eigen::Vector3d::UnitZ(), MappingOptions{});
+  return segments[0].cls;
+}
+
+TEST(OpenLeaves, ADoorSizedPlaneHingedAtAWallAtAnAngleIsNamedDoor) {
+  const StructuralMap map = mapWithWall(MappingOptions{});
+  EXPECT_EQ(namedAs({openLeaf()}, map), SemanticClass::kDoor);
+}
+
+TEST(OpenLeaves, FurnitureSidesStubsAndNarrowPlanesStayWalls) {
+  const StructuralMap map = mapWithWall(MappingOptions{});
+  // A wardrobe's side: its front meets the far edge, parallel to the wall.
+  const perception::PlaneSegment side = openLeaf();
+  Eigen::Vector3d free_edge = side.centroid;
+  for (const auto& p : side.points) {
+    if (p.y() > free_edge.y()) free_edge = p.cast<double>();
+  }
+  const auto front =
+      test::verticalPatch(SemanticClass::kWall, Eigen::Vector3d(free_edge.x(), free_edge.y(), 0),
+                          Eigen::Vector3d::UnitX(), 1.0, 0.01, 2.02);
+  EXPECT_EQ(namedAs({side, front}, map), SemanticClass::kWall);
+  // A wall stub up to the ceiling, a plane narrower than a leaf.
+  EXPECT_EQ(namedAs({openLeaf(0.85, 2.7)}, map), SemanticClass::kWall);
+  EXPECT_EQ(namedAs({openLeaf(0.3)}, map), SemanticClass::kWall);
+  // A leaf flat against its wall is no open leaf (the closed-door cues find closed leaves).
+  const auto flat = test::verticalPatch(SemanticClass::kWall, Eigen::Vector3d(0.5, 0.03, 0),
+                                        Eigen::Vector3d::UnitX(), 0.85, 0.01, 2.02);
+  EXPECT_EQ(namedAs({flat}, map), SemanticClass::kWall);
+}
+
+TEST(OpenLeaves, AnOpenLeafIsReportedOnlyWhereRaysWentThroughTheWallBesideItsHinge) {
+  MappingOptions o;
+  auto build = [&](bool doorway) {
+    StructuralMap map = mapWithWall(o);
+    perception::PlaneSegment leaf = openLeaf();
+    leaf.cls = SemanticClass::kDoor;
+    // Through a doorway beside the hinge the camera sees the next room's wall, 3 m behind.
+    const auto far_wall = test::verticalPatch(SemanticClass::kWall, Eigen::Vector3d(0.6, -3, 0),
+                                              Eigen::Vector3d::UnitX(), 1.4, 0.3, 2.2);
+    for (std::size_t kf = 3; kf < 6; ++kf) {
+      std::vector<perception::PlaneSegment> seen{leaf};
+      if (doorway) seen.push_back(far_wall);
+      map.integrate(seen, kf, viewFrom(0).translation(), Eigen::Vector3d::UnitZ(), false);
+    }
+    return map;
+  };
+  const StructuralMap solid = build(false);
+  ASSERT_EQ(solid.doors().size(), 1u);
+  EXPECT_EQ(solid.doors()[0].evidence, bit(DoorEvidence::kLeaf));
+  EXPECT_TRUE(solid.reportedDoors().empty());
+  const StructuralMap open = build(true);
+  ASSERT_EQ(open.reportedDoors().size(), 1u);
+  EXPECT_FALSE(open.reportedDoors()[0]->closed());
 }
 
 }  // namespace

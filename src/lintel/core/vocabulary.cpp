@@ -26,11 +26,12 @@ constexpr Words<Relation, 8> kRelations{{{Relation::kObserves, "observes"},
                                          {Relation::kJoins, "joins"},
                                          {Relation::kRoomBoundedBy, "room_bounded_by"},
                                          {Relation::kFloorHasRoom, "floor_has_room"}}};
-constexpr Words<DoorEvidence, 5> kDoorEvidenceWords{{{DoorEvidence::kLabels, "labels"},
+constexpr Words<DoorEvidence, 6> kDoorEvidenceWords{{{DoorEvidence::kLabels, "labels"},
                                                      {DoorEvidence::kDepth, "depth"},
                                                      {DoorEvidence::kColour, "colour"},
                                                      {DoorEvidence::kCasing, "casing"},
-                                                     {DoorEvidence::kHandle, "handle"}}};
+                                                     {DoorEvidence::kHandle, "handle"},
+                                                     {DoorEvidence::kLeaf, "leaf"}}};
 
 template <typename E, std::size_t N>
 std::string_view wordOf(const Words<E, N>& words, E value) {

@@ -22,13 +22,14 @@ enum class Relation {
 };
 /// The cues that found a door, as bits of a set (SgDoor::evidence): its label images, or on the
 /// geometric path a leaf recessed behind its wall's face, of another colour, inside a casing,
-/// with a handle standing out of it.
+/// with a handle standing out of it, or an open leaf: a door-sized plane hinged at its wall.
 enum class DoorEvidence : unsigned {
   kLabels = 1,
   kDepth = 2,
   kColour = 4,
   kCasing = 8,
-  kHandle = 16
+  kHandle = 16,
+  kLeaf = 32
 };
 constexpr unsigned bit(DoorEvidence e) { return static_cast<unsigned>(e); }
 
@@ -47,6 +48,6 @@ std::optional<DoorEvidence> parseDoorEvidence(std::string_view word);
 /// Every DoorEvidence value, in the order files list them.
 inline constexpr DoorEvidence kDoorEvidences[] = {DoorEvidence::kLabels, DoorEvidence::kDepth,
                                                   DoorEvidence::kColour, DoorEvidence::kCasing,
-                                                  DoorEvidence::kHandle};
+                                                  DoorEvidence::kHandle, DoorEvidence::kLeaf};
 
 }  // namespace lintel

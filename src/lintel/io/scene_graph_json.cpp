@@ -43,7 +43,7 @@ unsigned readDoorEvidence(const JsonFields& f) {
     const std::string key = "evidence[" + std::to_string(i) + "]";
     const std::optional<DoorEvidence> e =
         words[i].is_string() ? parseDoorEvidence(words[i].get<std::string>()) : std::nullopt;
-    if (!e) f.fail(key, "must be labels, depth, colour, casing or handle");
+    if (!e) f.fail(key, "must be labels, depth, colour, casing, handle or leaf");
     if (bits & bit(*e)) f.fail(key, "repeats \"" + std::string(toString(*e)) + "\"");
     bits |= bit(*e);
   }

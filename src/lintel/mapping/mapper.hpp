@@ -18,6 +18,14 @@ void classifyGeometricPlanes(std::vector<perception::PlaneSegment>& segments,
                              const Eigen::Vector3d& camera, const Eigen::Vector3d& up,
                              double tolerance_deg);
 
+/// The geometric path's open doors: a vertical plane named wall that is door-sized (at most
+/// door_leaf_max_width wide, 1.7 m to door_leaf_max_height high, on the floor) and hinged at a
+/// reported wall (at an angle to it, one edge on its plane, the other swung away) is named door.
+/// It joins the map as an open door (DoorEvidence::kLeaf), reported only when rays went through
+/// the wall beside its hinge (StructuralMap::reportedDoors).
+void nameOpenLeaves(std::vector<perception::PlaneSegment>& segments, const StructuralMap& map,
+                    const Eigen::Vector3d& up, const MappingOptions& options);
+
 class Mapper {
  public:
   explicit Mapper(const MappingOptions& options);

@@ -202,7 +202,9 @@ IntegrationStats StructuralMap::integrate(const std::vector<perception::PlaneSeg
   for (const auto& s : segments) {
     if (s.cls != SemanticClass::kDoor) continue;
     if (std::abs(s.plane.n.dot(up)) < sin_vertical) {
-      integrateDoor(s, kf, camera, up).evidence |= bit(DoorEvidence::kLabels);
+      // Without labels, a door segment is an open leaf the mapper named (mapper.cpp).
+      integrateDoor(s, kf, camera, up).evidence |=
+          bit(labelled ? DoorEvidence::kLabels : DoorEvidence::kLeaf);
       ++stats.doors;
     } else {
       ++stats.rejected;
@@ -568,6 +570,27 @@ std::vector<const MapGround*> StructuralMap::floorGrounds() const {
 
 double StructuralMap::floorBelow(double v) const { return highestFloorBelow(floorGrounds(), v); }
 
+bool StructuralMap::openingBesideHinge(const MapDoor& d) const {
+  const MapWall* host = findWall(d.wall);
+  if (!host || !wallReported(host->id)) return false;
+  const Extent2d de = d.extent();
+  const double floor = floorBelow(de.v_min);
+  // The hinge: the leaf's vertical edge nearer the host's plane.
+  const double v_mid = (de.v_min + de.v_max) / 2;
+  const Eigen::Vector3d a = d.at(de.u_min, v_mid), b = d.at(de.u_max, v_mid);
+  const Eigen::Vector3d hinge =
+      std::abs(host->plane.signedDistance(a)) < std::abs(host->plane.signedDistance(b)) ? a : b;
+  const double u = host->u(hinge), reach = options_.door_leaf_max_width + 0.1;
+  // Cells crossed by two rays at least: one ray past the plane can be depth noise.
+  std::size_t through = 0;
+  host->see_through.forEachCell([&](double cu, double cv, std::uint32_t count) {
+    through += count >= 2 && std::abs(cu - u) <= reach && cv > floor + 0.3 && cv < floor + 1.9;
+  });
+  // A doorway's worth of cells at least: a tenth of a narrow leaf's opening.
+  const double cell = host->see_through.cell();
+  return static_cast<double>(through) * cell * cell >= 0.1 * options_.door_leaf_min_width * 1.6;
+}
+
 std::vector<const MapDoor*> StructuralMap::reportedDoors() const {
   std::vector<const MapDoor*> out;
   for (const auto& d : doors_) {
@@ -587,9 +610,15 @@ std::vector<const MapDoor*> StructuralMap::reportedDoors() const {
 // reported only once all of it seen is a leaf's size and stands on the floor: a recessed panel,
 // a niche, a poster or a cabinet front rarely is.
 bool StructuralMap::cueDoorShaped(const MapDoor& d) const {
-  // With every cue on, one is not enough: a niche is recessed like a leaf, a poster on the floor
-  // is another colour; a door shows a second cue (its colour, casing or handle).
-  if (options_.door_cues == "both" && std::popcount(d.evidence) < 2) return false;
+  if (d.evidence & bit(DoorEvidence::kLeaf)) {
+    // An open leaf stands beside its doorway: rays went through the wall next to its hinge. The
+    // side of a wardrobe or a shelf against a wall has solid wall beside it.
+    if (!openingBesideHinge(d)) return false;
+  } else if (options_.door_cues == "both" && std::popcount(d.evidence) < 2) {
+    // With every cue on, one is not enough: a niche is recessed like a leaf, a poster on the
+    // floor is another colour; a door shows a second cue (its colour, casing or handle).
+    return false;
+  }
   const Extent2d e = d.extent();
   return e.width() >= options_.door_leaf_min_width && e.width() <= options_.door_leaf_max_width &&
          e.height() >= options_.door_leaf_min_height &&

@@ -170,6 +170,7 @@ class StructuralMap {
   MapDoor& integrateDoor(const perception::PlaneSegment& s, std::size_t kf,
                          const Eigen::Vector3d& camera, const Eigen::Vector3d& up);
   bool cueDoorShaped(const MapDoor& d) const;
+  bool openingBesideHinge(const MapDoor& d) const;
   int hostWallOf(const VerticalEntity& door_observation) const;
   int mergeWalls();
   void recordRaysPastWalls(const std::vector<perception::PlaneSegment>& segments,
