@@ -21,6 +21,8 @@ VARIANTS = {
     "geo-both": 'perception:\n  labels: "off"\n',
     "geo-depth": 'perception:\n  labels: "off"\nmapping:\n  door_cues: depth\n',
     "geo-colour": 'perception:\n  labels: "off"\nmapping:\n  door_cues: colour\n',
+    "geo-off": 'perception:\n  labels: "off"\nmapping:\n  door_cues: "off"\n',
+    "geo-leaves": 'perception:\n  labels: "off"\nmapping:\n  door_open_leaves: true\n',
 }
 
 

@@ -289,6 +289,8 @@ TEST(DoorCues, OptionsOutOfRangeAreNamed) {
   o = MappingOptions{};
   o.door_leaf_max_height = 1.0;  // below the minimum
   EXPECT_THROW(o.validate(), ConfigError);
+  o.door_leaf_max_height = 1e300;  // a grid no keyframe could hold
+  EXPECT_THROW(o.validate(), ConfigError);
 }
 
 }  // namespace

@@ -141,7 +141,7 @@ void Mapper::integrate(perception::PerceivedPlanes planes, std::size_t kf,
     gravity_.updateFromPlanes(planes.segments);
     classifyGeometricPlanes(planes.segments, camera, gravity_.up(),
                             options_.vertical_tolerance_deg);
-    if (options_.door_cues != "off") nameOpenLeaves(planes.segments, map_, gravity_.up(), options_);
+    if (options_.door_open_leaves) nameOpenLeaves(planes.segments, map_, gravity_.up(), options_);
   }
   if (auto warning = gravity_.update(planes.segments, camera)) spdlog::warn("{}", *warning);
   map_.integrate(planes.segments, kf, camera, gravity_.up(), planes.semantic);

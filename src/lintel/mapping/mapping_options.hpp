@@ -35,6 +35,7 @@ struct MappingOptions {
   double tall_furniture_max_height = 2.2;
   // Doors on the geometric path (door_cues.hpp).
   std::string door_cues = "both";
+  bool door_open_leaves = false;
   double door_cue_min_recess = 0.02;
   double door_cue_max_recess = 0.12;
   double door_cue_chroma = 0.04;
@@ -107,10 +108,11 @@ struct MappingOptions {
     }
     if (!(door_leaf_min_width > 0) || !(door_leaf_max_width > door_leaf_min_width) ||
         !(door_leaf_min_height > 0) || !(door_leaf_max_height > door_leaf_min_height) ||
-        !(door_leaf_floor_gap >= 0)) {
+        !(door_leaf_max_width <= 5) || !(door_leaf_max_height <= 5) ||
+        !(door_leaf_floor_gap >= 0 && door_leaf_floor_gap <= 1)) {
       throw ConfigError(
-          "mapping.door_leaf_min_width/height must be positive and below their max, "
-          "door_leaf_floor_gap >= 0");
+          "mapping.door_leaf_min_width/height must be positive and below their max (at most "
+          "5 m), door_leaf_floor_gap in [0, 1] m");
     }
   }
   template <typename V>
@@ -182,6 +184,10 @@ struct MappingOptions {
       "which cues find doors on the geometric path (no labels): both (a leaf recessed in its "
       "wall or of another colour, reported when a second cue agrees: its colour, recess, casing "
       "or handle), depth or colour (that cue alone finds and reports doors: the ablation), off");
+    v("door_open_leaves", door_open_leaves,
+      "on the geometric path, name door a door-sized plane hinged at a wall at an angle (an open "
+      "leaf; docs/doors.md). Off by default: on fresh simulated walks it added more false doors "
+      "and passages than open doors (docs/benchmarks.md, \"Doors without labels\")");
     v("door_cue_min_recess", door_cue_min_recess,
       "m; a closed leaf stands back from its wall's face by at least this ...");
     v("door_cue_max_recess", door_cue_max_recess,

@@ -335,7 +335,8 @@ void StructuralMap::integrateDoorObservation(const perception::PlaneSegment& lea
   unsigned cues = 0;
   for (std::size_t b = 0; b < d.cue_views.size(); ++b) {
     d.cue_views[b] += (evidence >> b) & 1u;
-    if (d.cue_views[b] >= 2 && 10 * d.cue_views[b] >= d.cue_observations) cues |= 1u << b;
+    if (d.cue_views[b] >= options_.door_min_keyframes && 10 * d.cue_views[b] >= d.cue_observations)
+      cues |= 1u << b;
   }
   d.evidence = (d.evidence & bit(DoorEvidence::kLabels)) | cues;
 }
@@ -611,9 +612,10 @@ std::vector<const MapDoor*> StructuralMap::reportedDoors() const {
 // a niche, a poster or a cabinet front rarely is.
 bool StructuralMap::cueDoorShaped(const MapDoor& d) const {
   if (d.evidence & bit(DoorEvidence::kLeaf)) {
-    // An open leaf stands beside its doorway: rays went through the wall next to its hinge. The
-    // side of a wardrobe or a shelf against a wall has solid wall beside it.
-    if (!openingBesideHinge(d)) return false;
+    // An open leaf is open (at an angle to the wall that hosts it: a plane coplanar with its host
+    // is a piece of that wall) and stands beside its doorway: rays went through the wall next to
+    // its hinge. The side of a wardrobe or a shelf against a wall has solid wall beside it.
+    if (d.closed() || !openingBesideHinge(d)) return false;
   } else if (options_.door_cues == "both" && std::popcount(d.evidence) < 2) {
     // With every cue on, one is not enough: a niche is recessed like a leaf, a poster on the
     // floor is another colour; a door shows a second cue (its colour, casing or handle).

@@ -104,7 +104,8 @@ struct MapDoor : VerticalEntity {
   int openVotes() const;
   bool closed() const { return closedVotes() > openVotes(); }
   /// DoorEvidence bits: labels when a labelled view saw it; a cue when it was seen in at least
-  /// two of the cue observations and a tenth of them (one noisy view does not make a handle).
+  /// door_min_keyframes of the cue observations and a tenth of them (one noisy view does not make
+  /// a handle).
   unsigned evidence = 0;
   std::array<int, 8> cue_views{};  ///< per evidence bit, the cue observations that showed it
   int cue_observations = 0;
