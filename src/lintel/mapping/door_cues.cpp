@@ -46,7 +46,6 @@ struct CellLook {
 struct LeafRegion {
   double u_min = 0, u_max = 0, v_min = 0, v_max = 0;
   int cells = 0;
-  double recess = 0;          ///< m behind the face, mean over its cells
   double recessed_share = 0;  ///< of its cells recessed
   double coloured_share = 0;  ///< of its cells of another colour than the wall
   bool casing = false;        ///< the cells beside and above it stand proud of the face around them
@@ -313,7 +312,7 @@ bool hasHandle(const std::vector<CellLook>& looks, const WallView& view, double 
 }
 
 LeafRegion describe(const std::vector<int>& cells, const std::vector<CellLook>& looks,
-                    const WallView& view, double face, double cell) {
+                    const WallView& view, double cell) {
   LeafRegion r;
   int iu0 = view.nu, iu1 = -1, iv0 = view.nv, iv1 = -1, recessed = 0, coloured = 0, measured = 0;
   std::vector<double> offsets;
@@ -326,7 +325,6 @@ LeafRegion describe(const std::vector<int>& cells, const std::vector<CellLook>& 
     ++measured;
     recessed += l.recessed;
     coloured += l.coloured;
-    r.recess += face - l.offset;
     offsets.push_back(l.offset);
     const double u = view.u0 + (iu + 0.5) * cell, v = view.v0 + (iv + 0.5) * cell;
     r.points.push_back(view.wall->at(u, v) + view.side * l.offset * view.wall->plane.n);
@@ -335,7 +333,6 @@ LeafRegion describe(const std::vector<int>& cells, const std::vector<CellLook>& 
   r.u_min = view.u0 + iu0 * cell, r.u_max = view.u0 + (iu1 + 1) * cell;
   r.v_min = view.v0 + iv0 * cell, r.v_max = view.v0 + (iv1 + 1) * cell;
   if (measured > 0) {
-    r.recess /= measured;
     r.recessed_share = static_cast<double>(recessed) / measured;
     r.coloured_share = static_cast<double>(coloured) / measured;
   }
@@ -398,7 +395,7 @@ std::vector<DoorLeafObservation> leavesOf(const WallView& view, const std::vecto
   std::vector<LeafRegion> found;
   if (use_depth) {
     for (const auto& cells : regionsOf(recessed, view.nu, view.nv)) {
-      LeafRegion r = describe(cells, looks, view, face, cell);
+      LeafRegion r = describe(cells, looks, view, cell);
       if (!leafShaped(r, view.floor, cell, o)) continue;
       out.push_back(observationOf(r, view, evidenceOf(r) | bit(DoorEvidence::kDepth)));
       found.push_back(std::move(r));
@@ -406,7 +403,7 @@ std::vector<DoorLeafObservation> leavesOf(const WallView& view, const std::vecto
   }
   if (use_colour && colour) {
     for (const auto& cells : regionsOf(coloured, view.nu, view.nv)) {
-      LeafRegion r = describe(cells, looks, view, face, cell);
+      LeafRegion r = describe(cells, looks, view, cell);
       if (!leafShaped(r, view.floor, cell, o)) continue;
       if (std::any_of(found.begin(), found.end(),
                       [&](const LeafRegion& f) { return overlaps(f, r); }))

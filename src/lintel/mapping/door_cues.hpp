@@ -4,11 +4,12 @@
 // casing) stands proud of the face; its colour usually differs from the wall's paint. Per
 // keyframe the pixels near each reported wall's face are binned on a grid in the wall's own
 // coordinates (u along it, v up), as the wall's support grid is; a connected region of cells
-// recessed behind the face, or of another colour inside a proud casing, that stands on the floor
-// and is of a leaf's size seen so far, is a door observation. The map accumulates observations
-// over keyframes as it does labelled doors, and reports a door found so only when its whole
-// extent is door-sized and on the floor (StructuralMap::reportedDoors). A flush leaf painted
-// like its wall, with no casing, shows none of these cues: it stays undetected.
+// recessed behind the face, or of another colour, that stands on the floor and is of a leaf's
+// size seen so far, is a door observation, with the casing and handle cues read around and in
+// it. The map accumulates observations over keyframes as it does labelled doors, and reports a
+// door found so only when its whole extent is door-sized and on the floor and (with every cue
+// on) two cues agree (StructuralMap::reportedDoors). A flush leaf painted like its wall, with no
+// casing, shows none of these cues but its handle: it stays undetected. docs/doors.md.
 #include <cstddef>
 #include <vector>
 
