@@ -3,7 +3,7 @@
 ablation (mapping.door_cues both / depth / colour) and door recall per leaf finish.
 
   bench/pipeline/geometric_path_bench.py --work /tmp/geo --walks office:331 apartment:331
-      [--duration 40] [--lintel build/lintel] [--jobs 2]
+      [--duration 40] [--lintel build/lintel] [--jobs 2] [--variants geo-both ...]
 
 Walks already simulated under --work are reused (the simulator is deterministic per seed). Prints
 one row per walk and variant, then the pooled rows per preset and the per-finish recall; every
@@ -96,14 +96,17 @@ def main():
     p.add_argument("--duration", type=float, default=40)
     p.add_argument("--lintel", default="build/lintel")
     p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS),
+                   help="a subset of the variants (default: all)")
     a = p.parse_args()
+    variants = a.variants
     lintel = os.path.realpath(a.lintel)
     os.makedirs(a.work, exist_ok=True)
     for name, text in VARIANTS.items():
         if text:
             open(os.path.join(a.work, f"{name}.yaml"), "w").write(text)
     seqs = [simulate(lintel, a.work, w, a.duration) for w in a.walks]
-    jobs = [(s, v) for s in seqs for v in VARIANTS]
+    jobs = [(s, v) for s in seqs for v in variants]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         outs = list(pool.map(lambda j: map_and_eval(lintel, a.work, *j), jobs))
     rows = {(s, v): row(s, o) for (s, v), o in zip(jobs, outs)}
@@ -118,7 +121,7 @@ def main():
     print("pooled F1 (tp/fp/fn summed over the walks of a preset)")
     groups = sorted({os.path.basename(s).rsplit("-", 1)[0] for s in seqs})
     for g in groups:
-        for v in VARIANTS:
+        for v in variants:
             sel = [r for (s, vv), r in rows.items() if vv == v and os.path.basename(s).startswith(g + "-")]
             pooled = lambda k: f1(*[sum(r[k][i] for r in sel) for i in range(3)])
             fd = sum(r["false_doors"][0] for r in sel), sum(r["false_doors"][1] for r in sel)
@@ -127,7 +130,7 @@ def main():
                   f"false doors {fd[0]}/{fd[1]}")
     print()
     print("door recall per leaf finish (GT doors seen in >= 15 frames, as eval counts recall), pooled over all walks")
-    for v in VARIANTS:
+    for v in variants:
         tally = {}
         for (s, vv), r in rows.items():
             if vv != v:

@@ -46,6 +46,7 @@ struct CellLook {
 struct LeafRegion {
   double u_min = 0, u_max = 0, v_min = 0, v_max = 0;
   int cells = 0;
+  int known = 0;  ///< cells of its box that are in it or were seen (the rest are unknown)
   double recessed_share = 0;  ///< of its cells recessed
   double coloured_share = 0;  ///< of its cells of another colour than the wall
   bool casing = false;        ///< the cells beside and above it stand proud of the face around them
@@ -336,6 +337,14 @@ LeafRegion describe(const std::vector<int>& cells, const std::vector<CellLook>& 
     r.recessed_share = static_cast<double>(recessed) / measured;
     r.coloured_share = static_cast<double>(coloured) / measured;
   }
+  // Cells of the box outside the region count against its fill only when seen: from afar a
+  // leaf's grid is sampled sparsely and many of its cells hold too few samples to say anything.
+  int seen_in_box = 0;
+  for (int iv = iv0; iv <= iv1; ++iv) {
+    for (int iu = iu0; iu <= iu1; ++iu)
+      seen_in_box += looks[static_cast<std::size_t>(iv * view.nu + iu)].seen;
+  }
+  r.known = r.cells + seen_in_box - measured;
   r.casing = hasCasing(looks, view, iu0, iu1, iv0, iv1);
   if (!offsets.empty()) r.handle = hasHandle(looks, view, median(offsets), iu0, iu1, cell);
   return r;
@@ -348,7 +357,7 @@ bool leafShaped(const LeafRegion& r, double floor, double cell, const MappingOpt
   const double width = r.u_max - r.u_min, height = r.v_max - r.v_min;
   if (width < kMinWidth || width > o.door_leaf_max_width + 2 * cell) return false;
   if (height < kMinHeight || height > o.door_leaf_max_height + 2 * cell) return false;
-  if (r.cells * cell * cell < kMinFill * width * height) return false;
+  if (r.cells < kMinFill * r.known) return false;
   return r.v_min <= floor + o.door_leaf_floor_gap + cell;
 }
 
