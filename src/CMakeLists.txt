@@ -120,6 +120,7 @@ lintel_layer(tracking
     lintel/tracking/matching.cpp
     lintel/tracking/pose_refinement.cpp
     lintel/tracking/rgbd_tracker.cpp
+    lintel/tracking/structure_factors.cpp
   USES core
   PUBLIC opencv_features2d
   PRIVATE opencv_imgproc opencv_calib3d Ceres::ceres spdlog::spdlog)

@@ -36,6 +36,7 @@ add_executable(lintel_tests
   sim/test_walk.cpp
   topology/test_topology.cpp
   tracking/test_local_ba.cpp
+  tracking/test_structure_factors.cpp
   tracking/test_pose_refinement.cpp
   tracking/test_tracker.cpp
   tracking/test_tracking_parts.cpp
