@@ -155,6 +155,7 @@ lintel_layer(pipeline
     lintel/pipeline/map_dataset.cpp
     lintel/pipeline/scene_graph_builder.cpp
     lintel/pipeline/structural_pipeline.cpp
+    lintel/pipeline/structure_views.cpp
   PRIVATE spdlog::spdlog)
 
 lintel_layer(eval

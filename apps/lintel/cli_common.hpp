@@ -76,6 +76,8 @@ struct MapRunArgs {
   bool force = false;
   bool strict = false;
   bool track = false;
+  /// --structure-factors / --no-structure-factors (over tracking.structure_factors)
+  std::optional<bool> structure_factors;
   std::string segmenter;    ///< --segmenter FILE.yaml
   std::string save_labels;  ///< --save-labels DIR
 };

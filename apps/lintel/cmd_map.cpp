@@ -62,8 +62,10 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir,
   io::OutputFolder out(out_dir, "report.json", run.force);
   const auto seq = dataset.open(config.dataset);
   ProgressReporter progress("map", run.quiet);
+  pipeline::Config used = config;
+  if (run.structure_factors) used.tracking.structure_factors = *run.structure_factors;
   pipeline::MapDatasetResult result = pipeline::mapDataset(
-      *seq, config,
+      *seq, used,
       {run.poses, run.track, std::ref(progress), run.strict, run.segmenter, run.save_labels});
   pipeline::writeMapOutputs(out.staging(), result, run.ablation);
   out.commit();
@@ -83,6 +85,9 @@ void addMapCommand(CLI::App& app) {
   cmd->add_flag("--track", run.track,
                 "Track with Lintel's own RGB-D tracker even when the dataset has poses (it does "
                 "when it has none)");
+  cmd->add_flag("--structure-factors,!--no-structure-factors", run.structure_factors,
+                "On the tracker: walls, grounds and doors in the back end's adjustment, or not "
+                "(the ablation; over tracking.structure_factors, off by default)");
   cmd->add_flag("--force", run.force,
                 "Replace --out even when it is a non-empty folder that holds no earlier map");
   cmd->add_flag("--strict", run.strict, "Stop at an unreadable frame instead of skipping it");

@@ -148,7 +148,9 @@ TEST(MapDataset, TheTrackerMapsTheWalkAsTheTruePosesDo) {
 
   MapDatasetOptions track;
   track.track = true;
-  const MapDatasetResult tracked = mapDataset(*w.sequence, Config{}, track);
+  Config structured;
+  structured.tracking.structure_factors = true;
+  const MapDatasetResult tracked = mapDataset(*w.sequence, structured, track);
   EXPECT_EQ(tracked.pose_source, PoseSource::kTracker);
   ASSERT_TRUE(tracked.report.tracking.has_value());
   EXPECT_EQ(tracked.report.tracking->counts.at("frames_lost"), 0u);
@@ -162,6 +164,25 @@ TEST(MapDataset, TheTrackerMapsTheWalkAsTheTruePosesDo) {
   EXPECT_GE(s.walls.true_positives, on_truth.walls.true_positives - 1);
   EXPECT_EQ(s.doors.true_positives, 1);
   EXPECT_DOUBLE_EQ(s.doors.state_accuracy, 1.0);
+  // The back end held the walls and the ground as landmarks.
+  EXPECT_GT(tracked.report.tracking->factors.at("wall"), 0u);
+  EXPECT_GT(tracked.report.tracking->factors.at("ground"), 0u);
+
+  // The map follows the back end: the same keyframes mapped again at the refined poses, and the
+  // refined trajectory, against the map and trajectory of the real-time poses.
+  Config realtime = structured;
+  realtime.tracking.remap_refined = false;
+  const MapDatasetResult unrefined = mapDataset(*w.sequence, realtime, track);
+  EXPECT_EQ(tracked.pipeline->keyframes().size(), unrefined.pipeline->keyframes().size());
+  ASSERT_EQ(tracked.trajectory.size(), unrefined.trajectory.size());
+  double moved = 0.0;
+  for (std::size_t i = 0; i < tracked.trajectory.size(); ++i) {
+    EXPECT_DOUBLE_EQ(tracked.trajectory[i].timestamp, unrefined.trajectory[i].timestamp);
+    moved = std::max(moved, translationDistance(tracked.trajectory[i].T_world_cam,
+                                                unrefined.trajectory[i].T_world_cam));
+  }
+  EXPECT_GT(moved, 0.0);
+  EXPECT_LT(moved, 0.05);
 
   // The same frames with no trajectory beside them.
   test::TempDir bare;

@@ -84,6 +84,55 @@ TEST(RgbdTracker, OutputDoesNotDependOnThreads) {
   }
 }
 
+// The floor z = 0 observed exactly at every frame (the mapper's view of its ground, made from
+// the true pose) joins the adjustments as a landmark: started 5 cm off, it is refined to agree
+// with every keyframe's view, and the walk is tracked as well as without it.
+TEST(RgbdTracker, StructureObservationsBecomeLandmarksOfTheAdjustment) {
+  const auto& clip = officeClip();
+  const Plane floor{Eigen::Vector3d::UnitZ(), 0.0};
+  TrackingOptions structured;
+  structured.structure_factors = true;
+  RgbdTracker tracker = test::makeTracker(structured);
+  std::vector<Pose> estimate;
+  for (std::size_t i = 0; i < clip.frames.size(); ++i) {
+    const TrackResult r = tracker.track(clip.frames[i]);
+    estimate.push_back(r.T_world_cam);
+    if (!r.tracked()) continue;
+    StructureObservation seen;
+    seen.kind = BaPlaneKind::kGround;
+    seen.map_id = 0;
+    seen.landmark_world = Plane{floor.n, floor.d + 0.05};
+    seen.in_camera = Plane{clip.truth[i].linear().transpose() * floor.n,
+                           floor.n.dot(clip.truth[i].translation()) + floor.d};
+    seen.information = 1e4 * Eigen::Matrix3d::Identity();  // 1 cm, 0.01 rad
+    tracker.observeStructure({seen});
+  }
+  EXPECT_LT(test::ateRmse(estimate, clip.truth), 0.02);
+  const std::vector<StructureLandmark> landmarks = tracker.structureLandmarks();
+  ASSERT_EQ(landmarks.size(), 1u);
+  EXPECT_TRUE(landmarks[0].refined);
+  EXPECT_EQ(landmarks[0].kind, BaPlaneKind::kGround);
+  // It lies where the refined keyframes' views put it (each saw the floor at its true height
+  // above it), not where it started: the structure is consistent with the poses. (It is not
+  // the true floor: the tracker's map as a whole sits about a centimetre low, and a floor
+  // seen from that map is a centimetre high.)
+  for (const KeyframePose& k : tracker.keyframePoses()) {
+    const std::size_t i = k.frame_index - clip.frames.front().index;
+    const double predicted = landmarks[0].plane.signedDistance(k.T_world_cam.translation());
+    EXPECT_NEAR(predicted, clip.truth[i].translation().z(), 0.015) << "keyframe " << k.id;
+  }
+  EXPECT_GT(landmarks[0].plane.n.z(), std::cos(0.01));
+  EXPECT_EQ(landmarks[0].keyframes, static_cast<int>(tracker.stats().keyframes));
+  EXPECT_GT(tracker.stats().factors.ground, 0);
+  EXPECT_EQ(tracker.stats().factors.wall, 0);
+
+  // Off (the default): nothing is filed.
+  RgbdTracker plain = test::makeTracker();
+  plain.track(clip.frames[0]);
+  plain.observeStructure({StructureObservation{}});
+  EXPECT_TRUE(plain.structureLandmarks().empty());
+}
+
 // Tracks 30 frames, then `bad`, then the next 10 frames; returns the result for `bad`.
 struct BadInputRun {
   TrackResult bad;

@@ -28,6 +28,7 @@ void writeMapReport(const std::filesystem::path& file, const MapReport& r) {
   if (r.tracking) {
     nlohmann::json tracking(r.tracking->counts);
     tracking["events"] = r.tracking->events;
+    tracking["factors"] = r.tracking->factors;
     tracking["ms"] = r.tracking->ms;
     report["tracking"] = tracking;
   }

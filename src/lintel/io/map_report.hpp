@@ -28,6 +28,9 @@ struct TrackingSummary {
   std::map<std::string, std::size_t> counts;
   /// One count per bad-input event kind: out_of_order, duplicate_timestamp, no_depth, ...
   std::map<std::string, std::size_t> events;
+  /// The back end's factors over all adjustments, by kind: reprojection, odometry, wall, ground,
+  /// door, closed_door_in_wall, hinge_on_wall; and structure_landmarks, the planes it held.
+  std::map<std::string, std::size_t> factors;
   /// Milliseconds: per_frame_median, per_frame_p99 (track() alone), ba_solve_total,
   /// ba_solve_max, ba_wait_total, ba_wait_max.
   std::map<std::string, double> ms;

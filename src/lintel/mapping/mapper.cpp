@@ -145,6 +145,16 @@ void Mapper::integrate(perception::PerceivedPlanes planes, std::size_t kf,
   }
   if (auto warning = gravity_.update(planes.segments, camera)) spdlog::warn("{}", *warning);
   map_.integrate(planes.segments, kf, camera, gravity_.up(), planes.semantic);
+  last_planes_.clear();
+  for (const perception::PlaneSegment& s : planes.segments) {
+    if (s.cls != SemanticClass::kWall && s.cls != SemanticClass::kFloor &&
+        s.cls != SemanticClass::kDoor)
+      continue;
+    KeyframePlaneFit& fit = last_planes_.emplace_back();
+    fit.cls = s.cls;
+    fit.plane = s.plane;
+    for (const Eigen::Vector3f& p : s.points) fit.moments.add(p.cast<double>());
+  }
 }
 
 void Mapper::integrateDoorLeaves(const std::vector<DoorLeafObservation>& leaves, std::size_t kf,

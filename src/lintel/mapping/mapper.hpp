@@ -4,6 +4,7 @@
 // orientation here, once the up direction is known.
 #include <vector>
 
+#include "lintel/core/plane_accumulator.hpp"
 #include "lintel/core/pose.hpp"
 #include "lintel/mapping/door_cues.hpp"
 #include "lintel/mapping/gravity.hpp"
@@ -26,6 +27,14 @@ void classifyGeometricPlanes(std::vector<perception::PlaneSegment>& segments,
 void nameOpenLeaves(std::vector<perception::PlaneSegment>& segments, const StructuralMap& map,
                     const Eigen::Vector3d& up, const MappingOptions& options);
 
+/// A plane of the last integrated keyframe as the mapper named it, with its inliers' moments
+/// (world frame): what the back end's structural factors observe (pipeline/structure_views).
+struct KeyframePlaneFit {
+  SemanticClass cls = SemanticClass::kOther;
+  Plane plane;  ///< the segment's plane, world
+  PlaneAccumulator moments;
+};
+
 class Mapper {
  public:
   explicit Mapper(const MappingOptions& options);
@@ -37,6 +46,8 @@ class Mapper {
                            const Pose& T_world_cam);
 
   const StructuralMap& map() const { return map_; }
+  /// The wall, floor and door planes of the last integrate(), after naming.
+  const std::vector<KeyframePlaneFit>& lastPlanes() const { return last_planes_; }
   const Gravity& gravity() const { return gravity_; }
   const MappingOptions& options() const { return options_; }
 
@@ -44,6 +55,7 @@ class Mapper {
   MappingOptions options_;
   Gravity gravity_;
   StructuralMap map_;
+  std::vector<KeyframePlaneFit> last_planes_;
 };
 
 }  // namespace lintel::mapping

@@ -11,6 +11,7 @@
 #include "lintel/io/label_folder.hpp"
 #include "lintel/io/scene_graph_json.hpp"
 #include "lintel/io/segmenter_yaml.hpp"
+#include "lintel/pipeline/structure_views.hpp"
 #include "lintel/tracking/rgbd_tracker.hpp"
 
 namespace lintel::pipeline {
@@ -153,6 +154,16 @@ io::TrackingSummary trackingSummary(const tracking::RgbdTracker& tracker,
                 {"dense_only_frames", s.dense_only_frames},
                 {"feature_only_frames", s.feature_only_frames},
                 {"bundle_adjustments", s.bundle_adjustments}};
+  const tracking::BaFactorCounts& f = s.factors;
+  auto count = [](int n) { return static_cast<std::size_t>(n); };
+  out.factors = {{"reprojection", count(f.reprojection)},
+                 {"odometry", count(f.odometry)},
+                 {"wall", count(f.wall)},
+                 {"ground", count(f.ground)},
+                 {"door", count(f.door)},
+                 {"closed_door_in_wall", count(f.closed_door_in_wall)},
+                 {"hinge_on_wall", count(f.hinge_on_wall)},
+                 {"structure_landmarks", tracker.structureLandmarks().size()}};
   using tracking::TrackEvent;
   for (TrackEvent e :
        {TrackEvent::kOutOfOrder, TrackEvent::kDuplicateTimestamp, TrackEvent::kNoDepth,
@@ -168,6 +179,46 @@ io::TrackingSummary trackingSummary(const tracking::RgbdTracker& tracker,
   return out;
 }
 
+// The pipeline of `config` for `seq`.
+std::unique_ptr<StructuralPipeline> makePipeline(const io::FileSequence& seq, const Config& config,
+                                                 std::unique_ptr<perception::Segmenter> segmenter) {
+  // A sequence shorter than the keyframes a wall or door needs could never report one (a single
+  // RGB-D pair): there the minimum is the sequence's length.
+  mapping::MappingOptions mapping = config.mapping;
+  const int frames = static_cast<int>(std::max<std::size_t>(1, seq.size()));
+  mapping.wall_min_keyframes = std::min(mapping.wall_min_keyframes, frames);
+  mapping.door_min_keyframes = std::min(mapping.door_min_keyframes, frames);
+  return std::make_unique<StructuralPipeline>(
+      seq.intrinsics(),
+      PipelineOptions{config.perception, mapping, config.passages, {}, config.rooms},
+      std::move(segmenter));
+}
+
+std::unique_ptr<perception::Segmenter> makeSegmenter(const io::FileSequence& seq,
+                                                     const Config& config,
+                                                     const MapDatasetOptions& options);
+
+// The map follows the back end: the keyframes mapped in real time are mapped again, in order,
+// at the poses the tracker's adjustments refined (walls, grounds, doors, their support grids and
+// the passage evidence all rebuilt there), and the trajectory becomes the refined one.
+void remapAtRefinedPoses(const io::FileSequence& seq, const Config& config,
+                         const MapDatasetOptions& options, const tracking::RgbdTracker& tracker,
+                         const std::vector<std::size_t>& keyframes, MapDatasetResult& result) {
+  std::vector<std::optional<Pose>> refined(seq.size());
+  result.trajectory.clear();
+  for (const tracking::FramePose& f : tracker.framePoses()) {
+    if (f.status != tracking::TrackStatus::kOk && f.status != tracking::TrackStatus::kRelocalised)
+      continue;
+    refined[f.frame_index] = f.T_world_cam;
+    result.trajectory.push_back({f.timestamp, f.T_world_cam});
+  }
+  result.pipeline = makePipeline(seq, config, makeSegmenter(seq, config, options));
+  io::forEachFrame(
+      seq, keyframes,
+      [&](const Frame& frame) { result.pipeline->addKeyframe(frame, *refined[frame.index]); }, {},
+      options.strict);
+}
+
 // Every frame through the tracker, then the pipeline at the tracked pose; lost frames are not
 // mapped (their pose is a guess).
 io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config,
@@ -179,6 +230,7 @@ io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config
   tracking::RgbdTracker tracker(seq.intrinsics(), config.tracking, T_world_first);
   std::vector<double> track_ms;
   std::size_t tracked = 0;
+  std::vector<std::size_t> keyframes;  // frame indices of the pipeline's keyframes
   result.skipped = io::forEachFrame(
       seq, allIndices(seq),
       [&](const Frame& frame) {
@@ -189,10 +241,21 @@ io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config
                 .count());
         if (!r.tracked()) return;
         ++tracked;
-        result.pipeline->addFrame(frame, r.T_world_cam);
         result.trajectory.push_back({frame.timestamp, r.T_world_cam});
+        if (!result.pipeline->addFrame(frame, r.T_world_cam)) return;
+        keyframes.push_back(frame.index);
+        // The back end's structural factors: what this keyframe saw of the map.
+        if (config.tracking.structure_factors) {
+          const StructureViews views =
+              structureViews(result.pipeline->mapper(), result.pipeline->keyframes().size() - 1,
+                             r.T_world_cam, config.tracking);
+          tracker.observeStructure(views.planes, views.closed_doors);
+        }
       },
       options.progress, options.strict);
+  if (config.tracking.remap_refined) {
+    remapAtRefinedPoses(seq, config, options, tracker, keyframes, result);
+  }
   const io::TrackingSummary summary = trackingSummary(tracker, track_ms, tracked);
   if (const std::size_t lost = summary.counts.at("frames_lost")) {
     spdlog::warn(
@@ -239,16 +302,7 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config,
   }
   MapDatasetResult result;
   result.pose_source = choosePoseSource(seq, options);
-  // A sequence shorter than the keyframes a wall or door needs could never report one (a single
-  // RGB-D pair): there the minimum is the sequence's length.
-  mapping::MappingOptions mapping = config.mapping;
-  const int frames = static_cast<int>(std::max<std::size_t>(1, seq.size()));
-  mapping.wall_min_keyframes = std::min(mapping.wall_min_keyframes, frames);
-  mapping.door_min_keyframes = std::min(mapping.door_min_keyframes, frames);
-  result.pipeline = std::make_unique<StructuralPipeline>(
-      seq.intrinsics(),
-      PipelineOptions{config.perception, mapping, config.passages, {}, config.rooms},
-      std::move(segmenter));
+  result.pipeline = makePipeline(seq, config, std::move(segmenter));
   std::optional<io::LabelFolderWriter> saved_labels;
   if (!options.save_labels_dir.empty()) {
     saved_labels.emplace(options.save_labels_dir);

@@ -20,6 +20,11 @@ StructuralPipeline::StructuralPipeline(const CameraIntrinsics& camera,
 bool StructuralPipeline::addFrame(const Frame& frame, const Pose& T_world_cam) {
   if (!keyframes_.empty() && !keyframe_rule_.due(keyframes_.back().T_world_cam, T_world_cam))
     return false;
+  addKeyframe(frame, T_world_cam);
+  return true;
+}
+
+void StructuralPipeline::addKeyframe(const Frame& frame, const Pose& T_world_cam) {
   const std::size_t kf = keyframes_.size();
   keyframes_.push_back({frame.timestamp, T_world_cam});
   PipelineTiming& t = timings_.emplace_back();
@@ -49,7 +54,6 @@ bool StructuralPipeline::addFrame(const Frame& frame, const Pose& T_world_cam) {
     // The back end's slot (issues 13-14): keyframe-level optimisation of poses and structure.
   }
   if (segmenter_ && on_segmented_) on_segmented_(segmented);
-  return true;
 }
 
 SceneGraph StructuralPipeline::sceneGraph() const { return sceneGraph(passages_.strategies()); }

@@ -52,6 +52,9 @@ class StructuralPipeline {
   /// Runs every stage on `frame`, seen at `T_world_cam`, if it is a keyframe; returns whether it
   /// was.
   bool addFrame(const Frame& frame, const Pose& T_world_cam);
+  /// Runs every stage on `frame` as a keyframe, whatever the keyframe rule says: for mapping
+  /// again keyframes chosen before (at the back end's refined poses, mapDataset).
+  void addKeyframe(const Frame& frame, const Pose& T_world_cam);
 
   /// Called with each keyframe the segmenter labelled, its labels in place (for --save-labels).
   using LabelsListener = std::function<void(const Frame& keyframe)>;

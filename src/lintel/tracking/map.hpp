@@ -12,6 +12,7 @@
 #include "lintel/core/pose.hpp"
 #include "lintel/tracking/dense.hpp"
 #include "lintel/tracking/features.hpp"
+#include "lintel/tracking/local_ba.hpp"
 #include "lintel/tracking/se3.hpp"
 
 namespace lintel::tracking {
@@ -32,6 +33,14 @@ struct KeyframeOdometry {
   Matrix6d information = Matrix6d::Zero();  ///< of localCoordinates(T_from_to, measured)
 };
 
+/// A plane of the structural map seen from a keyframe (issue 14), in its camera frame.
+struct KeyframePlane {
+  BaPlaneKind kind = BaPlaneKind::kWall;
+  int map_id = -1;
+  Plane in_camera;
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+};
+
 struct TrackerKeyframe {
   int id = 0;
   std::size_t frame_index = 0;
@@ -50,6 +59,7 @@ struct TrackerKeyframe {
     photometric.reset();
   }
   KeyframeOdometry odometry;
+  std::vector<KeyframePlane> planes;  ///< one per landmark at most
 };
 
 class TrackerMap {

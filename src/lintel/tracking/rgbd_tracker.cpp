@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -21,6 +22,7 @@
 #include "lintel/tracking/map.hpp"
 #include "lintel/tracking/matching.hpp"
 #include "lintel/tracking/pose_refinement.hpp"
+#include "lintel/tracking/structure_factors.hpp"
 
 namespace lintel::tracking {
 
@@ -68,6 +70,15 @@ struct FrameRecord {
   int reference = -1;
   Pose T_ref_cam = Pose::Identity();
 };
+
+// A structural landmark: its plane (the mapper's until an adjustment moved it) and the
+// keyframes that observed it, ascending.
+struct Landmark {
+  Plane plane;
+  bool refined = false;
+  std::vector<int> keyframes;
+};
+using LandmarkKey = std::pair<BaPlaneKind, int>;
 
 struct PendingAdjustment {
   BaProblem problem;
@@ -178,6 +189,9 @@ struct RgbdTracker::Impl {
   void startAdjustment(int newest);
   std::vector<int> keyframeChain(int newest, int count) const;
   BaProblem windowProblem(int newest) const;
+  void addStructure(BaProblem& problem, std::vector<int>& slot_of) const;
+  void observeStructure(const std::vector<StructureObservation>& observations,
+                        const std::vector<StructureDoorInWall>& closed_doors);
   void record(const Frame& frame, TrackStatus status, const Pose& T_world_cam);
   std::vector<Pose> refinedKeyframePoses() const;
   double featureSigma(int level) const;
@@ -203,6 +217,8 @@ struct RgbdTracker::Impl {
   std::optional<PendingAdjustment> pending;
   std::vector<FrameRecord> records;
   std::array<int, kEventKinds> warnings{};
+  std::map<LandmarkKey, Landmark> landmarks;
+  std::map<int, StructureDoorInWall> closed_doors;  // by door id
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -749,13 +765,108 @@ BaProblem RgbdTracker::Impl::windowProblem(int newest) const {
     if (odo.from < 0 || slot_of[odo.from] < 0) continue;
     problem.odometry.push_back({slot_of[odo.from], slot_of[kf], odo.T_from_to, odo.information});
   }
+  if (options.structure_factors) addStructure(problem, slot_of);
   return problem;
+}
+
+// Every plane a slot keyframe observed joins as a landmark with its observations; each landmark
+// is held in place by the first keyframes that saw it (fixed slots), so that a wall mapped long
+// ago corrects the window's drift.
+void RgbdTracker::Impl::addStructure(BaProblem& problem, std::vector<int>& slot_of) const {
+  std::map<LandmarkKey, int> plane_slot;
+  auto planeSlot = [&](const LandmarkKey& key) {
+    auto [it, added] = plane_slot.try_emplace(key, static_cast<int>(problem.planes.size()));
+    if (added) problem.planes.push_back({key.first, key.second, landmarks.at(key).plane, false});
+    return it->second;
+  };
+  auto addObservations = [&](int kf) {
+    for (const KeyframePlane& p : map.keyframes[kf].planes) {
+      problem.plane_observations.push_back(
+          {slot_of[kf], planeSlot({p.kind, p.map_id}), p.in_camera, p.information});
+    }
+  };
+  const std::size_t window_slots = problem.keyframe_ids.size();
+  for (std::size_t s = 0; s < window_slots; ++s) addObservations(problem.keyframe_ids[s]);
+  const std::vector<BaPlane> seen = problem.planes;  // the window's landmarks
+  for (const BaPlane& plane : seen) {
+    const Landmark& lm = landmarks.at({plane.kind, plane.map_id});
+    int anchors = 0;
+    for (int kf : lm.keyframes) {
+      if (anchors >= options.structure_anchor_keyframes) break;
+      if (slot_of[kf] >= 0) continue;
+      slot_of[kf] = static_cast<int>(problem.keyframe_ids.size());
+      problem.keyframe_ids.push_back(kf);
+      problem.poses.push_back(map.keyframes[kf].T_world_cam);
+      problem.fixed.push_back(true);
+      addObservations(kf);
+      ++anchors;
+    }
+  }
+  for (const auto& [door, c] : closed_doors) {
+    const auto d = plane_slot.find({BaPlaneKind::kDoor, c.door_id});
+    const auto w = plane_slot.find({BaPlaneKind::kWall, c.wall_id});
+    if (d == plane_slot.end() || w == plane_slot.end()) continue;
+    BaDoorInWall constraint;
+    constraint.door = d->second;
+    constraint.wall = w->second;
+    constraint.closed = true;
+    constraint.centre = c.centre_world;
+    problem.doors_in_walls.push_back(constraint);
+  }
+  problem.structure_sigmas.door_angle = degToRad(options.door_angle_sigma_deg);
+  problem.structure_sigmas.door_offset = options.door_offset_sigma;
+}
+
+void RgbdTracker::Impl::observeStructure(const std::vector<StructureObservation>& observations,
+                                         const std::vector<StructureDoorInWall>& doors) {
+  if (!options.structure_factors || records.empty()) return;
+  const FrameRecord& last = records.back();
+  if (last.status != TrackStatus::kOk && last.status != TrackStatus::kRelocalised) return;
+  TrackerKeyframe& kf = map.keyframes[last.reference];
+  for (const StructureObservation& o : observations) {
+    const LandmarkKey key{o.kind, o.map_id};
+    Landmark& lm = landmarks[key];
+    // The mapper's estimate until an adjustment moved the landmark.
+    if (!lm.refined) lm.plane = o.landmark_world;
+    const PlaneFitInFrame moved = movePlaneFit({o.in_camera, o.information}, last.T_ref_cam);
+    KeyframePlane seen{o.kind, o.map_id, orientedLike(moved.plane, lm.plane, kf.T_world_cam),
+                       moved.information};
+    auto same = std::find_if(kf.planes.begin(), kf.planes.end(), [&](const KeyframePlane& p) {
+      return p.kind == o.kind && p.map_id == o.map_id;
+    });
+    if (same != kf.planes.end()) {
+      *same = seen;  // the latest view from this keyframe's neighbourhood
+    } else {
+      kf.planes.push_back(seen);
+      lm.keyframes.push_back(kf.id);
+      std::sort(lm.keyframes.begin(), lm.keyframes.end());
+    }
+  }
+  for (const StructureDoorInWall& d : doors) closed_doors[d.door_id] = d;
+  // A door that is no longer closed (or no longer in the list) keeps no constraint.
+  for (auto it = closed_doors.begin(); it != closed_doors.end();) {
+    const bool listed = std::any_of(doors.begin(), doors.end(), [&](const StructureDoorInWall& d) {
+      return d.door_id == it->first;
+    });
+    it = listed ? std::next(it) : closed_doors.erase(it);
+  }
 }
 
 void RgbdTracker::Impl::startAdjustment(int newest) {
   if (options.ba_iterations <= 0) return;
   BaProblem problem = windowProblem(newest);
-  if (problem.keyframe_ids.size() < 2 || problem.observations.empty()) return;
+  if (problem.keyframe_ids.size() < 2 ||
+      (problem.observations.empty() && problem.plane_observations.empty()))
+    return;
+  const BaFactorCounts n = countFactors(problem);
+  BaFactorCounts& total = stats.factors;
+  total.reprojection += n.reprojection;
+  total.odometry += n.odometry;
+  total.wall += n.wall;
+  total.ground += n.ground;
+  total.door += n.door;
+  total.closed_door_in_wall += n.closed_door_in_wall;
+  total.hinge_on_wall += n.hinge_on_wall;
   pending.emplace();
   pending->problem = std::move(problem);
   const BaProblem& stored = pending->problem;
@@ -797,6 +908,11 @@ Pose RgbdTracker::Impl::applyPendingAdjustment() {
     for (int o : result.outliers) {
       const BaObservation& obs = problem.observations[o];
       map.removeObservation(obs.map_point, obs.map_keyframe, obs.map_feature);
+    }
+    for (std::size_t i = 0; i < problem.planes.size(); ++i) {
+      Landmark& lm = landmarks.at({problem.planes[i].kind, problem.planes[i].map_id});
+      lm.plane = result.planes[i];
+      lm.refined = true;
     }
   }
   pending.reset();
@@ -848,6 +964,33 @@ RgbdTracker::RgbdTracker(const CameraIntrinsics& camera, const TrackingOptions& 
 RgbdTracker::~RgbdTracker() = default;
 
 TrackResult RgbdTracker::track(const Frame& frame) { return impl_->track(frame); }
+
+void RgbdTracker::observeStructure(const std::vector<StructureObservation>& observations,
+                                   const std::vector<StructureDoorInWall>& closed_doors) {
+  impl_->observeStructure(observations, closed_doors);
+}
+
+std::vector<StructureLandmark> RgbdTracker::structureLandmarks() const {
+  std::map<LandmarkKey, StructureLandmark> out;
+  for (const auto& [key, lm] : impl_->landmarks) {
+    out[key] = {key.first, key.second, lm.plane, static_cast<int>(lm.keyframes.size()), lm.refined};
+  }
+  // A running adjustment's planes, as refinedKeyframePoses() takes its poses.
+  if (const auto& pending = impl_->pending) {
+    const BaResult& result = pending->result.get();
+    if (result.solved) {
+      for (std::size_t i = 0; i < pending->problem.planes.size(); ++i) {
+        const BaPlane& p = pending->problem.planes[i];
+        StructureLandmark& lm = out[{p.kind, p.map_id}];
+        lm.plane = result.planes[i];
+        lm.refined = true;
+      }
+    }
+  }
+  std::vector<StructureLandmark> list;
+  for (const auto& [key, lm] : out) list.push_back(lm);
+  return list;
+}
 
 const TrackingStats& RgbdTracker::stats() const { return impl_->stats; }
 

@@ -13,7 +13,9 @@
 
 #include "lintel/core/camera.hpp"
 #include "lintel/core/frame.hpp"
+#include "lintel/core/plane.hpp"
 #include "lintel/core/pose.hpp"
+#include "lintel/tracking/local_ba.hpp"
 #include "lintel/tracking/tracking_options.hpp"
 
 namespace lintel::tracking {
@@ -62,6 +64,8 @@ struct TrackingStats {
   std::size_t dense_only_frames = 0;    ///< tracked with too few feature inliers: ICP carried them
   std::size_t feature_only_frames = 0;  ///< tracked without the dense term (no usable depth)
   std::size_t bundle_adjustments = 0;
+  /// Factors of each kind over all adjustments (reprojection and odometry included).
+  BaFactorCounts factors;
   // One counter per bad-input event kind.
   std::size_t out_of_order = 0;
   std::size_t duplicate_timestamps = 0;
@@ -99,6 +103,31 @@ struct FramePose {
   Pose T_world_cam = Pose::Identity();
 };
 
+/// A plane of the last tracked frame that the mapper associated with one of its landmarks: a
+/// wall, ground or door (issue 14's structural factors).
+struct StructureObservation {
+  BaPlaneKind kind = BaPlaneKind::kWall;
+  int map_id = -1;                                        ///< the mapper's id of its kind
+  Plane landmark_world;                                   ///< the mapper's estimate (a start)
+  Plane in_camera;                                        ///< the frame's fit, camera frame
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  ///< planeFitInformation of the fit
+};
+
+/// A closed door of the map and its host wall: equation 1 as a factor.
+struct StructureDoorInWall {
+  int door_id = -1, wall_id = -1;
+  Eigen::Vector3d centre_world = Eigen::Vector3d::Zero();
+};
+
+/// A structural landmark as the back end holds it.
+struct StructureLandmark {
+  BaPlaneKind kind = BaPlaneKind::kWall;
+  int map_id = -1;
+  Plane plane;           ///< world
+  int keyframes = 0;     ///< keyframes that observed it
+  bool refined = false;  ///< moved by an adjustment (else the mapper's estimate)
+};
+
 class RgbdTracker {
  public:
   /// `camera` must be valid (throws ConfigError otherwise); options are validated.
@@ -112,6 +141,15 @@ class RgbdTracker {
   /// (0 invalid, or empty), timestamp in seconds. Throws DataError only for images of the wrong
   /// type or size; every other bad input is an event.
   TrackResult track(const Frame& frame);
+
+  /// Files the planes the mapper associated in the last tracked frame on that frame's reference
+  /// keyframe (moved into its camera), and closed doors with their walls; later adjustments hold
+  /// them as factors. Ignored when tracking.structure_factors is off or the last frame was not
+  /// tracked.
+  void observeStructure(const std::vector<StructureObservation>& observations,
+                        const std::vector<StructureDoorInWall>& closed_doors = {});
+  /// The structural landmarks so far (waits for a running adjustment).
+  std::vector<StructureLandmark> structureLandmarks() const;
 
   const TrackingStats& stats() const;
   const TrackingTimings& timings() const;

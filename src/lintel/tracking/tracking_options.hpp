@@ -52,6 +52,14 @@ struct TrackingOptions {
   int ba_iterations = 10;
   bool ba_async = true;
   double odometry_information_scale = 1.0;
+  // Structural factors (issue 14): the mapper's walls, grounds and doors in the adjustment.
+  bool structure_factors = false;
+  double structure_max_points = 50;
+  double structure_min_sigma = 0.01;
+  int structure_anchor_keyframes = 3;
+  double door_angle_sigma_deg = 10.0;
+  double door_offset_sigma = 0.10;
+  bool remap_refined = true;
   // Loss, relocalisation and bad input.
   double max_speed = 3.0;
   double max_angular_speed_deg = 360.0;
@@ -118,6 +126,11 @@ struct TrackingOptions {
     if (!(odometry_information_scale >= 0)) {
       throw ConfigError("tracking.odometry_information_scale must be >= 0");
     }
+    positive("structure_max_points", structure_max_points);
+    positive("structure_min_sigma", structure_min_sigma);
+    atLeast("structure_anchor_keyframes", structure_anchor_keyframes, 0);
+    positive("door_angle_sigma_deg", door_angle_sigma_deg);
+    positive("door_offset_sigma", door_offset_sigma);
     positive("max_speed", max_speed);
     positive("max_angular_speed_deg", max_angular_speed_deg);
     atLeast("reloc_candidates", reloc_candidates, 1);
@@ -209,6 +222,23 @@ struct TrackingOptions {
       "run the bundle adjustment in a worker thread; the result is the same either way");
     v("odometry_information_scale", odometry_information_scale,
       "scales the dense odometry factor between consecutive keyframes in the bundle adjustment");
+    v("structure_factors", structure_factors,
+      "the mapper's walls, grounds and doors join the bundle adjustment as plane landmarks "
+      "(docs/tracking.md; off by default: on fresh walks they did not make the trajectory "
+      "better; lintel map --structure-factors / --no-structure-factors)");
+    v("structure_max_points", structure_max_points,
+      "the independent points a keyframe's plane fit counts for at most (its information)");
+    v("structure_min_sigma", structure_min_sigma,
+      "m; a plane fit's point noise is taken as at least this");
+    v("structure_anchor_keyframes", structure_anchor_keyframes,
+      "older keyframes (the first that saw it) that hold each plane of an adjustment in place");
+    v("door_angle_sigma_deg", door_angle_sigma_deg,
+      "deg; sigma of a closed door's normal against its wall's (equation 1's tau_theta)");
+    v("door_offset_sigma", door_offset_sigma,
+      "m; sigma of a closed door's offset against its wall's (equation 1's tau_d)");
+    v("remap_refined", remap_refined,
+      "lintel map on the tracker maps its keyframes again at the back end's refined poses when "
+      "the walk ends, and writes the refined trajectory (the map follows the optimised poses)");
     v("max_speed", max_speed, "m/s; faster apparent motion is implausible (a jump)");
     v("max_angular_speed_deg", max_angular_speed_deg, "deg/s; ... or faster rotation");
     v("reloc_candidates", reloc_candidates,
