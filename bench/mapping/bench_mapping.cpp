@@ -1,5 +1,5 @@
 // Mapping speed on simulated 640 x 480 keyframes with labels (office preset, noise on): each
-// stage on its own, the whole keyframe step, and how the per-keyframe time grows from the first
+// stage on its own, the whole keyframe step, the geometric path's door cues, and how the per-keyframe time grows from the first
 // 100 keyframes to keyframes 900-1000 of one long walk (with the process's peak memory).
 //   build/bench/lintel_bench_mapping --benchmark_repetitions=5
 //   --benchmark_report_aggregates_only=true
@@ -13,6 +13,7 @@
 #include "../common/sim_world.hpp"
 #include "lintel/core/keyframe_rule.hpp"
 #include "lintel/core/scoped_timer.hpp"
+#include "lintel/mapping/door_cues.hpp"
 #include "lintel/mapping/mapper.hpp"
 #include "lintel/mapping/structural_map.hpp"
 #include "lintel/perception/plane_perception.hpp"
@@ -92,6 +93,31 @@ void BM_KeyframeStep(benchmark::State& state) {
   }
 }
 
+// The geometric path's door cues (mapping::DoorCues, issue 15) of one keyframe, against the map
+// the geometric path built from the sample frames with their labels withheld: the cost the cues
+// add to a keyframe (docs/doors.md; budget 3 ms).
+void BM_DoorCues(benchmark::State& state) {
+  const auto& frames = sampleFrames();
+  perception::PerceptionOptions p;
+  p.labels = "off";
+  mapping::MappingOptions m;
+  const perception::PlanePerception perception(world().cam, p);
+  mapping::Mapper mapper(m);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    mapper.integrate(perception.perceive(frames[k], *frames[k].T_world_cam, k), k,
+                     *frames[k].T_world_cam);
+  }
+  const mapping::DoorCues cues(world().cam, m);
+  std::size_t i = 0, leaves = 0;
+  for (auto _ : state) {
+    const Frame& f = frames[i++ % frames.size()];
+    leaves += cues.find(f, *f.T_world_cam, mapper.map()).size();
+  }
+  state.counters["walls"] = static_cast<double>(mapper.map().reportedWalls().size());
+  state.counters["leaves_per_keyframe"] =
+      benchmark::Counter(static_cast<double>(leaves) / static_cast<double>(i));
+}
+
 double peakRssMb() {
   std::ifstream status("/proc/self/status");
   for (std::string line; std::getline(status, line);) {
@@ -141,5 +167,6 @@ void BM_ScalingTo1000Keyframes(benchmark::State& state) {
 BENCHMARK(BM_ExtractPoints)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DownsampleAndPlanes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KeyframeStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DoorCues)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScalingTo1000Keyframes)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_MAIN();
