@@ -87,7 +87,7 @@ void addMapCommand(CLI::App& app) {
                 "when it has none)");
   cmd->add_flag("--structure-factors,!--no-structure-factors", run.structure_factors,
                 "On the tracker: walls, grounds and doors in the back end's adjustment, or not "
-                "(the ablation; over tracking.structure_factors, off by default)");
+                "(the ablation; over tracking.structure_factors, on by default)");
   cmd->add_flag("--force", run.force,
                 "Replace --out even when it is a non-empty folder that holds no earlier map");
   cmd->add_flag("--strict", run.strict, "Stop at an unreadable frame instead of skipping it");

@@ -148,9 +148,7 @@ TEST(MapDataset, TheTrackerMapsTheWalkAsTheTruePosesDo) {
 
   MapDatasetOptions track;
   track.track = true;
-  Config structured;
-  structured.tracking.structure_factors = true;
-  const MapDatasetResult tracked = mapDataset(*w.sequence, structured, track);
+  const MapDatasetResult tracked = mapDataset(*w.sequence, Config{}, track);
   EXPECT_EQ(tracked.pose_source, PoseSource::kTracker);
   ASSERT_TRUE(tracked.report.tracking.has_value());
   EXPECT_EQ(tracked.report.tracking->counts.at("frames_lost"), 0u);
@@ -170,7 +168,7 @@ TEST(MapDataset, TheTrackerMapsTheWalkAsTheTruePosesDo) {
 
   // The map follows the back end: the same keyframes mapped again at the refined poses, and the
   // refined trajectory, against the map and trajectory of the real-time poses.
-  Config realtime = structured;
+  Config realtime;
   realtime.tracking.remap_refined = false;
   const MapDatasetResult unrefined = mapDataset(*w.sequence, realtime, track);
   EXPECT_EQ(tracked.pipeline->keyframes().size(), unrefined.pipeline->keyframes().size());

@@ -152,6 +152,36 @@ TEST(StructureFactors, APlaneSeenFromItsOtherSideIsNoObservation) {
   EXPECT_NEAR(orientedLike(measured, kWallX2, T).n.x(), 1.0, 1e-12);
 }
 
+TEST(StructureFactors, AFlippedFitKeepsTheInformationOfItsPoints) {
+  // Least squares gives a fit either orientation; turned to agree with its landmark, its
+  // information must be what the same points give in the new orientation. An off-centre patch
+  // (its tilt and offset correlated) on a wall 3 m ahead.
+  const Plane plane{Eigen::Vector3d(0.3, -0.1, -1.0).normalized(), 3.0};
+  const Matrix3x2d B = tangentBasis(plane.n);
+  const Eigen::Vector3d centre = -plane.d * plane.n + B * Eigen::Vector2d(1.2, -0.4);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < 10; ++i) {
+    for (int j = 0; j < 10; ++j) {
+      const Eigen::Vector3d p = centre + B * Eigen::Vector2d(0.2 * (i - 4.5), 0.1 * (j - 4.5));
+      sum += p;
+      outer += p * p.transpose();
+    }
+  }
+  const PlaneFitInFrame fit{plane, planeFitInformation(plane, 100, sum, outer, 0.01, 100)};
+  const Plane flipped = plane.flipped();
+  const Eigen::Matrix3d expected = planeFitInformation(flipped, 100, sum, outer, 0.01, 100);
+  ASSERT_GT(std::abs(expected(0, 2)) + std::abs(expected(1, 2)), 1.0);  // correlated
+  // A landmark on the other side: the camera at the origin sees it as `flipped`.
+  const PlaneFitInFrame turned = orientedLike(fit, flipped, Pose::Identity());
+  EXPECT_NEAR(turned.plane.n.dot(flipped.n), 1.0, 1e-12);
+  EXPECT_NEAR(turned.plane.d, flipped.d, 1e-12);
+  EXPECT_NEAR((turned.information - expected).norm() / expected.norm(), 0.0, 1e-9);
+  // Agreeing already: unchanged.
+  const PlaneFitInFrame same = orientedLike(fit, plane, Pose::Identity());
+  EXPECT_EQ((same.information - fit.information).norm(), 0.0);
+}
+
 TEST(StructureFactors, PlaneFitInformationCountsPointsUpToTheCap) {
   // 10 x 10 points on z = 1 in the camera, 0.1 m apart, centred on the optical axis.
   const Plane plane{Eigen::Vector3d::UnitZ(), -1.0};

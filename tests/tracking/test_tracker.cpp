@@ -90,9 +90,7 @@ TEST(RgbdTracker, OutputDoesNotDependOnThreads) {
 TEST(RgbdTracker, StructureObservationsBecomeLandmarksOfTheAdjustment) {
   const auto& clip = officeClip();
   const Plane floor{Eigen::Vector3d::UnitZ(), 0.0};
-  TrackingOptions structured;
-  structured.structure_factors = true;
-  RgbdTracker tracker = test::makeTracker(structured);
+  RgbdTracker tracker = test::makeTracker();  // structure_factors on (the default)
   std::vector<Pose> estimate;
   for (std::size_t i = 0; i < clip.frames.size(); ++i) {
     const TrackResult r = tracker.track(clip.frames[i]);
@@ -126,8 +124,10 @@ TEST(RgbdTracker, StructureObservationsBecomeLandmarksOfTheAdjustment) {
   EXPECT_GT(tracker.stats().factors.ground, 0);
   EXPECT_EQ(tracker.stats().factors.wall, 0);
 
-  // Off (the default): nothing is filed.
-  RgbdTracker plain = test::makeTracker();
+  // Off: nothing is filed.
+  TrackingOptions off;
+  off.structure_factors = false;
+  RgbdTracker plain = test::makeTracker(off);
   plain.track(clip.frames[0]);
   plain.observeStructure({StructureObservation{}});
   EXPECT_TRUE(plain.structureLandmarks().empty());

@@ -29,7 +29,7 @@ struct TrackingSummary {
   /// One count per bad-input event kind: out_of_order, duplicate_timestamp, no_depth, ...
   std::map<std::string, std::size_t> events;
   /// The back end's factors over all adjustments, by kind: reprojection, odometry, wall, ground,
-  /// door, closed_door_in_wall, hinge_on_wall; and structure_landmarks, the planes it held.
+  /// door, closed_door_in_wall, hinge_on_wall; and structure_landmarks, the planes ever observed.
   std::map<std::string, std::size_t> factors;
   /// Milliseconds: per_frame_median, per_frame_p99 (track() alone), ba_solve_total,
   /// ba_solve_max, ba_wait_total, ba_wait_max.

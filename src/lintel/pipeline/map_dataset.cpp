@@ -215,8 +215,11 @@ void remapAtRefinedPoses(const io::FileSequence& seq, const Config& config,
   result.pipeline = makePipeline(seq, config, makeSegmenter(seq, config, options));
   io::forEachFrame(
       seq, keyframes,
-      [&](const Frame& frame) { result.pipeline->addKeyframe(frame, *refined[frame.index]); }, {},
-      options.strict);
+      [&](const Frame& frame) {
+        // Every keyframe was a tracked frame; one the refined poses do not hold is not mapped.
+        if (refined[frame.index]) result.pipeline->addKeyframe(frame, *refined[frame.index]);
+      },
+      {}, options.strict);
 }
 
 // Every frame through the tracker, then the pipeline at the tracked pose; lost frames are not
@@ -253,7 +256,8 @@ io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config
         }
       },
       options.progress, options.strict);
-  if (config.tracking.remap_refined) {
+  // Nothing to follow when no adjustment moved a pose.
+  if (config.tracking.remap_refined && tracker.stats().bundle_adjustments > 0) {
     remapAtRefinedPoses(seq, config, options, tracker, keyframes, result);
   }
   const io::TrackingSummary summary = trackingSummary(tracker, track_ms, tracked);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "lintel/core/angles.hpp"
 #include "lintel/tracking/structure_factors.hpp"
@@ -30,15 +31,35 @@ double mismatch(const mapping::KeyframePlaneFit& fit, const Plane& entity) {
 
 // The entity of `candidates` that keyframe kf updated and whose plane `fit` matches best; null
 // when none does.
+// The plane of the face of `e` that a camera at `camera` sees: a wall seen from both sides has
+// its plane midway between its faces (VerticalEntity::refit), each face's own plane is that of
+// its points; a landmark per face (id 2 e.id for the front, the side e.plane.n points to, and
+// 2 e.id + 1 for the back), so that views from the two sides do not pull a pose by the
+// thickness.
+struct Face {
+  int id = -1;
+  Plane plane;
+};
+Face faceSeen(const mapping::VerticalEntity& e, const Eigen::Vector3d& camera) {
+  const bool front = e.plane.signedDistance(camera) >= 0;
+  const PlaneAccumulator& points = front ? e.sums : e.back_sums;
+  Face f{2 * e.id + (front ? 0 : 1), e.plane};
+  if (points.count > 0) f.plane.d = -e.plane.n.dot(points.mean());
+  return f;
+}
+Face faceSeen(const mapping::MapGround& g, const Eigen::Vector3d&) { return {g.id, g.plane}; }
+
 template <typename Entity>
-const Entity* bestMatch(const mapping::KeyframePlaneFit& fit,
-                        const std::vector<const Entity*>& candidates, std::size_t kf) {
-  const Entity* best = nullptr;
+std::optional<Face> bestMatch(const mapping::KeyframePlaneFit& fit,
+                              const std::vector<const Entity*>& candidates, std::size_t kf,
+                              const Eigen::Vector3d& camera) {
+  std::optional<Face> best;
   double best_mismatch = std::numeric_limits<double>::infinity();
   for (const Entity* e : candidates) {
     if (!seenBy(e->keyframes, kf)) continue;
-    const double m = mismatch(fit, e->plane);
-    if (m < best_mismatch) best = e, best_mismatch = m;
+    const Face face = faceSeen(*e, camera);
+    const double m = mismatch(fit, face.plane);
+    if (m < best_mismatch) best = face, best_mismatch = m;
   }
   return best;
 }
@@ -84,19 +105,27 @@ StructureViews structureViews(const mapping::Mapper& mapper, std::size_t kf,
     o.landmark_world = world;
     views.planes.push_back(o);
   };
+  const Eigen::Vector3d camera = T_world_cam.translation();
   for (const mapping::KeyframePlaneFit& fit : mapper.lastPlanes()) {
+    std::optional<Face> face;
+    BaPlaneKind kind = BaPlaneKind::kWall;
     if (fit.cls == SemanticClass::kWall) {
-      if (const auto* w = bestMatch(fit, walls, kf)) add(fit, BaPlaneKind::kWall, w->id, w->plane);
+      face = bestMatch(fit, walls, kf, camera);
     } else if (fit.cls == SemanticClass::kFloor) {
-      if (const auto* g = bestMatch(fit, grounds, kf))
-        add(fit, BaPlaneKind::kGround, g->id, g->plane);
+      face = bestMatch(fit, grounds, kf, camera);
+      kind = BaPlaneKind::kGround;
     } else if (fit.cls == SemanticClass::kDoor) {
-      if (const auto* d = bestMatch(fit, doors, kf)) add(fit, BaPlaneKind::kDoor, d->id, d->plane);
+      face = bestMatch(fit, doors, kf, camera);
+      kind = BaPlaneKind::kDoor;
     }
+    if (face) add(fit, kind, face->id, face->plane);
   }
+  // A closed door and the face of its wall on the camera's side (equation 1 compares them).
   for (const mapping::MapDoor* d : doors) {
-    if (d->closed() && map.wallReported(d->wall))
-      views.closed_doors.push_back({d->id, d->wall, d->extentCentre()});
+    const mapping::MapWall* wall = map.findWall(d->wall);
+    if (!d->closed() || !wall || !map.wallReported(d->wall)) continue;
+    views.closed_doors.push_back(
+        {faceSeen(*d, camera).id, faceSeen(*wall, camera).id, d->extentCentre()});
   }
   return views;
 }

@@ -19,8 +19,10 @@ struct StructureViews {
 };
 
 /// The views of keyframe `kf` (the mapper's last), seen from `T_world_cam`. A plane is associated
-/// with an entity the keyframe also updated whose plane it matches: normals within 10 degrees, the
-/// plane's centroid within 5 cm of the entity's plane (the face seen, not the wall's other face).
+/// with the face, on the camera's side, of an entity the keyframe also updated whose face it
+/// matches: normals within 10 degrees, the plane's centroid within 5 cm of the face's plane. Each
+/// face of a wall or door is its own landmark (map_id 2 id for the front, 2 id + 1 for the back;
+/// grounds keep their id), so that views from both sides do not pull poses by the thickness.
 StructureViews structureViews(const mapping::Mapper& mapper, std::size_t kf,
                               const Pose& T_world_cam, const tracking::TrackingOptions& options);
 

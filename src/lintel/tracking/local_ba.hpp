@@ -62,7 +62,7 @@ struct BaDoorInWall {
 
 /// The sigmas of the structural factors (docs/tracking.md).
 struct BaStructureSigmas {
-  double door_angle = 0.0873;  ///< rad: tau_theta, 5 degrees
+  double door_angle = 0.1745;  ///< rad: tau_theta, 10 degrees (mapping.door_tau_theta_deg)
   double door_offset = 0.10;   ///< m: tau_d
   double hinge = 0.03;         ///< m: a hinge end off its wall or door plane
 };

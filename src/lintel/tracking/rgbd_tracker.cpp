@@ -219,6 +219,7 @@ struct RgbdTracker::Impl {
   std::array<int, kEventKinds> warnings{};
   std::map<LandmarkKey, Landmark> landmarks;
   std::map<int, StructureDoorInWall> closed_doors;  // by door id
+  bool last_frame_tracked = false;                  // the last track() gave a mappable pose
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -779,27 +780,36 @@ void RgbdTracker::Impl::addStructure(BaProblem& problem, std::vector<int>& slot_
     if (added) problem.planes.push_back({key.first, key.second, landmarks.at(key).plane, false});
     return it->second;
   };
-  auto addObservations = [&](int kf) {
-    for (const KeyframePlane& p : map.keyframes[kf].planes) {
+  // A keyframe's observations (of `only` alone, when given), each oriented like its landmark as
+  // the keyframe sees it now, its information flipped with it.
+  auto addObservations = [&](int kf, const LandmarkKey* only) {
+    const TrackerKeyframe& k = map.keyframes[kf];
+    for (const KeyframePlane& p : k.planes) {
+      const LandmarkKey key{p.kind, p.map_id};
+      if (only && key != *only) continue;
+      const PlaneFitInFrame fit =
+          orientedLike({p.in_camera, p.information}, landmarks.at(key).plane, k.T_world_cam);
       problem.plane_observations.push_back(
-          {slot_of[kf], planeSlot({p.kind, p.map_id}), p.in_camera, p.information});
+          {slot_of[kf], planeSlot(key), fit.plane, fit.information});
     }
   };
   const std::size_t window_slots = problem.keyframe_ids.size();
-  for (std::size_t s = 0; s < window_slots; ++s) addObservations(problem.keyframe_ids[s]);
+  for (std::size_t s = 0; s < window_slots; ++s) addObservations(problem.keyframe_ids[s], nullptr);
   const std::vector<BaPlane> seen = problem.planes;  // the window's landmarks
   for (const BaPlane& plane : seen) {
-    const Landmark& lm = landmarks.at({plane.kind, plane.map_id});
-    int anchors = 0;
-    for (int kf : lm.keyframes) {
-      if (anchors >= options.structure_anchor_keyframes) break;
-      if (slot_of[kf] >= 0) continue;
+    // The first keyframes that saw the landmark hold it where it was first mapped.
+    const LandmarkKey key{plane.kind, plane.map_id};
+    const std::vector<int>& observers = landmarks.at(key).keyframes;
+    const std::size_t anchors =
+        std::min<std::size_t>(observers.size(), options.structure_anchor_keyframes);
+    for (std::size_t a = 0; a < anchors; ++a) {
+      const int kf = observers[a];
+      if (slot_of[kf] >= 0) continue;  // in the problem already (its observations with it)
       slot_of[kf] = static_cast<int>(problem.keyframe_ids.size());
       problem.keyframe_ids.push_back(kf);
       problem.poses.push_back(map.keyframes[kf].T_world_cam);
       problem.fixed.push_back(true);
-      addObservations(kf);
-      ++anchors;
+      addObservations(kf, &key);
     }
   }
   for (const auto& [door, c] : closed_doors) {
@@ -819,18 +829,18 @@ void RgbdTracker::Impl::addStructure(BaProblem& problem, std::vector<int>& slot_
 
 void RgbdTracker::Impl::observeStructure(const std::vector<StructureObservation>& observations,
                                          const std::vector<StructureDoorInWall>& doors) {
-  if (!options.structure_factors || records.empty()) return;
+  // Only for a frame just tracked: after a lost or skipped one the last record is older.
+  if (!options.structure_factors || records.empty() || !last_frame_tracked) return;
   const FrameRecord& last = records.back();
-  if (last.status != TrackStatus::kOk && last.status != TrackStatus::kRelocalised) return;
   TrackerKeyframe& kf = map.keyframes[last.reference];
   for (const StructureObservation& o : observations) {
     const LandmarkKey key{o.kind, o.map_id};
     Landmark& lm = landmarks[key];
     // The mapper's estimate until an adjustment moved the landmark.
     if (!lm.refined) lm.plane = o.landmark_world;
+    // Oriented again against the landmark whenever a problem is built (addStructure).
     const PlaneFitInFrame moved = movePlaneFit({o.in_camera, o.information}, last.T_ref_cam);
-    KeyframePlane seen{o.kind, o.map_id, orientedLike(moved.plane, lm.plane, kf.T_world_cam),
-                       moved.information};
+    KeyframePlane seen{o.kind, o.map_id, moved.plane, moved.information};
     auto same = std::find_if(kf.planes.begin(), kf.planes.end(), [&](const KeyframePlane& p) {
       return p.kind == o.kind && p.map_id == o.map_id;
     });
@@ -963,7 +973,12 @@ RgbdTracker::RgbdTracker(const CameraIntrinsics& camera, const TrackingOptions& 
 
 RgbdTracker::~RgbdTracker() = default;
 
-TrackResult RgbdTracker::track(const Frame& frame) { return impl_->track(frame); }
+TrackResult RgbdTracker::track(const Frame& frame) {
+  impl_->last_frame_tracked = false;  // stays so when track() throws
+  TrackResult r = impl_->track(frame);
+  impl_->last_frame_tracked = r.tracked();
+  return r;
+}
 
 void RgbdTracker::observeStructure(const std::vector<StructureObservation>& observations,
                                    const std::vector<StructureDoorInWall>& closed_doors) {

@@ -76,6 +76,17 @@ Plane orientedLike(const Plane& measured, const Plane& landmark, const Pose& T_w
   return measured.n.dot(n_c) < 0 ? measured.flipped() : measured;
 }
 
+PlaneFitInFrame orientedLike(const PlaneFitInFrame& fit, const Plane& landmark,
+                             const Pose& T_world_cam) {
+  const Plane oriented = orientedLike(fit.plane, landmark, T_world_cam);
+  if (oriented.n.dot(fit.plane.n) > 0) return fit;
+  Eigen::Matrix3d F = Eigen::Matrix3d::Zero();
+  F.topLeftCorner<2, 2>() = -tangentBasis(oriented.n).transpose() * tangentBasis(fit.plane.n);
+  F(2, 2) = -1.0;
+  const Eigen::Matrix3d F_inv = F.inverse();
+  return {oriented, F_inv.transpose() * fit.information * F_inv};
+}
+
 PlaneObservationFactor::PlaneObservationFactor(const Plane& measured,
                                                const Eigen::Matrix3d& sqrt_information)
     : n_m_(measured.n.normalized()),

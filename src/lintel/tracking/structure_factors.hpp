@@ -63,8 +63,9 @@ Eigen::Matrix3d sqrtInformation3(const Eigen::Matrix3d& information);
 /// landmark (n_w, d_w) is n_c = R^T n_w, d_c = n_w . t + d_w in the camera. The residual is
 /// S [B^T n_c; d_c - d_m], B the tangent basis at the measured normal n_m: two angles (radians,
 /// to first order) and an offset (metres) whitened by the fit's square-root information S.
-/// The measurement must be oriented like the landmark (n_m . n_c > 0; orientedLike() does it):
-/// a plane seen flipped gives no residual. Analytic Jacobians (it is the most numerous of the
+/// The measurement must be oriented like the landmark (n_m . n_c > 0; orientedLike() does it
+/// when the problem is built); a landmark that turns past 90 degrees during the solve fails the
+/// evaluation. Analytic Jacobians (it is the most numerous of the
 /// structural factors), checked against numeric differentiation in
 /// tests/tracking/test_structure_factors.cpp. Parameter blocks: q_world_cam (4, x y z w),
 /// t_world_cam (3), plane (4).
@@ -98,6 +99,10 @@ PlaneFitInFrame movePlaneFit(const PlaneFitInFrame& fit, const Pose& T_to_from);
 /// camera at T_world_cam.
 Plane orientedLike(const Plane& measured_in_camera, const Plane& landmark_world,
                    const Pose& T_world_cam);
+/// The same for a fit with its information, which flips with it: the tangent coordinates of
+/// (-n, -d) are e' = F e with F = blockdiag(-B'^T B, -1), so the information is F^-T I F^-1.
+PlaneFitInFrame orientedLike(const PlaneFitInFrame& measured_in_camera, const Plane& landmark_world,
+                             const Pose& T_world_cam);
 
 /// Equation 1 of the method as a soft constraint: a closed door's plane agrees with its host
 /// wall's. Residual (4): (s n_door - n_wall) / sigma_angle (3, radians to first order) and the

@@ -53,7 +53,7 @@ struct TrackingOptions {
   bool ba_async = true;
   double odometry_information_scale = 1.0;
   // Structural factors (issue 14): the mapper's walls, grounds and doors in the adjustment.
-  bool structure_factors = false;
+  bool structure_factors = true;
   double structure_max_points = 50;
   double structure_min_sigma = 0.01;
   int structure_anchor_keyframes = 3;
@@ -224,8 +224,7 @@ struct TrackingOptions {
       "scales the dense odometry factor between consecutive keyframes in the bundle adjustment");
     v("structure_factors", structure_factors,
       "the mapper's walls, grounds and doors join the bundle adjustment as plane landmarks "
-      "(docs/tracking.md; off by default: on fresh walks they did not make the trajectory "
-      "better; lintel map --structure-factors / --no-structure-factors)");
+      "(docs/tracking.md; lintel map --no-structure-factors for the ablation)");
     v("structure_max_points", structure_max_points,
       "the independent points a keyframe's plane fit counts for at most (its information)");
     v("structure_min_sigma", structure_min_sigma,
