@@ -13,8 +13,10 @@ import argparse
 import concurrent.futures
 import json
 import os
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import lintel_runs  # noqa: E402
 
 VARIANTS = {
     "semantic": "",
@@ -26,19 +28,15 @@ VARIANTS = {
 }
 
 
+WHO = "geometric_path_bench"
+
+
 def run(cmd):
-    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    if done.returncode != 0:
-        sys.exit(f"geometric_path_bench: {' '.join(cmd)} failed: {done.stderr.strip()}")
+    lintel_runs.run(cmd, WHO)
 
 
 def simulate(lintel, work, walk, duration):
-    preset, seed = walk.split(":")
-    seq = os.path.join(work, f"{preset}-{seed}")
-    if not os.path.exists(os.path.join(seq, "ground_truth.json")):
-        run([lintel, "simulate", "--preset", preset, "--seed", seed, "--duration", str(duration),
-             "--out", seq, "-q"])
-    return seq
+    return lintel_runs.simulate(lintel, work, walk, duration, "{preset}-{seed}", WHO)
 
 
 def map_and_eval(lintel, work, seq, variant):

@@ -19,8 +19,10 @@ import concurrent.futures
 import json
 import os
 import statistics
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import lintel_runs  # noqa: E402
 
 VARIANTS = {
     "gt": [],
@@ -29,19 +31,15 @@ VARIANTS = {
 }
 
 
+WHO = "structure_bench"
+
+
 def run(cmd):
-    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    if done.returncode != 0:
-        sys.exit(f"structure_bench: {' '.join(cmd)} failed: {done.stderr.strip()[-500:]}")
+    lintel_runs.run(cmd, WHO, stderr_tail=500)
 
 
 def simulate(lintel, work, walk, duration):
-    preset, seed = walk.split(":")
-    seq = os.path.join(work, f"{preset}-{seed}-{int(duration)}s")
-    if not os.path.exists(os.path.join(seq, "ground_truth.json")):
-        run([lintel, "simulate", "--preset", preset, "--seed", seed, "--duration", str(duration),
-             "--out", seq, "-q"])
-    return seq
+    return lintel_runs.simulate(lintel, work, walk, duration, "{preset}-{seed}-{duration}s", WHO, stderr_tail=500)
 
 
 def map_and_eval(lintel, seq, variant):

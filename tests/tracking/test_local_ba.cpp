@@ -8,28 +8,16 @@
 
 #include "lintel/tracking/factors.hpp"
 #include "lintel/tracking/local_ba.hpp"
+#include "pose_blocks.hpp"
 
 namespace lintel::tracking {
 namespace {
 
 const CameraIntrinsics kCamera{640, 480, 525.0, 525.0, 319.5, 239.5, 5000.0};
 
-struct Blocks {
-  std::array<double, 4> q;
-  std::array<double, 3> t;
-};
-Blocks blocksOf(const Pose& T) {
-  const Eigen::Quaterniond q(T.linear());
-  return {{q.x(), q.y(), q.z(), q.w()},
-          {T.translation().x(), T.translation().y(), T.translation().z()}};
-}
-
-Pose randomPose(std::mt19937& rng, double translation, double angle) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Vector6d d;
-  for (int i = 0; i < 6; ++i) d[i] = n(rng) * (i < 3 ? translation : angle);
-  return retract(Pose::Identity(), d);
-}
+using test::blocksOf;
+using test::PoseBlocks;
+using test::randomPose;
 
 template <typename Cost>
 void expectGradientsMatch(Cost* cost, const std::vector<const ceres::Manifold*>& manifolds,
@@ -45,7 +33,7 @@ TEST(TrackingFactors, ReprojectionDepthGradientsMatchNumerical) {
   ceres::EigenQuaternionManifold quaternion;
   for (int i = 0; i < 10; ++i) {
     const Pose T = randomPose(rng, 1.0, 0.5);
-    Blocks b = blocksOf(T);
+    PoseBlocks b = blocksOf(T);
     Eigen::Vector3d p = T * Eigen::Vector3d(0.3, -0.2, 2.0 + 0.1 * i);
     auto* cost = new ceres::AutoDiffCostFunction<ReprojectionDepthFactor, 3, 4, 3, 3>(
         new ReprojectionDepthFactor(kCamera, {310.0, 250.0}, 1.2, 2.1, 0.01));
@@ -59,7 +47,7 @@ TEST(TrackingFactors, RelativePoseGradientsMatchNumerical) {
   ceres::EigenQuaternionManifold quaternion;
   for (int i = 0; i < 10; ++i) {
     const Pose Ti = randomPose(rng, 1.0, 0.5), Tj = randomPose(rng, 1.0, 0.5);
-    Blocks bi = blocksOf(Ti), bj = blocksOf(Tj);
+    PoseBlocks bi = blocksOf(Ti), bj = blocksOf(Tj);
     Matrix6d info = Matrix6d::Identity();
     info(0, 1) = info(1, 0) = 0.3;
     auto* cost = new ceres::AutoDiffCostFunction<RelativePoseFactor, 6, 4, 3, 4, 3>(
@@ -73,7 +61,7 @@ TEST(TrackingFactors, RelativePoseGradientsMatchNumerical) {
 TEST(TrackingFactors, ReprojectionDepthResidualOfAKnownError) {
   // The point 2 m ahead of a camera at the origin, observed 3 px right and 2 px down of where
   // it projects, with a depth reading 5 cm short.
-  const Blocks b = blocksOf(Pose::Identity());
+  const PoseBlocks b = blocksOf(Pose::Identity());
   const double p[3] = {0.0, 0.0, 2.0};
   const ReprojectionDepthFactor f(kCamera, {kCamera.cx + 3.0, kCamera.cy + 2.0}, 1.5, 1.95, 0.01);
   double r[3];
@@ -94,7 +82,7 @@ TEST(TrackingFactors, RelativePoseResidualOfAKnownError) {
   Pose Tj = measured;
   Tj.translation().z() = 1.1;
   Tj.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Blocks bi = blocksOf(Pose::Identity()), bj = blocksOf(Tj);
+  const PoseBlocks bi = blocksOf(Pose::Identity()), bj = blocksOf(Tj);
   const RelativePoseFactor f(measured, Matrix6d::Identity() * 2.0);
   double r[6];
   ASSERT_TRUE(f(bi.q.data(), bi.t.data(), bj.q.data(), bj.t.data(), r));

@@ -12,26 +12,14 @@
 #include "lintel/tracking/local_ba.hpp"
 #include "lintel/tracking/se3.hpp"
 #include "lintel/tracking/structure_factors.hpp"
+#include "pose_blocks.hpp"
 
 namespace lintel::tracking {
 namespace {
 
-struct PoseBlock {
-  std::array<double, 4> q;
-  std::array<double, 3> t;
-};
-PoseBlock blockOf(const Pose& T) {
-  const Eigen::Quaterniond q(T.linear());
-  return {{q.x(), q.y(), q.z(), q.w()},
-          {T.translation().x(), T.translation().y(), T.translation().z()}};
-}
-
-Pose randomPose(std::mt19937& rng, double translation, double angle) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Vector6d d;
-  for (int i = 0; i < 6; ++i) d[i] = n(rng) * (i < 3 ? translation : angle);
-  return retract(Pose::Identity(), d);
-}
+using test::blocksOf;
+using test::PoseBlocks;
+using test::randomPose;
 
 Plane randomPlane(std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
@@ -68,7 +56,7 @@ TEST(StructureFactors, PlaneObservationJacobiansMatchNumerical) {
     measured.d += 0.04;
     const Eigen::Matrix3d A = Eigen::Matrix3d::Random();
     const PlaneObservationFactor cost(measured, A * A.transpose() + Eigen::Matrix3d::Identity());
-    PoseBlock b = blockOf(T);
+    PoseBlocks b = blocksOf(T);
     Eigen::Vector4d p = planeBlock(landmark);
     std::string log;
     EXPECT_TRUE(gradientsMatch(cost, {&quaternion, nullptr, &plane_manifold},
@@ -90,7 +78,7 @@ TEST(StructureFactors, DoorFactorJacobiansMatchNumerical) {
     EXPECT_TRUE(gradientsMatch(*closed, {&plane_manifold, &plane_manifold},
                                {door.data(), wall.data()}, &log))
         << log;
-    PoseBlock anchor = blockOf(randomPose(rng, 1.0, 0.5));
+    PoseBlocks anchor = blocksOf(randomPose(rng, 1.0, 0.5));
     std::unique_ptr<ceres::CostFunction> hinge(
         HingeOnWallFactor::create({0.2, 0.9, 2.0}, {0.2, -1.1, 2.0}, 0.03));
     EXPECT_TRUE(gradientsMatch(*hinge, {&quaternion, nullptr, &plane_manifold, &plane_manifold},
@@ -110,22 +98,22 @@ TEST(StructureFactors, PlaneObservationResidualIsTheOffsetAndAngleError) {
   const PlaneObservationFactor factor(measured, Eigen::Matrix3d::Identity());
   Eigen::Vector4d wall = planeBlock(kWallX2);
 
-  PoseBlock at_truth = blockOf(T_true);
+  PoseBlocks at_truth = blocksOf(T_true);
   EXPECT_NEAR(factor.error(at_truth.q.data(), at_truth.t.data(), wall.data()).norm(), 0.0, 1e-12);
 
   // The pose believed 0.1 m closer to the wall: the wall is predicted 0.1 m nearer (d_c -1.4).
-  PoseBlock closer =
-      blockOf(poseFromTranslationQuaternion({0.6, 0, 0}, Eigen::Quaterniond::Identity()));
+  PoseBlocks closer =
+      blocksOf(poseFromTranslationQuaternion({0.6, 0, 0}, Eigen::Quaterniond::Identity()));
   const Eigen::Vector3d e = factor.error(closer.q.data(), closer.t.data(), wall.data());
   EXPECT_NEAR(e(2), +0.1, 1e-12);
   EXPECT_NEAR(e.head<2>().norm(), 0.0, 1e-12);
   // Moving along the wall changes nothing.
-  PoseBlock along =
-      blockOf(poseFromTranslationQuaternion({0.5, 0.7, 0.3}, Eigen::Quaterniond::Identity()));
+  PoseBlocks along =
+      blocksOf(poseFromTranslationQuaternion({0.5, 0.7, 0.3}, Eigen::Quaterniond::Identity()));
   EXPECT_NEAR(factor.error(along.q.data(), along.t.data(), wall.data()).norm(), 0.0, 1e-12);
 
   // Yawed by 10 degrees: the normal's error is sin(10 deg) in the tangent plane, no offset.
-  PoseBlock yawed = blockOf(poseFromTranslationQuaternion(
+  PoseBlocks yawed = blocksOf(poseFromTranslationQuaternion(
       {0.5, 0, 0},
       Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(10.0), Eigen::Vector3d::UnitZ()))));
   const Eigen::Vector3d ey = factor.error(yawed.q.data(), yawed.t.data(), wall.data());
@@ -144,7 +132,7 @@ TEST(StructureFactors, APlaneSeenFromItsOtherSideIsNoObservation) {
   const Pose T = Pose::Identity();
   const Plane measured = inCamera(kWallX2, T).flipped();
   const PlaneObservationFactor factor(measured, Eigen::Matrix3d::Identity());
-  PoseBlock b = blockOf(T);
+  PoseBlocks b = blocksOf(T);
   Eigen::Vector4d wall = planeBlock(kWallX2);
   const double* blocks[] = {b.q.data(), b.t.data(), wall.data()};
   double r[3];
@@ -230,7 +218,7 @@ TEST(StructureFactors, APlaneFitMovedToAnotherFrameCostsTheSame) {
     Eigen::Vector4d block = planeBlock(moved);
     const PlaneObservationFactor at_cam(in_cam.plane, sqrtInformation3(in_cam.information));
     const PlaneObservationFactor at_ref(in_ref.plane, sqrtInformation3(in_ref.information));
-    PoseBlock cam = blockOf(T_world_cam), ref = blockOf(T_world_ref);
+    PoseBlocks cam = blocksOf(T_world_cam), ref = blocksOf(T_world_ref);
     double r_cam[3], r_ref[3];
     const double* cam_blocks[] = {cam.q.data(), cam.t.data(), block.data()};
     const double* ref_blocks[] = {ref.q.data(), ref.t.data(), block.data()};
@@ -281,13 +269,13 @@ TEST(StructureFactors, HingeResidualIsTheHingesDistanceToBothPlanes) {
   Eigen::Vector4d wall = planeBlock(kWallX2);
   // The anchor keyframe at the world origin: the hinge in its camera is the world hinge.
   const HingeOnWallFactor f(hinge_bottom, hinge_top, 0.03);
-  PoseBlock anchor = blockOf(Pose::Identity());
+  PoseBlocks anchor = blocksOf(Pose::Identity());
   double r[4];
   ASSERT_TRUE(f(anchor.q.data(), anchor.t.data(), door.data(), wall.data(), r));
   EXPECT_NEAR(Eigen::Vector4d(r[0], r[1], r[2], r[3]).norm(), 0.0, 1e-12);
   // The anchor believed 5 cm further along +x: the hinge is 5 cm past the wall.
-  PoseBlock moved =
-      blockOf(poseFromTranslationQuaternion({0.05, 0, 0}, Eigen::Quaterniond::Identity()));
+  PoseBlocks moved =
+      blocksOf(poseFromTranslationQuaternion({0.05, 0, 0}, Eigen::Quaterniond::Identity()));
   ASSERT_TRUE(f(moved.q.data(), moved.t.data(), door.data(), wall.data(), r));
   EXPECT_NEAR(r[0], 0.05 / 0.03, 1e-12);
   EXPECT_NEAR(r[2], 0.05 / 0.03, 1e-12);

@@ -99,6 +99,11 @@ struct BaResult {
 struct BaFactorCounts {
   int reprojection = 0, odometry = 0, wall = 0, ground = 0, door = 0, closed_door_in_wall = 0,
       hinge_on_wall = 0;
+  BaFactorCounts& operator+=(const BaFactorCounts& o) {
+    reprojection += o.reprojection, odometry += o.odometry, wall += o.wall, ground += o.ground;
+    door += o.door, closed_door_in_wall += o.closed_door_in_wall, hinge_on_wall += o.hinge_on_wall;
+    return *this;
+  }
 };
 BaFactorCounts countFactors(const BaProblem& problem);
 

@@ -852,14 +852,9 @@ void RgbdTracker::Impl::observeStructure(const std::vector<StructureObservation>
       std::sort(lm.keyframes.begin(), lm.keyframes.end());
     }
   }
+  // The closed doors now: a door no longer closed (or no longer listed) keeps no constraint.
+  closed_doors.clear();
   for (const StructureDoorInWall& d : doors) closed_doors[d.door_id] = d;
-  // A door that is no longer closed (or no longer in the list) keeps no constraint.
-  for (auto it = closed_doors.begin(); it != closed_doors.end();) {
-    const bool listed = std::any_of(doors.begin(), doors.end(), [&](const StructureDoorInWall& d) {
-      return d.door_id == it->first;
-    });
-    it = listed ? std::next(it) : closed_doors.erase(it);
-  }
 }
 
 void RgbdTracker::Impl::startAdjustment(int newest) {
@@ -868,15 +863,7 @@ void RgbdTracker::Impl::startAdjustment(int newest) {
   if (problem.keyframe_ids.size() < 2 ||
       (problem.observations.empty() && problem.plane_observations.empty()))
     return;
-  const BaFactorCounts n = countFactors(problem);
-  BaFactorCounts& total = stats.factors;
-  total.reprojection += n.reprojection;
-  total.odometry += n.odometry;
-  total.wall += n.wall;
-  total.ground += n.ground;
-  total.door += n.door;
-  total.closed_door_in_wall += n.closed_door_in_wall;
-  total.hinge_on_wall += n.hinge_on_wall;
+  stats.factors += countFactors(problem);
   pending.emplace();
   pending->problem = std::move(problem);
   const BaProblem& stored = pending->problem;
