@@ -144,6 +144,12 @@ TEST(TrackingOptions, DefaultsAreValidAndBadValuesNameTheirKey) {
   expectKey([](TrackingOptions& o) { o.ba_window = 1; }, "ba_window");
   expectKey([](TrackingOptions& o) { o.depth_scale_tolerance = 1.0; }, "depth_scale_tolerance");
   expectKey([](TrackingOptions& o) { o.keyframe_translation = 0.0; }, "keyframe_translation");
+  expectKey([](TrackingOptions& o) { o.structure_max_points = 0.0; }, "structure_max_points");
+  expectKey([](TrackingOptions& o) { o.structure_min_sigma = -0.01; }, "structure_min_sigma");
+  expectKey([](TrackingOptions& o) { o.structure_anchor_keyframes = -1; },
+            "structure_anchor_keyframes");
+  expectKey([](TrackingOptions& o) { o.door_angle_sigma_deg = 0.0; }, "door_angle_sigma_deg");
+  expectKey([](TrackingOptions& o) { o.door_offset_sigma = 0.0; }, "door_offset_sigma");
 }
 
 }  // namespace
