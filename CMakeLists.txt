@@ -37,6 +37,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(IfcPlusPlus REQUIRED)
 
 # Warnings for our own targets only.
 function(lintel_warnings target)
@@ -69,5 +71,6 @@ configure_package_config_file(cmake/LintelConfig.cmake.in ${CMAKE_CURRENT_BINARY
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/LintelConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/LintelConfig.cmake
+              cmake/FindIfcPlusPlus.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/LintelConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Lintel)

@@ -3,6 +3,7 @@ add_executable(lintel_cli
   lintel/cli_common.cpp
   lintel/progress.cpp
   lintel/unknown_words.cpp
+  lintel/cmd_bim.cpp
   lintel/cmd_config.cpp
   lintel/cmd_demo.cpp
   lintel/cmd_eval.cpp

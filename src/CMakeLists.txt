@@ -2,7 +2,7 @@
 # may use the layers listed before it and none after: each layer compiles against an include
 # folder that holds only its own headers and those below it, so a layer that includes one above
 # fails to build. Users link the one target lintel::lintel, which brings every layer.
-set(LINTEL_LAYERS core io sim perception tracking mapping passages topology pipeline eval)
+set(LINTEL_LAYERS core io sim perception tracking mapping passages topology pipeline eval bim)
 
 set(lintel_layer_targets "")
 set(lintel_visible_layers "")
@@ -96,6 +96,7 @@ lintel_layer(sim
     lintel/sim/ground_truth_json.cpp
     lintel/sim/presets.cpp
     lintel/sim/renderer.cpp
+    lintel/sim/room_path.cpp
     lintel/sim/scene.cpp
     lintel/sim/simulate.cpp
     lintel/sim/walk.cpp
@@ -165,6 +166,15 @@ lintel_layer(eval
     lintel/eval/structure_metrics.cpp
     lintel/eval/topology_metrics.cpp
     lintel/eval/trajectory_metrics.cpp)
+
+# Building models (docs/bim.md): IFC import with IfcPlusPlus, kept private to this layer.
+lintel_layer(bim
+  SOURCES
+    lintel/bim/building_model.cpp
+    lintel/bim/ifc_import.cpp
+    lintel/bim/plan_geometry.cpp
+    lintel/bim/storey_plan.cpp
+  PRIVATE IfcPlusPlus::IfcPlusPlus)
 
 # The one target users link: every layer, and the whole include tree.
 add_library(lintel INTERFACE)

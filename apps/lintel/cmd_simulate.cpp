@@ -2,8 +2,13 @@
 // labels and the exact ground truth, in the TUM layout that `lintel info` and `lintel map` read.
 #include <cstdio>
 
+#include <spdlog/spdlog.h>
+
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "lintel/bim/ifc_import.hpp"
+#include "lintel/bim/storey_plan.hpp"
+#include "lintel/core/error.hpp"
 #include "lintel/io/output_folder.hpp"
 #include "lintel/sim/floorplan_json.hpp"
 #include "lintel/sim/presets.hpp"
@@ -17,6 +22,8 @@ struct SimulateArgs {
   CommonArgs common;
   std::string preset = "office";
   std::string floorplan;
+  std::string ifc;
+  std::string storey;
   std::uint64_t seed = 1;
   std::string out;
   double duration = -1;
@@ -24,6 +31,21 @@ struct SimulateArgs {
   bool imperfect_labels = false;
   bool force = false;
 };
+sim::FloorPlan planOf(const SimulateArgs& args) {
+  if (!args.ifc.empty() && !args.floorplan.empty()) {
+    throw ConfigError("give --floorplan or --ifc, not both");
+  }
+  if (!args.storey.empty() && args.ifc.empty()) throw ConfigError("--storey needs --ifc");
+  if (!args.floorplan.empty()) return sim::readFloorPlan(args.floorplan);
+  if (args.ifc.empty()) return sim::makePreset(args.preset, args.seed);
+  const bim::BuildingModel model = bim::importIfc(args.ifc);
+  const std::size_t storey =
+      args.storey.empty() ? bim::busiestStorey(model) : model.storeyIndex(args.storey);
+  bim::StoreyPlan storey_plan = bim::storeyPlan(model, storey, args.seed);
+  for (const auto& note : storey_plan.notes) spdlog::warn("{}: {}", args.ifc, note);
+  return std::move(storey_plan.plan);
+}
+
 }  // namespace
 
 sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Config& config,
@@ -51,6 +73,10 @@ void addSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--floorplan", args->floorplan,
                   "A floor-plan JSON (docs/floorplan.md) instead of a preset");
+  cmd->add_option("--ifc", args->ifc,
+                  "A storey of an IFC building model instead of a preset (docs/bim.md)");
+  cmd->add_option("--storey", args->storey,
+                  "With --ifc: the storey's name (default: the one with the most doors)");
   cmd->add_option("--seed", args->seed, "Seed of the building, the walk and the noise")
       ->capture_default_str()
       ->check(unsignedInteger());
@@ -68,8 +94,7 @@ void addSimulateCommand(CLI::App& app) {
     if (args->no_noise) config.sensor.enabled = false;
     if (args->imperfect_labels) config.segmentation.enabled = true;
     if (args->duration >= 0) config.walk.duration = args->duration;
-    const sim::FloorPlan plan = args->floorplan.empty() ? sim::makePreset(args->preset, args->seed)
-                                                        : sim::readFloorPlan(args->floorplan);
+    const sim::FloorPlan plan = planOf(*args);
     const auto r =
         runSimulate(plan, config, args->seed, args->out, args->common.quiet, {"", args->force});
     const auto& gt = r.ground_truth;

@@ -12,5 +12,6 @@ void addMapCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 void addEvalTrajectoryCommand(CLI::App& app);
 void addRouteCommand(CLI::App& app);
+void addBimCommand(CLI::App& app);
 
 }  // namespace lintel::cli

@@ -69,27 +69,31 @@ std::vector<std::string> optionNames(const CLI::App& cmd) {
 
 std::optional<std::string> findUnknownWord(const CLI::App& app,
                                            const std::vector<std::string>& args) {
-  std::vector<std::string> commands;
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-    commands.push_back(sub->get_name());
-  }
-  const CLI::App* cmd = nullptr;
+  // Walk down the commands the words name ("bim", then "info"); a command with subcommands takes
+  // its next plain word as one of them, a command without takes plain words as its arguments.
+  const CLI::App* cmd = &app;
+  std::string path;  // "bim info": the command the options belong to
   for (const std::string& arg : args) {
     if (arg == "--") break;  // what follows is positional
-    if (!cmd && !isOptionWord(arg)) {
+    const auto subs = cmd->get_subcommands([](const CLI::App*) { return true; });
+    if (!isOptionWord(arg)) {
+      if (subs.empty()) continue;
+      std::vector<std::string> commands;
+      for (const CLI::App* sub : subs) commands.push_back(sub->get_name());
       if (std::find(commands.begin(), commands.end(), arg) == commands.end()) {
-        return unknown("command '" + arg + "'", arg, commands,
+        const std::string where = path.empty() ? "" : " for '" + path + "'";
+        return unknown("command '" + arg + "'" + where, arg, commands,
                        "the commands are " + joined(commands));
       }
-      cmd = app.get_subcommand(arg);
+      cmd = cmd->get_subcommand(arg);
+      path += (path.empty() ? "" : " ") + arg;
       continue;
     }
-    if (!isOptionWord(arg)) continue;
     const std::string name = arg.substr(0, arg.find('='));
-    const std::vector<std::string> known = optionNames(cmd ? *cmd : app);
+    const std::vector<std::string> known = optionNames(*cmd);
     if (std::find(known.begin(), known.end(), name) == known.end()) {
-      const std::string help = cmd ? "lintel " + cmd->get_name() + " --help" : "lintel --help";
-      return unknown("option '" + name + "'" + (cmd ? " for '" + cmd->get_name() + "'" : ""), name,
+      const std::string help = path.empty() ? "lintel --help" : "lintel " + path + " --help";
+      return unknown("option '" + name + "'" + (path.empty() ? "" : " for '" + path + "'"), name,
                      known, "see " + help);
     }
   }

@@ -328,5 +328,12 @@ expect_error map-strict "$tmp/corrupt/rgb/$bad" -- map "$tmp/corrupt" --out "$tm
 cp -r "$tmp/resim" "$tmp/half" && rm "$tmp/half/ground_truth.json"
 expect_error half-written "$tmp/half: a simulated dataset without ground_truth.json" -- info "$tmp/half" -q
 
+# Building models: what bim info reads, and one line for a file that is not a model.
+expect_output bim-info "door         'Ground' inner door: hole 0.900 x 2.000 m" -- bim info "$data/bim/two_rooms_mm.ifc"
+echo "solid cube" >"$tmp/cube.ifc"
+expect_error bim-not-step "$tmp/cube.ifc: not an IFC STEP file (it does not start with ISO-10303-21;)" -- bim info "$tmp/cube.ifc"
+expect_error bim-typo "unknown command 'inof' for 'bim'; did you mean 'info'?" -- bim inof x.ifc
+expect_error bim-option-typo "unknown option '--jsno' for 'bim info'; did you mean '--json'?" -- bim info x.ifc --jsno
+
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]

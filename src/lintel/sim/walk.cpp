@@ -7,6 +7,7 @@
 #include "lintel/core/angles.hpp"
 #include "lintel/core/error.hpp"
 #include "lintel/sim/random.hpp"
+#include "lintel/sim/room_path.hpp"
 
 namespace lintel::sim {
 
@@ -191,9 +192,17 @@ class TourPlanner {
     tour_.turnTo(yaw0);
   }
 
-  // Moves in a straight line inside the current room, or through its middle when a door leaf or
-  // an object stands in the way.
+  // Moves inside the current room: round its inner corners when it has any (pathInside), each
+  // leg straight, or through the room's middle when a door leaf or an object stands in the way.
   void moveWithin(const Eigen::Vector2d& p) {
+    constexpr double kCornerClearance = 0.4;
+    const auto& polygon = plan_.rooms[current_room_].polygon;
+    for (const auto& waypoint : pathInside(polygon, tour_.position(), p, kCornerClearance)) {
+      moveLeg(waypoint);
+    }
+  }
+
+  void moveLeg(const Eigen::Vector2d& p) {
     constexpr double kClearance = 0.3;
     if (obstacles_.blocks(tour_.position(), p, kClearance)) {
       const Eigen::Vector2d middle = centroid(plan_.rooms[current_room_].polygon);

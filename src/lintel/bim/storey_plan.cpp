@@ -1,0 +1,189 @@
+#include "lintel/bim/storey_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "lintel/core/error.hpp"
+#include "lintel/sim/random.hpp"
+
+namespace lintel::bim {
+namespace {
+
+// Room under the ceiling for an opening's top, and the simulator's range of ceilings.
+constexpr double kBelowCeiling = 0.02;
+constexpr double kLowestCeiling = 2.2, kHighestCeiling = 6.0;
+
+// The storey's ceiling: the median height of its walls above its floor, so that a gable wall
+// reaching into the roof does not lift the ceiling of every room.
+double ceilingOf(const BuildingModel& model, std::size_t storey) {
+  std::vector<double> heights;
+  for (const auto& w : model.walls) {
+    if (w.storey == storey) heights.push_back(w.top - model.storeys[storey].elevation);
+  }
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  return std::clamp(heights[heights.size() / 2], kLowestCeiling, kHighestCeiling);
+}
+
+sim::Opening openingOf(const BimOpening& o, double room_height) {
+  sim::Opening s;
+  s.id = o.id;
+  s.offset = o.offset;
+  s.width = o.width;
+  switch (o.kind) {
+    case BimOpeningKind::kDoor: s.kind = sim::OpeningKind::kDoor; break;
+    case BimOpeningKind::kDoorway: s.kind = sim::OpeningKind::kDoorway; break;
+    case BimOpeningKind::kWindow: s.kind = sim::OpeningKind::kWindow; break;
+  }
+  if (s.kind == sim::OpeningKind::kWindow) {
+    s.sill = std::max(o.bottom, 0.0);
+    s.height = std::min(o.height, room_height - kBelowCeiling - s.sill);
+  } else {
+    // A door or doorway stands on the floor, whatever the model's threshold.
+    s.height = std::min(o.top(), room_height - kBelowCeiling);
+    s.leaf.handle_height = s.kind == sim::OpeningKind::kDoor ? 1.0 : 0.0;
+  }
+  return s;
+}
+
+// How many doors and doorways open into a space (none for the outside).
+int doorsOf(const BuildingModel& model, const std::optional<std::size_t>& space) {
+  if (!space) return 1 << 20;  // never swing a leaf outside
+  int n = 0;
+  for (const auto& o : model.openings) {
+    n += o.isPassageKind() && (o.space_minus == space || o.space_plus == space);
+  }
+  return n;
+}
+
+// Open or closed per seed: with two or more interior doors, at least one of each.
+void chooseLeaves(const BuildingModel& model, const std::vector<std::size_t>& bim_of,
+                  sim::FloorPlan& plan, std::uint64_t seed) {
+  sim::Rng rng(sim::hashKey(seed, 0xD00125));
+  std::vector<std::size_t> interior;
+  for (std::size_t i = 0; i < plan.openings.size(); ++i) {
+    sim::Opening& o = plan.openings[i];
+    if (o.kind != sim::OpeningKind::kDoor) continue;
+    const BimOpening& b = model.openings[bim_of[i]];
+    // As doors are hung: hinged on the side nearer the wall's end, so that the open leaf rests
+    // against the wall beside it, and swinging into the room rather than into the hall (the
+    // side with fewer doors). The walk then does not run into leaves.
+    o.leaf.hinge_at_end = o.offset > plan.walls[o.wall].length() / 2;
+    const int minus = doorsOf(model, b.space_minus), plus = doorsOf(model, b.space_plus);
+    o.leaf.swing_side = plus != minus ? (plus < minus ? +1 : -1) : (rng.chance(0.5) ? +1 : -1);
+    o.leaf.angle_deg = rng.uniform(80.0, 110.0);
+    const bool outside = !b.space_minus || !b.space_plus;
+    o.leaf.state = !outside && rng.chance(0.5) ? DoorState::kOpen : DoorState::kClosed;
+    if (!outside) interior.push_back(i);
+  }
+  if (interior.size() < 2) return;
+  auto count_open = [&] {
+    return std::count_if(interior.begin(), interior.end(), [&](std::size_t i) {
+      return plan.openings[i].leaf.state == DoorState::kOpen;
+    });
+  };
+  const auto n_open = count_open();
+  if (n_open == 0 || n_open == static_cast<long>(interior.size())) {
+    auto& flip = plan.openings[interior[rng.integer(0, int(interior.size()) - 1)]].leaf.state;
+    flip = flip == DoorState::kOpen ? DoorState::kClosed : DoorState::kOpen;
+  }
+}
+
+// Drops an opening that overlaps one kept before it on the same wall (the simulator cuts one
+// hole per place).
+bool overlapsKept(const sim::FloorPlan& plan, const sim::Opening& o) {
+  for (const auto& k : plan.openings) {
+    if (k.wall != o.wall) continue;
+    if (std::abs(k.offset - o.offset) < (k.width + o.width) / 2) return true;
+  }
+  return false;
+}
+
+// The space with the most traversable openings (ties: the larger) goes first: the walk starts
+// there.
+void putHubFirst(sim::FloorPlan& plan) {
+  std::vector<int> ways(plan.rooms.size(), 0);
+  for (const auto& o : plan.openings) {
+    if (!o.traversable()) continue;
+    const sim::Wall& w = plan.walls[o.wall];
+    const double probe = w.thickness / 2 + 0.3;
+    for (double side : {-1.0, 1.0}) {
+      if (const auto r = sim::roomAt(plan, w.at(o.offset) + side * probe * w.normal())) ++ways[*r];
+    }
+  }
+  std::size_t hub = 0;
+  for (std::size_t i = 1; i < plan.rooms.size(); ++i) {
+    const bool more = ways[i] > ways[hub] ||
+                      (ways[i] == ways[hub] && sim::polygonArea(plan.rooms[i].polygon) >
+                                                   sim::polygonArea(plan.rooms[hub].polygon));
+    if (more) hub = i;
+  }
+  std::rotate(plan.rooms.begin(), plan.rooms.begin() + hub, plan.rooms.begin() + hub + 1);
+}
+
+}  // namespace
+
+StoreyPlan storeyPlan(const BuildingModel& model, std::size_t storey, std::uint64_t seed) {
+  const BimStorey& s = model.storeys.at(storey);
+  StoreyPlan out;
+  sim::FloorPlan& plan = out.plan;
+  plan.name = s.name;
+  std::map<std::size_t, std::size_t> wall_of;  // model wall -> plan wall
+  for (std::size_t i = 0; i < model.walls.size(); ++i) {
+    if (model.walls[i].storey == storey) wall_of[i] = wall_of.size();
+  }
+  if (wall_of.empty()) throw DataError(model.file + ": storey '" + s.name + "' has no walls");
+  const double ceiling = ceilingOf(model, storey);
+  plan.storeys = {sim::Storey{s.name, 0.0, ceiling}};
+  for (const auto& [i, unused] : wall_of) {
+    const BimWall& w = model.walls[i];
+    sim::Wall wall;
+    wall.id = w.id;
+    wall.start = w.start;
+    wall.end = w.end;
+    wall.thickness = w.thickness;
+    wall.height = std::clamp(w.top - s.elevation, 0.1, ceiling);
+    plan.walls.push_back(wall);
+  }
+  std::vector<std::size_t> bim_of;  // plan opening -> model opening
+  for (std::size_t i = 0; i < model.openings.size(); ++i) {
+    const BimOpening& b = model.openings[i];
+    if (!wall_of.count(b.wall)) continue;
+    sim::Opening o = openingOf(b, std::min(plan.walls[wall_of[b.wall]].height, ceiling));
+    o.wall = wall_of[b.wall];
+    if (!(o.height > 0.1)) {
+      out.notes.push_back(std::string(openingKindName(b.kind)) + " " + b.name +
+                          " is above the storey's ceiling; left out");
+      continue;
+    }
+    if (overlapsKept(plan, o)) {
+      out.notes.push_back(std::string(openingKindName(b.kind)) + " " + b.name +
+                          " overlaps another opening of its wall; left out");
+      continue;
+    }
+    plan.openings.push_back(o);
+    bim_of.push_back(i);
+  }
+  chooseLeaves(model, bim_of, plan, seed);
+  for (const auto& space : model.spaces) {
+    if (space.storey != storey) continue;
+    plan.rooms.push_back({space.id, space.label(), space.footprint, 0});
+  }
+  if (plan.rooms.empty()) throw DataError(model.file + ": storey '" + s.name + "' has no spaces");
+  putHubFirst(plan);
+  try {
+    sim::validateFloorPlan(plan);
+  } catch (const DataError& e) {
+    throw DataError(model.file + ": storey '" + s.name + "' makes no valid floor plan: " +
+                    e.what());
+  }
+  return out;
+}
+
+std::size_t busiestStorey(const BuildingModel& model) {
+  std::vector<int> passages(model.storeys.size(), 0);
+  for (const auto& o : model.openings) passages[o.storey] += o.isPassageKind();
+  return std::max_element(passages.begin(), passages.end()) - passages.begin();
+}
+
+}  // namespace lintel::bim
