@@ -38,3 +38,9 @@ lintel_warnings(lintel_bench_odometry)
 add_executable(lintel_bench_tracking tracking/bench_tracking.cpp)
 target_link_libraries(lintel_bench_tracking PRIVATE lintel benchmark::benchmark opencv_imgproc)
 lintel_warnings(lintel_bench_tracking)
+
+# IFC import (docs/bim.md): a synthetic 10- and 100-door building and the real models of
+# ../shared/data/ifc when given: build/bench/lintel_bench_bim ../shared/data/ifc
+add_executable(lintel_bench_bim bim/bench_ifc_import.cpp)
+target_link_libraries(lintel_bench_bim PRIVATE lintel benchmark::benchmark)
+lintel_warnings(lintel_bench_bim)

@@ -232,6 +232,26 @@ class TourPlanner {
     }
   }
 
+  // How far from an opening's centre, along `direction` into `room`, to stand: `wanted`, or less
+  // where the room ends sooner (a 1 m hall), keeping 0.3 m from its far side.
+  double standOff(std::size_t room, const Eigen::Vector2d& centre,
+                  const Eigen::Vector2d& direction, double wanted) const {
+    constexpr double kFromFarSide = 0.3, kLeast = 0.35;
+    const auto& polygon = plan_.rooms[room].polygon;
+    double far_side = INFINITY;
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+      // Where the ray centre + t * direction meets edge j-i, for t beyond the near wall face.
+      const Eigen::Vector2d e = polygon[i] - polygon[j];
+      const double denom = direction.x() * e.y() - direction.y() * e.x();
+      if (std::abs(denom) < 1e-12) continue;
+      const Eigen::Vector2d w = polygon[j] - centre;
+      const double t = (w.x() * e.y() - w.y() * e.x()) / denom;
+      const double u = (w.x() * direction.y() - w.y() * direction.x()) / denom;
+      if (u >= 0.0 && u <= 1.0 && t > kLeast) far_side = std::min(far_side, t);
+    }
+    return std::clamp(far_side - kFromFarSide, kLeast, wanted);
+  }
+
   void useOpening(std::size_t room, const OpeningSides& s) {
     const Opening& o = plan_.openings[s.opening];
     const double side = s.room_plus == room ? 1.0 : -1.0;
@@ -240,14 +260,17 @@ class TourPlanner {
     if (!o.traversable() || !other || visited_[*other]) {
       if (o.traversable()) return;  // already seen from the other side, or leads outside
       // A closed door: stand in front of it and look at it.
-      moveWithin(s.centre + side * (half + kFaceDoor) * s.normal);
+      const double face = standOff(room, s.centre, side * s.normal, half + kFaceDoor);
+      moveWithin(s.centre + side * face * s.normal);
       const Eigen::Vector2d look = -side * s.normal;
       tour_.turnTo(std::atan2(look.y(), look.x()));
       tour_.hold(0.7);
       return;
     }
-    const Eigen::Vector2d here = s.centre + side * (half + kApproach) * s.normal;
-    const Eigen::Vector2d there = s.centre - side * (half + kApproach) * s.normal;
+    const Eigen::Vector2d here =
+        s.centre + side * standOff(room, s.centre, side * s.normal, half + kApproach) * s.normal;
+    const Eigen::Vector2d there =
+        s.centre - side * standOff(*other, s.centre, -side * s.normal, half + kApproach) * s.normal;
     moveWithin(here);
     tour_.moveTo(there);  // crossing the opening
     current_room_ = *other;

@@ -1,0 +1,61 @@
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "lintel/bim/ifc_import.hpp"
+#include "lintel/bim/storey_plan.hpp"
+#include "lintel/core/error.hpp"
+#include "lintel/sim/room_path.hpp"
+
+namespace lintel::bim {
+namespace {
+
+const std::filesystem::path kFixture =
+    std::filesystem::path(LINTEL_TEST_DATA_DIR) / "bim" / "two_rooms_mm.ifc";
+
+TEST(StoreyPlan, TheFixturesGroundFloorIsAPlanWithTheModelsIds) {
+  const BuildingModel model = importIfc(kFixture);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const sim::FloorPlan plan = storeyPlan(model, 0, seed).plan;
+    ASSERT_EQ(plan.walls.size(), 3u);
+    ASSERT_EQ(plan.openings.size(), 4u);
+    ASSERT_EQ(plan.rooms.size(), 2u);
+    EXPECT_NEAR(plan.storeys[0].ceiling_height, 2.7, 1e-6);
+    for (const auto& o : plan.openings) {
+      const auto& b = *std::find_if(model.openings.begin(), model.openings.end(),
+                                    [&](const BimOpening& m) { return m.id == o.id; });
+      EXPECT_NEAR(o.width, b.width, 1e-9);
+      // The door to the outside stays closed, so that the walk stays inside.
+      if (b.name == "front door") {
+        EXPECT_EQ(o.leaf.state, DoorState::kClosed) << seed;
+      }
+    }
+    EXPECT_EQ(plan.rooms[0].name, "Room A");  // the hall: a doorway and a door
+  }
+}
+
+TEST(StoreyPlan, AStoreyWithoutWallsIsAnError) {
+  const BuildingModel model = importIfc(kFixture);
+  EXPECT_THROW(storeyPlan(model, model.storeyIndex("Upper"), 1), DataError);
+}
+
+TEST(RoomPath, AnLShapedHallIsWalkedRoundItsInnerCorner) {
+  // A 1.2 m wide L: from the end of one arm to the end of the other.
+  const std::vector<Eigen::Vector2d> hall = {{0, 0}, {5, 0}, {5, 1.2}, {1.2, 1.2}, {1.2, 5}, {0, 5}};
+  const Eigen::Vector2d from(4.5, 0.6), to(0.6, 4.5);
+  const auto path = sim::pathInside(hall, from, to, 0.4);
+  ASSERT_EQ(path.size(), 2u) << path[0].transpose();  // by the corner, then the goal
+  EXPECT_EQ(path.back(), to);
+  // 0.4 m in from the inner corner (1.2, 1.2), into the square where the arms meet.
+  EXPECT_NEAR((path[0] - Eigen::Vector2d(1.2 - 0.4, 1.2 - 0.4)).norm(), 0.0, 1e-9);
+}
+
+TEST(RoomPath, ARectangleGetsTheStraightLine) {
+  const std::vector<Eigen::Vector2d> room = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
+  const auto path = sim::pathInside(room, {0.5, 0.5}, {3.5, 2.5}, 0.4);
+  ASSERT_EQ(path.size(), 1u);
+  EXPECT_EQ(path[0], Eigen::Vector2d(3.5, 2.5));
+}
+
+}  // namespace
+}  // namespace lintel::bim
