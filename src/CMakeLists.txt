@@ -171,7 +171,9 @@ lintel_layer(eval
 lintel_layer(bim
   SOURCES
     lintel/bim/building_model.cpp
+    lintel/bim/check_report.cpp
     lintel/bim/ifc_import.cpp
+    lintel/bim/model_check.cpp
     lintel/bim/plan_geometry.cpp
     lintel/bim/storey_plan.cpp
   PRIVATE IfcPlusPlus::IfcPlusPlus)

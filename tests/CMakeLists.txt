@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(lintel_tests
   bim/test_ifc_import.cpp
+  bim/test_model_check.cpp
   bim/test_plan_geometry.cpp
   bim/test_storey_plan.cpp
   core/test_camera.cpp

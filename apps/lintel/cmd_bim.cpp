@@ -1,5 +1,7 @@
 // lintel bim ...: building models (IFC). `bim info` describes what Lintel reads from a model.
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -7,7 +9,10 @@
 #include "commands.hpp"
 #include "lintel/bim/building_model.hpp"
 #include "lintel/bim/ifc_import.hpp"
+#include "lintel/bim/model_check.hpp"
 #include "lintel/bim/storey_plan.hpp"
+#include "lintel/io/atomic_write.hpp"
+#include "lintel/io/scene_graph_json.hpp"
 #include "lintel/sim/floorplan.hpp"
 #include "lintel/sim/floorplan_json.hpp"
 
@@ -147,6 +152,82 @@ void addBimPlan(CLI::App& bim) {
   });
 }
 
+struct BimCheckArgs {
+  std::string scene_graph;
+  std::string ifc;
+  std::string storey;
+  std::string align = "auto";
+  std::string out;
+};
+
+void printCheck(const bim::CheckReport& r, const bim::BuildingModel& model) {
+  const auto& a = r.alignment;
+  std::printf("alignment    %s: yaw %.2f deg, translation (%.3f, %.3f) m, residual %.3f m over "
+              "%d of %d walls\n",
+              a.automatic ? "automatic" : "given", a.yaw * 180 / M_PI, a.translation.x(),
+              a.translation.y(), a.residual_m, a.inlier_walls, a.map_walls);
+  using S = bim::CheckStatus;
+  std::printf("openings     %zu matched, %zu misaligned, %zu missing, %zu unexpected, %zu not "
+              "observed\n",
+              r.count(S::kMatched), r.count(S::kMisaligned), r.count(S::kMissing),
+              r.count(S::kUnexpected), r.count(S::kUnobserved));
+  std::printf("walls        %zu matched, %zu deviating, %zu missing, %zu unexpected, %zu not "
+              "observed\n",
+              r.count(S::kMatched, true), r.count(S::kMisaligned, true),
+              r.count(S::kMissing, true), r.count(S::kUnexpected, true),
+              r.count(S::kUnobserved, true));
+  for (const auto& o : r.openings) {
+    if (o.status == S::kMatched || o.status == S::kUnobserved) continue;
+    const std::string name = o.model ? model.openings[*o.model].name : std::string("-");
+    std::printf("%-12s %s%s%s\n", std::string(bim::checkStatusName(o.status)).c_str(),
+                name.c_str(), o.detected.empty() ? "" : (" / " + o.detected).c_str(),
+                o.model && !o.detected.empty()
+                    ? (" offset " + std::to_string(o.offset).substr(0, 5) + " m").c_str()
+                    : "");
+  }
+  for (const auto& w : r.walls) {
+    if (w.status != S::kMisaligned && w.status != S::kMissing) continue;
+    std::printf("%-12s wall %s%s\n", std::string(bim::checkStatusName(w.status, true)).c_str(),
+                model.walls[*w.model].name.c_str(),
+                w.detected.empty() ? ""
+                                   : (" offset " + std::to_string(w.offset).substr(0, 5) + " m")
+                                         .c_str());
+  }
+}
+
+void addBimCheck(CLI::App& bim) {
+  auto args = std::make_shared<BimCheckArgs>();
+  CLI::App* cmd = bim.add_subcommand(
+      "check", "As planned against as built: a map's passages and walls against an IFC model");
+  cmd->add_option("scene_graph", args->scene_graph, "scene_graph.json from lintel map")
+      ->required();
+  cmd->add_option("--ifc", args->ifc, "IFC2X3 or IFC4 STEP file")->required();
+  cmd->add_option("--storey", args->storey, "The storey's name (default: the most doors)");
+  cmd->add_option("--align", args->align,
+                  "auto (from the walls) or a JSON file with T_model_map (4 x 4, map to model)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Folder for bim_check.json and bim_check.svg");
+  cmd->callback([args] {
+    const SceneGraph map = io::readSceneGraph(args->scene_graph);
+    const bim::BuildingModel model = bim::importIfc(args->ifc);
+    const std::size_t storey =
+        args->storey.empty() ? bim::busiestStorey(model) : model.storeyIndex(args->storey);
+    const bim::PlanAlignment alignment = args->align == "auto"
+                                             ? bim::alignToModel(map, model, storey)
+                                             : bim::readAlignment(args->align);
+    const bim::CheckReport report = bim::checkMap(map, model, storey, alignment);
+    printCheck(report, model);
+    if (!args->out.empty()) {
+      const std::filesystem::path out(args->out);
+      io::writeTextAtomically(out / "bim_check.json",
+                              bim::checkReportToJson(report, model).dump(2) + "\n");
+      io::writeTextAtomically(out / "bim_check.svg", bim::checkReportSvg(report, model, map));
+      std::printf("wrote        %s, %s\n", (out / "bim_check.json").c_str(),
+                  (out / "bim_check.svg").c_str());
+    }
+  });
+}
+
 }  // namespace
 
 void addBimCommand(CLI::App& app) {
@@ -154,6 +235,7 @@ void addBimCommand(CLI::App& app) {
   bim->require_subcommand(1);
   addBimInfo(*bim);
   addBimPlan(*bim);
+  addBimCheck(*bim);
 }
 
 }  // namespace lintel::cli

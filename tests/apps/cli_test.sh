@@ -335,5 +335,11 @@ expect_error bim-not-step "$tmp/cube.ifc: not an IFC STEP file (it does not star
 expect_error bim-typo "unknown command 'inof' for 'bim'; did you mean 'info'?" -- bim inof x.ifc
 expect_error bim-option-typo "unknown option '--jsno' for 'bim info'; did you mean '--json'?" -- bim info x.ifc --jsno
 
+# bim check: a map too small to align with, a bad alignment file.
+printf '{"format":"lintel-scene-graph","version":2,"keyframes":[],"walls":[],"grounds":[],"doors":[],"passages":[],"windows":[],"rooms":[],"floors":[],"edges":[]}' >"$tmp/empty_sg.json"
+expect_error bim-check-no-walls "the map has too few walls to align with" -- bim check "$tmp/empty_sg.json" --ifc "$data/bim/two_rooms_mm.ifc"
+echo '{"T_model_map": [[1,0,0,0]]}' >"$tmp/align.json"
+expect_error bim-check-bad-align "$tmp/align.json: T_model_map: expected 4 rows of 4 numbers" -- bim check "$tmp/empty_sg.json" --ifc "$data/bim/two_rooms_mm.ifc" --align "$tmp/align.json"
+
 if [ "$failures" -eq 0 ]; then echo "cli tests: all passed"; else echo "cli tests: $failures failed"; fi
 [ "$failures" -eq 0 ]
