@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Walks through real buildings: every storey with doors of each IFC model, a few seeds, simulated
-with noise (ground-truth poses, semantic labels), mapped and scored (docs/bim.md). Prints one row
-per walk and the medians; the targets of issue 16 are passage F1 >= 0.95 and room F1 >= 0.90.
+with noise (ground-truth poses, semantic labels), mapped, scored against the simulator's truth and
+checked against the model (lintel bim check, automatic alignment). Prints one row per walk and the
+medians; the targets of issue 16 are passage F1 >= 0.95 and room F1 >= 0.90.
 
   bench/bim/ifc_walk_bench.py --lintel build/lintel --work /tmp/ifcwalk \\
       --model ../shared/data/ifc/AC20-FZK-Haus.ifc:Erdgeschoss \\
@@ -31,8 +32,12 @@ def walk_and_score(lintel, work, model, storey, seed):
         run([lintel, "map", seq, "--out", out, "-q", "--force"], WHO, 400)
         run([lintel, "eval", os.path.join(out, "scene_graph.json"),
              os.path.join(seq, "ground_truth.json"), "--out", metrics], WHO, 400)
-    with open(metrics) as f:
-        return name, json.load(f)
+    check = os.path.join(work, name + "-check")
+    if not os.path.exists(os.path.join(check, "bim_check.json")):
+        run([lintel, "bim", "check", os.path.join(out, "scene_graph.json"), "--ifc", model,
+             "--storey", storey, "--out", check], WHO, 400)
+    with open(metrics) as f, open(os.path.join(check, "bim_check.json")) as g:
+        return name, json.load(f), json.load(g)
 
 
 def f1(m, key):
@@ -48,16 +53,21 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     keys = ["walls", "doors", "passages", "rooms"]
-    print(f"{'walk':36s} " + " ".join(f"{k + ' F1':>12s}" for k in keys))
+    print(f"{'walk':36s} " + " ".join(f"{k + ' F1':>12s}" for k in keys) +
+          "   bim check: residual m, openings matched / misaligned / missing / unexpected")
     columns = {k: [] for k in keys}
     for spec in args.model:
         model, storey = spec.rsplit(":", 1)
         for seed in args.seeds:
-            name, m = walk_and_score(args.lintel, args.work, model, storey, seed)
+            name, m, c = walk_and_score(args.lintel, args.work, model, storey, seed)
             values = [f1(m, k) for k in keys]
             for k, v in zip(keys, values):
                 columns[k].append(v)
-            print(f"{name:36s} " + " ".join(f"{v:12.3f}" for v in values), flush=True)
+            o = c["summary"]["openings"]
+            check = (f"{c['alignment']['residual_m']:8.3f}   {o['matched']} / {o['misaligned']} / "
+                     f"{o['missing']} / {o['unexpected']}")
+            print(f"{name:36s} " + " ".join(f"{v:12.3f}" for v in values) + "   " + check,
+                  flush=True)
     print(f"{'median':36s} " + " ".join(f"{statistics.median(columns[k]):12.3f}" for k in keys))
 
 

@@ -5,6 +5,7 @@
 #include "lintel/bim/ifc_import.hpp"
 #include "lintel/bim/storey_plan.hpp"
 #include "lintel/core/error.hpp"
+#include "lintel/sim/floorplan.hpp"
 #include "lintel/sim/room_path.hpp"
 
 namespace lintel::bim {
@@ -37,6 +38,44 @@ TEST(StoreyPlan, TheFixturesGroundFloorIsAPlanWithTheModelsIds) {
 TEST(StoreyPlan, AStoreyWithoutWallsIsAnError) {
   const BuildingModel model = importIfc(kFixture);
   EXPECT_THROW(storeyPlan(model, model.storeyIndex("Upper"), 1), DataError);
+}
+
+TEST(StoreyPlan, ASpaceThatRunsPastTheWallOfItsOwnDoorIsSplitThere) {
+  // One 4 x 6 m space, and a wall across it at y = 4 with a door: Revit's rooms can do that.
+  BuildingModel m;
+  m.file = "split";
+  m.storeys = {{"s", "ground", 0.0}};
+  auto wall = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
+    BimWall w;
+    w.id = "wall" + std::to_string(m.walls.size());
+    w.start = a, w.end = b, w.thickness = 0.12, w.top = 2.7;
+    m.walls.push_back(w);
+  };
+  wall({0, 0}, {4, 0});
+  wall({4, 0}, {4, 6});
+  wall({4, 6}, {0, 6});
+  wall({0, 6}, {0, 0});
+  wall({0, 4}, {4, 4});
+  BimSpace space;
+  space.id = "hall";
+  space.long_name = "Hall";
+  space.footprint = {{0.06, 0.06}, {3.94, 0.06}, {3.94, 5.94}, {0.06, 5.94}};
+  m.spaces.push_back(space);
+  BimOpening door;
+  door.id = "door";
+  door.kind = BimOpeningKind::kDoor;
+  door.wall = 4, door.offset = 2.0, door.width = 0.9, door.height = 2.0;
+  door.space_minus = door.space_plus = 0;
+  m.openings.push_back(door);
+  const StoreyPlan p = storeyPlan(m, 0, 1);
+  ASSERT_EQ(p.plan.rooms.size(), 2u);
+  EXPECT_NEAR(sim::polygonArea(p.plan.rooms[0].polygon) + sim::polygonArea(p.plan.rooms[1].polygon),
+              3.88 * 5.88, 1e-9);
+  EXPECT_NEAR(std::min(sim::polygonArea(p.plan.rooms[0].polygon),
+                       sim::polygonArea(p.plan.rooms[1].polygon)),
+              3.88 * 1.94, 1e-9);  // y 4 .. 5.94
+  ASSERT_EQ(p.notes.size(), 1u);
+  EXPECT_NE(p.notes[0].find("split there into two rooms"), std::string::npos);
 }
 
 TEST(RoomPath, AnLShapedHallIsWalkedRoundItsInnerCorner) {

@@ -56,6 +56,27 @@ int doorsOf(const BuildingModel& model, const std::optional<std::size_t>& space)
   return n;
 }
 
+// How deep the space on one side of an opening is: from the wall's centre line along its normal
+// to the first edge of that side's space footprint beyond the wall's face (0: no space there).
+double depthBeyond(const BuildingModel& model, const BimOpening& o, int side) {
+  const auto space = side > 0 ? o.space_plus : o.space_minus;
+  if (!space) return 0.0;
+  const BimWall& w = model.walls[o.wall];
+  const Eigen::Vector2d from = w.start + w.direction() * o.offset;
+  const Eigen::Vector2d dir = w.normal() * side;
+  const auto& ring = model.spaces[*space].footprint;
+  double depth = INFINITY;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Eigen::Vector2d e = ring[i] - ring[j], q = ring[j] - from;
+    const double denom = dir.x() * e.y() - dir.y() * e.x();
+    if (std::abs(denom) < 1e-12) continue;
+    const double t = (q.x() * e.y() - q.y() * e.x()) / denom;
+    const double u = (q.x() * dir.y() - q.y() * dir.x()) / denom;
+    if (u >= 0 && u <= 1 && t > w.thickness / 2 + 0.05) depth = std::min(depth, t);
+  }
+  return std::isfinite(depth) ? depth - w.thickness / 2 : 0.0;
+}
+
 // Open or closed per seed: with two or more interior doors, at least one of each.
 void chooseLeaves(const BuildingModel& model, const std::vector<std::size_t>& bim_of,
                   sim::FloorPlan& plan, std::uint64_t seed) {
@@ -71,6 +92,13 @@ void chooseLeaves(const BuildingModel& model, const std::vector<std::size_t>& bi
     o.leaf.hinge_at_end = o.offset > plan.walls[o.wall].length() / 2;
     const int minus = doorsOf(model, b.space_minus), plus = doorsOf(model, b.space_plus);
     o.leaf.swing_side = plus != minus ? (plus < minus ? +1 : -1) : (rng.chance(0.5) ? +1 : -1);
+    // A leaf needs room to open: where the side it would swing into is shallower than the leaf
+    // (a 1 m hall beside a deep room), it swings the other way.
+    const double need = o.width + 0.3;
+    const double depth_here = depthBeyond(model, b, o.leaf.swing_side);
+    if (depth_here < need && depthBeyond(model, b, -o.leaf.swing_side) > depth_here) {
+      o.leaf.swing_side = -o.leaf.swing_side;
+    }
     o.leaf.angle_deg = rng.uniform(80.0, 110.0);
     const bool outside = !b.space_minus || !b.space_plus;
     o.leaf.state = !outside && rng.chance(0.5) ? DoorState::kOpen : DoorState::kClosed;
@@ -97,6 +125,58 @@ bool overlapsKept(const sim::FloorPlan& plan, const sim::Opening& o) {
     if (std::abs(k.offset - o.offset) < (k.width + o.width) / 2) return true;
   }
   return false;
+}
+
+// The part of a ring on one side of a line (Sutherland-Hodgman): n . p - c >= 0 for side +1.
+std::vector<Eigen::Vector2d> clipRing(const std::vector<Eigen::Vector2d>& ring,
+                                      const Eigen::Vector2d& n, double c, int side) {
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Eigen::Vector2d& a = ring[i];
+    const Eigen::Vector2d& b = ring[(i + 1) % ring.size()];
+    const double da = side * (n.dot(a) - c), db = side * (n.dot(b) - c);
+    if (da >= 0) out.push_back(a);
+    if ((da >= 0) != (db >= 0)) out.push_back(a + (b - a) * (da / (da - db)));
+  }
+  return out;
+}
+
+// A door whose two sides are one space (Revit's rooms can run past a wall) splits that space
+// along the door's wall, when the wall spans the space there: the walk must not walk through
+// the wall, and the rooms are the two sides.
+void splitSpacesAtInnerDoors(sim::FloorPlan& plan, std::vector<std::string>& notes) {
+  for (const auto& o : plan.openings) {
+    if (o.kind == sim::OpeningKind::kWindow) continue;
+    const sim::Wall& w = plan.walls[o.wall];
+    const double probe = w.thickness / 2 + 0.3;
+    const auto minus = sim::roomAt(plan, w.at(o.offset) - probe * w.normal());
+    const auto plus = sim::roomAt(plan, w.at(o.offset) + probe * w.normal());
+    if (!minus || minus != plus) continue;
+    const sim::Room room = plan.rooms[*minus];
+    // Where the wall's line crosses the room: it must lie along the wall.
+    const Eigen::Vector2d n = w.normal();
+    const double c = n.dot(w.start);
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t i = 0; i < room.polygon.size(); ++i) {
+      const Eigen::Vector2d& a = room.polygon[i];
+      const Eigen::Vector2d& b = room.polygon[(i + 1) % room.polygon.size()];
+      const double da = n.dot(a) - c, db = n.dot(b) - c;
+      if ((da >= 0) == (db >= 0)) continue;
+      const double along = (a + (b - a) * (da / (da - db)) - w.start).dot(w.direction());
+      lo = std::min(lo, along), hi = std::max(hi, along);
+    }
+    if (!(lo > -0.3 && hi < w.length() + 0.3)) continue;
+    sim::Room a = room, b = room;
+    a.polygon = clipRing(room.polygon, n, c, -1);
+    b.polygon = clipRing(room.polygon, n, c, +1);
+    if (sim::polygonArea(a.polygon) < 0.5 || sim::polygonArea(b.polygon) < 0.5) continue;
+    b.id += "-2";
+    b.name += " (2)";
+    notes.push_back("space " + room.name + " runs past wall " + w.id + " at its door " + o.id +
+                    "; split there into two rooms");
+    plan.rooms[*minus] = a;
+    plan.rooms.push_back(b);
+  }
 }
 
 // The space with the most traversable openings (ties: the larger) goes first: the walk starts
@@ -170,6 +250,7 @@ StoreyPlan storeyPlan(const BuildingModel& model, std::size_t storey, std::uint6
     plan.rooms.push_back({space.id, space.label(), space.footprint, 0});
   }
   if (plan.rooms.empty()) throw DataError(model.file + ": storey '" + s.name + "' has no spaces");
+  splitSpacesAtInnerDoors(plan, out.notes);
   putHubFirst(plan);
   try {
     sim::validateFloorPlan(plan);
