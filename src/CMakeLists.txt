@@ -176,7 +176,7 @@ lintel_layer(bim
     lintel/bim/model_check.cpp
     lintel/bim/plan_geometry.cpp
     lintel/bim/storey_plan.cpp
-  PRIVATE IfcPlusPlus::IfcPlusPlus)
+  PRIVATE IfcPlusPlus::IfcPlusPlus opencv_imgproc)
 
 # The one target users link: every layer, and the whole include tree.
 add_library(lintel INTERFACE)

@@ -31,7 +31,7 @@ struct SimulateArgs {
   bool imperfect_labels = false;
   bool force = false;
 };
-sim::FloorPlan planOf(const SimulateArgs& args) {
+sim::FloorPlan planOf(const SimulateArgs& args, const pipeline::Config& config) {
   if (!args.ifc.empty() && !args.floorplan.empty()) {
     throw ConfigError("give --floorplan or --ifc, not both");
   }
@@ -41,7 +41,8 @@ sim::FloorPlan planOf(const SimulateArgs& args) {
   const bim::BuildingModel model = bim::importIfc(args.ifc);
   const std::size_t storey =
       args.storey.empty() ? bim::busiestStorey(model) : model.storeyIndex(args.storey);
-  bim::StoreyPlan storey_plan = bim::storeyPlan(model, storey, args.seed);
+  bim::StoreyPlan storey_plan =
+      bim::walkableStoreyPlan(model, storey, args.seed, config.walk, config.camera.fps);
   for (const auto& note : storey_plan.notes) spdlog::warn("{}: {}", args.ifc, note);
   return std::move(storey_plan.plan);
 }
@@ -94,7 +95,7 @@ void addSimulateCommand(CLI::App& app) {
     if (args->no_noise) config.sensor.enabled = false;
     if (args->imperfect_labels) config.segmentation.enabled = true;
     if (args->duration >= 0) config.walk.duration = args->duration;
-    const sim::FloorPlan plan = planOf(*args);
+    const sim::FloorPlan plan = planOf(*args, config);
     const auto r =
         runSimulate(plan, config, args->seed, args->out, args->common.quiet, {"", args->force});
     const auto& gt = r.ground_truth;

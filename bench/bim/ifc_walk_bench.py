@@ -13,6 +13,7 @@ import argparse
 import json
 import os
 import statistics
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
@@ -26,8 +27,11 @@ def walk_and_score(lintel, work, model, storey, seed):
     seq, out = os.path.join(work, name), os.path.join(work, name + "-map")
     metrics = os.path.join(work, name + "-metrics.json")
     if not os.path.exists(os.path.join(seq, "ground_truth.json")):
-        run([lintel, "simulate", "--ifc", model, "--storey", storey, "--seed", str(seed),
-             "--out", seq, "-q", "--force"], WHO, 400)
+        done = subprocess.run([lintel, "simulate", "--ifc", model, "--storey", storey, "--seed",
+                               str(seed), "--out", seq, "-q", "--force"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if done.returncode != 0:  # no walkable arrangement of this seed: reported, not fatal
+            return name, None, done.stderr.strip().splitlines()[-1]
     if not os.path.exists(metrics):
         run([lintel, "map", seq, "--out", out, "-q", "--force"], WHO, 400)
         run([lintel, "eval", os.path.join(out, "scene_graph.json"),
@@ -60,6 +64,9 @@ def main():
         model, storey = spec.rsplit(":", 1)
         for seed in args.seeds:
             name, m, c = walk_and_score(args.lintel, args.work, model, storey, seed)
+            if m is None:
+                print(f"{name:36s} no walk: {c}", flush=True)
+                continue
             values = [f1(m, k) for k in keys]
             for k, v in zip(keys, values):
                 columns[k].append(v)

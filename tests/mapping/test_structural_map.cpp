@@ -91,6 +91,50 @@ TEST(StructuralMap, BothFacesGiveTheCentrelineAndThickness) {
   EXPECT_NEAR(std::abs(w.plane.n.y()), 1.0, 1e-9);  // not tilted by the unequal stretches
 }
 
+TEST(StructuralMap, TheFacesOfAThickRealWallAreOneWall) {
+  StructuralMap map(MappingOptions{});
+  // A 36 cm wall on y = 2: its faces lie 18 cm from the centre, beyond wall_offset (15 cm).
+  map.integrate({verticalPatch(SemanticClass::kWall, {0, 1.82, 0}, kX, 3.0, 0, 2.5)}, 0,
+                {1, 0, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {0.5, 2.18, 0}, kX, 3.0, 0, 2.5)}, 1,
+                {2, 4, 1.4}, kUp);
+  // Seen again from either side, each face joins the one wall.
+  map.integrate({verticalPatch(SemanticClass::kWall, {1.0, 1.82, 0}, kX, 1.0, 0, 2.5)}, 2,
+                {1, 0, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {1.0, 2.18, 0}, kX, 1.0, 0, 2.5)}, 3,
+                {2, 4, 1.4}, kUp);
+  ASSERT_EQ(map.walls().size(), 1u);
+  EXPECT_NEAR(map.walls()[0].thickness, 0.36, 1e-6);
+  EXPECT_NEAR(std::abs(map.walls()[0].plane.d), 2.0, 1e-6);
+}
+
+TEST(StructuralMap, TwoWallsAcrossARoomStayTwo) {
+  // Facing each other 0.3 m apart (a narrow gap between two walls, cameras inside it): each is
+  // in front of the other, not behind, so they are not one wall's faces.
+  StructuralMap map(MappingOptions{});
+  map.integrate({verticalPatch(SemanticClass::kWall, {0, 2.0, 0}, kX, 3.0, 0, 2.5)}, 0,
+                {1, 2.15, 1.4}, kUp);
+  map.integrate({verticalPatch(SemanticClass::kWall, {0, 2.3, 0}, kX, 3.0, 0, 2.5)}, 1,
+                {1, 2.15, 1.4}, kUp);
+  EXPECT_EQ(map.walls().size(), 2u);
+}
+
+TEST(StructuralMap, AClosedLeafSetBackInAWallSeenFromOneSideIsClosed) {
+  // A 30 cm outer wall seen from inside only (face at y = 2); the closed front door hangs in
+  // its middle, 13 cm behind the face: more than tau_d, but inside the wall and parallel to it.
+  StructuralMap map(MappingOptions{});
+  const Eigen::Vector3d cam(2, 0, 1.4);
+  for (std::size_t kf = 0; kf < 3; ++kf) {
+    map.integrate({verticalPatch(SemanticClass::kWall, {0, 2, 0}, kX, 1.0, 0, 2.5),
+                   verticalPatch(SemanticClass::kWall, {2.0, 2, 0}, kX, 2.0, 0, 2.5),
+                   verticalPatch(SemanticClass::kDoor, {1.05, 2.13, 0}, kX, 0.9, 0, 2.0)},
+                  kf, cam, kUp);
+  }
+  const auto doors = map.reportedDoors();
+  ASSERT_EQ(doors.size(), 1u);
+  EXPECT_TRUE(doors[0]->closed());
+}
+
 TEST(StructuralMap, DoorStateFromCoplanarity) {
   MappingOptions o;
   StructuralMap map(o);

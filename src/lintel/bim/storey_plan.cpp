@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
+
+#include <opencv2/imgproc.hpp>
 
 #include "lintel/core/error.hpp"
 #include "lintel/sim/random.hpp"
+#include "lintel/sim/scene.hpp"
+#include "lintel/sim/walk.hpp"
 
 namespace lintel::bim {
 namespace {
@@ -77,6 +82,49 @@ double depthBeyond(const BuildingModel& model, const BimOpening& o, int side) {
   return std::isfinite(depth) ? depth - w.thickness / 2 : 0.0;
 }
 
+// How many points of a door's open leaf (every 10 cm of it, swung fully out to 90 degrees and
+// at its angle) come within 0.45 m of the way through another door or doorway: the line through
+// its centre across its wall, 1.2 m to either side, where the walk crosses it.
+int leafConflicts(const sim::FloorPlan& plan, std::size_t door) {
+  sim::Opening o = plan.openings[door];
+  const sim::Wall& w = plan.walls[o.wall];
+  int conflicts = 0;
+  for (double angle : {90.0, o.leaf.angle_deg}) {
+    o.leaf.angle_deg = angle;
+    const sim::LeafPlacement leaf = sim::leafPlacement(w, o);
+    for (double s = 0.0; s <= leaf.width; s += 0.1) {
+      const Eigen::Vector2d p = leaf.hinge + leaf.direction * s;
+      for (std::size_t k = 0; k < plan.openings.size(); ++k) {
+        const sim::Opening& other = plan.openings[k];
+        if (k == door || other.kind == sim::OpeningKind::kWindow) continue;
+        const sim::Wall& ow = plan.walls[other.wall];
+        const Eigen::Vector2d q = p - ow.at(other.offset);
+        const double across = std::clamp(q.dot(ow.normal()), -1.2, 1.2);
+        conflicts += (q - across * ow.normal()).norm() < 0.45;
+      }
+    }
+  }
+  return conflicts;
+}
+
+// Of the four ways to hang a leaf (hinge at either edge, swinging to either side), keep the
+// one chosen unless its leaf swings into another door's way and another hanging does not.
+void hangClearOfOtherDoors(sim::FloorPlan& plan, std::size_t door) {
+  sim::DoorLeaf& leaf = plan.openings[door].leaf;
+  const sim::DoorLeaf chosen = leaf;
+  int best = leafConflicts(plan, door);
+  sim::DoorLeaf best_leaf = chosen;
+  for (bool hinge_at_end : {chosen.hinge_at_end, !chosen.hinge_at_end}) {
+    for (int side : {chosen.swing_side, -chosen.swing_side}) {
+      leaf.hinge_at_end = hinge_at_end;
+      leaf.swing_side = side;
+      const int conflicts = leafConflicts(plan, door);
+      if (conflicts < best) best = conflicts, best_leaf = leaf;
+    }
+  }
+  leaf = best_leaf;
+}
+
 // Open or closed per seed: with two or more interior doors, at least one of each.
 void chooseLeaves(const BuildingModel& model, const std::vector<std::size_t>& bim_of,
                   sim::FloorPlan& plan, std::uint64_t seed) {
@@ -100,6 +148,7 @@ void chooseLeaves(const BuildingModel& model, const std::vector<std::size_t>& bi
       o.leaf.swing_side = -o.leaf.swing_side;
     }
     o.leaf.angle_deg = rng.uniform(80.0, 110.0);
+    hangClearOfOtherDoors(plan, i);
     const bool outside = !b.space_minus || !b.space_plus;
     o.leaf.state = !outside && rng.chance(0.5) ? DoorState::kOpen : DoorState::kClosed;
     if (!outside) interior.push_back(i);
@@ -179,6 +228,104 @@ void splitSpacesAtInnerDoors(sim::FloorPlan& plan, std::vector<std::string>& not
   }
 }
 
+// Whether a point lies within `slack` of a wall's box in plan.
+bool nearWall(const sim::FloorPlan& plan, const Eigen::Vector2d& p, double slack) {
+  for (const auto& w : plan.walls) {
+    const double along = (p - w.start).dot(w.direction());
+    const double across = std::abs((p - w.start).dot(w.normal()));
+    if (along > -slack && along < w.length() + slack && across < w.thickness / 2 + slack)
+      return true;
+  }
+  return false;
+}
+
+double distanceToRing(const std::vector<Eigen::Vector2d>& ring, const Eigen::Vector2d& p) {
+  double best = INFINITY;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Eigen::Vector2d ab = ring[i] - ring[j];
+    const double t = std::clamp((p - ring[j]).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
+    best = std::min(best, (ring[j] + t * ab - p).norm());
+  }
+  return best;
+}
+
+// How long a stretch of two rooms' boundaries touches (within 5 cm) with no wall along it.
+double openBoundary(const sim::FloorPlan& plan, const sim::Room& a, const sim::Room& b) {
+  constexpr double kStep = 0.05;
+  double open = 0.0;
+  for (std::size_t i = 0, j = a.polygon.size() - 1; i < a.polygon.size(); j = i++) {
+    const Eigen::Vector2d e = a.polygon[i] - a.polygon[j];
+    for (double s = kStep / 2; s < e.norm(); s += kStep) {
+      const Eigen::Vector2d p = a.polygon[j] + e.normalized() * s;
+      if (distanceToRing(b.polygon, p) < 0.05 && !nearWall(plan, p, 0.03)) open += kStep;
+    }
+  }
+  return open;
+}
+
+// The union of rooms that touch, as one polygon: drawn at 1 cm, closed by 6 cm, outlined.
+std::vector<Eigen::Vector2d> unionOutline(const std::vector<const sim::Room*>& rooms) {
+  constexpr double kCell = 0.01;
+  Eigen::Vector2d lo = rooms[0]->polygon[0], hi = lo;
+  for (const auto* r : rooms) {
+    for (const auto& p : r->polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  lo -= Eigen::Vector2d::Constant(0.1);
+  hi += Eigen::Vector2d::Constant(0.1);
+  cv::Mat1b mask = cv::Mat1b::zeros(int((hi.y() - lo.y()) / kCell) + 1, int((hi.x() - lo.x()) / kCell) + 1);
+  for (const auto* r : rooms) {
+    std::vector<cv::Point> ring;
+    for (const auto& p : r->polygon) {
+      ring.emplace_back(int(std::lround((p.x() - lo.x()) / kCell)), int(std::lround((p.y() - lo.y()) / kCell)));
+    }
+    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{ring}, 255);
+  }
+  cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {7, 7}));
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& x, const auto& y) {
+    return cv::contourArea(x) < cv::contourArea(y);
+  });
+  std::vector<cv::Point> simple;
+  cv::approxPolyDP(*largest, simple, 1.5, true);
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& c : simple) out.emplace_back(lo.x() + c.x * kCell, lo.y() + c.y * kCell);
+  return out;
+}
+
+// Spaces with no wall between them (an open-plan living room and kitchen, which the model
+// separates by a line) are one room to a camera and to the walk: merged where they touch along
+// 0.8 m or more without a wall.
+void mergeOpenPlanSpaces(sim::FloorPlan& plan, std::vector<std::string>& notes) {
+  const std::size_t n = plan.rooms.size();
+  std::vector<std::size_t> group(n);
+  for (std::size_t i = 0; i < n; ++i) group[i] = i;
+  std::function<std::size_t(std::size_t)> find = [&](std::size_t i) {
+    return group[i] == i ? i : group[i] = find(group[i]);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (openBoundary(plan, plan.rooms[i], plan.rooms[j]) >= 0.8) group[find(j)] = find(i);
+    }
+  }
+  std::vector<sim::Room> merged;
+  for (std::size_t root = 0; root < n; ++root) {
+    if (find(root) != root) continue;
+    std::vector<const sim::Room*> members;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (find(i) == root) members.push_back(&plan.rooms[i]);
+    }
+    sim::Room room = *members[0];
+    if (members.size() > 1) {
+      for (std::size_t k = 1; k < members.size(); ++k) room.name += " + " + members[k]->name;
+      room.polygon = unionOutline(members);
+      notes.push_back("spaces " + room.name + " have no wall between them; one room");
+    }
+    merged.push_back(std::move(room));
+  }
+  plan.rooms = std::move(merged);
+}
+
 // The space with the most traversable openings (ties: the larger) goes first: the walk starts
 // there.
 void putHubFirst(sim::FloorPlan& plan) {
@@ -251,6 +398,7 @@ StoreyPlan storeyPlan(const BuildingModel& model, std::size_t storey, std::uint6
   }
   if (plan.rooms.empty()) throw DataError(model.file + ": storey '" + s.name + "' has no spaces");
   splitSpacesAtInnerDoors(plan, out.notes);
+  mergeOpenPlanSpaces(plan, out.notes);
   putHubFirst(plan);
   try {
     sim::validateFloorPlan(plan);
@@ -259,6 +407,26 @@ StoreyPlan storeyPlan(const BuildingModel& model, std::size_t storey, std::uint6
                     e.what());
   }
   return out;
+}
+
+StoreyPlan walkableStoreyPlan(const BuildingModel& model, std::size_t storey, std::uint64_t seed,
+                              const sim::WalkOptions& walk, double fps) {
+  constexpr int kTries = 8;
+  for (int attempt = 0;; ++attempt) {
+    const std::uint64_t leaves = attempt == 0 ? seed : sim::hashKey(seed, attempt);
+    StoreyPlan plan = storeyPlan(model, storey, leaves);
+    try {
+      const sim::Scene scene(plan.plan);
+      sim::checkWalk(sim::planWalk(plan.plan, walk, fps, seed), scene.boxes(), scene.surfaces());
+      if (attempt > 0) {
+        plan.notes.push_back("the walk ran into a leaf or a wall with the seed's door leaves; "
+                             "leaves of try " + std::to_string(attempt + 1) + " used");
+      }
+      return plan;
+    } catch (const DataError&) {
+      if (attempt + 1 == kTries) throw;
+    }
+  }
 }
 
 std::size_t busiestStorey(const BuildingModel& model) {

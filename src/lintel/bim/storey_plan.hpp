@@ -7,6 +7,7 @@
 
 #include "lintel/bim/building_model.hpp"
 #include "lintel/sim/floorplan.hpp"
+#include "lintel/sim/sim_options.hpp"
 
 namespace lintel::bim {
 
@@ -21,6 +22,13 @@ struct StoreyPlan {
 /// the outside is closed, so that the walk stays inside. The walk starts in the space with the
 /// most passages. Throws DataError when the storey has no spaces or no walls.
 StoreyPlan storeyPlan(const BuildingModel& model, std::size_t storey, std::uint64_t seed);
+
+/// storeyPlan for the seed, or, when the walk through it would run into a leaf or a wall (a
+/// real building's tight corners: two doors of a 1.5 m bathroom), the leaves drawn for a seed
+/// derived from it, up to 8 times; a note says so. Throws the last walk's DataError when none
+/// is walkable.
+StoreyPlan walkableStoreyPlan(const BuildingModel& model, std::size_t storey, std::uint64_t seed,
+                              const sim::WalkOptions& walk, double fps);
 
 /// The storey with the most doors and doorways (the lowest of them on a tie).
 std::size_t busiestStorey(const BuildingModel& model);

@@ -14,6 +14,7 @@ struct MappingOptions {
   double wall_angle_deg = 10.0;
   double wall_offset = 0.15;
   double wall_gap = 1.7;
+  double wall_max_thickness = 0.5;
   double support_cell = 0.05;
   double door_tau_theta_deg = 10.0;
   double door_tau_d = 0.10;
@@ -59,7 +60,8 @@ struct MappingOptions {
       throw ConfigError("mapping.gravity_prior must be one of auto +x -x +y -y +z -z, got '" +
                         gravity_prior + "'");
     }
-    if (!(support_cell > 0) || !(wall_offset > 0) || !(wall_gap >= 0) || !(door_tau_d > 0)) {
+    if (!(support_cell > 0) || !(wall_offset > 0) || !(wall_gap >= 0) || !(door_tau_d > 0) ||
+        !(wall_max_thickness > 0)) {
       throw ConfigError("mapping distances must be positive");
     }
     if (door_min_keyframes < 1 || wall_min_keyframes < 1) {
@@ -132,6 +134,10 @@ struct MappingOptions {
     v("wall_gap", wall_gap,
       "m; ... when its extent along the wall overlaps the wall's or leaves a gap narrower than "
       "this (a doorway or archway: up to 1.6 m); farther apart, collinear walls stay separate");
+    v("wall_max_thickness", wall_max_thickness,
+      "m; a plane facing away from a wall's face and behind it by up to this is the wall's other "
+      "face (real walls are 0.1-0.5 m thick), and a door leaf parallel to a wall seen from one side "
+      "only, standing back from its face by up to this, is closed in it");
     v("support_cell", support_cell,
       "m; cell of the bounded-memory support grid of each wall, ground and door");
     v("door_tau_theta_deg", door_tau_theta_deg,

@@ -223,7 +223,7 @@ bool StructuralMap::integrateWall(const perception::PlaneSegment& s, std::size_t
   double best_distance = options_.wall_offset;
   for (auto& w : walls_) {
     if (angleBetween(w.plane, observed) >= degToRad(options_.wall_angle_deg)) continue;
-    const double distance = std::abs(w.plane.signedDistance(s.centroid));
+    const double distance = faceDistance(w, observed, s.centroid);
     if (distance >= best_distance) continue;
     const auto [lo, hi] = rangeAlong(s.points, w.axis_u);
     const Extent2d e = w.seenExtent();
@@ -278,8 +278,30 @@ bool StructuralMap::doorCoplanarWithWall(const Plane& door, const Eigen::Vector3
                                          const MapWall& wall) const {
   // Offsets are compared at the door: compared at the world origin, a fraction of a degree of
   // normal error on a door 13 m away already exceeds tau_d.
-  return areCoplanar(wall.plane, door, degToRad(options_.door_tau_theta_deg), options_.door_tau_d,
-                     at);
+  if (areCoplanar(wall.plane, door, degToRad(options_.door_tau_theta_deg), options_.door_tau_d,
+                  at)) {
+    return true;
+  }
+  // A wall seen from one side only has the face the camera saw as its plane (its normal towards
+  // the camera). A closed leaf hangs inside the wall, set back from that face by up to the
+  // wall's thickness (13 cm in a 30 cm outer wall); an open one is turned out of the plane.
+  if (wall.thickness > 0) return false;
+  const bool parallel = angleBetween(wall.plane, door) < degToRad(options_.door_tau_theta_deg);
+  const double set_back = -wall.plane.signedDistance(at);
+  return parallel && set_back > 0 && set_back < options_.wall_max_thickness;
+}
+
+double StructuralMap::faceDistance(const MapWall& wall, const Plane& observed,
+                                   const Eigen::Vector3d& at) const {
+  // The wall's plane is its middle once both faces were seen, else the one face seen (normal
+  // towards the camera that saw it). An observation facing the other way is the other face:
+  // behind the first by up to wall_max_thickness; one facing it from in front is another wall
+  // across a room.
+  const double s = wall.plane.signedDistance(at);
+  const bool other_way = observed.n.dot(wall.plane.n) < 0;
+  if (wall.thickness > 0) return std::abs(s - (other_way ? -1 : 1) * wall.thickness / 2);
+  if (!other_way) return std::abs(s);
+  return s <= 0 && s > -options_.wall_max_thickness ? 0.0 : std::abs(s);
 }
 
 int StructuralMap::hostWallOf(const VerticalEntity& door) const {
@@ -399,7 +421,7 @@ int StructuralMap::mergeWalls() {
       const double u0 = a.u(b.at(eb.u_min, 0)), u1 = a.u(b.at(eb.u_max, 0));
       const double lo = std::min(u0, u1), hi = std::max(u0, u1);
       const bool same = angleBetween(a.plane, b.plane) < degToRad(options_.wall_angle_deg) &&
-                        std::abs(a.plane.signedDistance(cb)) < options_.wall_offset &&
+                        faceDistance(a, b.plane, cb) < options_.wall_offset &&
                         lo < ea.u_max + options_.wall_gap && hi > ea.u_min - options_.wall_gap;
       if (!same) {
         ++j;

@@ -158,6 +158,9 @@ class StructuralMap {
   /// compared at the door's centre `at`.
   bool doorCoplanarWithWall(const Plane& door, const Eigen::Vector3d& at,
                             const MapWall& wall) const;
+  /// How far an observed plane (at `at`) lies from the face of `wall` it would be: the face it
+  /// looks the same way as, or the wall's other face (behind it by up to wall_max_thickness).
+  double faceDistance(const MapWall& wall, const Plane& observed, const Eigen::Vector3d& at) const;
   const MapWall* findWall(int id) const;
   /// Every wall merge so far, in order: (merged wall id, id of the wall it went into). Layers
   /// that key state by wall id replay it.

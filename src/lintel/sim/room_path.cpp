@@ -37,10 +37,20 @@ struct RoomShape {
   std::vector<Eigen::Vector2d> ring;     // counter-clockwise
   std::vector<Eigen::Vector2d> reflex;   // its inner corners
   std::vector<Eigen::Vector2d> waypoints;  // set in from them
+  std::vector<std::vector<Eigen::Vector2d>> obstacles;
 };
 
+bool insideConvex(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  bool pos = false, neg = false;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const double c = cross(poly[(i + 1) % poly.size()] - poly[i], p - poly[i]);
+    pos |= c > 0, neg |= c < 0;
+  }
+  return !(pos && neg);
+}
+
 RoomShape roomOf(const std::vector<Eigen::Vector2d>& polygon, double clearance) {
-  RoomShape room{polygon, {}, {}};
+  RoomShape room{polygon, {}, {}, {}};
   double twice_area = 0.0;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
     twice_area += cross(polygon[j], polygon[i]);
@@ -70,6 +80,12 @@ bool clear(const RoomShape& room, const Eigen::Vector2d& a, const Eigen::Vector2
   for (const auto& corner : room.reflex) {
     if (distanceToSegment(corner, a, b) < 0.9 * clearance) return false;
   }
+  for (const auto& o : room.obstacles) {
+    if (insideConvex(o, a) || insideConvex(o, b) || insideConvex(o, (a + b) / 2)) return false;
+    for (std::size_t i = 0; i < o.size(); ++i) {
+      if (segmentsMeet(a, b, o[i], o[(i + 1) % o.size()])) return false;
+    }
+  }
   return pointInPolygon(room.ring, (a + b) / 2);
 }
 
@@ -77,16 +93,33 @@ bool clear(const RoomShape& room, const Eigen::Vector2d& a, const Eigen::Vector2
 
 std::vector<Eigen::Vector2d> pathInside(const std::vector<Eigen::Vector2d>& polygon,
                                         const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                                        double clearance) {
+                                        double clearance,
+                                        const std::vector<Obstacle>& given) {
   const std::vector<Eigen::Vector2d> straight{to};
-  if (polygon.size() < 4 || !pointInPolygon(polygon, from) || !pointInPolygon(polygon, to))
+  if (polygon.size() < 3 || !pointInPolygon(polygon, from) || !pointInPolygon(polygon, to))
     return straight;
-  const RoomShape room = roomOf(polygon, clearance);
-  if (room.reflex.empty() || clear(room, from, to, clearance)) return straight;
-  // Dijkstra over from (0), the waypoints (1..k) and to (k + 1).
+  RoomShape room = roomOf(polygon, clearance);
+  for (const auto& o : given) {
+    const bool end_in_it = insideConvex(o.wide, from) || insideConvex(o.wide, to);
+    room.obstacles.push_back(end_in_it ? o.narrow : o.wide);
+  }
+  const auto& obstacles = room.obstacles;
+  if ((room.reflex.empty() && obstacles.empty()) || clear(room, from, to, clearance))
+    return straight;
+  // Dijkstra over from (0), the waypoints (1..k) and to (k + 1). Round an obstacle by its
+  // corners, pushed 10 cm farther out.
   std::vector<Eigen::Vector2d> nodes{from};
-  for (const auto& w : room.waypoints) {
-    if (pointInPolygon(room.ring, w)) nodes.push_back(w);
+  std::vector<Eigen::Vector2d> candidates = room.waypoints;
+  for (const auto& o : obstacles) {
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto& p : o) c += p;
+    c /= double(o.size());
+    for (const auto& p : o) candidates.push_back(p + (p - c).normalized() * 0.1);
+  }
+  for (const auto& w : candidates) {
+    const bool free = std::none_of(obstacles.begin(), obstacles.end(),
+                                   [&](const auto& o) { return insideConvex(o, w); });
+    if (free && pointInPolygon(room.ring, w)) nodes.push_back(w);
   }
   nodes.push_back(to);
   const std::size_t count = nodes.size(), goal = count - 1;
@@ -107,11 +140,35 @@ std::vector<Eigen::Vector2d> pathInside(const std::vector<Eigen::Vector2d>& poly
       if (c < cost[v]) cost[v] = c, previous[v] = u;
     }
   }
-  if (!std::isfinite(cost[goal])) return straight;
+  if (!std::isfinite(cost[goal])) return {};
   std::vector<Eigen::Vector2d> path;
   for (std::size_t v = goal; v != 0; v = previous[v]) path.push_back(nodes[v]);
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+std::vector<Obstacle> wallsInside(const FloorPlan& plan, std::size_t room, double wide,
+                                  double narrow) {
+  const auto& ring = plan.rooms[room].polygon;
+  std::vector<Obstacle> out;
+  for (const auto& w : plan.walls) {
+    if (w.storey != plan.rooms[room].storey) continue;
+    const Eigen::Vector2d mid = (w.start + w.end) / 2;
+    if (!pointInPolygon(ring, mid)) continue;
+    double to_outline = INFINITY;
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      to_outline = std::min(to_outline, distanceToSegment(mid, ring[j], ring[i]));
+    }
+    if (to_outline <= w.thickness / 2 + 0.05) continue;  // a wall that bounds the room
+    auto box = [&](double clearance) {
+      const Eigen::Vector2d t = w.direction() * clearance;
+      const Eigen::Vector2d n = w.normal() * (w.thickness / 2 + clearance);
+      return std::vector<Eigen::Vector2d>{w.start - t - n, w.end + t - n, w.end + t + n,
+                                          w.start - t + n};
+    };
+    out.push_back({box(wide), box(narrow)});
+  }
+  return out;
 }
 
 }  // namespace lintel::sim

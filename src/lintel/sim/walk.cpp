@@ -15,7 +15,10 @@ namespace {
 
 constexpr double kApproach = 1.05;  // m from a wall's centreline: beyond the reach of an open leaf
 constexpr double kFaceDoor = 1.0;   // m in front of a closed door, to look at it
-constexpr double kSweepDeg = 40.0;  // look-around half angle on entering a room
+constexpr double kSweepDeg = 40.0;
+constexpr double kInnerWallClearance = 0.25;  // m kept from a wall standing inside a room ...
+constexpr double kLeastWallClearance = 0.11;  // ... or this near a door's stand point
+constexpr double kCheckClearance = 0.12;      // checkWalk's 0.1 m, and a little  // look-around half angle on entering a room
 constexpr double kRamp = 0.5;       // s to reach cruise speed
 constexpr double kTurnRamp = 0.3;   // s to reach the cruise turn rate
 
@@ -137,6 +140,20 @@ struct Obstacles {
       if (c == SemanticClass::kDoor || c == SemanticClass::kFurniture) boxes.push_back(b);
     }
   }
+  /// Each box in plan as an obstacle grown by `wide` and by `narrow` (room_path.hpp).
+  std::vector<Obstacle> around(double wide, double narrow) const {
+    std::vector<Obstacle> out;
+    for (const auto& box : boxes) {
+      auto grown = [&](double by) {
+        const Eigen::Vector2d c = box.center.head<2>();
+        const Eigen::Vector2d u = box.axes.col(0).head<2>() * (box.half.x() + by);
+        const Eigen::Vector2d v = box.axes.col(1).head<2>() * (box.half.y() + by);
+        return std::vector<Eigen::Vector2d>{c - u - v, c + u - v, c + u + v, c - u + v};
+      };
+      out.push_back({grown(wide), grown(narrow)});
+    }
+    return out;
+  }
   bool blocks(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double clearance) const {
     const int steps = std::max(1, static_cast<int>((b - a).norm() / 0.05));
     for (int k = 0; k <= steps; ++k) {
@@ -158,6 +175,9 @@ class TourPlanner {
   TourPlanner(const FloorPlan& plan, TourBuilder& tour)
       : plan_(plan), tour_(tour), sides_(openingSides(plan)), obstacles_(plan) {
     visited_.assign(plan.rooms.size(), false);
+    for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
+      inner_walls_.push_back(wallsInside(plan, r, kInnerWallClearance, kLeastWallClearance));
+    }
   }
 
   /// The start room: walk to its middle and look around.
@@ -194,12 +214,17 @@ class TourPlanner {
 
   // Moves inside the current room: round its inner corners when it has any (pathInside), each
   // leg straight, or through the room's middle when a door leaf or an object stands in the way.
-  void moveWithin(const Eigen::Vector2d& p) {
+  // Moves inside the current room: round its inner corners and the walls that stand inside it
+  // when it has any (pathInside), each leg straight, or through the room's middle when a door
+  // leaf or an object stands in the way. Returns false, without moving, when no way round
+  // exists (a stand point hemmed in by a closet's partitions): the caller does without.
+  bool moveWithin(const Eigen::Vector2d& p) {
     constexpr double kCornerClearance = 0.4;
     const auto& polygon = plan_.rooms[current_room_].polygon;
-    for (const auto& waypoint : pathInside(polygon, tour_.position(), p, kCornerClearance)) {
-      moveLeg(waypoint);
-    }
+    const auto path = pathInside(polygon, tour_.position(), p, kCornerClearance,
+                                 inner_walls_[current_room_]);
+    for (const auto& waypoint : path) moveLeg(waypoint);
+    return !path.empty();
   }
 
   void moveLeg(const Eigen::Vector2d& p) {
@@ -209,6 +234,13 @@ class TourPlanner {
       if (!obstacles_.blocks(tour_.position(), middle, kClearance) &&
           !obstacles_.blocks(middle, p, kClearance)) {
         tour_.moveTo(middle);
+      } else if (obstacles_.blocks(tour_.position(), p, kCheckClearance)) {
+        // Neither straight nor through the middle: the straight line would run into the leaf
+        // or object (a small room with two doors). Go round it, when a way exists.
+        for (const auto& w : pathInside(plan_.rooms[current_room_].polygon, tour_.position(), p,
+                                        kCheckClearance, obstacles_.around(kClearance, 0.15))) {
+          tour_.moveTo(w);
+        }
       }
     }
     tour_.moveTo(p);
@@ -261,7 +293,7 @@ class TourPlanner {
       if (o.traversable()) return;  // already seen from the other side, or leads outside
       // A closed door: stand in front of it and look at it.
       const double face = standOff(room, s.centre, side * s.normal, half + kFaceDoor);
-      moveWithin(s.centre + side * face * s.normal);
+      if (!moveWithin(s.centre + side * face * s.normal)) return;
       const Eigen::Vector2d look = -side * s.normal;
       tour_.turnTo(std::atan2(look.y(), look.x()));
       tour_.hold(0.7);
@@ -271,12 +303,12 @@ class TourPlanner {
         s.centre + side * standOff(room, s.centre, side * s.normal, half + kApproach) * s.normal;
     const Eigen::Vector2d there =
         s.centre - side * standOff(*other, s.centre, -side * s.normal, half + kApproach) * s.normal;
-    moveWithin(here);
+    if (!moveWithin(here)) return;  // no way to its stand point: the room beyond goes unvisited
     tour_.moveTo(there);  // crossing the opening
     current_room_ = *other;
     sweep();
     visit(*other);
-    moveWithin(there);
+    if (!moveWithin(there)) tour_.moveTo(there);  // back the way it came in
     tour_.moveTo(here);  // back through it
     current_room_ = room;
   }
@@ -286,6 +318,7 @@ class TourPlanner {
   std::vector<OpeningSides> sides_;
   Obstacles obstacles_;
   std::vector<bool> visited_;
+  std::vector<std::vector<Obstacle>> inner_walls_;  // per room
   std::size_t current_room_ = 0;
 };
 
