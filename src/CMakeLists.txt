@@ -172,6 +172,7 @@ lintel_layer(bim
   SOURCES
     lintel/bim/building_model.cpp
     lintel/bim/check_report.cpp
+    lintel/bim/ifc_export.cpp
     lintel/bim/ifc_import.cpp
     lintel/bim/model_check.cpp
     lintel/bim/plan_geometry.cpp

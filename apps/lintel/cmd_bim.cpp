@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "lintel/bim/building_model.hpp"
+#include "lintel/bim/ifc_export.hpp"
 #include "lintel/bim/ifc_import.hpp"
 #include "lintel/bim/model_check.hpp"
 #include "lintel/bim/storey_plan.hpp"
@@ -228,6 +229,26 @@ void addBimCheck(CLI::App& bim) {
   });
 }
 
+void addBimExport(CLI::App& bim) {
+  auto scene_graph = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* cmd = bim.add_subcommand(
+      "export", "Write a map's walls, doors, openings and windows as an IFC4 model");
+  cmd->add_option("scene_graph", *scene_graph, "scene_graph.json from lintel map")->required();
+  cmd->add_option("--out", *out, "The IFC file to write (e.g. asbuilt.ifc)")->required();
+  cmd->callback([scene_graph, out] {
+    const SceneGraph map = io::readSceneGraph(*scene_graph);
+    const std::string name = std::filesystem::path(*out).stem().string();
+    io::writeTextAtomically(*out, bim::exportIfc(map, name));
+    // Read back what was written, as a BIM tool would: the counts say it is whole.
+    const bim::BuildingModel check = bim::importIfc(*out);
+    std::size_t doors = 0;
+    for (const auto& o : check.openings) doors += o.kind == bim::BimOpeningKind::kDoor;
+    std::printf("bim export: %zu walls, %zu openings (%zu doors) -> %s\n", check.walls.size(),
+                check.openings.size(), doors, out->c_str());
+  });
+}
+
 }  // namespace
 
 void addBimCommand(CLI::App& app) {
@@ -236,6 +257,7 @@ void addBimCommand(CLI::App& app) {
   addBimInfo(*bim);
   addBimPlan(*bim);
   addBimCheck(*bim);
+  addBimExport(*bim);
 }
 
 }  // namespace lintel::cli

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lintel/bim/ifc_export.hpp"
 #include "lintel/bim/ifc_import.hpp"
 #include "lintel/bim/model_check.hpp"
 #include "lintel/core/error.hpp"
@@ -303,6 +304,39 @@ BuildingModel corridorModel() {
 
 TEST(ModelCheck, OnACorridorThePerturbationsAreReportedAndNothingElse) {
   expectPerturbationsFound(corridorModel(), 0);
+}
+
+TEST(IfcExport, AMapWrittenAsIfcReadsBackWithItsWallsAndDoors) {
+  const BuildingModel planned = corridorModel();
+  SceneGraph map = perfectMap(planned, 0, 0.0, Eigen::Vector2d::Zero(), 0.0);
+  for (auto& w : map.walls) w.top = 2.7;
+  for (auto& p : map.passages) {
+    p.height = 2.0;
+    p.wall = "w1";  // the corridor's north wall, in perfectMap's ids
+    SgDoor d;
+    d.id = "d" + p.id.substr(1);
+    d.width = p.width;
+    d.height = 2.0;
+    p.door = d.id;
+    map.doors.push_back(d);
+  }
+  const BuildingModel built = importIfcText(exportIfc(map, "corridor"), "asbuilt.ifc");
+  EXPECT_EQ(built.schema, "IFC4");
+  ASSERT_EQ(built.walls.size(), map.walls.size());
+  for (std::size_t i = 0; i < built.walls.size(); ++i) {
+    EXPECT_NEAR(built.walls[i].length(), planned.walls[i].length(), 1e-6);
+    EXPECT_NEAR(built.walls[i].thickness, planned.walls[i].thickness, 1e-6);
+  }
+  ASSERT_EQ(built.openings.size(), 4u);
+  for (const auto& o : built.openings) {
+    EXPECT_EQ(o.kind, BimOpeningKind::kDoor);
+    EXPECT_NEAR(o.width, 0.9, 1e-6);
+    EXPECT_NEAR(o.leaf_height, 2.0, 1e-9);
+  }
+  // The map checked against its own export: every door where it is.
+  const CheckReport r = checkMap(map, built, 0, alignToModel(map, built, 0));
+  EXPECT_EQ(r.count(CheckStatus::kMatched), 4u);
+  EXPECT_LT(r.alignment.residual_m, 1e-6);
 }
 
 TEST(ModelCheck, OnTheRealBuildingsThePerturbationsAreReportedAndNothingElse) {
