@@ -35,10 +35,15 @@ std::size_t countKind(const bim::BuildingModel& m, std::size_t storey, bim::BimO
   return n;
 }
 
-template <typename T>
-std::size_t countOn(const std::vector<T>& items, std::size_t storey) {
+std::size_t spacesOn(const bim::BuildingModel& m, std::size_t storey) {
   std::size_t n = 0;
-  for (const auto& item : items) n += item.storey == storey;
+  for (const auto& s : m.spaces) n += s.storey == storey;
+  return n;
+}
+
+std::size_t wallsOn(const bim::BuildingModel& m, std::size_t storey) {
+  std::size_t n = 0;
+  for (const auto& w : m.walls) n += bim::standsOn(m, w, storey);
   return n;
 }
 
@@ -48,10 +53,10 @@ void printInfo(const bim::BuildingModel& m) {
   for (std::size_t s = 0; s < m.storeys.size(); ++s) {
     std::printf("storey       '%s' at %.2f m: %zu walls, %zu doors, %zu doorways, %zu windows, "
                 "%zu spaces\n",
-                m.storeys[s].name.c_str(), m.storeys[s].elevation, countOn(m.walls, s),
+                m.storeys[s].name.c_str(), m.storeys[s].elevation, wallsOn(m, s),
                 countKind(m, s, bim::BimOpeningKind::kDoor),
                 countKind(m, s, bim::BimOpeningKind::kDoorway),
-                countKind(m, s, bim::BimOpeningKind::kWindow), countOn(m.spaces, s));
+                countKind(m, s, bim::BimOpeningKind::kWindow), spacesOn(m, s));
   }
   for (const auto& o : m.openings) {
     if (!o.isPassageKind()) continue;

@@ -335,6 +335,9 @@ expect_error bim-not-step "$tmp/cube.ifc: not an IFC STEP file (it does not star
 expect_error bim-typo "unknown command 'inof' for 'bim'; did you mean 'info'?" -- bim inof x.ifc
 expect_error bim-option-typo "unknown option '--jsno' for 'bim info'; did you mean '--json'?" -- bim info x.ifc --jsno
 
+expect_error simulate-ifc-storey "no storey 'Attic' (the model has 'Ground', 'Upper')" -- simulate --ifc "$data/bim/two_rooms_mm.ifc" --storey Attic --out "$tmp/attic"
+expect_error simulate-storey-alone "--storey needs --ifc" -- simulate --storey Ground --out "$tmp/attic"
+expect_error simulate-ifc-no-walls "storey 'Upper' has no walls" -- simulate --ifc "$data/bim/two_rooms_mm.ifc" --storey Upper --out "$tmp/attic"
 # bim check: a map too small to align with, a bad alignment file.
 printf '{"format":"lintel-scene-graph","version":2,"keyframes":[],"walls":[],"grounds":[],"doors":[],"passages":[],"windows":[],"rooms":[],"floors":[],"edges":[]}' >"$tmp/empty_sg.json"
 expect_error bim-check-no-walls "the map has too few walls to align with" -- bim check "$tmp/empty_sg.json" --ifc "$data/bim/two_rooms_mm.ifc"

@@ -53,7 +53,7 @@ SceneGraph perfectMap(const BuildingModel& model, std::size_t storey, double yaw
   map.gravity_up = Eigen::Vector3d::UnitZ();
   for (std::size_t i = 0; i < model.walls.size(); ++i) {
     const BimWall& w = model.walls[i];
-    if (w.storey != storey) continue;
+    if (!standsOn(model, w, storey)) continue;
     SgWall s;
     s.id = "w" + std::to_string(i);
     s.segment = {toMap(w.start, 0.0), toMap(w.end, 0.0)};
@@ -176,7 +176,7 @@ std::optional<Perturbed> perturb(const BuildingModel& model, std::size_t storey)
   // A wall with no door or doorway, apart from the chosen doors' walls, is shifted 0.3 m.
   std::optional<std::size_t> shifted;
   for (std::size_t w = 0; w < m.walls.size() && !shifted; ++w) {
-    if (m.walls[w].storey == storey && !hasPassageKindOpening(m, w) && m.walls[w].length() > 1.5)
+    if (standsOn(m, m.walls[w], storey) && !hasPassageKindOpening(m, w) && m.walls[w].length() > 1.5)
       shifted = w;
   }
   if (!shifted) return std::nullopt;
@@ -184,7 +184,7 @@ std::optional<Perturbed> perturb(const BuildingModel& model, std::size_t storey)
   std::optional<BimOpening> fake;
   for (std::size_t w = 0; w < m.walls.size() && !fake; ++w) {
     const BimWall& wall = m.walls[w];
-    if (wall.storey != storey || w == *shifted || !hasPassageKindOpening(m, w)) continue;
+    if (!standsOn(m, wall, storey) || w == *shifted || !hasPassageKindOpening(m, w)) continue;
     for (double s = 0.6; s < wall.length() - 0.6 && !fake; s += 0.1) {
       const Eigen::Vector2d at = wall.start + wall.direction() * s;
       if (nearestOther(m, storey, at, m.openings.size()) < 1.6) continue;

@@ -23,6 +23,12 @@ std::string_view openingKindName(BimOpeningKind kind) {
   return "?";
 }
 
+bool standsOn(const BuildingModel& model, const BimWall& wall, std::size_t storey) {
+  if (!(wall.top > wall.bottom)) return wall.storey == storey;
+  const double floor = model.storeys[storey].elevation;
+  return wall.bottom < floor + 0.3 && wall.top > floor + 2.0;
+}
+
 std::optional<std::size_t> spaceAt(const BuildingModel& model, std::size_t storey,
                                    const Eigen::Vector2d& p) {
   for (std::size_t i = 0; i < model.spaces.size(); ++i) {

@@ -21,7 +21,7 @@ struct BimStorey {
 struct BimWall {
   std::string id;  ///< the IFC GlobalId
   std::string name;
-  std::size_t storey = 0;  ///< index into BuildingModel::storeys
+  std::size_t storey = 0;  ///< the storey that contains it (standsOn says where it stands)
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   Eigen::Vector2d end = Eigen::Vector2d::Zero();
   double thickness = 0.0;
@@ -50,8 +50,8 @@ struct BimOpening {
   std::string id;  ///< the IFC GlobalId of the door or window; of the opening for a doorway
   std::string name;
   BimOpeningKind kind = BimOpeningKind::kDoorway;
-  std::size_t storey = 0;
-  std::size_t wall = 0;  ///< host wall, index into BuildingModel::walls
+  std::size_t storey = 0;  ///< the storey its bottom is on (not always its wall's)
+  std::size_t wall = 0;    ///< host wall, index into BuildingModel::walls
   double offset = 0.0;   ///< centre along the wall's centre line from its start
   double width = 0.0;    ///< of the hole, along the wall
   double bottom = 0.0;   ///< above the storey's floor
@@ -97,6 +97,11 @@ struct BuildingModel {
 };
 
 std::string_view openingKindName(BimOpeningKind kind);
+
+/// Whether a wall stands on a storey: it spans that storey's walking band, 0.3 to 2.0 m above
+/// its floor, whichever storey contains it (the Duplex holds upper-floor walls, 2.6 to 6 m up,
+/// in the storey below). Models without heights (built in code, top 0) use the containment.
+bool standsOn(const BuildingModel& model, const BimWall& wall, std::size_t storey);
 
 /// Index of the space of `storey` whose footprint contains p, or nullopt.
 std::optional<std::size_t> spaceAt(const BuildingModel& model, std::size_t storey,

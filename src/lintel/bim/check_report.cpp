@@ -102,7 +102,7 @@ std::string checkReportSvg(const CheckReport& r, const BuildingModel& model,
   // The page spans the storey's walls.
   double min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
   for (const auto& w : model.walls) {
-    if (w.storey != r.storey) continue;
+    if (!standsOn(model, w, r.storey)) continue;
     for (const auto& p : {w.start, w.end}) {
       min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x());
       min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <unordered_set>
 
@@ -89,13 +88,15 @@ std::string checkStepText(const std::string& text, const std::string& name) {
   if (last + 1 < end_tag.size() || text.compare(last + 1 - end_tag.size(), end_tag.size(), end_tag)) {
     throw ParseError(name + ": truncated (it does not end with END-ISO-10303-21;)");
   }
-  static const std::regex schema_re(R"(FILE_SCHEMA\s*\(\s*\(\s*'([^']*)')", std::regex::icase);
-  std::smatch match;
-  const std::string header = text.substr(0, std::min<std::size_t>(text.size(), 1 << 16));
-  if (!std::regex_search(header, match, schema_re)) {
+  // FILE_SCHEMA(('IFC4')): the first quoted name after the keyword, in the header.
+  const std::size_t data = text.find("DATA;");
+  const std::size_t key = text.find("FILE_SCHEMA");
+  const std::size_t open = key == std::string::npos ? key : text.find('\'', key);
+  const std::size_t close = open == std::string::npos ? open : text.find('\'', open + 1);
+  if (close == std::string::npos || (data != std::string::npos && close > data)) {
     throw ParseError(name + ": the STEP header has no FILE_SCHEMA");
   }
-  std::string schema = match[1];
+  std::string schema = text.substr(open + 1, close - open - 1);
   std::transform(schema.begin(), schema.end(), schema.begin(), ::toupper);
   const bool known = schema == "IFC2X3" || schema.rfind("IFC4", 0) == 0;
   if (!known) {
@@ -237,6 +238,15 @@ class Importer {
     return storey.m_Elevation ? storey.m_Elevation->m_value * out_.length_unit_m : 0.0;
   }
 
+  // The highest storey whose floor is at or below z (give or take kFloorContact).
+  std::size_t storeyAtHeight(double z) const {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < out_.storeys.size(); ++i) {
+      if (out_.storeys[i].elevation <= z + kFloorContact) best = i;
+    }
+    return best;
+  }
+
   // The storey that contains an element, or the highest one at or below its bottom.
   std::size_t storeyOf(const IfcProduct& product, double z_bottom) const {
     if (const auto* element = dynamic_cast<const IfcElement*>(&product)) {
@@ -253,11 +263,7 @@ class Importer {
       const auto it = storey_index_.find(rel->m_RelatingObject->m_entity_id);
       if (it != storey_index_.end()) return it->second;
     }
-    std::size_t best = 0;
-    for (std::size_t i = 0; i < out_.storeys.size(); ++i) {
-      if (out_.storeys[i].elevation <= z_bottom + kFloorContact) best = i;
-    }
-    return best;
+    return storeyAtHeight(z_bottom);
   }
 
   void readWall(const shared_ptr<IfcWall>& wall) {
@@ -299,6 +305,8 @@ class Importer {
     if (!(hi > lo) || !(top > bottom)) return false;
     o.offset = (lo + hi) / 2;
     o.width = hi - lo;
+    // The storey its bottom is on: a wall may rise through two storeys, and its doors with it.
+    o.storey = storeyAtHeight(bottom);
     o.bottom = bottom - out_.storeys[o.storey].elevation;
     o.height = top - bottom;
     return true;
@@ -339,7 +347,8 @@ class Importer {
     } else if (window) {
       o.kind = BimOpeningKind::kWindow;
     } else {
-      const bool at_floor = o.bottom + out_.storeys[o.storey].elevation <= wall.bottom + kFloorContact;
+      const bool at_floor = o.bottom <= kFloorContact ||
+                            o.bottom + out_.storeys[o.storey].elevation <= wall.bottom + kFloorContact;
       o.kind = at_floor ? BimOpeningKind::kDoorway : BimOpeningKind::kWindow;
     }
     out_.openings.push_back(o);

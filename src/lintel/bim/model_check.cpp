@@ -72,7 +72,7 @@ std::vector<ModelLine> modelLines(const BuildingModel& model, std::size_t storey
   std::vector<ModelLine> out;
   for (std::size_t i = 0; i < model.walls.size(); ++i) {
     const BimWall& w = model.walls[i];
-    if (w.storey != storey) continue;
+    if (!standsOn(model, w, storey)) continue;
     for (int face : {0, -1, 1}) {
       const Eigen::Vector2d shift = w.normal() * (face * w.thickness / 2);
       out.push_back({lineOf(w.start + shift, w.end + shift), i, face});
@@ -277,7 +277,7 @@ void checkWalls(const SceneGraph& map, const BuildingModel& model, std::size_t s
     }
   }
   for (std::size_t w = 0; w < model.walls.size(); ++w) {
-    if (model.walls[w].storey != storey) continue;
+    if (!standsOn(model, model.walls[w], storey)) continue;
     WallCheck c;
     c.model = w;
     double best = INFINITY;

@@ -24,7 +24,7 @@ constexpr double kLowestCeiling = 2.2, kHighestCeiling = 6.0;
 double ceilingOf(const BuildingModel& model, std::size_t storey) {
   std::vector<double> heights;
   for (const auto& w : model.walls) {
-    if (w.storey == storey) heights.push_back(w.top - model.storeys[storey].elevation);
+    if (standsOn(model, w, storey)) heights.push_back(w.top - model.storeys[storey].elevation);
   }
   std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
   return std::clamp(heights[heights.size() / 2], kLowestCeiling, kHighestCeiling);
@@ -357,7 +357,7 @@ StoreyPlan storeyPlan(const BuildingModel& model, std::size_t storey, std::uint6
   plan.name = s.name;
   std::map<std::size_t, std::size_t> wall_of;  // model wall -> plan wall
   for (std::size_t i = 0; i < model.walls.size(); ++i) {
-    if (model.walls[i].storey == storey) wall_of[i] = wall_of.size();
+    if (standsOn(model, model.walls[i], storey)) wall_of[i] = wall_of.size();
   }
   if (wall_of.empty()) throw DataError(model.file + ": storey '" + s.name + "' has no walls");
   const double ceiling = ceilingOf(model, storey);
@@ -375,7 +375,7 @@ StoreyPlan storeyPlan(const BuildingModel& model, std::size_t storey, std::uint6
   std::vector<std::size_t> bim_of;  // plan opening -> model opening
   for (std::size_t i = 0; i < model.openings.size(); ++i) {
     const BimOpening& b = model.openings[i];
-    if (!wall_of.count(b.wall)) continue;
+    if (b.storey != storey || !wall_of.count(b.wall)) continue;
     sim::Opening o = openingOf(b, std::min(plan.walls[wall_of[b.wall]].height, ceiling));
     o.wall = wall_of[b.wall];
     if (!(o.height > 0.1)) {
