@@ -14,6 +14,7 @@
 #include "lintel/core/error.hpp"
 #include "lintel/sim/floorplan.hpp"
 #include "lintel/sim/random.hpp"
+#include "code_models.hpp"
 
 namespace lintel::bim {
 namespace {
@@ -269,18 +270,9 @@ BuildingModel corridorModel() {
   BuildingModel m;
   m.file = "corridor";
   m.storeys = {{"s", "ground", 0.0}};
-  auto wall = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
-    BimWall w;
-    w.id = "wall" + std::to_string(m.walls.size());
-    w.start = a, w.end = b, w.thickness = 0.15, w.top = 2.7;
-    m.walls.push_back(w);
-    return m.walls.size() - 1;
-  };
+  auto wall = [&](Eigen::Vector2d a, Eigen::Vector2d b) { return test::addWall(m, a, b, 0.15); };
   auto space = [&](double x0, double y0, double x1, double y1) {
-    BimSpace s;
-    s.id = "space" + std::to_string(m.spaces.size());
-    s.footprint = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-    m.spaces.push_back(s);
+    test::addSpace(m, x0, y0, x1, y1);
   };
   wall({0, 0}, {12, 0});
   const std::size_t north = wall({0, 2}, {12, 2});

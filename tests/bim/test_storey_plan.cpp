@@ -7,6 +7,7 @@
 #include "lintel/core/error.hpp"
 #include "lintel/sim/floorplan.hpp"
 #include "lintel/sim/room_path.hpp"
+#include "code_models.hpp"
 
 namespace lintel::bim {
 namespace {
@@ -45,22 +46,13 @@ TEST(StoreyPlan, ASpaceThatRunsPastTheWallOfItsOwnDoorIsSplitThere) {
   BuildingModel m;
   m.file = "split";
   m.storeys = {{"s", "ground", 0.0}};
-  auto wall = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
-    BimWall w;
-    w.id = "wall" + std::to_string(m.walls.size());
-    w.start = a, w.end = b, w.thickness = 0.12, w.top = 2.7;
-    m.walls.push_back(w);
-  };
+  auto wall = [&](Eigen::Vector2d a, Eigen::Vector2d b) { test::addWall(m, a, b, 0.12); };
   wall({0, 0}, {4, 0});
   wall({4, 0}, {4, 6});
   wall({4, 6}, {0, 6});
   wall({0, 6}, {0, 0});
   wall({0, 4}, {4, 4});
-  BimSpace space;
-  space.id = "hall";
-  space.long_name = "Hall";
-  space.footprint = {{0.06, 0.06}, {3.94, 0.06}, {3.94, 5.94}, {0.06, 5.94}};
-  m.spaces.push_back(space);
+  test::addSpace(m, 0.06, 0.06, 3.94, 5.94, "Hall");
   BimOpening door;
   door.id = "door";
   door.kind = BimOpeningKind::kDoor;
