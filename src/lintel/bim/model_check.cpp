@@ -391,6 +391,14 @@ std::vector<Rigid2> alignmentCandidates(const std::vector<MapWallPlan>& walls,
   return out;
 }
 
+void requireWalls(const BuildingModel& model, std::size_t storey,
+                  const std::vector<ModelLine>& lines) {
+  if (lines.empty()) {
+    throw DataError(model.file + ": storey '" + model.storeys[storey].name +
+                    "' has no walls to check a map against");
+  }
+}
+
 }  // namespace
 
 Eigen::Vector2d PlanAlignment::toModel(const Eigen::Vector3d& map_point) const {
@@ -412,6 +420,7 @@ PlanAlignment alignToModel(const SceneGraph& map, const BuildingModel& model, st
   const std::vector<MapWallPlan> walls = mapWalls(map, out.level, 0.8);
   const std::vector<ModelLine> lines = modelLines(model, storey);
   out.map_walls = static_cast<int>(walls.size());
+  requireWalls(model, storey, lines);
   const std::vector<Rigid2> candidates = alignmentCandidates(walls, lines);
   if (candidates.empty()) {
     throw DataError(model.file + ": the map has too few walls to align with (it needs two that "
@@ -420,14 +429,14 @@ PlanAlignment alignToModel(const SceneGraph& map, const BuildingModel& model, st
   // The longest total of walls that fit wins; among equally good ones (a map of one
   // rectangular room fits any such room; a point-symmetric storey fits two ways round), the
   // smallest motion.
+  std::vector<double> scores;
+  for (const Rigid2& T : candidates) scores.push_back(score(walls, T, lines));
+  const double top = *std::max_element(scores.begin(), scores.end());
   Rigid2 best;
-  double best_score = -1.0, best_motion = INFINITY;
-  for (const Rigid2& T : candidates) {
-    const double s = score(walls, T, lines);
-    const double motion = std::abs(wrapPi(T.yaw)) + T.t.norm() / 5.0;
-    const bool clearly_better = s > best_score * 1.02 + 1e-9;
-    const bool as_good_and_smaller = s >= best_score * 0.98 && motion < best_motion;
-    if (clearly_better || as_good_and_smaller) best = T, best_score = s, best_motion = motion;
+  double best_motion = INFINITY;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const double motion = std::abs(wrapPi(candidates[i].yaw)) + candidates[i].t.norm() / 5.0;
+    if (scores[i] >= 0.98 * top && motion < best_motion) best = candidates[i], best_motion = motion;
   }
   best = refine(walls, best, lines, &out.residual_m, &out.inlier_walls);
   out.yaw = wrapPi(best.yaw);
@@ -504,6 +513,7 @@ std::size_t CheckReport::count(CheckStatus status, bool walls_not_openings) cons
 
 CheckReport checkMap(const SceneGraph& map, const BuildingModel& model, std::size_t storey,
                      const PlanAlignment& alignment, const CheckOptions& options) {
+  requireWalls(model, storey, modelLines(model, storey));
   CheckReport report;
   report.model_file = model.file;
   report.storey = storey;

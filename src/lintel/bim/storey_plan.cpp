@@ -87,6 +87,7 @@ double depthBeyond(const BuildingModel& model, const BimOpening& o, int side) {
 // its centre across its wall, 1.2 m to either side, where the walk crosses it.
 int leafConflicts(const sim::FloorPlan& plan, std::size_t door) {
   sim::Opening o = plan.openings[door];
+  o.leaf.state = DoorState::kOpen;  // where it would be open, whatever the seed makes it
   const sim::Wall& w = plan.walls[o.wall];
   int conflicts = 0;
   for (double angle : {90.0, o.leaf.angle_deg}) {
@@ -423,8 +424,12 @@ StoreyPlan walkableStoreyPlan(const BuildingModel& model, std::size_t storey, st
                              "leaves of try " + std::to_string(attempt + 1) + " used");
       }
       return plan;
-    } catch (const DataError&) {
-      if (attempt + 1 == kTries) throw;
+    } catch (const DataError& e) {
+      if (attempt + 1 == kTries) {
+        throw DataError(model.file + ": storey '" + model.storeys[storey].name +
+                        "': no walkable arrangement of door leaves in " + std::to_string(kTries) +
+                        " tries (the last: " + e.what() + ")");
+      }
     }
   }
 }
