@@ -80,6 +80,9 @@ struct MapRunArgs {
   std::optional<bool> structure_factors;
   std::string segmenter;    ///< --segmenter FILE.yaml
   std::string save_labels;  ///< --save-labels DIR
+  std::string bim;          ///< --bim FILE.ifc: the model as a prior on the passages
+  std::string bim_storey;   ///< --bim-storey NAME
+  std::string bim_align = "auto";  ///< --align auto|FILE
 };
 
 /// `lintel map` as a function, for the demo: maps the dataset, writes every output into out_dir,

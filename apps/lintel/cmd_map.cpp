@@ -2,9 +2,13 @@
 // and rooms out, as a scene graph with its point support, a Graphviz and a floor-plan picture,
 // the trajectory and a report. The work is pipeline::mapDataset; this file parses and prints.
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "cli_common.hpp"
+#include "lintel/bim/ifc_import.hpp"
+#include "lintel/bim/model_check.hpp"
+#include "lintel/bim/storey_plan.hpp"
 #include "commands.hpp"
 #include "lintel/io/output_folder.hpp"
 #include "lintel/pipeline/map_dataset.hpp"
@@ -53,6 +57,21 @@ void printSummary(const pipeline::MapDatasetResult& r, const std::string& out,
       g.rooms.size(), out.c_str());
 }
 
+// lintel map --bim: passages the model has gain its door ids and confidence (docs/bim.md).
+void applyModel(const bim::BuildingModel& model, const std::optional<bim::PlanAlignment>& given,
+                const MapRunArgs& run, SceneGraph& graph) {
+  const std::size_t storey =
+      run.bim_storey.empty() ? bim::busiestStorey(model) : model.storeyIndex(run.bim_storey);
+  const bim::PlanAlignment alignment = given ? *given : bim::alignToModel(graph, model, storey);
+  const bim::CheckReport report = bim::checkMap(graph, model, storey, alignment);
+  const std::size_t matched = bim::applyModelPrior(graph, report, model);
+  if (!run.quiet) {
+    std::printf("map: %zu of %zu passages match the model's doors and openings (bim_id in "
+                "scene_graph.json); alignment residual %.3f m; lintel bim check for the rest\n",
+                matched, graph.passages.size(), alignment.residual_m);
+  }
+}
+
 }  // namespace
 
 SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir,
@@ -64,9 +83,17 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir,
   ProgressReporter progress("map", run.quiet);
   pipeline::Config used = config;
   if (run.structure_factors) used.tracking.structure_factors = *run.structure_factors;
+  // The model (and its alignment file) is read before the mapping, so a bad one fails first.
+  std::optional<bim::BuildingModel> model;
+  std::optional<bim::PlanAlignment> given_alignment;
+  if (!run.bim.empty()) {
+    model = bim::importIfc(run.bim);
+    if (run.bim_align != "auto") given_alignment = bim::readAlignment(run.bim_align);
+  }
   pipeline::MapDatasetResult result = pipeline::mapDataset(
       *seq, used,
       {run.poses, run.track, std::ref(progress), run.strict, run.segmenter, run.save_labels});
+  if (model) applyModel(*model, given_alignment, run, result.graph);
   pipeline::writeMapOutputs(out.staging(), result, run.ablation);
   out.commit();
   printSummary(result, out_dir, run.segmenter);
@@ -99,6 +126,14 @@ void addMapCommand(CLI::App& app) {
          "--save-labels", run.save_labels,
          "Write the segmenter's keyframe labels into this folder, for a later --labels DIR")
       ->check(nonEmpty());
+  cmd->add_option("--bim", run.bim,
+                  "An IFC model of the building: passages it has get its door ids and more "
+                  "confidence (docs/bim.md)");
+  cmd->add_option("--bim-storey", run.bim_storey,
+                  "With --bim: the storey mapped (default: the one with the most doors)");
+  cmd->add_option("--align", run.bim_align,
+                  "With --bim: auto (from the walls) or a JSON file with T_model_map")
+      ->capture_default_str();
   args->common.add(*cmd);
   cmd->callback([args] {
     args->run.quiet = args->common.quiet;

@@ -341,6 +341,7 @@ expect_error simulate-ifc-no-walls "storey 'Upper' has no walls" -- simulate --i
 # bim check: a map too small to align with, a bad alignment file.
 printf '{"format":"lintel-scene-graph","version":2,"keyframes":[],"walls":[],"grounds":[],"doors":[],"passages":[],"windows":[],"rooms":[],"floors":[],"edges":[]}' >"$tmp/empty_sg.json"
 expect_error bim-check-no-walls "the map has too few walls to align with" -- bim check "$tmp/empty_sg.json" --ifc "$data/bim/two_rooms_mm.ifc"
+expect_error map-bad-bim "$tmp/cube.ifc: not an IFC STEP file" -- map "$tmp/resim" --out "$tmp/mbim" --bim "$tmp/cube.ifc" -q
 expect_error bim-check-storey-without-walls "storey 'Upper' has no walls to check a map against" -- bim check "$tmp/empty_sg.json" --ifc "$data/bim/two_rooms_mm.ifc" --storey Upper
 echo '{"T_model_map": [[1,0,0,0]]}' >"$tmp/align.json"
 expect_error bim-check-bad-align "$tmp/align.json: T_model_map: expected 4 rows of 4 numbers" -- bim check "$tmp/empty_sg.json" --ifc "$data/bim/two_rooms_mm.ifc" --align "$tmp/align.json"

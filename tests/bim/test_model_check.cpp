@@ -12,6 +12,8 @@
 #include "lintel/bim/ifc_import.hpp"
 #include "lintel/bim/model_check.hpp"
 #include "lintel/core/error.hpp"
+#include "lintel/io/scene_graph_json.hpp"
+#include <nlohmann/json.hpp>
 #include "lintel/sim/floorplan.hpp"
 #include "lintel/sim/random.hpp"
 #include "code_models.hpp"
@@ -329,6 +331,32 @@ TEST(IfcExport, AMapWrittenAsIfcReadsBackWithItsWallsAndDoors) {
   const CheckReport r = checkMap(map, built, 0, alignToModel(map, built, 0));
   EXPECT_EQ(r.count(CheckStatus::kMatched), 4u);
   EXPECT_LT(r.alignment.residual_m, 1e-6);
+}
+
+TEST(ModelPrior, PassagesTheModelHasGetItsIdsAndHalfTheirDoubtGoes) {
+  BuildingModel planned = corridorModel();
+  SceneGraph map = perfectMap(planned, 0, 0.1, {0.3, 0.2});
+  for (auto& p : map.passages) p.confidence = 0.6, p.wall = "w1";  // the north wall
+  // One door the model no longer has: its passage stays as it was.
+  planned.openings.erase(planned.openings.begin());
+  const CheckReport r = checkMap(map, planned, 0, alignToModel(map, planned, 0));
+  EXPECT_EQ(applyModelPrior(map, r, planned), 3u);
+  std::size_t with_id = 0;
+  for (const auto& p : map.passages) {
+    if (p.bim_id) {
+      ++with_id;
+      EXPECT_EQ(*p.bim_id, "door" + p.id.substr(1));  // perfectMap's q<i> is the model's door i
+      EXPECT_NEAR(p.confidence, 0.8, 1e-12);
+    } else {
+      EXPECT_NEAR(p.confidence, 0.6, 1e-12);
+    }
+  }
+  EXPECT_EQ(with_id, 3u);
+  // scene_graph.json keeps the id.
+  const SceneGraph back = io::sceneGraphFromJson(io::sceneGraphToJson(map), "sg.json");
+  for (std::size_t i = 0; i < map.passages.size(); ++i) {
+    EXPECT_EQ(back.passages[i].bim_id, map.passages[i].bim_id);
+  }
 }
 
 TEST(ModelCheck, OnTheRealBuildingsThePerturbationsAreReportedAndNothingElse) {

@@ -301,7 +301,8 @@ TEST(FloorPlanSvg, DegenerateNodesDoNotBreakThePicture) {
   d.plane = Plane{Vector3d::UnitZ(), 0.0};  // no horizontal direction in it
   g.doors.push_back(d);
   g.passages.push_back(
-      {"q0", Vector3d::Zero(), 0.0, 0.0, PassageKind::kUnknown, true, "w0", "d7", 0, 0, false});
+      {"q0", Vector3d::Zero(), 0.0, 0.0, PassageKind::kUnknown, true, "w0", "d7", 0, 0, false,
+       std::nullopt});
   g.rooms.push_back(
       {"r0", {{0, 0}, {1, 0}}, {0, 0}, 0, RoomKind::kRoom, ""});  // two corners: no polygon
   const std::string svg = floorPlanSvg(g);

@@ -531,4 +531,19 @@ CheckReport checkMap(const SceneGraph& map, const BuildingModel& model, std::siz
   return report;
 }
 
+std::size_t applyModelPrior(SceneGraph& map, const CheckReport& report,
+                            const BuildingModel& model) {
+  std::size_t matched = 0;
+  for (const auto& o : report.openings) {
+    if (o.status != CheckStatus::kMatched || !o.model) continue;
+    for (auto& p : map.passages) {
+      if (p.id != o.detected) continue;
+      p.bim_id = model.openings[*o.model].id;
+      p.confidence = 1.0 - (1.0 - p.confidence) / 2.0;
+      ++matched;
+    }
+  }
+  return matched;
+}
+
 }  // namespace lintel::bim

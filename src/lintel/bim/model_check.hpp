@@ -82,6 +82,11 @@ struct CheckReport {
 CheckReport checkMap(const SceneGraph& map, const BuildingModel& model, std::size_t storey,
                      const PlanAlignment& alignment, const CheckOptions& options = {});
 
+/// The model as a prior on the map's passages (lintel map --bim): each passage the check matched
+/// to a model door or opening gets that one's id (SgPassage::bim_id), and half of its doubt goes
+/// (confidence c -> 1 - (1 - c) / 2). Returns how many passages matched.
+std::size_t applyModelPrior(SceneGraph& map, const CheckReport& report, const BuildingModel& model);
+
 nlohmann::json checkReportToJson(const CheckReport& report, const BuildingModel& model);
 /// The plan view: the model's walls and doors, the aligned map's walls and passages, and every
 /// finding marked (docs/bim.md).

@@ -66,6 +66,8 @@ struct SgPassage {
   double confidence = 0;
   int traversals = 0;    ///< wall crossings by the camera that support it (strategy I)
   bool opening = false;  ///< found as a geometric opening in its wall (strategy II)
+  /// The building model's door or opening it matches (lintel map --bim), when one does.
+  std::optional<std::string> bim_id;
 };
 
 struct SgWindow {

@@ -183,6 +183,7 @@ json sceneGraphToJson(const SceneGraph& g) {
          {"confidence", p.confidence},
          {"evidence",
           {{"traversals", p.traversals}, {"opening", p.opening}, {"door", p.door.has_value()}}}});
+    if (p.bim_id) j["passages"].back()["bim_id"] = *p.bim_id;
   }
   j["windows"] = json::array();
   for (const auto& w : g.windows) {
@@ -284,6 +285,7 @@ SceneGraph sceneGraphFromJson(const json& j, const fs::path& file) {
     p.wall = f.text("wall");
     p.door = f.optionalText("door");
     p.confidence = f.number("confidence", 0.0);
+    if (f.has("bim_id")) p.bim_id = f.optionalText("bim_id");
     if (f.has("evidence")) {
       // "door" repeats whether `door` is set, for readers of the evidence alone; it must agree.
       const JsonFields ev(f.object("evidence"), f.pathOf("evidence"), file);
