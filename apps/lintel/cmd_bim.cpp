@@ -147,8 +147,7 @@ void addBimPlan(CLI::App& bim) {
       ->required();
   cmd->callback([args] {
     const bim::BuildingModel model = bim::importIfc(args->ifc);
-    const std::size_t storey =
-        args->storey.empty() ? bim::busiestStorey(model) : model.storeyIndex(args->storey);
+    const std::size_t storey = bim::chosenStorey(model, args->storey);
     const bim::StoreyPlan plan = bim::storeyPlan(model, storey, args->seed);
     sim::writeFloorPlan(args->out, plan.plan);
     std::printf("bim plan: storey '%s': %zu walls, %zu openings, %zu rooms -> %s\n",
@@ -216,8 +215,7 @@ void addBimCheck(CLI::App& bim) {
   cmd->callback([args] {
     const SceneGraph map = io::readSceneGraph(args->scene_graph);
     const bim::BuildingModel model = bim::importIfc(args->ifc);
-    const std::size_t storey =
-        args->storey.empty() ? bim::busiestStorey(model) : model.storeyIndex(args->storey);
+    const std::size_t storey = bim::chosenStorey(model, args->storey);
     const bim::PlanAlignment alignment = args->align == "auto"
                                              ? bim::alignToModel(map, model, storey)
                                              : bim::readAlignment(args->align);

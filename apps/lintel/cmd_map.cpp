@@ -60,8 +60,7 @@ void printSummary(const pipeline::MapDatasetResult& r, const std::string& out,
 // lintel map --bim: passages the model has gain its door ids and confidence (docs/bim.md).
 void applyModel(const bim::BuildingModel& model, const std::optional<bim::PlanAlignment>& given,
                 const MapRunArgs& run, SceneGraph& graph) {
-  const std::size_t storey =
-      run.bim_storey.empty() ? bim::busiestStorey(model) : model.storeyIndex(run.bim_storey);
+  const std::size_t storey = bim::chosenStorey(model, run.bim_storey);
   const bim::PlanAlignment alignment = given ? *given : bim::alignToModel(graph, model, storey);
   const bim::CheckReport report = bim::checkMap(graph, model, storey, alignment);
   const std::size_t matched = bim::applyModelPrior(graph, report, model);

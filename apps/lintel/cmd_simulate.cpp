@@ -39,8 +39,7 @@ sim::FloorPlan planOf(const SimulateArgs& args, const pipeline::Config& config) 
   if (!args.floorplan.empty()) return sim::readFloorPlan(args.floorplan);
   if (args.ifc.empty()) return sim::makePreset(args.preset, args.seed);
   const bim::BuildingModel model = bim::importIfc(args.ifc);
-  const std::size_t storey =
-      args.storey.empty() ? bim::busiestStorey(model) : model.storeyIndex(args.storey);
+  const std::size_t storey = bim::chosenStorey(model, args.storey);
   bim::StoreyPlan storey_plan =
       bim::walkableStoreyPlan(model, storey, args.seed, config.walk, config.camera.fps);
   for (const auto& note : storey_plan.notes) spdlog::warn("{}: {}", args.ifc, note);

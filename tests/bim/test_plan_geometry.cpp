@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "lintel/bim/plan_geometry.hpp"
+#include "lintel/sim/floorplan.hpp"
 
 namespace lintel::bim {
 namespace {
@@ -65,7 +66,7 @@ TEST(PlanGeometry, TheBottomOutlineOfAnLShapedSpaceIsItsFootprint) {
   const std::vector<Eigen::Vector2d> ring = {{0, 0}, {0, 2}, {0, 4}, {2, 4}, {2, 2}, {5, 2}, {5, 0}};
   const auto outline = bottomOutline(extrudedTriangles(ring, 2.5));
   ASSERT_EQ(outline.size(), 6u);  // the collinear point is gone
-  EXPECT_NEAR(signedArea(outline), 2 * 4 + 3 * 2, 1e-9);  // counter-clockwise now
+  EXPECT_NEAR(sim::signedPolygonArea(outline), 2 * 4 + 3 * 2, 1e-9);  // counter-clockwise now
 }
 
 TEST(PlanGeometry, ABodyWithNoClosedBottomHasNoOutline) {

@@ -41,6 +41,8 @@
 #include <ifcpp/model/BuildingObject.h>
 #include <ifcpp/writer/WriterSTEP.h>
 
+#include "lintel/bim/model_check.hpp"
+
 namespace lintel::bim {
 namespace {
 
@@ -157,9 +159,7 @@ WallFrame wallFrame(const SgWall& w, const Eigen::Matrix3d& level) {
 }  // namespace
 
 std::string exportIfc(const SceneGraph& map, const std::string& name) {
-  const Eigen::Matrix3d level =
-      Eigen::Quaterniond::FromTwoVectors(map.up().normalized(), Eigen::Vector3d::UnitZ())
-          .toRotationMatrix();
+  const Eigen::Matrix3d level = levelling(map.up());
   Builder b;
   auto metre = b.add<IfcSIUnit>();
   metre->m_UnitType = std::make_shared<IfcUnitEnum>(IfcUnitEnum::ENUM_LENGTHUNIT);

@@ -52,11 +52,6 @@ struct ModelLine {
   int face = 0;  // 0: centre line, -1 / +1: the faces
 };
 
-Eigen::Matrix3d levelling(const Eigen::Vector3d& up) {
-  return Eigen::Quaterniond::FromTwoVectors(up.normalized(), Eigen::Vector3d::UnitZ())
-      .toRotationMatrix();
-}
-
 std::vector<MapWallPlan> mapWalls(const SceneGraph& map, const Eigen::Matrix3d& level,
                                   double min_length) {
   std::vector<MapWallPlan> out;
@@ -255,11 +250,11 @@ void checkOpenings(const SceneGraph& map, const BuildingModel& model, std::size_
 }
 
 void checkWalls(const SceneGraph& map, const BuildingModel& model, std::size_t storey,
-                const CheckOptions& options, CheckReport& report) {
+                const std::vector<ModelLine>& lines, const CheckOptions& options,
+                CheckReport& report) {
   const PlanAlignment& align = report.alignment;
   const Rigid2 T{align.yaw, align.translation};
   const std::vector<MapWallPlan> walls = mapWalls(map, align.level, options.min_map_wall);
-  const std::vector<ModelLine> lines = modelLines(model, storey);
   // Each map wall goes to the model wall it lies closest to, when within the deviation limits.
   std::vector<int> model_of(walls.size(), -1);
   std::vector<Fit> fit_of(walls.size());
@@ -401,6 +396,11 @@ void requireWalls(const BuildingModel& model, std::size_t storey,
 
 }  // namespace
 
+Eigen::Matrix3d levelling(const Eigen::Vector3d& up) {
+  return Eigen::Quaterniond::FromTwoVectors(up.normalized(), Eigen::Vector3d::UnitZ())
+      .toRotationMatrix();
+}
+
 Eigen::Vector2d PlanAlignment::toModel(const Eigen::Vector3d& map_point) const {
   return Eigen::Rotation2Dd(yaw).toRotationMatrix() * (level * map_point).head<2>() + translation;
 }
@@ -513,7 +513,8 @@ std::size_t CheckReport::count(CheckStatus status, bool walls_not_openings) cons
 
 CheckReport checkMap(const SceneGraph& map, const BuildingModel& model, std::size_t storey,
                      const PlanAlignment& alignment, const CheckOptions& options) {
-  requireWalls(model, storey, modelLines(model, storey));
+  const std::vector<ModelLine> lines = modelLines(model, storey);
+  requireWalls(model, storey, lines);
   CheckReport report;
   report.model_file = model.file;
   report.storey = storey;
@@ -527,7 +528,7 @@ CheckReport checkMap(const SceneGraph& map, const BuildingModel& model, std::siz
   }
   std::sort(report.visited_spaces.begin(), report.visited_spaces.end());
   checkOpenings(map, model, storey, options, report);
-  checkWalls(map, model, storey, options, report);
+  checkWalls(map, model, storey, lines, options, report);
   return report;
 }
 

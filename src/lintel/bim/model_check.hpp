@@ -15,6 +15,10 @@
 
 namespace lintel::bim {
 
+/// The rotation that turns a map's up direction onto +z (the shortest one): what the check
+/// aligns in plan and the export writes.
+Eigen::Matrix3d levelling(const Eigen::Vector3d& up);
+
 /// Map to model in plan, after levelling the map by its up direction: model = R(yaw) map + t.
 struct PlanAlignment {
   Eigen::Matrix3d level = Eigen::Matrix3d::Identity();  ///< turns the map's up onto +z

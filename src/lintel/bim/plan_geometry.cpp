@@ -5,6 +5,8 @@
 #include <map>
 #include <utility>
 
+#include "lintel/sim/floorplan.hpp"
+
 namespace lintel::bim {
 namespace {
 
@@ -53,14 +55,6 @@ std::vector<Eigen::Vector2d> withoutCollinear(const std::vector<Eigen::Vector2d>
 
 }  // namespace
 
-double signedArea(const std::vector<Eigen::Vector2d>& ring) {
-  double twice = 0.0;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    twice += ring[j].x() * ring[i].y() - ring[i].x() * ring[j].y();
-  }
-  return twice / 2.0;
-}
-
 std::optional<PlanBox> minimumAreaBox(const std::vector<Eigen::Vector2d>& points) {
   if (points.size() < 3) return std::nullopt;
   // Work relative to the first point: georeferenced models sit far from the origin.
@@ -69,7 +63,7 @@ std::optional<PlanBox> minimumAreaBox(const std::vector<Eigen::Vector2d>& points
   local.reserve(points.size());
   for (const auto& p : points) local.push_back(p - origin);
   const std::vector<Eigen::Vector2d> hull = convexHull(std::move(local));
-  const double hull_area = signedArea(hull);
+  const double hull_area = sim::signedPolygonArea(hull);
   if (hull.size() < 3 || !(hull_area > 1e-12)) return std::nullopt;
 
   // The minimum-area rectangle has a side on a hull edge.
@@ -156,10 +150,10 @@ std::vector<Eigen::Vector2d> bottomOutline(const std::vector<Face3>& faces, doub
       }
     }
     if (!closed || ring.size() < 3) continue;
-    const double area = std::abs(signedArea(ring));
+    const double area = std::abs(sim::signedPolygonArea(ring));
     if (area > best_area) best = std::move(ring), best_area = area;
   }
-  if (signedArea(best) < 0) std::reverse(best.begin(), best.end());
+  if (sim::signedPolygonArea(best) < 0) std::reverse(best.begin(), best.end());
   return withoutCollinear(best);
 }
 

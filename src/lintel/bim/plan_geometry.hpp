@@ -30,7 +30,4 @@ using Face3 = std::vector<Eigen::Vector3d>;
 std::vector<Eigen::Vector2d> bottomOutline(const std::vector<Face3>& faces,
                                            double tolerance = 0.01);
 
-/// Signed area (counter-clockwise positive) of an open ring.
-double signedArea(const std::vector<Eigen::Vector2d>& ring);
-
 }  // namespace lintel::bim

@@ -69,16 +69,8 @@ double depthBeyond(const BuildingModel& model, const BimOpening& o, int side) {
   const BimWall& w = model.walls[o.wall];
   const Eigen::Vector2d from = w.start + w.direction() * o.offset;
   const Eigen::Vector2d dir = w.normal() * side;
-  const auto& ring = model.spaces[*space].footprint;
-  double depth = INFINITY;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Eigen::Vector2d e = ring[i] - ring[j], q = ring[j] - from;
-    const double denom = dir.x() * e.y() - dir.y() * e.x();
-    if (std::abs(denom) < 1e-12) continue;
-    const double t = (q.x() * e.y() - q.y() * e.x()) / denom;
-    const double u = (q.x() * dir.y() - q.y() * dir.x()) / denom;
-    if (u >= 0 && u <= 1 && t > w.thickness / 2 + 0.05) depth = std::min(depth, t);
-  }
+  const double depth =
+      sim::rayToOutline(model.spaces[*space].footprint, from, dir, w.thickness / 2 + 0.05);
   return std::isfinite(depth) ? depth - w.thickness / 2 : 0.0;
 }
 
@@ -240,16 +232,6 @@ bool nearWall(const sim::FloorPlan& plan, const Eigen::Vector2d& p, double slack
   return false;
 }
 
-double distanceToRing(const std::vector<Eigen::Vector2d>& ring, const Eigen::Vector2d& p) {
-  double best = INFINITY;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Eigen::Vector2d ab = ring[i] - ring[j];
-    const double t = std::clamp((p - ring[j]).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
-    best = std::min(best, (ring[j] + t * ab - p).norm());
-  }
-  return best;
-}
-
 // How long a stretch of two rooms' boundaries touches (within 5 cm) with no wall along it.
 double openBoundary(const sim::FloorPlan& plan, const sim::Room& a, const sim::Room& b) {
   constexpr double kStep = 0.05;
@@ -258,7 +240,7 @@ double openBoundary(const sim::FloorPlan& plan, const sim::Room& a, const sim::R
     const Eigen::Vector2d e = a.polygon[i] - a.polygon[j];
     for (double s = kStep / 2; s < e.norm(); s += kStep) {
       const Eigen::Vector2d p = a.polygon[j] + e.normalized() * s;
-      if (distanceToRing(b.polygon, p) < 0.05 && !nearWall(plan, p, 0.03)) open += kStep;
+      if (sim::distanceToOutline(b.polygon, p) < 0.05 && !nearWall(plan, p, 0.03)) open += kStep;
     }
   }
   return open;
@@ -434,7 +416,8 @@ StoreyPlan walkableStoreyPlan(const BuildingModel& model, std::size_t storey, st
   }
 }
 
-std::size_t busiestStorey(const BuildingModel& model) {
+std::size_t chosenStorey(const BuildingModel& model, const std::string& name) {
+  if (!name.empty()) return model.storeyIndex(name);
   std::vector<int> passages(model.storeys.size(), 0);
   for (const auto& o : model.openings) passages[o.storey] += o.isPassageKind();
   return std::max_element(passages.begin(), passages.end()) - passages.begin();

@@ -30,7 +30,8 @@ StoreyPlan storeyPlan(const BuildingModel& model, std::size_t storey, std::uint6
 StoreyPlan walkableStoreyPlan(const BuildingModel& model, std::size_t storey, std::uint64_t seed,
                               const sim::WalkOptions& walk, double fps);
 
-/// The storey with the most doors and doorways (the lowest of them on a tie).
-std::size_t busiestStorey(const BuildingModel& model);
+/// The storey with this name or GlobalId (BuildingModel::storeyIndex); with an empty name, the
+/// one with the most doors and doorways (the lowest of them on a tie).
+std::size_t chosenStorey(const BuildingModel& model, const std::string& name);
 
 }  // namespace lintel::bim

@@ -245,12 +245,46 @@ bool pointInPolygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vecto
   return inside;
 }
 
-double polygonArea(const std::vector<Eigen::Vector2d>& poly) {
+double signedPolygonArea(const std::vector<Eigen::Vector2d>& poly) {
   double twice = 0.0;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
     twice += poly[j].x() * poly[i].y() - poly[i].x() * poly[j].y();
   }
-  return std::abs(twice) / 2.0;
+  return twice / 2.0;
+}
+
+double polygonArea(const std::vector<Eigen::Vector2d>& poly) {
+  return std::abs(signedPolygonArea(poly));
+}
+
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+double distanceToOutline(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  double best = INFINITY;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    best = std::min(best, distanceToSegment(p, poly[j], poly[i]));
+  }
+  return best;
+}
+
+double rayToOutline(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& from,
+                    const Eigen::Vector2d& direction, double beyond) {
+  double first = INFINITY;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    // Where from + t * direction meets edge j-i (at u along it).
+    const Eigen::Vector2d e = poly[i] - poly[j], q = poly[j] - from;
+    const double denom = direction.x() * e.y() - direction.y() * e.x();
+    if (std::abs(denom) < 1e-12) continue;
+    const double t = (q.x() * e.y() - q.y() * e.x()) / denom;
+    const double u = (q.x() * direction.y() - q.y() * direction.x()) / denom;
+    if (u >= 0.0 && u <= 1.0 && t > beyond) first = std::min(first, t);
+  }
+  return first;
 }
 
 std::optional<std::size_t> roomAt(const FloorPlan& plan, const Eigen::Vector2d& p) {

@@ -169,6 +169,17 @@ std::optional<std::size_t> roomAt(const FloorPlan& plan, const Eigen::Vector2d& 
 
 bool pointInPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 double polygonArea(const std::vector<Eigen::Vector2d>& polygon);
+/// Signed area of an open ring: positive when it runs counter-clockwise.
+double signedPolygonArea(const std::vector<Eigen::Vector2d>& polygon);
+/// Distance from p to the segment a-b.
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b);
+/// Distance from p to the outline of an open ring.
+double distanceToOutline(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
+/// How far along the ray from + t * direction the ring's outline is first met for t > beyond;
+/// infinity when it never is.
+double rayToOutline(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& from,
+                    const Eigen::Vector2d& direction, double beyond);
 
 std::string_view openingKindName(OpeningKind kind);
 std::string_view objectClassName(ObjectClass cls);

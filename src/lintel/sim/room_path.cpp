@@ -26,13 +26,6 @@ bool segmentsMeet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eige
   return on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b);
 }
 
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
-  return (a + t * ab - p).norm();
-}
-
 struct RoomShape {
   std::vector<Eigen::Vector2d> ring;     // counter-clockwise
   std::vector<Eigen::Vector2d> reflex;   // its inner corners
@@ -51,11 +44,7 @@ bool insideConvex(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2
 
 RoomShape roomOf(const std::vector<Eigen::Vector2d>& polygon, double clearance) {
   RoomShape room{polygon, {}, {}, {}};
-  double twice_area = 0.0;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    twice_area += cross(polygon[j], polygon[i]);
-  }
-  if (twice_area < 0) std::reverse(room.ring.begin(), room.ring.end());
+  if (signedPolygonArea(polygon) < 0) std::reverse(room.ring.begin(), room.ring.end());
   const std::size_t n = room.ring.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d& prev = room.ring[(i + n - 1) % n];
@@ -155,11 +144,7 @@ std::vector<Obstacle> wallsInside(const FloorPlan& plan, std::size_t room, doubl
     if (w.storey != plan.rooms[room].storey) continue;
     const Eigen::Vector2d mid = (w.start + w.end) / 2;
     if (!pointInPolygon(ring, mid)) continue;
-    double to_outline = INFINITY;
-    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-      to_outline = std::min(to_outline, distanceToSegment(mid, ring[j], ring[i]));
-    }
-    if (to_outline <= w.thickness / 2 + 0.05) continue;  // a wall that bounds the room
+    if (distanceToOutline(ring, mid) <= w.thickness / 2 + 0.05) continue;  // it bounds the room
     auto box = [&](double clearance) {
       const Eigen::Vector2d t = w.direction() * clearance;
       const Eigen::Vector2d n = w.normal() * (w.thickness / 2 + clearance);

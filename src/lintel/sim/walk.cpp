@@ -269,18 +269,8 @@ class TourPlanner {
   double standOff(std::size_t room, const Eigen::Vector2d& centre,
                   const Eigen::Vector2d& direction, double wanted) const {
     constexpr double kFromFarSide = 0.3, kLeast = 0.35;
-    const auto& polygon = plan_.rooms[room].polygon;
-    double far_side = INFINITY;
-    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-      // Where the ray centre + t * direction meets edge j-i, for t beyond the near wall face.
-      const Eigen::Vector2d e = polygon[i] - polygon[j];
-      const double denom = direction.x() * e.y() - direction.y() * e.x();
-      if (std::abs(denom) < 1e-12) continue;
-      const Eigen::Vector2d w = polygon[j] - centre;
-      const double t = (w.x() * e.y() - w.y() * e.x()) / denom;
-      const double u = (w.x() * direction.y() - w.y() * direction.x()) / denom;
-      if (u >= 0.0 && u <= 1.0 && t > kLeast) far_side = std::min(far_side, t);
-    }
+    // The far side: the room's outline beyond the near wall face.
+    const double far_side = rayToOutline(plan_.rooms[room].polygon, centre, direction, kLeast);
     return std::clamp(far_side - kFromFarSide, kLeast, wanted);
   }
 
