@@ -2,7 +2,7 @@
 # may use the layers listed before it and none after: each layer compiles against an include
 # folder that holds only its own headers and those below it, so a layer that includes one above
 # fails to build. Users link the one target lintel::lintel, which brings every layer.
-set(LINTEL_LAYERS core io sim perception tracking mapping passages topology pipeline eval bim)
+set(LINTEL_LAYERS core io sim perception tracking mapping passages topology pipeline eval bim view)
 
 set(lintel_layer_targets "")
 set(lintel_visible_layers "")
@@ -178,6 +178,14 @@ lintel_layer(bim
     lintel/bim/plan_geometry.cpp
     lintel/bim/storey_plan.cpp
   PRIVATE IfcPlusPlus::IfcPlusPlus opencv_imgproc)
+
+# What `lintel view` puts into its page (docs/viewer.md): the scene graph as world geometry and
+# the routes between its rooms. The page's own code is the viewer/ folder (JavaScript, npm).
+lintel_layer(view
+  SOURCES
+    lintel/view/scene_view.cpp
+  USES core io topology
+  PRIVATE TBB::tbb)
 
 # The one target users link: every layer, and the whole include tree.
 add_library(lintel INTERFACE)

@@ -44,6 +44,7 @@ add_executable(lintel_tests
   tracking/test_pose_refinement.cpp
   tracking/test_tracker.cpp
   tracking/test_tracking_parts.cpp
+  view/test_scene_view.cpp
 )
 target_link_libraries(lintel_tests PRIVATE lintel GTest::gtest_main opencv_imgcodecs TBB::tbb Ceres::ceres)
 target_compile_definitions(lintel_tests PRIVATE
@@ -100,3 +101,18 @@ endif()
 add_test(NAME segmenter.models_are_what_the_script_writes
          COMMAND ${segmenter_python} ${CMAKE_CURRENT_SOURCE_DIR}/data/segmenter/make_models.py --check)
 set_tests_properties(segmenter.models_are_what_the_script_writes PROPERTIES SKIP_RETURN_CODE 77)
+
+# The viewer in a real browser (viewer/tests, docs/viewer.md): when lintel has the viewer bundled
+# in and Chromium and playwright-core are here (scripts/setup installs playwright-core with the
+# viewer's packages; .ci/run installs Debian's chromium). A fresh machine without node skips it.
+find_program(LINTEL_CHROMIUM NAMES chromium chromium-browser)
+if(LINTEL_VIEWER_PAGE AND LINTEL_CHROMIUM
+   AND EXISTS ${PROJECT_SOURCE_DIR}/viewer/node_modules/playwright-core/package.json)
+  add_test(NAME viewer.browser
+           COMMAND ${LINTEL_NODE} --test ${PROJECT_SOURCE_DIR}/viewer/tests/)
+  set_tests_properties(viewer.browser PROPERTIES
+    ENVIRONMENT "LINTEL=$<TARGET_FILE:lintel_cli>;LINTEL_VIEW_OUT=${CMAKE_BINARY_DIR}/viewer-tests;LINTEL_CHROMIUM=${LINTEL_CHROMIUM}"
+    TIMEOUT 300)
+else()
+  message(STATUS "viewer.browser: not registered (needs the bundled viewer, chromium and viewer/node_modules)")
+endif()

@@ -13,5 +13,6 @@ void addEvalCommand(CLI::App& app);
 void addEvalTrajectoryCommand(CLI::App& app);
 void addRouteCommand(CLI::App& app);
 void addBimCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 }  // namespace lintel::cli

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   lintel::cli::addEvalCommand(app);
   lintel::cli::addEvalTrajectoryCommand(app);
   lintel::cli::addRouteCommand(app);
+  lintel::cli::addViewCommand(app);
   lintel::cli::addBimCommand(app);
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);

@@ -254,8 +254,9 @@ std::vector<cv::Point> taut(const Grid& grid, const std::vector<cv::Point>& path
   return out;
 }
 
-std::vector<Eigen::Vector2d> metricPath(const SceneGraph& g, const PlanFrame& plan,
-                                        const RoomPath& route, const RouteOptions& o) {
+// The first room's centroid, each passage's centre, the last room's centroid.
+std::vector<Eigen::Vector2d> waypointsOf(const SceneGraph& g, const PlanFrame& plan,
+                                         const RoomPath& route) {
   std::vector<Eigen::Vector2d> waypoints{findRoom(g, route.rooms.front()).centroid};
   for (const auto& id : route.passages) {
     for (const auto& p : g.passages) {
@@ -263,6 +264,12 @@ std::vector<Eigen::Vector2d> metricPath(const SceneGraph& g, const PlanFrame& pl
     }
   }
   waypoints.push_back(findRoom(g, route.rooms.back()).centroid);
+  return waypoints;
+}
+
+std::vector<Eigen::Vector2d> metricPath(const SceneGraph& g, const PlanFrame& plan,
+                                        const RoomPath& route, const RouteOptions& o) {
+  const std::vector<Eigen::Vector2d> waypoints = waypointsOf(g, plan, route);
   // With the clearance first; hugging the walls if that leaves no way; straight lines last.
   for (double clearance : {o.clearance, 0.0}) {
     const Grid grid = walkable(g, plan, route, o, clearance);
@@ -311,7 +318,7 @@ Route planRoute(const SceneGraph& graph, const std::string& from, const std::str
       if (p.id == id && !p.traversable) route.closed_doors.push_back(p.door.value_or(p.id));
     }
   }
-  route.path = metricPath(graph, plan, *rooms, o);
+  route.path = o.metric_path ? metricPath(graph, plan, *rooms, o) : waypointsOf(graph, plan, *rooms);
   for (std::size_t i = 1; i < route.path.size(); ++i)
     route.length += (route.path[i] - route.path[i - 1]).norm();
   const double floor =

@@ -28,6 +28,9 @@ struct RouteOptions {
   bool through_closed_doors = false;
   double cell = 0.05;       ///< m; grid of the metric path
   double clearance = 0.15;  ///< m kept from walls (less in passages narrower than twice this)
+  /// false: `path` is the straight legs from room centroid through each passage's centre, with
+  /// no grid search (the same rooms and passages; for many routes at once, as lintel view).
+  bool metric_path = true;
 };
 
 struct Route {
