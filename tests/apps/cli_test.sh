@@ -193,6 +193,21 @@ PY
 expect_output route-leg-without-cells "route: 8.00 m along the path (4 points)" -- route "$tmp/enclosed.json" --from r0 --to r2
 expect_output route-leg-without-cells-back "route: 8.00 m along the path (4 points)" -- route "$tmp/enclosed.json" --from r2 --to r0
 expect_error route-dangling-wall "$tmp/dangling.json: passages[1].wall: no wall 'w9' in the graph" -- route "$tmp/dangling.json" --from r0 --to r2
+
+# lintel view: the page with its data and every pair's route, or (built without node) one line
+# saying how to get the viewer; bad inputs are one line each and leave no page.
+if "$lintel" view "$tmp/rooms.json" -o "$tmp/rooms.html" >"$tmp/out" 2>"$tmp/err"; then
+  grep -qF "view: wrote $tmp/rooms.html" "$tmp/out" || fail "view: $(cat "$tmp/out")"
+  grep -qF '<script type="application/json" id="lintel-view-data">' "$tmp/rooms.html" || fail "view: the page holds no data"
+  grep -qF '"r1\u003er0":{"found":true' "$tmp/rooms.html" || fail "view: the page lacks the route r1 -> r0"
+  expect_error view-dangling-wall "$tmp/dangling.json: passages[1].wall: no wall 'w9' in the graph" -- view "$tmp/dangling.json" -o "$tmp/dangling.html"
+  [ ! -e "$tmp/dangling.html" ] || fail "view: a bad scene graph left a page"
+  expect_error view-bad-ply "$tmp/c.yaml" -- view "$tmp/rooms.json" --ply "$tmp/c.yaml" -o "$tmp/x.html"
+  expect_error view-missing-trajectory "$tmp/none.txt" -- view "$tmp/rooms.json" --trajectory "$tmp/none.txt" -o "$tmp/x.html"
+  expect_error view-unwritable "$tmp/rooms.json" -- view "$tmp/rooms.json" -o "$tmp/rooms.json/x.html"
+else
+  grep -qF "this lintel was built without the 3D viewer" "$tmp/err" || fail "view: $(cat "$tmp/err")"
+fi
 expect_error eval-dangling-wall "$tmp/dangling.json: passages[1].wall: no wall 'w9' in the graph" -- eval "$tmp/dangling.json" "$tmp/office/ground_truth.json"
 # Every edge of scene_graph.dot names declared nodes (windows and floors were not declared).
 awk '/^  [a-z0-9]+ \[/ { declared[$1] = 1 }

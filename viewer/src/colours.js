@@ -3,7 +3,7 @@
 export const colours = {
   wall: '#3b3b3b',
   wallFace: '#b9b4aa',
-  ground: '#d8d4cc',
+  ground: '#eae8e3',
   window: '#3a8fd0',
   windowFill: '#dcefff',
   doorway: '#2e9e44',

@@ -44,6 +44,13 @@ function indexGraph(data) {
   return { node, edgesOf: (id) => edgesOf.get(id) || [], anchorOf: (id) => node(id)?.anchor };
 }
 
+function softwareRenderer() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  return /swiftshader|llvmpipe|software/i.test(name);
+}
+
 // The size of the bounds in the plan frame (e1, e2): what a top-down view has to show.
 function planSize(frame, lo, hi) {
   const e1 = new THREE.Vector3(...frame.e1);
@@ -72,9 +79,13 @@ class Viewer {
     this.planSize = planSize(data.frame, this.lo, this.hi);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color('#f4f3ef');
-    const light = new THREE.HemisphereLight('#ffffff', '#8a8070', 2.5);
-    light.position.copy(this.up);  // sky above the map's floor, whatever the world's axes
-    this.scene.add(light);
+    const sky = new THREE.HemisphereLight('#ffffff', '#b8b0a0', 2.2);
+    sky.position.copy(this.up);  // sky above the map's floor, whatever the world's axes
+    // A low sun, so walls facing different ways get different shades.
+    const sun = new THREE.DirectionalLight('#ffffff', 0.9);
+    sun.position.copy(this.up).add(new THREE.Vector3(...data.frame.e1).multiplyScalar(0.8))
+      .add(new THREE.Vector3(...data.frame.e2).multiplyScalar(-0.5));
+    this.scene.add(sky, sun);
     this.relations = new Map();
     this.lastRoom = null;
     this.frames = 0;
@@ -89,7 +100,9 @@ class Viewer {
 
   setUpRenderers() {
     const view = document.getElementById('view');
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // A software rasteriser (SwiftShader, llvmpipe: no GPU) pays for every sample it draws.
+    this.software = softwareRenderer();
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.software });
     this.renderer.setPixelRatio(window.devicePixelRatio);
     view.append(this.renderer.domElement);
     this.labels = new CSS2DRenderer();
@@ -128,6 +141,7 @@ class Viewer {
   }
 
   setTopDown(on) {
+    document.getElementById('tooltip').hidden = true;
     this.topDown = on;
     this.camera = on ? this.ortho : this.perspective;
     this.orbit.enabled = !on;
@@ -171,6 +185,7 @@ class Viewer {
       down = null;
     });
     element.addEventListener('pointermove', (e) => this.hover(e));
+    element.addEventListener('pointerleave', () => { document.getElementById('tooltip').hidden = true; });
   }
 
   pick(event) {
@@ -324,6 +339,7 @@ function testHooks(viewer) {
     selected() { return viewer.selectedId; },
     routeShown() { return viewer.routeKey; },
     topDown() { return viewer.topDown; },
+    software() { return viewer.software; },
     setTopDown(on) { viewer.setTopDown(on); },
     frames() { return viewer.frames; },
     // Renders for `seconds` while the camera orbits, for the size benchmark: frames per second.

@@ -71,7 +71,8 @@ function roomMesh(data) {
     if (room.outline.length < 3) return;
     const contour = room.outline.map(toPlan);
     const triangles = THREE.ShapeUtils.triangulateShape(contour, []);
-    colour.set(roomPalette[index % roomPalette.length]);
+    // The floor plan's fills at 60 % over the ground, mixed here: opaque floors draw faster.
+    colour.set(colours.ground).lerp(new THREE.Color(roomPalette[index % roomPalette.length]), 0.6);
     for (const triangle of triangles) {
       for (const v of triangle) {
         positions.push(...room.outline[v]);
@@ -83,9 +84,7 @@ function roomMesh(data) {
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
   geometry.setAttribute('color', new THREE.Float32BufferAttribute(rgb, 3));
-  const mesh = new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({
-    vertexColors: true, side: THREE.DoubleSide, transparent: true, opacity: 0.6, depthWrite: false,
-  }));
+  const mesh = new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.DoubleSide }));
   mesh.userData.idOf = (hit) => triangleRoom[hit.faceIndex];
   // Floors a little above their storey's height, so the ground does not hide them.
   mesh.position.set(...data.frame.up).multiplyScalar(0.02);
@@ -106,11 +105,16 @@ function roomLabels(data) {
   return group;
 }
 
-// A camera of every keyframe as a small frustum (OpenCV axes: z forward, y down), and a point
-// at its centre to pick it by.
+// Frustums beyond this many are thinned by a stride (every keyframe keeps its point): 10,000
+// cameras of 16 line ends each would cost a software renderer most of its frame.
+const maxFrustums = 1500;
+
+// A small frustum for keyframes (OpenCV axes: z forward, y down), and a point at the centre of
+// every keyframe to pick it by.
 function keyframeObjects(data) {
   const kf = data.keyframes;
-  const n = kf.ids.length;
+  const stride = Math.max(1, Math.ceil(kf.ids.length / maxFrustums));
+  const n = Math.ceil(kf.ids.length / stride);
   const corners = [[-0.1, -0.075, 0.12], [0.1, -0.075, 0.12], [0.1, 0.075, 0.12], [-0.1, 0.075, 0.12]];
   const q = new THREE.Quaternion();
   const c = new THREE.Vector3();
@@ -118,7 +122,7 @@ function keyframeObjects(data) {
   const lines = new Float32Array(n * 8 * 2 * 3);
   let o = 0;
   const put = (p) => { lines[o++] = p.x; lines[o++] = p.y; lines[o++] = p.z; };
-  for (let i = 0; i < n; i++) {
+  for (let i = 0; i < kf.ids.length; i += stride) {
     c.fromArray(kf.positions, 3 * i);
     q.fromArray(kf.orientations, 4 * i);
     const world = corners.map((k) => v.set(...k).applyQuaternion(q).add(c).clone());
@@ -162,11 +166,11 @@ export function buildObjects(data) {
   const layers = {
     trajectory: [trajectoryLine(data)],
     keyframes: [keyframes.frustums, keyframes.centres],
-    walls: [quadMesh(data.walls, (w) => w.panels, () => colours.wallFace, 0.85),
+    walls: [quadMesh(data.walls, (w) => w.panels, () => colours.wallFace, 1),
       quadMesh(data.walls, (w) => w.caps, () => colours.wall, 1),
       outlines(data.walls, (w) => w.panels, () => colours.wall)],
     points: data.points.positions.length ? [pointCloud(data)] : [],
-    grounds: [quadMesh(data.grounds, one, () => colours.ground, 0.35)],
+    grounds: [quadMesh(data.grounds, one, () => colours.ground, 1)],
     doors: [quadMesh(data.doors, (d) => [d.corners, d.top], doorColour, 0.95),
       outlines(data.doors, one, doorColour)],
     windows: [quadMesh(data.windows, one, () => colours.windowFill, 0.7),
@@ -202,15 +206,19 @@ export function relationLines(data, anchorOf, relation) {
 export function routeObject(path) {
   const group = new THREE.Group();
   const points = path.map((p) => new THREE.Vector3(...p));
-  const material = new THREE.MeshBasicMaterial({ color: colours.route });
+  // Drawn over everything: a route behind a wall is still the route.
+  const material = new THREE.MeshBasicMaterial({ color: colours.route, depthTest: false, transparent: true, opacity: 0.9 });
   if (points.length >= 2) {
     const curve = new THREE.CurvePath();
     for (let i = 1; i < points.length; i++) curve.add(new THREE.LineCurve3(points[i - 1], points[i]));
-    group.add(new THREE.Mesh(new THREE.TubeGeometry(curve, Math.max(8, 4 * points.length), 0.05, 8), material));
+    const tube = new THREE.Mesh(new THREE.TubeGeometry(curve, Math.max(8, 4 * points.length), 0.05, 8), material);
+    tube.renderOrder = 9;
+    group.add(tube);
   }
   for (const p of [points[0], points[points.length - 1]]) {
     if (!p) continue;
     const ball = new THREE.Mesh(new THREE.SphereGeometry(0.12, 16, 12), material);
+    ball.renderOrder = 9;
     ball.position.copy(p);
     group.add(ball);
   }
