@@ -41,7 +41,9 @@ if(viewer_ready AND NOT LINTEL_BUILD_VIEWER STREQUAL "OFF")
   add_custom_command(OUTPUT ${viewer_page}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/viewer
     COMMAND ${LINTEL_NODE} ${viewer_dir}/build.mjs ${viewer_page}
+    # node_modules/.package-lock.json: what npm ci installed, so a new install bundles again.
     DEPENDS ${viewer_sources} ${viewer_dir}/build.mjs ${viewer_dir}/package-lock.json
+            ${viewer_dir}/node_modules/.package-lock.json
     COMMENT "Bundling the viewer page (viewer/)")
   set(viewer_cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_page.cpp)
   add_custom_command(OUTPUT ${viewer_cpp}
@@ -52,8 +54,13 @@ if(viewer_ready AND NOT LINTEL_BUILD_VIEWER STREQUAL "OFF")
   set_source_files_properties(${viewer_cpp} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
   target_sources(lintel_cli PRIVATE ${viewer_cpp})
   set(LINTEL_VIEWER_PAGE ${viewer_page} PARENT_SCOPE)
+elseif(LINTEL_BUILD_VIEWER STREQUAL "OFF")
+  message(STATUS "lintel view: built without the 3D viewer (LINTEL_BUILD_VIEWER=OFF)")
+  target_sources(lintel_cli PRIVATE lintel/viewer_page_absent.cpp)
+  set(LINTEL_VIEWER_PAGE "" PARENT_SCOPE)
 else()
-  message(STATUS "lintel view: built without the 3D viewer (needs node and npm ci --prefix viewer)")
+  # Found at configure time: after npm ci, configure again (scripts/setup does) to bundle it.
+  message(STATUS "lintel view: built without the 3D viewer (needs node and npm ci in viewer/, then cmake again)")
   target_sources(lintel_cli PRIVATE lintel/viewer_page_absent.cpp)
   set(LINTEL_VIEWER_PAGE "" PARENT_SCOPE)
 endif()

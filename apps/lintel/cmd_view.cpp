@@ -30,13 +30,17 @@ void addViewCommand(CLI::App& app) {
     const std::string_view page_template = viewerPageTemplate();
     if (page_template.empty()) {
       throw ConfigError(
-          "this lintel was built without the 3D viewer: install node and npm, run scripts/setup "
-          "(it runs npm ci in viewer/), then build again (docs/viewer.md)");
+          "this lintel was built without the 3D viewer: with node and npm on the machine, run "
+          "scripts/setup (it runs npm ci in viewer/ and builds again; not with "
+          "-DLINTEL_BUILD_VIEWER=OFF); docs/viewer.md");
     }
     // Every input is read before the page is written, so a bad one leaves no page behind.
     const SceneGraph graph = io::readSceneGraph(args->scene_graph);
     view::ViewInputs inputs;
-    inputs.title = args->scene_graph;
+    // Its folder and name: enough to tell maps apart, without the whole path in a page people
+    // pass around.
+    const fs::path file(args->scene_graph);
+    inputs.title = (file.parent_path().filename() / file.filename()).string();
     if (!args->ply.empty()) inputs.points = io::readPly(args->ply);
     if (!args->trajectory.empty()) inputs.trajectory = io::readTumTrajectory(args->trajectory);
     const nlohmann::json data = view::viewData(graph, inputs);

@@ -103,6 +103,117 @@ TEST(SceneView, AWallIsCutByItsPassageIntoPanelsALintelAndTwoCaps) {
   EXPECT_NEAR(vec(caps[1][0]).y(), 2.0, 1e-3);
 }
 
+SgPassage doorway(const std::string& id, double y, double width, double height) {
+  SgPassage q;
+  q.id = id;
+  q.centroid = {4, y, height / 2};
+  q.width = width, q.height = height;
+  q.kind = PassageKind::kDoorway;
+  q.traversable = true;
+  q.wall = "w0";
+  return q;
+}
+
+// The panels of a wall as [y0, y1, z0, z1] (the wall runs along y at x = 4).
+std::vector<std::array<double, 4>> panelBoxes(const json& wall) {
+  std::vector<std::array<double, 4>> out;
+  for (const auto& p : wall.at("panels")) {
+    const Vector3d a = vec(p[0]), c = vec(p[2]);
+    out.push_back({std::min(a.y(), c.y()), std::max(a.y(), c.y()), a.z(), c.z()});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void expectBoxes(const std::vector<std::array<double, 4>>& got,
+                 const std::vector<std::array<double, 4>>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i)
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(got[i][k], want[i][k], 1e-3) << "panel " << i << " coordinate " << k;
+}
+
+TEST(SceneView, OverlappingPassagesKeepEachTheirOwnTopAndTheWallEndsCutTheirs) {
+  SceneGraph g = twoRooms();
+  // q0 (y 0.5 to 1.5, 2 m high) overlaps q1 (y 1.2 to 2.0, 2.4 m); q2 runs past the wall's end
+  // (y 2.6 to 3.4); q3 lies beyond it (y 4 to 5) and cuts nothing.
+  g.passages = {doorway("q0", 1.0, 1.0, 2.0), doorway("q1", 1.6, 0.8, 2.4), doorway("q2", 3.0, 0.8, 2.0),
+                doorway("q3", 4.5, 1.0, 2.0)};
+  g.edges.clear();
+  expectBoxes(panelBoxes(byId(viewData(g, {}).at("walls"), "w0")),
+              {{0.0, 0.5, 0.0, 2.5}, {0.5, 1.2, 2.0, 2.5}, {1.2, 2.0, 2.4, 2.5}, {2.0, 2.6, 0.0, 2.5},
+               {2.6, 3.0, 2.0, 2.5}});
+  // The same wall drawn from its other end: the same panels.
+  std::swap(g.walls[0].segment[0], g.walls[0].segment[1]);
+  expectBoxes(panelBoxes(byId(viewData(g, {}).at("walls"), "w0")),
+              {{0.0, 0.5, 0.0, 2.5}, {0.5, 1.2, 2.0, 2.5}, {1.2, 2.0, 2.4, 2.5}, {2.0, 2.6, 0.0, 2.5},
+               {2.6, 3.0, 2.0, 2.5}});
+}
+
+TEST(SceneView, TheGeometryTurnsWithTheGraphsUp) {
+  // The two rooms with up = +y instead of +z: (x, y, z) -> (x, z, -y) keeps a right-handed frame.
+  auto turn = [](const Vector3d& p) { return Vector3d(p.x(), p.z(), -p.y()); };
+  SceneGraph g = twoRooms();
+  g.gravity_up = Vector3d::UnitY();
+  for (auto& w : g.walls) {
+    for (auto& p : w.segment) p = turn(p);
+    w.plane = Plane{turn(w.plane.n), w.plane.d};
+  }
+  for (auto& q : g.passages) q.centroid = turn(q.centroid);
+  g.grounds[0].plane = Plane{Vector3d::UnitY(), 0};
+  for (auto& k : g.keyframes) k.T_world_cam.translation() = turn(k.T_world_cam.translation());
+  const json data = viewData(g, {});
+  const json& wall = byId(data.at("walls"), "w0");
+  // The face spans up (now y) from 0 to 2.5, along the turned wall (z from 0 to -3).
+  expectNear(wall.at("corners").at(0), {4, 0, 0});
+  expectNear(wall.at("corners").at(2), {4, 2.5, -3});
+  expectNear(data.at("frame").at("up"), {0, 1, 0});
+  // The passage's frame keeps its width along the wall and its height along up.
+  const json& q = byId(data.at("passages"), "q0");
+  Vector3d lo = Vector3d::Constant(1e9), hi = Vector3d::Constant(-1e9);
+  for (const auto& c : q.at("corners")) lo = lo.cwiseMin(vec(c)), hi = hi.cwiseMax(vec(c));
+  EXPECT_LT((lo - Vector3d(4, 0, -2)).norm(), 1e-3);
+  EXPECT_LT((hi - Vector3d(4, 2, -1)).norm(), 1e-3);
+}
+
+TEST(SceneView, AnEmptyGraphGivesEmptyLayersAndABox) {
+  const json data = viewData(SceneGraph{}, {});
+  for (const char* layer : {"walls", "doors", "windows", "passages", "rooms", "floors", "grounds", "nodes", "edges"})
+    EXPECT_TRUE(data.at(layer).empty()) << layer;
+  EXPECT_TRUE(data.at("routes").empty());
+  EXPECT_TRUE(data.at("keyframes").at("ids").empty());
+  expectNear(data.at("bounds").at("min"), {0, 0, 0});
+}
+
+TEST(SceneView, EachItemIsOnItsStoreyAndEachGroundSpansItsOwn) {
+  SceneGraph g = twoRooms();
+  g.floors = {{"f0", 0.0}, {"f1", 3.0}};
+  SgWall upper = g.walls[0];
+  upper.id = "w1";
+  upper.segment = {Vector3d(0, 0, 3), Vector3d(0, 1, 3)};  // a 1 m wall upstairs, at x = 0
+  upper.bottom = 3, upper.top = 5.5;
+  g.walls.push_back(upper);
+  SgGround up_ground = g.grounds[0];
+  up_ground.id = "g1";
+  up_ground.plane = Plane{Vector3d::UnitZ(), -3};
+  up_ground.height = 3;
+  g.grounds.push_back(up_ground);
+  const json data = viewData(g, {});
+  EXPECT_EQ(byId(data.at("walls"), "w0").at("storey"), "f0");
+  EXPECT_EQ(byId(data.at("walls"), "w1").at("storey"), "f1");
+  EXPECT_EQ(byId(data.at("passages"), "q0").at("storey"), "f0");
+  EXPECT_EQ(byId(data.at("rooms"), "r0").at("storey"), "f0");  // no floor_has_room: the lowest
+  // The upper ground covers only the upper wall: x = 0, y from 0 to 1 (plus its thickness 0).
+  Vector3d lo = Vector3d::Constant(1e9), hi = Vector3d::Constant(-1e9);
+  for (const auto& c : byId(data.at("grounds"), "g1").at("corners")) lo = lo.cwiseMin(vec(c)), hi = hi.cwiseMax(vec(c));
+  EXPECT_LT((lo - Vector3d(0, 0, 3)).norm(), 1e-3);
+  EXPECT_LT((hi - Vector3d(0, 1, 3)).norm(), 1e-3);
+  // The lower one spans its wall and rooms: x from 0.1 to 7.9, y from 0 to 3.
+  lo = Vector3d::Constant(1e9), hi = Vector3d::Constant(-1e9);
+  for (const auto& c : byId(data.at("grounds"), "g0").at("corners")) lo = lo.cwiseMin(vec(c)), hi = hi.cwiseMax(vec(c));
+  EXPECT_LT((lo - Vector3d(0.1, 0, 0)).norm(), 1e-3);
+  EXPECT_LT((hi - Vector3d(7.9, 3, 0)).norm(), 1e-3);
+}
+
 TEST(SceneView, DoorsAndPassagesAreUprightRectanglesInTheirPlanes) {
   const json data = viewData(twoRooms(true), {});
   const json& door = byId(data.at("doors"), "d0");
@@ -118,9 +229,9 @@ TEST(SceneView, DoorsAndPassagesAreUprightRectanglesInTheirPlanes) {
   EXPECT_EQ(passage.at("traversable"), false);
   expectNear(passage.at("corners").at(0), {4, 1, 0});
   expectNear(passage.at("corners").at(2), {4, 2, 2});
-  // The threshold: as deep as the wall and 4 cm more, at the floor.
+  // The threshold: as deep as the wall and 4 cm more, 3 cm over the floor.
   for (const auto& c : passage.at("sill")) {
-    EXPECT_NEAR(vec(c).z(), 0.0, 1e-3);
+    EXPECT_NEAR(vec(c).z(), 0.03, 1e-3);
     EXPECT_NEAR(std::abs(vec(c).x() - 4), 0.12, 1e-3);
   }
 }
@@ -158,6 +269,14 @@ TEST(SceneView, EveryPairOfRoomsHasTheRouteOfLintelRoute) {
   }
 }
 
+TEST(SceneView, ARoomNamedAsAnotherRoomsIdDoesNotTakeItsRoutes) {
+  SceneGraph g = twoRooms();
+  g.rooms[0].name = "r1";  // r0 is called "r1"
+  const json data = viewData(g, {});
+  EXPECT_EQ(data.at("routes").at("r1>r0").at("rooms"), json::array({"r1", "r0"}));
+  EXPECT_EQ(topology::findRoom(g, "r1").id, "r1");
+}
+
 TEST(SceneView, ARouteBehindAClosedDoorIsNotFoundButSaysItExists) {
   const json data = viewData(twoRooms(true), {});
   const json& r = data.at("routes").at("r0>r1");
@@ -176,6 +295,10 @@ TEST(SceneView, WithManyRoomsRoutesRunStraightThroughThePassages) {
   expectNear(path[2], {6, 1.5, 0.3});
   EXPECT_NEAR(data.at("routes").at("r0>r1").at("length").get<double>(), 4.0, 1e-3);
   EXPECT_NE(data.at("route_note").get<std::string>().find("straight"), std::string::npos);
+  EXPECT_FALSE(data.at("routes").at("r0>r1").at("metric").get<bool>());
+  // Above max_route_rooms, none.
+  inputs.max_route_rooms = 1;
+  EXPECT_TRUE(viewData(twoRooms(), inputs).at("routes").empty());
 }
 
 TEST(SceneView, NodesCarryTheirSceneGraphJsonAndKeyframesComeAsArrays) {
@@ -222,6 +345,9 @@ TEST(SceneView, ThePageHoldsTheDataWhereNoTextOfTheGraphCanEndItsElement) {
   const std::string body = page.substr(page.find('{'), page.rfind('}') - page.find('{') + 1);
   EXPECT_EQ(json::parse(body), data);
   EXPECT_THROW(viewPage("<html></html>", data), DataError);
+  // Text that is not UTF-8 (a file name) is replaced, not an exception.
+  const std::string latin1 = viewPage("<!--LINTEL_VIEW_DATA-->", json{{"title", "caf\xe9"}});
+  EXPECT_NE(latin1.find("caf\xef\xbf\xbd"), std::string::npos);
 }
 
 }  // namespace

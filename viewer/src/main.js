@@ -3,8 +3,8 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
-import { buildObjects, relationLines, routeObject, selectionObject } from './objects.js';
-import { buildLayerPanel, buildLegend, showNode, showRoute, updateScaleBar } from './ui.js';
+import { buildObjects, relationLines, roomColour, routeObject, selectionObject } from './objects.js';
+import { buildLayerPanel, buildLegend, buildStoreyPanel, showNode, showRoute, updateScaleBar } from './ui.js';
 
 function readData() {
   const script = document.getElementById('lintel-view-data');
@@ -151,16 +151,21 @@ class Viewer {
   }
 
   addObjects() {
-    const { layers, pickable } = buildObjects(this.data);
+    const { layers, pickable, storeys } = buildObjects(this.data);
     this.layers = layers;
     this.pickable = pickable;
-    for (const objects of Object.values(layers)) for (const o of objects) this.scene.add(o);
+    this.storeys = storeys;
+    for (const group of storeys.values()) this.scene.add(group);
+    for (const objects of Object.values(layers)) for (const o of objects) if (!o.parent) this.scene.add(o);
     this.selection = null;
     this.route = null;
   }
 
   setLayer(name, on) {
-    if (name.startsWith('relation:')) {
+    if (name.startsWith('storey:')) {
+      const group = this.storeys.get(name.slice('storey:'.length));
+      if (group) group.visible = on;
+    } else if (name.startsWith('relation:')) {
       const relation = name.slice('relation:'.length);
       if (on && !this.relations.has(relation)) {
         const lines = relationLines(this.data, this.graph.anchorOf, relation);
@@ -218,8 +223,9 @@ class Viewer {
 
   click(id) {
     const node = id && this.graph.node(id);
-    if (!node) {
+    if (!node) {  // a click on nothing clears the selection and the route
       this.select(null);
+      this.clearRoute();
       this.lastRoom = null;
       return;
     }
@@ -242,6 +248,13 @@ class Viewer {
       panel.replaceChildren();
       panel.textContent = 'Click a node for its attributes and relations; a room, then another, for the route.';
     }
+    this.requestRender();
+  }
+
+  clearRoute() {
+    if (this.route) this.scene.remove(this.route);
+    this.route = null;
+    this.routeKey = null;
     this.requestRender();
   }
 
@@ -298,13 +311,21 @@ class Viewer {
     const counts = [[d.keyframes.ids.length, 'keyframes'], [d.walls.length, 'walls'], [d.doors.length, 'doors'],
       [d.passages.length, 'passages'], [d.rooms.length, 'rooms'], [d.floors.length, 'floors']];
     document.getElementById('counts').textContent = counts.map(([n, w]) => `${n} ${w}`).join(' · ');
-    const present = {};
-    for (const [name, objects] of Object.entries(this.layers)) present[name] = objects.length > 0;
+    const present = {
+      trajectory: d.trajectory.length > 0, keyframes: d.keyframes.ids.length > 0, walls: d.walls.length > 0,
+      points: d.points.positions.length > 0, grounds: d.grounds.length > 0, doors: d.doors.length > 0,
+      windows: d.windows.length > 0, passages: d.passages.length > 0, rooms: d.rooms.length > 0,
+      labels: d.rooms.length > 0,
+    };
     const relationCounts = new Map();
     for (const e of d.edges) relationCounts.set(e.relation, (relationCounts.get(e.relation) || 0) + 1);
     buildLayerPanel(document.getElementById('layers'), present, [...relationCounts],
       (name, on) => this.setLayer(name, on));
-    buildLegend(document.getElementById('legend'));
+    if (this.storeys.size > 1) {
+      const floors = d.floors.filter((f) => this.storeys.has(f.id));
+      buildStoreyPanel(document.getElementById('layers'), floors, (name, on) => this.setLayer(name, on));
+    }
+    buildLegend(document.getElementById('legend'), roomColour(0).getStyle());
     document.getElementById('view-3d').addEventListener('click', () => this.setTopDown(false));
     document.getElementById('view-top').addEventListener('click', () => this.setTopDown(true));
     document.getElementById('view-reset').addEventListener('click', () => this.resetView());
@@ -335,7 +356,12 @@ function testHooks(viewer) {
       return anchor ? project(anchor) : null;
     },
     visibleLayer(name) { return (viewer.layers[name] || []).some((o) => o.visible); },
-    relationShown(relation) { return viewer.relations.get(relation)?.visible === true; },
+    // Segments drawn for a relation (0 when hidden).
+    relationShown(relation) {
+      const lines = viewer.relations.get(relation);
+      return lines?.visible ? lines.geometry.getAttribute('position').count / 2 : 0;
+    },
+    storeyShown(id) { return viewer.storeys.get(id)?.visible === true; },
     selected() { return viewer.selectedId; },
     routeShown() { return viewer.routeKey; },
     topDown() { return viewer.topDown; },
@@ -347,9 +373,14 @@ function testHooks(viewer) {
       const start = performance.now();
       let n = 0;
       while (performance.now() - start < seconds * 1000) {
-        const offset = viewer.perspective.position.clone().sub(viewer.orbit.target);
-        viewer.perspective.position.copy(viewer.orbit.target).add(offset.applyAxisAngle(viewer.up, 0.01));
-        viewer.orbit.update();
+        if (viewer.topDown) {  // turn the plan under the camera
+          viewer.ortho.up.applyAxisAngle(viewer.up, 0.01);
+          viewer.ortho.lookAt(viewer.pan.target);
+        } else {
+          const offset = viewer.perspective.position.clone().sub(viewer.orbit.target);
+          viewer.perspective.position.copy(viewer.orbit.target).add(offset.applyAxisAngle(viewer.up, 0.01));
+          viewer.orbit.update();
+        }
         viewer.render();
         n++;
         await new Promise((resolve) => requestAnimationFrame(resolve));

@@ -8,7 +8,9 @@ import { colours, roomPalette, passageColour, doorColour } from './colours.js';
 
 // Quads (4 corners each; `quadsOf` gives an item's) as one mesh, two triangles a quad; picking
 // maps each triangle back to its item's id.
-function quadMesh(items, quadsOf, colourOf, opacity) {
+// `offset` is the polygon offset: walls and floors are pushed back (1), what lies in them (doors,
+// windows, passages: -1) pulled forward, so that coplanar faces do not flicker.
+function quadMesh(items, quadsOf, colourOf, opacity, offset = 1) {
   const positions = [];
   const rgb = [];
   const triangleIds = [];
@@ -27,7 +29,7 @@ function quadMesh(items, quadsOf, colourOf, opacity) {
   geometry.computeVertexNormals();
   const material = new THREE.MeshLambertMaterial({
     vertexColors: true, side: THREE.DoubleSide, transparent: opacity < 1, opacity,
-    polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+    polygonOffset: true, polygonOffsetFactor: offset, polygonOffsetUnits: offset,
   });
   const mesh = new THREE.Mesh(geometry, material);
   mesh.userData.idOf = (hit) => triangleIds[hit.faceIndex];
@@ -60,6 +62,12 @@ function planOf(frame) {
   return (p) => new THREE.Vector2(e1.dot(new THREE.Vector3(...p)), e2.dot(new THREE.Vector3(...p)));
 }
 
+/// The floor plan's fill of the i-th room at 60 % over the ground, mixed here: opaque floors draw
+/// faster than translucent ones.
+export function roomColour(i) {
+  return new THREE.Color(colours.ground).lerp(new THREE.Color(roomPalette[i % roomPalette.length]), 0.6);
+}
+
 // Room floors: each outline triangulated in plan coordinates, drawn at its storey's height.
 function roomMesh(data) {
   const toPlan = planOf(data.frame);
@@ -67,12 +75,12 @@ function roomMesh(data) {
   const rgb = [];
   const triangleRoom = [];
   const colour = new THREE.Color();
-  data.rooms.forEach((room, index) => {
-    if (room.outline.length < 3) return;
+  for (const room of data.rooms) {
+    if (room.outline.length < 3) continue;
     const contour = room.outline.map(toPlan);
     const triangles = THREE.ShapeUtils.triangulateShape(contour, []);
     // The floor plan's fills at 60 % over the ground, mixed here: opaque floors draw faster.
-    colour.set(colours.ground).lerp(new THREE.Color(roomPalette[index % roomPalette.length]), 0.6);
+    colour.copy(roomColour(room.colourIndex));
     for (const triangle of triangles) {
       for (const v of triangle) {
         positions.push(...room.outline[v]);
@@ -80,7 +88,7 @@ function roomMesh(data) {
       }
       triangleRoom.push(room.id);
     }
-  });
+  }
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
   geometry.setAttribute('color', new THREE.Float32BufferAttribute(rgb, 3));
@@ -158,32 +166,63 @@ function pointCloud(data) {
     new THREE.PointsMaterial({ vertexColors: true, size: 2, sizeAttenuation: false }));
 }
 
-/// Every object of the page, by layer toggle name (the UI's check boxes).
-export function buildObjects(data) {
-  const keyframes = keyframeObjects(data);
+// The objects of one storey's walls, grounds, doors, windows, passages and rooms (`part`: the
+// page's data with only that storey's items), by layer toggle name.
+function storeyObjects(part) {
   const one = (item) => [item.corners];
   const opening = (p) => (p.traversable ? passageColour(p) : colours.blocked);
+  return {
+    walls: [quadMesh(part.walls, (w) => w.panels, () => colours.wallFace, 1),
+      quadMesh(part.walls, (w) => w.caps, () => colours.wall, 1),
+      outlines(part.walls, (w) => w.panels, () => colours.wall)],
+    grounds: [quadMesh(part.grounds, one, () => colours.ground, 1)],
+    doors: [quadMesh(part.doors, (d) => [d.corners, d.top], doorColour, 0.95, -1),
+      outlines(part.doors, one, doorColour)],
+    windows: [quadMesh(part.windows, one, () => colours.windowFill, 0.7, -1),
+      outlines(part.windows, one, () => colours.window)],
+    passages: [quadMesh(part.passages, one, opening, 0.25, -1),
+      quadMesh(part.passages, (p) => [p.sill], opening, 1, -1), outlines(part.passages, one, opening)],
+    rooms: [roomMesh(part)],
+    labels: [roomLabels(part)],
+  };
+}
+
+const storeyKinds = ['walls', 'grounds', 'doors', 'windows', 'passages', 'rooms'];
+
+/// Every object of the page, by layer toggle name (the UI's check boxes), and one group per
+/// storey (the storey toggles) holding that storey's building components and structure.
+export function buildObjects(data) {
+  data.rooms.forEach((room, i) => { room.colourIndex = i; });
+  const storeyIds = [...data.floors.map((f) => f.id), null];
   const layers = {
     trajectory: [trajectoryLine(data)],
-    keyframes: [keyframes.frustums, keyframes.centres],
-    walls: [quadMesh(data.walls, (w) => w.panels, () => colours.wallFace, 1),
-      quadMesh(data.walls, (w) => w.caps, () => colours.wall, 1),
-      outlines(data.walls, (w) => w.panels, () => colours.wall)],
+    keyframes: [],
     points: data.points.positions.length ? [pointCloud(data)] : [],
-    grounds: [quadMesh(data.grounds, one, () => colours.ground, 1)],
-    doors: [quadMesh(data.doors, (d) => [d.corners, d.top], doorColour, 0.95),
-      outlines(data.doors, one, doorColour)],
-    windows: [quadMesh(data.windows, one, () => colours.windowFill, 0.7),
-      outlines(data.windows, one, () => colours.window)],
-    passages: [quadMesh(data.passages, one, opening, 0.25),
-      quadMesh(data.passages, (p) => [p.sill], opening, 1), outlines(data.passages, one, opening)],
-    rooms: [roomMesh(data)],
-    labels: [roomLabels(data)],
   };
+  const keyframes = keyframeObjects(data);
+  layers.keyframes.push(keyframes.frustums, keyframes.centres);
+  const storeys = new Map();
+  const byKind = [];
+  for (const storey of storeyIds) {
+    const part = { ...data };
+    for (const kind of storeyKinds) part[kind] = data[kind].filter((item) => (item.storey ?? null) === storey);
+    if (storeyKinds.every((kind) => part[kind].length === 0)) continue;
+    const group = new THREE.Group();
+    const objects = storeyObjects(part);
+    for (const [name, list] of Object.entries(objects)) {
+      layers[name] = [...(layers[name] || []), ...list];
+      group.add(...list);
+    }
+    storeys.set(storey, group);
+    byKind.push(objects);
+  }
   // What a click can hit, in the order it is tried: small things before the walls they sit in.
-  const pickable = [layers.doors[0], layers.windows[0], layers.passages[0], layers.passages[1],
-    keyframes.centres, layers.walls[0], layers.walls[1], layers.rooms[0], layers.grounds[0]];
-  return { layers, pickable };
+  const pickable = [
+    ...byKind.flatMap((o) => [o.doors[0], o.windows[0], o.passages[0], o.passages[1]]),
+    keyframes.centres,
+    ...byKind.flatMap((o) => [o.walls[0], o.walls[1], o.rooms[0], o.grounds[0]]),
+  ];
+  return { layers, pickable, storeys };
 }
 
 /// Lines from each edge's source node to its target, one object per relation.

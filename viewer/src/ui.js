@@ -1,5 +1,5 @@
 // The page around the 3D view: layer toggles, the node panel, the legend and the scale bar.
-import { colours, roomPalette } from './colours.js';
+import { colours } from './colours.js';
 
 const el = (tag, attributes = {}, ...children) => {
   const node = document.createElement(tag);
@@ -43,6 +43,17 @@ export function buildLayerPanel(container, present, relations, onToggle) {
     }
     container.append(box);
   }
+}
+
+/// One check box per storey (only when there are several), each hiding that storey's building
+/// components and structure.
+export function buildStoreyPanel(container, floors, onToggle) {
+  const box = el('fieldset', {}, el('legend', { text: 'Storeys' }));
+  for (const f of floors) {
+    box.append(checkbox(`storey-${f.id}`, `${f.id} (${f.height.toFixed(2)} m)`, true,
+      (on) => onToggle(`storey:${f.id}`, on)));
+  }
+  container.prepend(box);
 }
 
 function checkbox(id, label, checked, onChange) {
@@ -102,16 +113,17 @@ export function showRoute(panel, from, to, route, note) {
     box.append(el('h3', { text: `Route ${from} → ${to}` }),
       el('p', { class: 'route-steps', text: steps.join(' → ') }),
       el('p', { text: `${route.length.toFixed(2)} m along the path` }));
+    if (route.metric === false) box.append(el('p', { class: 'hint route-note', text: note }));
   }
   panel.append(box);
 }
 
 /// The legend: what each colour means, as on floorplan.svg.
-export function buildLegend(container) {
+export function buildLegend(container, roomSwatch) {
   const rows = [
     [colours.wallFace, 'wall'], [colours.closedDoor, 'closed door'], [colours.openDoor, 'open door'],
     [colours.doorway, 'doorway (passage)'], [colours.archway, 'archway'], [colours.unknown, 'unknown opening'],
-    [colours.blocked, 'not traversable'], [colours.windowFill, 'window'], [roomPalette[0], 'room floor'],
+    [colours.blocked, 'not traversable'], [colours.windowFill, 'window'], [roomSwatch, 'room floor'],
     [colours.keyframe, 'keyframe camera'], [colours.trajectory, 'trajectory'], [colours.route, 'route'],
     [colours.relation, 'relation (edge)'],
   ];

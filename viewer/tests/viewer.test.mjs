@@ -79,12 +79,14 @@ describe('the office map', () => {
       await clickNode(page, door);
       assert.equal(await infoTitle(page), `${door} · door`);
       assert.equal(await page.locator('#info tr[data-key=state] td').textContent(), state);
-      assert.ok(await page.locator(`#info ul.relations a[data-id=w0], #info ul.relations a`).count() > 0);
+      // Both doors are in w0 (door_in_wall): the relation names it, as a link.
+      assert.equal(await page.locator('#info ul.relations a[data-id=w0]').count(), 1);
       await shot(page, `office-door-${door}`);
     }
-    // A relation's other end is a link to it.
-    await page.locator('#info ul.relations a').first().click();
-    assert.notEqual(await page.evaluate(() => window.lintelViewer.selected()), 'd1');
+    // A relation's other end is a link that selects it.
+    await page.locator('#info ul.relations a[data-id=w0]').click();
+    assert.equal(await page.evaluate(() => window.lintelViewer.selected()), 'w0');
+    assert.equal(await infoTitle(page), 'w0 · wall');
     assert.deepEqual(errors, []);
     await page.close();
   });
@@ -102,15 +104,19 @@ describe('the office map', () => {
     await shot(page, 'office-route-r0-r3');
     // The closed door d2 blocks q1: a route never goes through it.
     assert.ok(!expected.includes('q1'));
+    // A click on nothing clears the route.
+    await page.mouse.click(300, 60);
+    assert.equal(await page.evaluate(() => window.lintelViewer.routeShown()), null);
     assert.deepEqual(errors, []);
     await page.close();
   });
 
   test('relations are drawn on demand, and the top-down view toggles', async () => {
     const { page, errors } = await openPage(browser, pages.office);
-    assert.equal(await page.evaluate(() => window.lintelViewer.relationShown('joins')), false);
+    assert.equal(await page.evaluate(() => window.lintelViewer.relationShown('joins')), 0);
     await page.click('label[for=relation-joins]');
-    assert.equal(await page.evaluate(() => window.lintelViewer.relationShown('joins')), true);
+    // One line per joins edge whose both ends are drawn: 7 in the office.
+    assert.equal(await page.evaluate(() => window.lintelViewer.relationShown('joins')), 7);
     await page.click('label[for=relation-observes]');
     await shot(page, 'office-relations');
     await topDown(page);
@@ -153,7 +159,19 @@ describe('a map with two storeys', () => {
     await clickNode(page, 'r104');
     await clickNode(page, 'r107');
     assert.equal(await page.evaluate(() => window.lintelViewer.routeShown()), 'r104>r107');
+    // Drawn 0.3 m over the upper floor.
+    const z = await page.evaluate(() => window.lintelViewer.viewer.data.routes['r104>r107'].path[0][2]);
+    assert.ok(Math.abs(z - heights.r104 - 0.3) < 0.01, `route at ${z}`);
     await shot(page, 'two-storeys-route');
+    // From above the upper storey hides the lower one; hiding it, a click reaches a lower room.
+    await page.mouse.click(300, 60);
+    await clickNode(page, 'r0');
+    assert.equal(await page.evaluate(() => window.lintelViewer.selected()), 'r104');
+    await page.click('label[for=storey-f101]');
+    assert.equal(await page.evaluate(() => window.lintelViewer.storeyShown('f101')), false);
+    await clickNode(page, 'r0');
+    assert.equal(await page.evaluate(() => window.lintelViewer.selected()), 'r0');
+    await shot(page, 'two-storeys-lower');
     assert.deepEqual(errors, []);
     await page.close();
   });

@@ -32,8 +32,10 @@ std::vector<RoomEdge> roomConnectivity(const SceneGraph& graph) {
 }
 
 const SgRoom& findRoom(const SceneGraph& graph, const std::string& id_or_name) {
+  // Ids first: a room named "r3" must not hide the room whose id is r3.
+  if (const SgRoom* r = graph.findRoom(id_or_name)) return *r;
   for (const auto& r : graph.rooms) {
-    if (r.id == id_or_name || (!r.name.empty() && r.name == id_or_name)) return r;
+    if (!r.name.empty() && r.name == id_or_name) return r;
   }
   std::string known;
   for (const auto& r : graph.rooms)

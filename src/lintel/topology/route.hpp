@@ -20,7 +20,7 @@ struct RoomEdge {
 /// The room connectivity graph of `graph`: every passage with `joins` edges to two rooms.
 std::vector<RoomEdge> roomConnectivity(const SceneGraph& graph);
 
-/// The room named `id_or_name` (its id, or its name when it has one); throws DataError listing
+/// The room whose id is `id_or_name`, else the first whose name it is; throws DataError listing
 /// the room ids when there is none.
 const SgRoom& findRoom(const SceneGraph& graph, const std::string& id_or_name);
 

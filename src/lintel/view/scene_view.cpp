@@ -76,7 +76,9 @@ std::vector<Vector3d> band(const Vector3d& a, const Vector3d& b, double depth, c
 }
 
 // The openings of a wall as intervals along it (m from its first end), each with the height
-// along up where it ends; merged where they overlap.
+// along up where it ends. Where passages overlap, each stretch is open to the highest top of the
+// passages over it: the intervals are cut at every passage's ends, so the ones that do not
+// overlap keep their own top.
 struct Opening {
   double t0 = 0, t1 = 0, top = 0;
 };
@@ -84,25 +86,32 @@ struct Opening {
 std::vector<Opening> wallOpenings(const SceneGraph& g, const SgWall& w, const PlanFrame& plan) {
   const Vector3d along = wallDirection(&w, plan);
   const double length = along.dot(w.segment[1] - w.segment[0]);
-  std::vector<Opening> out;
+  std::vector<Opening> passages;
+  std::vector<double> cuts;
   for (const auto& p : g.passages) {
     if (p.wall != w.id) continue;
     const double t = along.dot(p.centroid - w.segment[0]);
     Opening o{std::max(0.0, t - p.width / 2), std::min(length, t + p.width / 2),
               std::min(w.top, plan.up.dot(p.centroid) + p.height / 2)};
-    if (o.t1 > o.t0) out.push_back(o);
+    if (o.t1 <= o.t0) continue;  // outside the wall's extent
+    passages.push_back(o);
+    cuts.push_back(o.t0), cuts.push_back(o.t1);
   }
-  std::sort(out.begin(), out.end(), [](const Opening& a, const Opening& b) { return a.t0 < b.t0; });
-  std::vector<Opening> merged;
-  for (const auto& o : out) {
-    if (!merged.empty() && o.t0 <= merged.back().t1) {
-      merged.back().t1 = std::max(merged.back().t1, o.t1);
-      merged.back().top = std::max(merged.back().top, o.top);
-    } else {
-      merged.push_back(o);
-    }
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<Opening> out;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double a = cuts[i], b = cuts[i + 1];
+    if (b - a < 1e-9) continue;
+    double top = -1e300;
+    for (const auto& o : passages)
+      if (o.t0 <= a && o.t1 >= b) top = std::max(top, o.top);
+    if (top == -1e300) continue;  // between two passages: wall
+    if (!out.empty() && std::abs(out.back().t1 - a) < 1e-9 && out.back().top == top)
+      out.back().t1 = b;
+    else
+      out.push_back({a, b, top});
   }
-  return merged;
+  return out;
 }
 
 // A wall as drawn: its face cut by its passages (full-height panels between them, a lintel
@@ -170,6 +179,19 @@ class ViewBuilder {
   ViewBuilder(const SceneGraph& g, const ViewInputs& in)
       : g_(g), in_(in), plan_(g.up()), attributes_(attributesById(io::sceneGraphToJson(g))) {}
 
+  // The storey an item standing at `height` (along up) is on: the highest floor at most half a
+  // metre above it, else the lowest floor; null when the graph has no floors.
+  json storeyAt(double height) const {
+    const SgFloor* best = nullptr;
+    const SgFloor* lowest = nullptr;
+    for (const auto& f : g_.floors) {
+      if (!lowest || f.height < lowest->height) lowest = &f;
+      if (f.height <= height + 0.5 && (!best || f.height > best->height)) best = &f;
+    }
+    if (!best) best = lowest;
+    return best ? json(best->id) : json();
+  }
+
   json build() {
     json data{{"format", kViewFormat},
               {"version", kViewVersion},
@@ -203,8 +225,12 @@ class ViewBuilder {
       for (const auto& quad : shape.caps) caps.push_back(points(quad));
       const Vector3d mid = (w.segment[0] + w.segment[1]) / 2;
       anchor_[w.id] = mid + plan_.up * ((w.bottom + w.top) / 2 - plan_.up.dot(mid));
-      out.push_back(
-          {{"id", w.id}, {"corners", points(shape.extent)}, {"panels", panels}, {"caps", caps}});
+      out.push_back({{"id", w.id},
+                     {"storey", storeyAt(w.bottom)},
+                     {"corners", points(shape.extent)},
+                     {"panels", panels},
+                     {"caps", caps}});
+      storey_extent_[out.back()["storey"].dump()].add(std::vector<Vector3d>{shape.extent[0], shape.extent[1]});
     }
     return out;
   }
@@ -219,6 +245,7 @@ class ViewBuilder {
       constexpr double kLeafThickness = 0.05;
       const auto top = band(quad[3], quad[2], kLeafThickness, plan_);
       out.push_back({{"id", d.id},
+                     {"storey", storeyAt(plan_.up.dot(d.centroid) - d.height / 2)},
                      {"state", toString(d.state)},
                      {"corners", points(quad)},
                      {"top", points(top)}});
@@ -232,7 +259,9 @@ class ViewBuilder {
       const auto quad = upright(n.centroid, wallDirection(g_.findWall(n.wall), plan_), plan_.up,
                                 n.width, n.height);
       anchor_[n.id] = n.centroid;
-      out.push_back({{"id", n.id}, {"corners", points(quad)}});
+      out.push_back({{"id", n.id},
+                     {"storey", storeyAt(plan_.up.dot(n.centroid) - n.height / 2)},
+                     {"corners", points(quad)}});
     }
     return out;
   }
@@ -243,11 +272,14 @@ class ViewBuilder {
       const auto quad = upright(p.centroid, wallDirection(g_.findWall(p.wall), plan_), plan_.up,
                                 p.width, p.height);
       anchor_[p.id] = p.centroid;
-      // Its threshold, as deep as its wall: from above, the coloured gap of the floor plan.
+      // Its threshold, as deep as its wall: from above, the coloured gap of the floor plan; a
+      // little over the room floors (drawn 2 cm up), so that they do not hide it.
       const SgWall* wall = g_.findWall(p.wall);
       const double depth = std::max(0.1, wall ? wall->thickness : 0.0) + 0.04;
-      const auto sill = band(quad[0], quad[1], depth, plan_);
+      const Vector3d lift_up = plan_.up * 0.03;
+      const auto sill = band(quad[0] + lift_up, quad[1] + lift_up, depth, plan_);
       out.push_back({{"id", p.id},
+                     {"storey", storeyAt(plan_.up.dot(p.centroid) - p.height / 2)},
                      {"sill", points(sill)},
                      {"kind", toString(p.kind)},
                      {"traversable", p.traversable},
@@ -284,10 +316,13 @@ class ViewBuilder {
       bounds_.add(outline);
       anchor_[r.id] = lift(plan_, r.centroid, h);
       const auto floor = room_floor_.find(r.id);
+      const json storey = floor == room_floor_.end() ? storeyAt(h) : json(floor->second);
+      storey_extent_[storey.dump()].add(outline);
       out.push_back({{"id", r.id},
                      {"kind", toString(r.kind)},
                      {"name", r.name.empty() ? json() : json(r.name)},
                      {"floor", floor == room_floor_.end() ? json() : json(floor->second)},
+                     {"storey", storey},
                      {"outline", points(outline)},
                      {"centre", point(anchor_[r.id])}});
     }
@@ -351,26 +386,27 @@ class ViewBuilder {
     return {{"positions", pos}, {"colors", col}};
   }
 
-  // A ground has a plane and an area but no outline: it is drawn as the map's extent in plan,
-  // at its height.
+  // A ground has a plane and an area but no outline: it is drawn as the plan extent of its
+  // storey's walls and rooms (of the whole map when its storey has none), at its height.
   json grounds() {
     json out = json::array();
-    Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-    if (!bounds_.empty()) {
-      for (int i = 0; i < 8; ++i) {
-        const Vector3d c((i & 1) ? bounds_.hi.x() : bounds_.lo.x(),
-                         (i & 2) ? bounds_.hi.y() : bounds_.lo.y(),
-                         (i & 4) ? bounds_.hi.z() : bounds_.lo.z());
-        lo = lo.cwiseMin(plan_.project(c)), hi = hi.cwiseMax(plan_.project(c));
-      }
-    } else {
-      lo = Vector2d(-1, -1), hi = Vector2d(1, 1);
-    }
     for (const auto& gr : g_.grounds) {
+      const json storey = storeyAt(gr.height);
+      const auto own = storey_extent_.find(storey.dump());
+      const Bounds& extent = own != storey_extent_.end() ? own->second : bounds_;
+      Vector2d lo(-1, -1), hi(1, 1);
+      if (!extent.empty()) {
+        lo = Vector2d::Constant(1e300), hi = Vector2d::Constant(-1e300);
+        for (int i = 0; i < 8; ++i) {
+          const Vector3d c((i & 1) ? extent.hi.x() : extent.lo.x(), (i & 2) ? extent.hi.y() : extent.lo.y(),
+                           (i & 4) ? extent.hi.z() : extent.lo.z());
+          lo = lo.cwiseMin(plan_.project(c)), hi = hi.cwiseMax(plan_.project(c));
+        }
+      }
       const std::vector<Vector3d> quad{lift(plan_, lo, gr.height), lift(plan_, {hi.x(), lo.y()}, gr.height),
                                        lift(plan_, hi, gr.height), lift(plan_, {lo.x(), hi.y()}, gr.height)};
       anchor_[gr.id] = (quad[0] + quad[2]) / 2;
-      out.push_back({{"id", gr.id}, {"corners", points(quad)}});
+      out.push_back({{"id", gr.id}, {"storey", storey}, {"corners", points(quad)}});
     }
     return out;
   }
@@ -399,6 +435,11 @@ class ViewBuilder {
   // many rooms the same rooms and passages, drawn straight through the passages' centres.
   json routes(json& note) const {
     const std::size_t n = g_.rooms.size();
+    if (n > in_.max_route_rooms) {
+      note = std::to_string(n) + " rooms, more than the " + std::to_string(in_.max_route_rooms) +
+             " whose routes a page holds: lintel route gives them";
+      return json::object();
+    }
     const bool metric = n <= in_.max_metric_route_rooms;
     std::vector<json> planned(n * n);
     tbb::parallel_for(std::size_t{0}, n * n, [&](std::size_t k) {
@@ -430,6 +471,7 @@ class ViewBuilder {
     std::vector<Vector3d> path;
     for (const auto& p : r.path) path.push_back(lift(plan_, p, roomHeight(from) + kAboveFloor));
     return {{"found", true},
+            {"metric", metric},
             {"rooms", r.rooms},
             {"passages", r.passages},
             {"length", mm(r.length)},
@@ -442,6 +484,7 @@ class ViewBuilder {
   std::map<std::string, json> attributes_;
   std::map<std::string, Vector3d> anchor_;
   std::map<std::string, std::string> room_floor_;
+  std::map<std::string, Bounds> storey_extent_;  // by storey id (as JSON text: null too)
   Bounds bounds_;
 };
 
@@ -474,7 +517,8 @@ std::string viewPage(std::string_view page_template, const json& data) {
     throw DataError("the viewer's page template has no " + std::string(kDataPlaceholder));
   std::string page(page_template.substr(0, at));
   page += "<script type=\"application/json\" id=\"lintel-view-data\">";
-  page += scriptSafe(data.dump());
+  // Text that is not UTF-8 (a file name, say) becomes U+FFFD rather than an exception.
+  page += scriptSafe(data.dump(-1, ' ', false, json::error_handler_t::replace));
   page += "</script>";
   page += page_template.substr(at + kDataPlaceholder.size());
   return page;

@@ -35,6 +35,8 @@ struct ViewInputs {
   /// search of lintel route) up to this many rooms; above it, the same rooms and passages drawn
   /// straight through the passages' centres (100 rooms are 9,900 routes).
   std::size_t max_metric_route_rooms = 40;
+  /// Above this many rooms no routes are precomputed (150 rooms: 22,350 routes, some 4 MB).
+  std::size_t max_route_rooms = 150;
 };
 
 /// The page's data (format lintel-view, version 1; docs/viewer.md "Page data").
