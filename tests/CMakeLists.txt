@@ -90,6 +90,10 @@ add_test(NAME cli.mutate_inputs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/mutate_inputs.py
                  --lintel $<TARGET_FILE:lintel_cli> --count 40 --seed 1 --timeout 60)
 set_tests_properties(cli.mutate_inputs PROPERTIES TIMEOUT 300)
+# The longest tests first (ctest starts higher costs first; a clean checkout has no timings of
+# its own): the shell test last would leave one core idle for its minutes under ASan.
+set_tests_properties(cli.end_to_end PROPERTIES COST 300)
+set_tests_properties(cli.mutate_inputs PROPERTIES COST 150)
 
 # The committed tiny ONNX models are what tests/data/segmenter/make_models.py writes. Debian's
 # python3-onnx lives under /usr/bin/python3 (another python3 may come first on PATH); without
@@ -112,7 +116,7 @@ if(LINTEL_VIEWER_PAGE AND LINTEL_CHROMIUM
            COMMAND ${LINTEL_NODE} --test ${PROJECT_SOURCE_DIR}/viewer/tests/)
   set_tests_properties(viewer.browser PROPERTIES
     ENVIRONMENT "LINTEL=$<TARGET_FILE:lintel_cli>;LINTEL_VIEW_OUT=${CMAKE_BINARY_DIR}/viewer-tests;LINTEL_CHROMIUM=${LINTEL_CHROMIUM}"
-    TIMEOUT 300)
+    TIMEOUT 300 COST 100)
 else()
   message(STATUS "viewer.browser: not registered (needs the bundled viewer, chromium and viewer/node_modules)")
 endif()
