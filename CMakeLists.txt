@@ -15,6 +15,19 @@ option(LINTEL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LINTEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(LINTEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+option(LINTEL_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; ASan + UBSan; fuzz/run.sh)" OFF)
+if(LINTEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LINTEL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every layer instrumented for libFuzzer's coverage and the sanitizers; the harnesses add
+  # -fsanitize=fuzzer (its main) when they link.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -g1)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as for LINTEL_SANITIZE, below
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(LINTEL_SANITIZE)
   # -O1 -g1 (after the build type's flags, so they win): line tables are all a sanitizer report
   # needs, and they halve the compile time of full debug information.
@@ -48,6 +61,9 @@ endfunction()
 
 add_subdirectory(src)
 add_subdirectory(apps)
+if(LINTEL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(LINTEL_BUILD_TESTS)
   enable_testing()

@@ -539,9 +539,10 @@ double seenThrough(const MapWall& w, const Extent2d& e, double lo, double hi) {
 
 WallCandidate StructuralMap::wallCandidate(const MapWall& w,
                                            const std::vector<const MapGround*>& floors) const {
-  const auto [axis_a, axis_b] = groundAxes(up_);
+  // A pair, not a structured binding: clang 14 (the fuzz build) cannot capture those.
+  const auto axes = groundAxes(up_);
   const auto plan = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector2d(axis_a.dot(p), axis_b.dot(p));
+    return Eigen::Vector2d(axes.first.dot(p), axes.second.dot(p));
   };
   const Extent2d e = w.extent();
   WallCandidate c;
