@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <tbb/global_control.h>
 
 #include "../io/box_room.hpp"
 #include "../test_util.hpp"
@@ -29,16 +31,21 @@ struct MappedWalk {
   MapDatasetResult map;
 };
 
+Config walkConfig() {
+  Config config;
+  config.camera.width = 320, config.camera.height = 240;
+  config.camera.fx = config.camera.fy = 262.5;
+  config.camera.cx = 159.5, config.camera.cy = 119.5;
+  config.walk.duration = 8.0;
+  return config;
+}
+
 // Office seed 2, 8 s of walk at 320 x 240, noise on: the camera turns around in a room that
 // has a closed door, then walks towards its doorway.
 const MappedWalk& officeWalk() {
   static const auto walk = [] {
     auto w = std::make_unique<MappedWalk>();
-    Config config;
-    config.camera.width = 320, config.camera.height = 240;
-    config.camera.fx = config.camera.fy = 262.5;
-    config.camera.cx = 159.5, config.camera.cy = 119.5;
-    config.walk.duration = 8.0;
+    const Config config = walkConfig();
     sim::SimulateOptions sim{config.camera, config.walk, config.sensor, config.segmentation, 2};
     w->truth = sim::simulateSequence(sim::makePreset("office", 2), sim, w->dir.path());
     w->sequence = io::openDataset(w->dir.path(), config.dataset);
@@ -136,6 +143,26 @@ TEST(MapDataset, OutputsReadBackAsTheSameGraph) {
   for (std::size_t k = 0; k < g.keyframes.size(); ++k) {
     EXPECT_TRUE(back.keyframes[k].T_world_cam.isApprox(g.keyframes[k].T_world_cam, 1e-12));
   }
+}
+
+// Determinism (issue 17): the same walk mapped again on one thread (TBB and OpenCV) writes the
+// same bytes as the first mapping, on the machine's threads: scene_graph.json, floorplan.svg,
+// walls.ply and trajectory.txt (report.json holds timings, and differs by them).
+TEST(MapDataset, TheSameWalkOnOneThreadWritesTheSameBytes) {
+  const MappedWalk& w = officeWalk();
+  MapDatasetResult single;
+  {
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    const int saved = cv::getNumThreads();
+    cv::setNumThreads(1);
+    single = mapDataset(*w.sequence, walkConfig());
+    cv::setNumThreads(saved);
+  }
+  test::TempDir a, b;
+  writeMapOutputs(a.path(), w.map);
+  writeMapOutputs(b.path(), single);
+  for (const char* f : {"scene_graph.json", "scene_graph.dot", "floorplan.svg", "walls.ply", "trajectory.txt"})
+    EXPECT_EQ(test::readFile(a / f), test::readFile(b / f)) << f;
 }
 
 // Lintel's own tracker in place of the true poses (issue 13), on the same walk: with --track the
