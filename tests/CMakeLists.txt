@@ -90,6 +90,13 @@ add_test(NAME cli.mutate_inputs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/mutate_inputs.py
                  --lintel $<TARGET_FILE:lintel_cli> --count 40 --seed 1 --timeout 60)
 set_tests_properties(cli.mutate_inputs PROPERTIES TIMEOUT 300)
+# Killed mid-write: lintel map SIGKILLed 50 times at random moments over a complete earlier map;
+# the folder must always hold one complete set of outputs (docs/reliability.md).
+add_test(NAME cli.killed_mid_write
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/kill_outputs.py
+                 $<TARGET_FILE:lintel_cli> --kills 50 --seed 1)
+set_tests_properties(cli.killed_mid_write PROPERTIES TIMEOUT 300 COST 80)
+
 # The longest tests first (ctest starts higher costs first; a clean checkout has no timings of
 # its own): the shell test last would leave one core idle for its minutes under ASan.
 set_tests_properties(cli.end_to_end PROPERTIES COST 300)

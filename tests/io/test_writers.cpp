@@ -86,3 +86,50 @@ TEST(Json, RoundTripAndMalformedNamesLine) {
 
 }  // namespace
 }  // namespace lintel::io
+
+namespace lintel::io {
+namespace {
+
+// Found by fuzz_ply (fuzz/, issue 17): "element vertepx 3999...9" (126 digits) made readPly
+// resize its vectors to 2^64 - 1 (std::length_error, "internal error" for the user); a count
+// that fits in 64 bits but not in the file would have allocated gigabytes before finding the
+// file short.
+TEST(PlyReader, ACountThatOverflowsOrOutrunsTheFileIsAParseErrorBeforeAnyAllocation) {
+  const fs::path found = test::fixtureDir() / "fuzz" / "ply_vertex_count_overflow.ply";
+  test::expectErrorMentions<ParseError>([&] { readPly(found); },
+                                        {found.string() + ":3:", "element vertex N", "..."});
+  test::TempDir dir;
+  test::writeText(dir / "digits.ply", "ply\nformat binary_little_endian 1.0\nelement vertex " +
+                                          std::string(40, '9') + "\nend_header\n");
+  test::expectErrorMentions<ParseError>([&] { readPly(dir / "digits.ply"); },
+                                        {"digits.ply:3:", "vertex count must be a whole number"});
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";
+  test::writeText(dir / "big.ply", header + std::string(24, '\0'));  // two points, not 4e9
+  test::expectErrorMentions<ParseError>([&] { readPly(dir / "big.ply"); },
+                                        {"big.ply", "4000000000 points expected, 24 bytes"});
+}
+
+TEST(PlyReader, AHeaderOtherThanLintelsIsAParseErrorNamingTheLine) {
+  test::TempDir dir;
+  auto header = [](const std::string& middle) {
+    return "ply\nformat binary_little_endian 1.0\nelement vertex 1\n" + middle + "end_header\n" +
+           std::string(12, '\0');
+  };
+  test::writeText(dir / "double.ply", header("property double x\nproperty float y\nproperty float z\n"));
+  test::expectErrorMentions<ParseError>([&] { readPly(dir / "double.ply"); },
+                                        {"double.ply", "float x y z"});
+  test::writeText(dir / "ascii.ply", "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n");
+  test::expectErrorMentions<ParseError>([&] { readPly(dir / "ascii.ply"); },
+                                        {"ascii.ply:2:", "binary little-endian"});
+  test::writeText(dir / "face.ply", header("property float x\nproperty float y\nproperty float z\nelement face 1\n"));
+  test::expectErrorMentions<ParseError>([&] { readPly(dir / "face.ply"); }, {"face.ply:7:", "element vertex"});
+  test::writeText(dir / "endless.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 0\n");
+  test::expectErrorMentions<ParseError>([&] { readPly(dir / "endless.ply"); }, {"no end_header"});
+  test::writeText(dir / "obj.ply", "v 1 2 3\n");
+  test::expectErrorMentions<ParseError>([&] { readPly(dir / "obj.ply"); }, {"obj.ply:1:", "not a PLY file"});
+}
+
+}  // namespace
+}  // namespace lintel::io

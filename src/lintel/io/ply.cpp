@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "lintel/core/error.hpp"
 #include "lintel/io/atomic_write.hpp"
@@ -41,41 +42,103 @@ void writePly(const fs::path& file, const PointCloud& cloud) {
   });
 }
 
+namespace {
+
+// The header of a PLY file as writePly writes it: "ply", binary little-endian, one vertex
+// element with float x y z, then optionally uchar red green blue, then optionally ushort label.
+struct PlyHeader {
+  std::size_t vertices = 0;
+  bool has_color = false, has_label = false;
+  std::size_t recordBytes() const { return 12 + (has_color ? 3 : 0) + (has_label ? 2 : 0); }
+};
+
+PlyHeader readPlyHeader(std::istream& in, const fs::path& file) {
+  const std::vector<std::string> expected_properties{
+      "float x", "float y", "float z", "uchar red", "uchar green", "uchar blue", "ushort label"};
+  PlyHeader h;
+  std::vector<std::string> properties;
+  bool format = false, element = false;
+  std::string line;
+  std::size_t number = 0;
+  // A header line quoted in an error, cut short: a fuzzed line can be kilobytes long.
+  auto quoted = [](const std::string& text) {
+    return "'" + (text.size() > 60 ? text.substr(0, 60) + "..." : text) + "'";
+  };
+  auto fail = [&](const std::string& what) {
+    throw ParseError(where(file) + ":" + std::to_string(number) + ": " + what);
+  };
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (number == 1) {
+      if (line != "ply") fail("not a PLY file (it does not start with 'ply')");
+      continue;
+    }
+    if (line == "end_header") break;
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "format") {
+      if (line != "format binary_little_endian 1.0")
+        fail("only binary little-endian PLY is read, not " + quoted(line));
+      format = true;
+    } else if (keyword == "element") {
+      std::string name, count, rest;
+      words >> name >> count >> rest;
+      if (element || name != "vertex" || !rest.empty())
+        fail("only one 'element vertex N' is read, not " + quoted(line));
+      if (count.empty() || count.size() > 12 || count.find_first_not_of("0123456789") != std::string::npos)
+        fail("the vertex count must be a whole number below 10^12, got " + quoted(count));
+      h.vertices = std::stoull(count);
+      element = true;
+    } else if (keyword == "property") {
+      properties.push_back(line.substr(std::string("property ").size()));
+    } else {
+      fail("unknown header line " + quoted(line));
+    }
+  }
+  if (number == 0) throw ParseError(where(file) + ": empty file, not a PLY file");
+  if (line != "end_header") fail("the header has no end_header");
+  if (!format) throw ParseError(where(file) + ": only binary little-endian PLY is read (no format line)");
+  // x y z, then red green blue or not, then label or not: what writePly writes.
+  const std::size_t n = properties.size();
+  h.has_color = n >= 6 && properties[3] == "uchar red";
+  h.has_label = !properties.empty() && properties.back() == "ushort label";
+  std::vector<std::string> want(expected_properties.begin(), expected_properties.begin() + 3);
+  if (h.has_color) want.insert(want.end(), expected_properties.begin() + 3, expected_properties.begin() + 6);
+  if (h.has_label) want.push_back(expected_properties.back());
+  if (properties != want)
+    throw ParseError(where(file) + ": vertex properties must be float x y z, then uchar red green "
+                     "blue, then ushort label (as Lintel writes them)");
+  return h;
+}
+
+}  // namespace
+
 PointCloud readPly(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw IoError(where(file) + ": cannot open PLY file");
-  std::string line;
-  std::size_t n = 0;
-  bool has_color = false, has_label = false, binary = false;
-  std::size_t line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line == "end_header") break;
-    std::istringstream words(line);
-    std::string w, type, name;
-    words >> w;
-    if (w == "format") binary = line.find("binary_little_endian") != std::string::npos;
-    if (w == "element") {
-      words >> type >> n;
-    }
-    if (w == "property") {
-      words >> type >> name;
-      has_color |= name == "red";
-      has_label |= name == "label";
-    }
-  }
-  if (!binary) throw ParseError(where(file) + ": only binary little-endian PLY is read");
+  const PlyHeader h = readPlyHeader(in, file);
+  // The count must fit in what the file holds before anything is allocated for it.
+  const auto data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto data_bytes = static_cast<std::size_t>(in.tellg() - data_start);
+  in.seekg(data_start);
+  if (h.vertices > data_bytes / h.recordBytes())
+    throw ParseError(where(file) + ": truncated PLY data (" + std::to_string(h.vertices) +
+                     " points expected, " + std::to_string(data_bytes) + " bytes after the header)");
   PointCloud cloud;
-  cloud.points.resize(n);
-  if (has_color) cloud.colors.resize(n);
-  if (has_label) cloud.labels.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  cloud.points.resize(h.vertices);
+  if (h.has_color) cloud.colors.resize(h.vertices);
+  if (h.has_label) cloud.labels.resize(h.vertices);
+  for (std::size_t i = 0; i < h.vertices; ++i) {
     in.read(reinterpret_cast<char*>(cloud.points[i].data()), 12);
-    if (has_color) in.read(reinterpret_cast<char*>(cloud.colors[i].data()), 3);
-    if (has_label) in.read(reinterpret_cast<char*>(&cloud.labels[i]), 2);
+    if (h.has_color) in.read(reinterpret_cast<char*>(cloud.colors[i].data()), 3);
+    if (h.has_label) in.read(reinterpret_cast<char*>(&cloud.labels[i]), 2);
   }
   if (!in)
-    throw ParseError(where(file) + ": truncated PLY data (" + std::to_string(n) +
+    throw ParseError(where(file) + ": truncated PLY data (" + std::to_string(h.vertices) +
                      " points expected)");
   return cloud;
 }
