@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstddef>
+#include <cstdlib>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -20,12 +21,21 @@ namespace lintel::fuzz {
 /// its path; the same file is rewritten for every input.
 inline std::filesystem::path inputFile(const std::uint8_t* data, std::size_t size,
                                        const std::string& name) {
-  static const std::filesystem::path dir = [] {
-    const char* tmp = std::getenv("TMPDIR");
-    auto d = std::filesystem::path(tmp ? tmp : "/tmp") / ("lintel-fuzz-" + std::to_string(getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
+  // Removed when the process ends normally (libFuzzer's -max_total_time); a crash leaves it.
+  struct Folder {
+    std::filesystem::path path;
+    Folder() {
+      const char* tmp = std::getenv("TMPDIR");
+      path = std::filesystem::path(tmp ? tmp : "/tmp") / ("lintel-fuzz-" + std::to_string(getpid()));
+      std::filesystem::create_directories(path);
+    }
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Folder folder;
+  const std::filesystem::path& dir = folder.path;
   const auto path = dir / name;
   std::ofstream(path, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));

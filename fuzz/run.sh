@@ -3,7 +3,8 @@
 # executions, coverage (libFuzzer's cov: edges reached), corpus size and crashes. Builds the
 # harnesses first (clang, ASan + UBSan) into BUILD_DIR (default build-fuzz). Each harness keeps
 # its corpus in BUILD_DIR/fuzz-corpus/NAME (seeded from fuzz/seeds/NAME), so runs add up; what
-# it finds goes to BUILD_DIR/fuzz-crashes/NAME/. Exit 1 when any harness found something.
+# it finds goes to BUILD_DIR/fuzz-crashes/NAME/. Exit 1 when any harness found something new
+# in this run, or did not run.
 #   fuzz/run.sh [SECONDS] [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,6 +30,8 @@ dictionary() {
 }
 
 found=0
+stamp=$(mktemp)  # findings are the files newer than this: an old crash file is not a new finding
+trap 'rm -f "$stamp"' EXIT
 printf '| harness | seconds | executions | coverage | corpus | crashes |\n|---|---|---|---|---|---|\n'
 for name in "${harnesses[@]}"; do
   corpus=$build/fuzz-corpus/$name
@@ -42,8 +45,10 @@ for name in "${harnesses[@]}"; do
   executions=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   coverage=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
   corpus_size=$(find "$corpus" -type f | wc -l)
-  n=$(find "$crashes" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
+  n=$(find "$crashes" -type f -newer "$stamp" \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
   [ "$n" -eq 0 ] || found=1
+  # A harness that did not run (no binary, a bad option) is a failure, not a clean run.
+  [ "${executions:-0}" -gt 0 ] || { echo "fuzz: $name did not run: $(tail -2 "$log")" >&2; found=1; }
   printf '| %s | %s | %s | %s | %s | %s |\n' "$name" "$seconds" "${executions:-0}" "${coverage:-0}" "$corpus_size" "$n"
 done
 [ "$found" -eq 0 ] || { echo "fuzz: crashes in $build/fuzz-crashes (the logs beside them say where)" >&2; exit 1; }

@@ -36,13 +36,13 @@ inline void writeText(const std::filesystem::path& file, const std::string& text
   std::ofstream(file) << text;
 }
 
-/// The folder of committed fixtures (tests/data).
 /// The bytes of a file ("" when it cannot be read).
 inline std::string readFile(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+/// The folder of committed fixtures (tests/data).
 inline std::filesystem::path fixtureDir() { return LINTEL_TEST_DATA_DIR; }
 /// The source tree (for docs checks).
 inline std::filesystem::path sourceDir() { return LINTEL_SOURCE_DIR; }

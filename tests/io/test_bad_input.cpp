@@ -409,6 +409,13 @@ TEST(BadInput, LabelsWithoutClassMap) {
                                {"labels", "class map"});
 }
 
+// Found by fuzz_camera_yaml (issue 17): "!{}: 519.0", a map as a key, threw yaml-cpp's
+// BadConversion ("internal error" for the user).
+TEST(BadInput, CameraYamlKeyThatIsNotANameIsAConfigError) {
+  const auto file = lintel::test::fixtureDir() / "fuzz" / "camera_yaml_map_as_key.yaml";
+  expectErrorMentions<ConfigError>([&] { readCameraYaml(file); }, {"camera_yaml_map_as_key.yaml:1", "a key must be a name"});
+}
+
 TEST(BadInput, CameraYamlUnknownKeyAndBadOption) {
   TempDir dir;
   writeText(dir / "camera.yaml", "fx: 500\nfy: 500\ncx: 320\ncy: 240\nfocal: 3\n");

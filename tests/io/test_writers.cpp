@@ -1,4 +1,7 @@
+#include <sys/stat.h>
+
 #include <fstream>
+#include <thread>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -127,8 +130,47 @@ TEST(PlyReader, AHeaderOtherThanLintelsIsAParseErrorNamingTheLine) {
   test::expectErrorMentions<ParseError>([&] { readPly(dir / "face.ply"); }, {"face.ply:7:", "element vertex"});
   test::writeText(dir / "endless.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 0\n");
   test::expectErrorMentions<ParseError>([&] { readPly(dir / "endless.ply"); }, {"no end_header"});
+  // Found by fuzz_ply after the first fix: a bare "property" line threw std::out_of_range.
+  test::expectErrorMentions<ParseError>(
+      [&] { readPly(test::fixtureDir() / "fuzz" / "ply_bare_property.ply"); }, {"ply_bare_property.ply:"});
+  test::writeText(dir / "bare.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty\nend_header\n");
+  test::expectErrorMentions<ParseError>([&] { readPly(dir / "bare.ply"); }, {"bare.ply:4:", "property TYPE NAME"});
+  test::writeText(dir / "esc.ply", "ply\nformat \x1b[31m\nend_header\n");
+  test::expectErrorMentions<ParseError>([&] { readPly(dir / "esc.ply"); }, {"esc.ply:2:", "\\x1b[31m"});
   test::writeText(dir / "obj.ply", "v 1 2 3\n");
   test::expectErrorMentions<ParseError>([&] { readPly(dir / "obj.ply"); }, {"obj.ply:1:", "not a PLY file"});
+}
+
+// Every shape writePly writes reads back: with and without colours and labels, none or three
+// points; and from a pipe, which has no size to check the count against.
+TEST(PlyReader, EveryShapeLintelWritesReadsBackAlsoFromAPipe) {
+  test::TempDir dir;
+  for (const bool colours : {false, true}) {
+    for (const bool labels : {false, true}) {
+      for (const int n : {0, 3}) {
+        PointCloud cloud;
+        for (int i = 0; i < n; ++i) {
+          cloud.points.emplace_back(static_cast<float>(i), 1.5f, -2.f);
+          if (colours) cloud.colors.push_back({static_cast<std::uint8_t>(i), 2, 3});
+          if (labels) cloud.labels.push_back(static_cast<std::uint16_t>(100 + i));
+        }
+        writePly(dir / "c.ply", cloud);
+        const PointCloud back = readPly(dir / "c.ply");
+        EXPECT_EQ(back.points, cloud.points) << colours << labels << n;
+        EXPECT_EQ(back.colors, cloud.colors) << colours << labels << n;
+        EXPECT_EQ(back.labels, cloud.labels) << colours << labels << n;
+      }
+    }
+  }
+  const fs::path fifo = dir / "pipe.ply";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] {
+    std::ofstream(fifo, std::ios::binary) << test::readFile(dir / "c.ply");  // 3 points, both
+  });
+  const PointCloud piped = readPly(fifo);
+  writer.join();
+  EXPECT_EQ(piped.points.size(), 3u);
+  EXPECT_EQ(piped.labels.size(), 3u);
 }
 
 }  // namespace

@@ -161,8 +161,11 @@ TEST(MapDataset, TheSameWalkOnOneThreadWritesTheSameBytes) {
   test::TempDir a, b;
   writeMapOutputs(a.path(), w.map);
   writeMapOutputs(b.path(), single);
-  for (const char* f : {"scene_graph.json", "scene_graph.dot", "floorplan.svg", "walls.ply", "trajectory.txt"})
-    EXPECT_EQ(test::readFile(a / f), test::readFile(b / f)) << f;
+  for (const char* f : {"scene_graph.json", "scene_graph.dot", "floorplan.svg", "walls.ply", "trajectory.txt"}) {
+    const std::string first = test::readFile(a / f), second = test::readFile(b / f);
+    EXPECT_FALSE(first.empty()) << f;
+    EXPECT_TRUE(first == second) << f << " differs (" << first.size() << " and " << second.size() << " bytes)";
+  }
 }
 
 // Lintel's own tracker in place of the true poses (issue 13), on the same walk: with --track the

@@ -57,6 +57,9 @@ IntrinsicsSpec readCameraYaml(const fs::path& file) {
   static const std::set<std::string> kKnown = {
       "fx", "fy", "cx", "cy", "width", "height", "depth_scale", "distortion", "distortion_model"};
   for (const auto& kv : root) {
+    // A key that is a list or a map ("{}: 519" , found by fuzz_camera_yaml) has no name.
+    if (!kv.first.IsScalar())
+      throw ConfigError(yamlWhere(file, kv.first) + ": a key must be a name (fx, fy, ...)");
     const auto key = kv.first.as<std::string>();
     if (!kKnown.contains(key)) {
       throw ConfigError(yamlWhere(file, kv.first) + ": unknown key '" + key +

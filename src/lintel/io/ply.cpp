@@ -60,15 +60,28 @@ PlyHeader readPlyHeader(std::istream& in, const fs::path& file) {
   bool format = false, element = false;
   std::string line;
   std::size_t number = 0;
-  // A header line quoted in an error, cut short: a fuzzed line can be kilobytes long.
+  // A header line quoted in an error: cut short (a fuzzed line can be kilobytes long), and bytes
+  // that are not printable ASCII written as \xNN, so that the error stays one clean line.
   auto quoted = [](const std::string& text) {
-    return "'" + (text.size() > 60 ? text.substr(0, 60) + "..." : text) + "'";
+    std::string out = "'";
+    for (std::size_t i = 0; i < text.size() && i < 60; ++i) {
+      const auto c = static_cast<unsigned char>(text[i]);
+      if (c >= 0x20 && c < 0x7f) {
+        out += static_cast<char>(c);
+      } else {
+        constexpr const char* kHex = "0123456789abcdef";
+        out += std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
+      }
+    }
+    return out + (text.size() > 60 ? "...'" : "'");
   };
   auto fail = [&](const std::string& what) {
     throw ParseError(where(file) + ":" + std::to_string(number) + ": " + what);
   };
+  constexpr std::size_t kMaxHeaderLine = 4096;  // a header line longer than this is no header
   while (std::getline(in, line)) {
     ++number;
+    if (line.size() > kMaxHeaderLine) fail("a header line of more than 4096 bytes");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (number == 1) {
       if (line != "ply") fail("not a PLY file (it does not start with 'ply')");
@@ -93,13 +106,18 @@ PlyHeader readPlyHeader(std::istream& in, const fs::path& file) {
       h.vertices = std::stoull(count);
       element = true;
     } else if (keyword == "property") {
-      properties.push_back(line.substr(std::string("property ").size()));
+      if (!element) fail("a property before 'element vertex N'");
+      std::string type, name, rest;
+      words >> type >> name >> rest;
+      if (name.empty() || !rest.empty()) fail("a property is 'property TYPE NAME', not " + quoted(line));
+      properties.push_back(type + " " + name);
     } else {
       fail("unknown header line " + quoted(line));
     }
   }
   if (number == 0) throw ParseError(where(file) + ": empty file, not a PLY file");
   if (line != "end_header") fail("the header has no end_header");
+  if (!element) fail("the header has no 'element vertex N'");
   if (!format) throw ParseError(where(file) + ": only binary little-endian PLY is read (no format line)");
   // x y z, then red green blue or not, then label or not: what writePly writes.
   const std::size_t n = properties.size();
@@ -120,24 +138,39 @@ PointCloud readPly(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw IoError(where(file) + ": cannot open PLY file");
   const PlyHeader h = readPlyHeader(in, file);
-  // The count must fit in what the file holds before anything is allocated for it.
-  const auto data_start = in.tellg();
-  in.seekg(0, std::ios::end);
-  const auto data_bytes = static_cast<std::size_t>(in.tellg() - data_start);
-  in.seekg(data_start);
-  if (h.vertices > data_bytes / h.recordBytes())
-    throw ParseError(where(file) + ": truncated PLY data (" + std::to_string(h.vertices) +
-                     " points expected, " + std::to_string(data_bytes) + " bytes after the header)");
-  PointCloud cloud;
-  cloud.points.resize(h.vertices);
-  if (h.has_color) cloud.colors.resize(h.vertices);
-  if (h.has_label) cloud.labels.resize(h.vertices);
-  for (std::size_t i = 0; i < h.vertices; ++i) {
-    in.read(reinterpret_cast<char*>(cloud.points[i].data()), 12);
-    if (h.has_color) in.read(reinterpret_cast<char*>(cloud.colors[i].data()), 3);
-    if (h.has_label) in.read(reinterpret_cast<char*>(&cloud.labels[i]), 2);
+  // The count must fit in what the file holds before anything is allocated for it. A pipe has no
+  // size: its points are read as they come, the vectors growing with them.
+  std::error_code ec;
+  const bool regular = fs::is_regular_file(file, ec);
+  if (regular) {
+    in.clear();  // a header that ends the file leaves eofbit set
+    const auto data_start = in.tellg();
+    in.seekg(0, std::ios::end);
+    const auto data_bytes = static_cast<std::size_t>(in.tellg() - data_start);
+    in.seekg(data_start);
+    if (h.vertices > data_bytes / h.recordBytes())
+      throw ParseError(where(file) + ": truncated PLY data (" + std::to_string(h.vertices) +
+                       " points expected, " + std::to_string(data_bytes) + " bytes after the header)");
   }
-  if (!in)
+  PointCloud cloud;
+  if (regular) {  // the count was checked against the file's size
+    cloud.points.reserve(h.vertices);
+    if (h.has_color) cloud.colors.reserve(h.vertices);
+    if (h.has_label) cloud.labels.reserve(h.vertices);
+  }
+  for (std::size_t i = 0; i < h.vertices && in; ++i) {
+    Eigen::Vector3f p;
+    std::array<std::uint8_t, 3> rgb{};
+    std::uint16_t label = 0;
+    in.read(reinterpret_cast<char*>(p.data()), 12);
+    if (h.has_color) in.read(reinterpret_cast<char*>(rgb.data()), 3);
+    if (h.has_label) in.read(reinterpret_cast<char*>(&label), 2);
+    if (!in) break;
+    cloud.points.push_back(p);
+    if (h.has_color) cloud.colors.push_back(rgb);
+    if (h.has_label) cloud.labels.push_back(label);
+  }
+  if (cloud.points.size() != h.vertices)
     throw ParseError(where(file) + ": truncated PLY data (" + std::to_string(h.vertices) +
                      " points expected)");
   return cloud;
