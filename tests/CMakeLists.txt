@@ -97,6 +97,13 @@ add_test(NAME cli.killed_mid_write
                  $<TARGET_FILE:lintel_cli> --kills 50 --seed 1)
 set_tests_properties(cli.killed_mid_write PROPERTIES TIMEOUT 300 COST 80)
 
+# Interrupted: SIGINT during lintel simulate, SIGTERM during lintel map --track; each stops,
+# exits 128 + the signal with one line, leaves no staging folder and no changed output.
+add_test(NAME cli.interrupted
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/interrupt_test.py
+                 $<TARGET_FILE:lintel_cli>)
+set_tests_properties(cli.interrupted PROPERTIES TIMEOUT 300 COST 40)
+
 # The longest tests first (ctest starts higher costs first; a clean checkout has no timings of
 # its own): the shell test last would leave one core idle for its minutes under ASan.
 set_tests_properties(cli.end_to_end PROPERTIES COST 300)

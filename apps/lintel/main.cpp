@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "lintel/core/error.hpp"
+#include "progress.hpp"
 #include "unknown_words.hpp"
 
 namespace {
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(logger);
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
 
+  lintel::cli::installInterruptHandlers();
   CLI::App app{"Lintel: passage-aware structural mapping for RGB-D sequences"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "lintel 0.1.0");
@@ -58,6 +60,9 @@ int main(int argc, char** argv) {
     return fail(e.what());
   } catch (const CLI::ParseError& e) {
     return fail(e.what());  // README: one line and exit code 1 for every error
+  } catch (const lintel::cli::Interrupted& e) {
+    std::fprintf(stderr, "lintel: %s\n", e.what());
+    return 128 + e.signal;
   } catch (const lintel::Error& e) {
     return fail(e.what());
   } catch (const std::exception& e) {

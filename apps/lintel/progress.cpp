@@ -1,5 +1,6 @@
 #include "progress.hpp"
 
+#include <csignal>
 #include <cstdio>
 
 #include <unistd.h>
@@ -7,6 +8,11 @@
 namespace lintel::cli {
 
 namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void onInterrupt(int signal) { g_signal = signal; }
+
 std::string formatDuration(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   char buf[32];
@@ -14,6 +20,15 @@ std::string formatDuration(double seconds) {
   return buf;
 }
 }  // namespace
+
+void installInterruptHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onInterrupt;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;  // a second Ctrl-C is the default: the program ends at once
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 
 ProgressReporter::ProgressReporter(std::string label, bool quiet)
     : label_(std::move(label)),
@@ -27,6 +42,13 @@ ProgressReporter::~ProgressReporter() {
 }
 
 void ProgressReporter::operator()(std::size_t done, std::size_t total) {
+  if (const int signal = g_signal) {
+    throw Interrupted(signal, std::string("interrupted by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM") +
+                                  " after " + std::to_string(done) + " of " + std::to_string(total) +
+                                  " frames of " + label_ +
+                                  ": nothing was written (outputs are swapped in whole when the "
+                                  "work is done; what was there before is unchanged)");
+  }
   if (quiet_ || total == 0) return;
   const auto now = std::chrono::steady_clock::now();
   const double since_print = std::chrono::duration<double>(now - last_print_).count();
