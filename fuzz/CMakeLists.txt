@@ -15,6 +15,7 @@ endfunction()
 
 lintel_fuzzer(fuzz_scene_graph_json io/fuzz_scene_graph_json.cpp lintel_io)
 lintel_fuzzer(fuzz_tum_trajectory io/fuzz_tum_trajectory.cpp lintel_io)
+lintel_fuzzer(fuzz_tum_lists io/fuzz_tum_lists.cpp lintel_io)
 lintel_fuzzer(fuzz_camera_yaml io/fuzz_camera_yaml.cpp lintel_io)
 lintel_fuzzer(fuzz_class_map io/fuzz_class_map.cpp lintel_io)
 lintel_fuzzer(fuzz_ply io/fuzz_ply.cpp lintel_io)

@@ -37,6 +37,7 @@ inline std::filesystem::path inputFile(const std::uint8_t* data, std::size_t siz
   static const Folder folder;
   const std::filesystem::path& dir = folder.path;
   const auto path = dir / name;
+  std::filesystem::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;

@@ -32,6 +32,8 @@ put("fuzz_scene_graph_json", "office_small.json", json.dumps(g, indent=1))
 put("fuzz_tum_trajectory", "slambook2.txt", read("tests", "data", "slambook2", "groundtruth.txt"))
 put("fuzz_tum_trajectory", "office_head.txt",
     "".join(read("tests", "data", "view", "office", "trajectory.txt").splitlines(True)[:12]))
+put("fuzz_tum_lists", "one_frame.txt", "# color images\n# timestamp filename\n1.000000 rgb/1.png\n")
+put("fuzz_tum_lists", "slambook2_rgb.txt", read("tests", "data", "slambook2", "rgb.txt"))
 put("fuzz_camera_yaml", "slambook2.yaml", read("tests", "data", "slambook2", "camera.yaml"))
 put("fuzz_class_map", "class_map.yaml",
     "# label value: class\n0: other\n1: wall\n2: floor\n3: ceiling\n12: door\n13: window\n")

@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
 build=${2:-build-fuzz}
-harnesses=(fuzz_scene_graph_json fuzz_floorplan_json fuzz_ground_truth_json fuzz_tum_trajectory
+harnesses=(fuzz_scene_graph_json fuzz_floorplan_json fuzz_ground_truth_json fuzz_tum_trajectory fuzz_tum_lists
            fuzz_camera_yaml fuzz_class_map fuzz_config_yaml fuzz_segmenter_yaml fuzz_ply fuzz_png)
 
 if [ ! -f "$build/CMakeCache.txt" ]; then
@@ -23,7 +23,7 @@ dictionary() {
   case $1 in
     *_json) echo fuzz/dict/json.dict ;;
     *_yaml | fuzz_class_map) echo fuzz/dict/yaml.dict ;;
-    fuzz_tum_trajectory) echo fuzz/dict/tum.dict ;;
+    fuzz_tum_trajectory | fuzz_tum_lists) echo fuzz/dict/tum.dict ;;
     fuzz_ply) echo fuzz/dict/ply.dict ;;
     fuzz_png) echo fuzz/dict/png.dict ;;
   esac
