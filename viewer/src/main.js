@@ -197,6 +197,7 @@ class Viewer {
     const rect = this.renderer.domElement.getBoundingClientRect();
     const ndc = new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1,
       -((event.clientY - rect.top) / rect.height) * 2 + 1);
+    this.camera.updateMatrixWorld();  // the camera may have moved since the last frame
     this.raycaster.setFromCamera(ndc, this.camera);
     this.raycaster.params.Points.threshold = 6 * this.metresPerPixel();
     const visible = (o) => { for (let p = o; p; p = p.parent) if (!p.visible) return false; return true; };
@@ -336,6 +337,7 @@ class Viewer {
 // What the browser tests (viewer/tests) read and drive; nothing of the page depends on it.
 function testHooks(viewer) {
   const project = (p) => {
+    viewer.camera.updateMatrixWorld();
     const v = new THREE.Vector3(...p).project(viewer.camera);
     const rect = viewer.renderer.domElement.getBoundingClientRect();
     return { x: rect.left + ((v.x + 1) / 2) * rect.width, y: rect.top + ((1 - v.y) / 2) * rect.height };

@@ -18,10 +18,18 @@ before(async () => {
 });
 after(async () => { await browser?.close(); });
 
-const shot = (page, name) => page.screenshot({ path: join(outDir, `${name}.png`) });
+// Two animation frames: what a click or a toggle changed has been drawn (labels are hidden and
+// shown when a frame is drawn; a loaded machine may draw late).
+const settle = (page) => page.evaluate(() => new Promise((resolve) =>
+  requestAnimationFrame(() => requestAnimationFrame(resolve))));
+const shot = async (page, name) => {
+  await settle(page);
+  await page.screenshot({ path: join(outDir, `${name}.png`) });
+};
 const infoTitle = (page) => page.locator('#info-title').textContent();
 
 async function clickNode(page, id) {
+  await settle(page);
   const at = await page.evaluate((node) => window.lintelViewer.screenPositionOf(node), id);
   assert.ok(at, `no screen position for ${id}`);
   await page.mouse.click(at.x, at.y);
@@ -30,6 +38,7 @@ async function clickNode(page, id) {
 async function topDown(page) {
   await page.click('#view-top');
   await page.waitForFunction(() => window.lintelViewer.topDown());
+  await settle(page);
 }
 
 // Keyframe cameras sit over the rooms; hidden, a click lands on the floor below them.
@@ -63,6 +72,7 @@ describe('the office map', () => {
     await page.click('label[for=layer-rooms]');
     await page.click('label[for=layer-labels]');
     assert.equal(await page.evaluate(() => window.lintelViewer.visibleLayer('rooms')), false);
+    await settle(page);
     assert.equal(await page.locator('.room-label:visible').count(), 0);
     await page.click('label[for=layer-doors]');
     await clickNode(page, 'd2');
