@@ -44,6 +44,14 @@ async function topDown(page) {
 // Keyframe cameras sit over the rooms; hidden, a click lands on the floor below them.
 const hideKeyframes = (page) => page.click('label[for=layer-keyframes]');
 
+// A page seen from above with its keyframe cameras hidden: where the clicks of these tests land.
+async function openFromAbove(file) {
+  const opened = await openPage(browser, file);
+  await topDown(opened.page);
+  await hideKeyframes(opened.page);
+  return opened;
+}
+
 describe('the office map', () => {
   test('loads with no console errors and fetches nothing', async () => {
     const { page, errors } = await openPage(browser, pages.office);
@@ -60,9 +68,7 @@ describe('the office map', () => {
   });
 
   test('hiding a layer removes its objects; showing it brings them back', async () => {
-    const { page, errors } = await openPage(browser, pages.office);
-    await topDown(page);
-    await hideKeyframes(page);
+    const { page, errors } = await openFromAbove(pages.office);
     assert.equal(await page.evaluate(() => window.lintelViewer.visibleLayer('doors')), true);
     await page.click('label[for=layer-doors]');
     assert.equal(await page.evaluate(() => window.lintelViewer.visibleLayer('doors')), false);
@@ -82,9 +88,7 @@ describe('the office map', () => {
   });
 
   test('clicking a door shows its id, its state and its relations', async () => {
-    const { page, errors } = await openPage(browser, pages.office);
-    await topDown(page);
-    await hideKeyframes(page);
+    const { page, errors } = await openFromAbove(pages.office);
     for (const [door, state] of [['d2', 'closed'], ['d1', 'open']]) {
       await clickNode(page, door);
       assert.equal(await infoTitle(page), `${door} · door`);
@@ -102,9 +106,7 @@ describe('the office map', () => {
   });
 
   test('two rooms clicked one after the other show the route of lintel route', async () => {
-    const { page, errors } = await openPage(browser, pages.office);
-    await topDown(page);
-    await hideKeyframes(page);
+    const { page, errors } = await openFromAbove(pages.office);
     await clickNode(page, 'r0');
     assert.equal(await infoTitle(page), 'r0 · room');
     await clickNode(page, 'r3');
@@ -141,10 +143,8 @@ describe('the office map', () => {
 
 describe('a map with no doors', () => {
   test('loads and routes with no console errors', async () => {
-    const { page, errors } = await openPage(browser, pages['no-doors']);
+    const { page, errors } = await openFromAbove(pages['no-doors']);
     assert.match(await page.locator('#counts').textContent(), /0 doors/);
-    await topDown(page);
-    await hideKeyframes(page);
     await clickNode(page, 'r0');
     await clickNode(page, 'r3');
     assert.equal(await page.evaluate(() => window.lintelViewer.routeShown()), 'r0>r3');

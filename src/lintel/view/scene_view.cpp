@@ -177,7 +177,11 @@ double defaultFloorHeight(const SceneGraph& g) {
 class ViewBuilder {
  public:
   ViewBuilder(const SceneGraph& g, const ViewInputs& in)
-      : g_(g), in_(in), plan_(g.up()), attributes_(attributesById(io::sceneGraphToJson(g))) {}
+      : g_(g),
+        in_(in),
+        plan_(g.up()),
+        graph_json_(io::sceneGraphToJson(g)),
+        attributes_(attributesById(graph_json_)) {}
 
   // The storey an item standing at `height` (along up) is on: the highest floor at most half a
   // metre above it, else the lowest floor; null when the graph has no floors.
@@ -190,6 +194,17 @@ class ViewBuilder {
     }
     if (!best) best = lowest;
     return best ? json(best->id) : json();
+  }
+
+  // The storey of an upright item (door, window, passage) from where its bottom is.
+  json storeyOfUpright(const Vector3d& centroid, double height) const {
+    return storeyAt(plan_.up.dot(centroid) - height / 2);
+  }
+
+  // The rectangle of an opening or a window in the direction of its host wall.
+  std::vector<Vector3d> inWall(const Vector3d& centroid, const std::string& wall, double width,
+                               double height) const {
+    return upright(centroid, wallDirection(g_.findWall(wall), plan_), plan_.up, width, height);
   }
 
   json build() {
@@ -208,7 +223,7 @@ class ViewBuilder {
     data["points"] = cloud();
     data["grounds"] = grounds();  // last: a ground spans everything else
     data["nodes"] = nodes();
-    data["edges"] = io::sceneGraphToJson(g_).at("edges");
+    data["edges"] = graph_json_.at("edges");
     data["routes"] = routes(data["route_note"]);
     if (bounds_.empty()) bounds_.add(Vector3d::Zero());
     data["bounds"] = {{"min", point(bounds_.lo)}, {"max", point(bounds_.hi)}};
@@ -245,7 +260,7 @@ class ViewBuilder {
       constexpr double kLeafThickness = 0.05;
       const auto top = band(quad[3], quad[2], kLeafThickness, plan_);
       out.push_back({{"id", d.id},
-                     {"storey", storeyAt(plan_.up.dot(d.centroid) - d.height / 2)},
+                     {"storey", storeyOfUpright(d.centroid, d.height)},
                      {"state", toString(d.state)},
                      {"corners", points(quad)},
                      {"top", points(top)}});
@@ -256,11 +271,10 @@ class ViewBuilder {
   json windows() {
     json out = json::array();
     for (const auto& n : g_.windows) {
-      const auto quad = upright(n.centroid, wallDirection(g_.findWall(n.wall), plan_), plan_.up,
-                                n.width, n.height);
+      const auto quad = inWall(n.centroid, n.wall, n.width, n.height);
       anchor_[n.id] = n.centroid;
       out.push_back({{"id", n.id},
-                     {"storey", storeyAt(plan_.up.dot(n.centroid) - n.height / 2)},
+                     {"storey", storeyOfUpright(n.centroid, n.height)},
                      {"corners", points(quad)}});
     }
     return out;
@@ -269,8 +283,7 @@ class ViewBuilder {
   json passages() {
     json out = json::array();
     for (const auto& p : g_.passages) {
-      const auto quad = upright(p.centroid, wallDirection(g_.findWall(p.wall), plan_), plan_.up,
-                                p.width, p.height);
+      const auto quad = inWall(p.centroid, p.wall, p.width, p.height);
       anchor_[p.id] = p.centroid;
       // Its threshold, as deep as its wall: from above, the coloured gap of the floor plan; a
       // little over the room floors (drawn 2 cm up), so that they do not hide it.
@@ -279,7 +292,7 @@ class ViewBuilder {
       const Vector3d lift_up = plan_.up * 0.03;
       const auto sill = band(quad[0] + lift_up, quad[1] + lift_up, depth, plan_);
       out.push_back({{"id", p.id},
-                     {"storey", storeyAt(plan_.up.dot(p.centroid) - p.height / 2)},
+                     {"storey", storeyOfUpright(p.centroid, p.height)},
                      {"sill", points(sill)},
                      {"kind", toString(p.kind)},
                      {"traversable", p.traversable},
@@ -481,6 +494,7 @@ class ViewBuilder {
   const SceneGraph& g_;
   const ViewInputs& in_;
   PlanFrame plan_;
+  json graph_json_;  // the graph as scene_graph.json writes it, made once
   std::map<std::string, json> attributes_;
   std::map<std::string, Vector3d> anchor_;
   std::map<std::string, std::string> room_floor_;
