@@ -104,6 +104,22 @@ add_test(NAME cli.interrupted
                  $<TARGET_FILE:lintel_cli>)
 set_tests_properties(cli.interrupted PROPERTIES TIMEOUT 300 COST 40)
 
+# Disk full (a 2 MiB tmpfs that fills up) and read-only output folders: one error line naming
+# the file or folder, nothing half-written, an earlier map unchanged. Needs root or an
+# unprivileged user namespace to mount the tmpfs; skipped (77) where neither exists.
+add_test(NAME cli.disk_faults
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/disk_faults.py
+                 $<TARGET_FILE:lintel_cli>)
+set_tests_properties(cli.disk_faults PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# Pathological but well-formed input: a 20,000 x 20,000 PNG (refused before decoding), a
+# million-pose trajectory, 100,000 walls, 50,000 frames: each works or fails with one line, under
+# a memory bound (tests/apps/pathological_inputs.py prints the table; about 40 s).
+add_test(NAME cli.pathological_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/pathological_inputs.py
+                 $<TARGET_FILE:lintel_cli>)
+set_tests_properties(cli.pathological_inputs PROPERTIES TIMEOUT 300 COST 60)
+
 # The longest tests first (ctest starts higher costs first; a clean checkout has no timings of
 # its own): the shell test last would leave one core idle for its minutes under ASan.
 set_tests_properties(cli.end_to_end PROPERTIES COST 300)

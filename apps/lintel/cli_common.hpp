@@ -76,6 +76,7 @@ struct MapRunArgs {
   bool force = false;
   bool strict = false;
   bool track = false;
+  bool keyframe_log = false;  ///< --keyframe-log: keyframes.csv beside the map
   /// --structure-factors / --no-structure-factors (over tracking.structure_factors)
   std::optional<bool> structure_factors;
   std::string segmenter;    ///< --segmenter FILE.yaml

@@ -93,7 +93,10 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir,
       *seq, used,
       {run.poses, run.track, std::ref(progress), run.strict, run.segmenter, run.save_labels});
   if (model) applyModel(*model, given_alignment, run, result.graph);
-  pipeline::writeMapOutputs(out.staging(), result, run.ablation);
+  out.write([&](const std::filesystem::path& staging) {
+    pipeline::writeMapOutputs(staging, result, run.ablation);
+    if (run.keyframe_log) pipeline::writeKeyframeLog(staging / "keyframes.csv", result);
+  });
   out.commit();
   printSummary(result, out_dir, run.segmenter);
   return std::move(result.graph);
@@ -116,6 +119,8 @@ void addMapCommand(CLI::App& app) {
                 "(the ablation; over tracking.structure_factors, on by default)");
   cmd->add_flag("--force", run.force,
                 "Replace --out even when it is a non-empty folder that holds no earlier map");
+  cmd->add_flag("--keyframe-log", run.keyframe_log,
+                "Also write keyframes.csv: per keyframe, the map's size and each stage's ms");
   cmd->add_flag("--strict", run.strict, "Stop at an unreadable frame instead of skipping it");
   cmd->add_flag(
       "--ablation", run.ablation,

@@ -59,8 +59,10 @@ sim::SimulateResult runSimulate(const sim::FloorPlan& plan, const pipeline::Conf
   options.segmentation = config.segmentation;
   options.seed = seed;
   ProgressReporter progress("simulate", quiet);
-  sim::SimulateResult result =
-      sim::simulateSequence(plan, options, folder.staging(), std::ref(progress));
+  sim::SimulateResult result;
+  folder.write([&](const std::filesystem::path& staging) {
+    result = sim::simulateSequence(plan, options, staging, std::ref(progress));
+  });
   folder.commit();
   return result;
 }
@@ -69,7 +71,7 @@ void addSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd =
       app.add_subcommand("simulate", "Render a walk through a building, with exact ground truth");
-  cmd->add_option("--preset", args->preset, "office, apartment or single-room")
+  cmd->add_option("--preset", args->preset, "office, apartment, single-room or storey (an office storey of about 100 rooms)")
       ->capture_default_str();
   cmd->add_option("--floorplan", args->floorplan,
                   "A floor-plan JSON (docs/floorplan.md) instead of a preset");

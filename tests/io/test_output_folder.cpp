@@ -86,6 +86,26 @@ TEST(OutputFolder, UnwritablePlaceIsFoundBeforeAnyWork) {
                                      {"not a folder"});
 }
 
+// A write that fails inside the staging folder is reported at the folder the user asked for:
+// the staging folder is an implementation detail (and is gone by the time the user looks).
+TEST(OutputFolder, AWriteErrorNamesTheDestinationNotTheStagingFolder) {
+  TempDir dir;
+  const fs::path out = dir / "map";
+  OutputFolder folder(out, "report.json");
+  try {
+    folder.write([](const fs::path& staging) {
+      throw IoError((staging / "scene_graph.json").string() + ": write failed (No space left)");
+    });
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (fs::absolute(out).lexically_normal() / "scene_graph.json").string() +
+                  ": write failed (No space left)");
+  }
+  // Errors of other kinds pass unchanged.
+  EXPECT_THROW(folder.write([](const fs::path&) { throw DataError("bad"); }), DataError);
+}
+
 TEST(OutputFolder, StagingOfADeadRunIsRemoved) {
   TempDir dir;
   // PID 2^22 + 1 is above Linux's pid_max limit, so no process has it.

@@ -4,6 +4,8 @@
 // benchmark.
 #include <set>
 
+#include <sstream>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -148,24 +150,69 @@ TEST(MapDataset, OutputsReadBackAsTheSameGraph) {
 // Determinism (issue 17): the same walk mapped again on one thread (TBB and OpenCV) writes the
 // same bytes as the first mapping, on the machine's threads: scene_graph.json, floorplan.svg,
 // walls.ply and trajectory.txt (report.json holds timings, and differs by them).
-TEST(MapDataset, TheSameWalkOnOneThreadWritesTheSameBytes) {
-  const MappedWalk& w = officeWalk();
-  MapDatasetResult single;
-  {
-    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
-    const int saved = cv::getNumThreads();
-    cv::setNumThreads(1);
-    single = mapDataset(*w.sequence, walkConfig());
-    cv::setNumThreads(saved);
-  }
+// Maps `sequence` with `options` on one thread (TBB and OpenCV).
+MapDatasetResult mapOnOneThread(const io::FileSequence& sequence, const Config& config,
+                                const MapDatasetOptions& options = {}) {
+  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const int saved = cv::getNumThreads();
+  cv::setNumThreads(1);
+  MapDatasetResult result = mapDataset(sequence, config, options);
+  cv::setNumThreads(saved);
+  return result;
+}
+
+// Every output but report.json (it holds timings) byte-identical between two mappings.
+void expectSameOutputs(const MapDatasetResult& first_map, const MapDatasetResult& second_map) {
   test::TempDir a, b;
-  writeMapOutputs(a.path(), w.map);
-  writeMapOutputs(b.path(), single);
+  writeMapOutputs(a.path(), first_map);
+  writeMapOutputs(b.path(), second_map);
   for (const char* f : {"scene_graph.json", "scene_graph.dot", "floorplan.svg", "walls.ply", "trajectory.txt"}) {
     const std::string first = test::readFile(a / f), second = test::readFile(b / f);
     EXPECT_FALSE(first.empty()) << f;
     EXPECT_TRUE(first == second) << f << " differs (" << first.size() << " and " << second.size() << " bytes)";
   }
+}
+
+// lintel map --keyframe-log: a header and one line per keyframe, its index, timestamp and the
+// map's size after it, then 9 stage timings.
+TEST(MapDataset, TheKeyframeLogHasALinePerKeyframe) {
+  const MappedWalk& w = officeWalk();
+  test::TempDir dir;
+  writeKeyframeLog(dir / "keyframes.csv", w.map);
+  std::istringstream in(test::readFile(dir / "keyframes.csv"));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("keyframe,timestamp,map_walls,map_doors,total_ms,", 0), 0u);
+  std::size_t k = 0;
+  for (; std::getline(in, line); ++k) {
+    ASSERT_LT(k, w.map.graph.keyframes.size());
+    std::vector<std::string> fields;
+    std::stringstream cells(line);
+    for (std::string f; std::getline(cells, f, ',');) fields.push_back(f);
+    ASSERT_EQ(fields.size(), 13u) << line;
+    EXPECT_EQ(fields[0], std::to_string(k));
+    EXPECT_NEAR(std::stod(fields[1]), w.map.graph.keyframes[k].timestamp, 1e-6);
+    EXPECT_EQ(std::stoul(fields[2]), w.map.pipeline->timings()[k].map_walls);
+    EXPECT_GT(std::stod(fields[4]), 0.0);
+  }
+  EXPECT_EQ(k, w.map.graph.keyframes.size());
+  EXPECT_GT(w.map.pipeline->timings().back().map_walls, 0u);
+}
+
+TEST(MapDataset, TheSameWalkOnOneThreadWritesTheSameBytes) {
+  const MappedWalk& w = officeWalk();
+  expectSameOutputs(w.map, mapOnOneThread(*w.sequence, walkConfig()));
+}
+
+// The same with Lintel's tracker making the poses (`lintel map --track`): its back end adjusts
+// in a worker thread, and tracking waits for each adjustment at fixed keyframes rather than
+// taking whichever has finished, so neither the threads nor their timing change the outputs.
+TEST(MapDataset, TheTrackedWalkOnOneThreadWritesTheSameBytes) {
+  const MappedWalk& w = officeWalk();
+  MapDatasetOptions track;
+  track.track = true;
+  expectSameOutputs(mapDataset(*w.sequence, Config{}, track),
+                    mapOnOneThread(*w.sequence, Config{}, track));
 }
 
 // Lintel's own tracker in place of the true poses (issue 13), on the same walk: with --track the

@@ -182,5 +182,37 @@ TEST(FloorPlan, OfficeHasEveryKindOfOpening) {
   for (const auto& o : single.openings) EXPECT_EQ(o.kind, OpeningKind::kWindow);
 }
 
+// The storey preset is issue 17's scale walk: the size of a real office storey.
+TEST(FloorPlan, StoreyIsTheSizeOfARealOfficeStorey) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE(seed);
+    const FloorPlan plan = makePreset("storey", seed);
+    Eigen::Vector2d lo = plan.walls[0].start, hi = lo;
+    for (const auto& w : plan.walls) {
+      lo = lo.cwiseMin(w.start).cwiseMin(w.end);
+      hi = hi.cwiseMax(w.start).cwiseMax(w.end);
+    }
+    EXPECT_NEAR(hi.x() - lo.x(), 50.0, 2.0);
+    EXPECT_NEAR(hi.y() - lo.y(), 37.0, 1.0);
+    EXPECT_GE(plan.rooms.size(), 85u);
+    EXPECT_LE(plan.rooms.size(), 110u);
+    int doors = 0, offices = 0;
+    for (const auto& o : plan.openings) doors += o.kind == OpeningKind::kDoor;
+    EXPECT_GE(doors, 75);
+    EXPECT_LE(doors, 125);
+    // Every office opens onto a corridor through one opening in the corridor's wall.
+    for (const auto& r : plan.rooms) offices += r.name.rfind("office ", 0) == 0;
+    int entrances = 0;
+    for (const auto& o : plan.openings) {
+      const Wall& w = plan.walls[o.wall];
+      const bool corridor_wall = std::abs(w.start.y() - w.end.y()) < 1e-9 && w.length() > 40;
+      entrances += corridor_wall && o.kind != OpeningKind::kWindow;
+    }
+    // Each link adds one opening at each of its ends; there are two links per pair of corridors.
+    EXPECT_EQ(entrances, offices + 2 * 2 * 2);
+    EXPECT_EQ(plan.rooms.size(), static_cast<std::size_t>(offices) + 3 + 4);
+  }
+}
+
 }  // namespace
 }  // namespace lintel::sim

@@ -34,10 +34,16 @@ void expectCrossesOnlyThroughOpenings(const FloorPlan& plan, const Walk& walk,
 
 TEST(Walk, NeverPassesThroughWallsClosedDoorsOrObjects) {
   for (const auto& name : presetNames()) {
-    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    // The storey's whole tour is long (tens of minutes): two seeds of it.
+    const std::uint64_t seeds = name == "storey" ? 2 : 6;
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
       const FloorPlan plan = makePreset(name, seed);
       const Walk walk = planWalk(plan, WalkOptions{}, 30.0, seed);
       ASSERT_GT(walk.poses.size(), 300u) << name << seed;
+      // The scale walk (issue 17) is its first 10 minutes: the whole tour is longer.
+      if (name == "storey") {
+        EXPECT_GT(walk.timestamps.back(), 600.0) << seed;
+      }
       expectCrossesOnlyThroughOpenings(plan, walk, name + std::to_string(seed));
       std::vector<Surface> surfaces;
       const auto boxes = buildBoxes(plan, surfaces);

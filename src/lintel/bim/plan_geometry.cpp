@@ -129,7 +129,8 @@ std::vector<Eigen::Vector2d> bottomOutline(const std::vector<Face3>& faces, doub
   std::vector<Eigen::Vector2d> best;
   double best_area = 0.0;
   std::map<GridKey, bool> used;
-  for (const auto& [start, unused] : next) {
+  for (const auto& entry : next) {
+    const GridKey start = entry.first;  // not a structured binding: clang 14 cannot capture one
     if (used[start]) continue;
     std::vector<Eigen::Vector2d> ring;
     GridKey previous = start, current = start;

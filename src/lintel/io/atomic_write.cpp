@@ -1,6 +1,8 @@
 #include "lintel/io/atomic_write.hpp"
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -18,6 +20,10 @@ fs::path temporaryPathFor(const fs::path& path) {
   return fs::path(path.string() + ".tmp." + std::to_string(::getpid()) + "." +
                   std::to_string(counter++));
 }
+// " (No space left on device)": what the system said, when it said anything.
+std::string reason(int error) {
+  return error ? " (" + std::string(std::strerror(error)) + ")" : " (disk full?)";
+}
 }  // namespace
 
 void createDirectories(const fs::path& dir) {
@@ -34,11 +40,15 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
   const fs::path tmp = temporaryPathFor(path);
   try {
     {
+      errno = 0;
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      if (!out) throw IoError(where(path) + ": cannot open for writing");
+      if (!out) throw IoError(where(path) + ": cannot open for writing" + reason(errno));
       write(out);
       out.flush();
-      if (!out) throw IoError(where(path) + ": write failed (disk full?)");
+      if (!out) throw IoError(where(path) + ": write failed" + reason(errno));
+      errno = 0;
+      out.close();  // the last buffered bytes: where a full disk often shows
+      if (!out) throw IoError(where(path) + ": write failed" + reason(errno));
     }
     std::error_code ec;
     fs::rename(tmp, path, ec);

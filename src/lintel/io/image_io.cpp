@@ -97,6 +97,13 @@ cv::Mat decodeFile(const fs::path& file, int flags) {
     return image;
   }
   checkPngStructure(bytes, file);
+  // A few kB of PNG can hold an image of gigabytes: the size is checked before decoding.
+  const auto [width, height] = pngDimensions(bytes);
+  if (static_cast<std::uint64_t>(width) * height > kMaxImagePixels) {
+    throw DataError(where(file) + ": the image is " + std::to_string(width) + " x " +
+                    std::to_string(height) + " pixels; Lintel reads frames of at most " +
+                    std::to_string(kMaxImagePixels / 1000000) + " megapixels");
+  }
   StderrCapture capture;
   cv::Mat image = imdecodeOrEmpty(bytes, flags);
   const std::string libpng_said = capture.finish();

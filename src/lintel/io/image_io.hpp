@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -19,6 +20,12 @@ enum class DepthEncoding {
 DepthEncoding parseDepthEncoding(const std::string& name);
 /// The name parseDepthEncoding reads.
 const char* toString(DepthEncoding encoding);
+
+/// The largest PNG frame read, in pixels: 40 megapixels is beyond any depth sensor and above an
+/// 8K colour frame. A bigger one (a 20,000 x 20,000 PNG is a few kB of zeros and 1.2 GB
+/// decoded) is a DataError naming the file and its size, before anything is decoded. Other
+/// formats keep OpenCV's own limit (2^30 pixels).
+inline constexpr std::uint64_t kMaxImagePixels = 40'000'000;
 
 /// Reads an 8-bit colour image (BGR). Throws IoError / ParseError naming the file.
 cv::Mat readColorImage(const std::filesystem::path& file);

@@ -24,6 +24,8 @@ void writeMapReport(const std::filesystem::path& file, const MapReport& r) {
        {{"no_valid_depth", r.skipped_no_valid_depth}, {"unreadable", r.skipped_unreadable}}},
       {"seconds", r.seconds},
       {"rooms_ms", r.rooms_ms},
+      {"scene_graph_ms", r.scene_graph_ms},
+      {"export_ms", r.export_ms},
       {"per_keyframe", per_keyframe}};
   if (r.tracking) {
     nlohmann::json tracking(r.tracking->counts);

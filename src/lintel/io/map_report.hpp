@@ -52,6 +52,8 @@ struct MapReport {
   std::vector<std::string> skipped_unreadable;  ///< why each unreadable frame was skipped
   double seconds = 0;                           ///< reading and mapping every frame
   double rooms_ms = 0;                          ///< the room segmentation of the scene graph
+  double scene_graph_ms = 0;  ///< building the scene graph from the map, rooms included
+  double export_ms = 0;       ///< writing every output before report.json
   /// Per-keyframe milliseconds by stage: total, extract, downsample, planes, integrate,
   /// passages, passage_rays.
   std::map<std::string, StageMilliseconds> per_keyframe;

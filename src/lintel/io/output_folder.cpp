@@ -67,11 +67,26 @@ OutputFolder::OutputFolder(fs::path dir, const std::string& marker, bool replace
   removeStaleStaging(dir_);
   staging_ = stagingPathFor(dir_, ::getpid());
   fs::remove_all(staging_, ec);
-  createDirectories(staging_);
   // A first file proves the place writable now, before any work.
   const fs::path probe = staging_ / ".write-test";
-  writeTextAtomically(probe, "");
+  if (!fs::create_directory(staging_, ec) || ec) {
+    throw IoError(where(dir_) + ": cannot write there (" +
+                  (ec ? ec.message() : std::string("cannot create a folder beside it")) + ")");
+  }
+  write([&](const fs::path&) { writeTextAtomically(probe, ""); });
   fs::remove(probe, ec);
+}
+
+void OutputFolder::write(const std::function<void(const fs::path& staging)>& write) const {
+  try {
+    write(staging_);
+  } catch (const IoError& e) {
+    std::string message = e.what();
+    const std::string from = staging_.string(), to = dir_.string();
+    for (auto at = message.find(from); at != std::string::npos; at = message.find(from, at))
+      message.replace(at, from.size(), to), at += to.size();
+    throw IoError(message);
+  }
 }
 
 OutputFolder::~OutputFolder() {

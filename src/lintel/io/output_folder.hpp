@@ -4,6 +4,7 @@
 // renameat2 RENAME_EXCHANGE), so the folder always holds either the previous complete set of
 // outputs or the new complete set, never a mix of two runs (docs/datasets.md, "Outputs").
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace lintel::io {
@@ -23,6 +24,9 @@ class OutputFolder {
 
   /// Where the outputs are written before commit().
   const std::filesystem::path& staging() const { return staging_; }
+  /// Runs `write` on the staging folder; an IoError it throws names the destination instead
+  /// (a user knows the folder they asked for, not the staging folder beside it).
+  void write(const std::function<void(const std::filesystem::path& staging)>& write) const;
   /// The folder the outputs will be in.
   const std::filesystem::path& destination() const { return dir_; }
   /// Swaps the staging folder in and removes the previous outputs.

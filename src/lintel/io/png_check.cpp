@@ -165,4 +165,9 @@ void checkPngStructure(const std::vector<unsigned char>& bytes, const std::files
   PngChecker(bytes, file).run();
 }
 
+std::pair<std::uint32_t, std::uint32_t> pngDimensions(const std::vector<unsigned char>& bytes) {
+  // The signature (8 bytes), IHDR's length and type (8), then width and height.
+  return {bigEndian32(bytes.data() + 16), bigEndian32(bytes.data() + 20)};
+}
+
 }  // namespace lintel::io

@@ -3,6 +3,7 @@
 // error: ..." lines on stderr beside Lintel's one-line error when a file is corrupt.
 #include <cstdint>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 namespace lintel::io {
@@ -16,6 +17,9 @@ bool hasPngSignature(const std::vector<unsigned char>& bytes);
 /// ParseError "file: not a readable image: corrupt PNG: ..." (or "truncated PNG: ...") naming
 /// the chunk and its byte offset.
 void checkPngStructure(const std::vector<unsigned char>& bytes, const std::filesystem::path& file);
+
+/// Width and height from the IHDR of a PNG that passed checkPngStructure.
+std::pair<std::uint32_t, std::uint32_t> pngDimensions(const std::vector<unsigned char>& bytes);
 
 /// CRC-32 (ISO 3309, as PNG and zlib use) of `size` bytes.
 std::uint32_t crc32(const unsigned char* data, std::size_t size, std::uint32_t crc = 0);

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <optional>
 
 #include <spdlog/spdlog.h>
 
 #include "lintel/core/error.hpp"
+#include "lintel/core/scoped_timer.hpp"
+#include "lintel/io/atomic_write.hpp"
 #include "lintel/io/floorplan_svg.hpp"
 #include "lintel/io/label_folder.hpp"
 #include "lintel/io/scene_graph_json.hpp"
@@ -331,8 +334,13 @@ MapDatasetResult mapDataset(const io::FileSequence& seq, const Config& config,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (saved_labels) saved_labels->finish();
   result.pipeline->onSegmented({});  // the writer ends with this call
-  result.graph = result.pipeline->sceneGraph();
+  double scene_graph_ms = 0;
+  {
+    ScopedTimer timer(scene_graph_ms);
+    result.graph = result.pipeline->sceneGraph();
+  }
   result.report = reportOf(seq, config, result, seconds);
+  result.report.scene_graph_ms = scene_graph_ms;
   result.report.tracking = tracking;
   return result;
 }
@@ -364,7 +372,11 @@ io::PointCloud supportCloud(const mapping::StructuralMap& map) {
   return cloud;
 }
 
-void writeMapOutputs(const fs::path& out, const MapDatasetResult& result, bool ablation) {
+namespace {
+
+// Every output but report.json, which says how long these took and is written last.
+void writeMapOutputsBeforeReport(const fs::path& out, const MapDatasetResult& result,
+                                 bool ablation) {
   io::writeSceneGraph(out / "scene_graph.json", result.graph);
   io::writeSceneGraphDot(out / "scene_graph.dot", result.graph);
   io::writeFloorPlanSvg(out / "floorplan.svg", result.graph, {});
@@ -381,7 +393,37 @@ void writeMapOutputs(const fs::path& out, const MapDatasetResult& result, bool a
                           result.pipeline->sceneGraph(strategies));
     }
   }
-  io::writeMapReport(out / "report.json", result.report);
+}
+
+}  // namespace
+
+void writeMapOutputs(const fs::path& out, const MapDatasetResult& result, bool ablation) {
+  io::MapReport report = result.report;
+  {
+    ScopedTimer timer(report.export_ms);
+    writeMapOutputsBeforeReport(out, result, ablation);
+  }
+  io::writeMapReport(out / "report.json", report);
+}
+
+void writeKeyframeLog(const fs::path& path, const MapDatasetResult& result) {
+  const auto& keyframes = result.graph.keyframes;
+  const auto& timings = result.pipeline->timings();
+  io::writeFileAtomically(path, [&](std::ostream& os) {
+    os << "keyframe,timestamp,map_walls,map_doors,total_ms,segmentation_ms,extract_ms,"
+          "downsample_ms,planes_ms,integrate_ms,door_cues_ms,passages_ms,passage_rays_ms\n";
+    char line[320];
+    for (std::size_t k = 0; k < timings.size(); ++k) {
+      const PipelineTiming& t = timings[k];
+      const double stamp = k < keyframes.size() ? keyframes[k].timestamp : 0.0;
+      std::snprintf(line, sizeof line,
+                    "%zu,%.6f,%zu,%zu,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", k, stamp,
+                    t.map_walls, t.map_doors, t.total, t.segmentation, t.perception.extract,
+                    t.perception.downsample, t.perception.planes, t.mapping, t.door_cues,
+                    t.passages.total, t.passages.rays);
+      os << line;
+    }
+  });
 }
 
 }  // namespace lintel::pipeline

@@ -86,4 +86,9 @@ io::PointCloud supportCloud(const mapping::StructuralMap& map);
 void writeMapOutputs(const std::filesystem::path& out, const MapDatasetResult& result,
                      bool ablation = false);
 
+/// Writes one CSV line per keyframe (`lintel map --keyframe-log`, docs/report.md): its index,
+/// timestamp, the walls and doors in the map after it, and each stage's milliseconds. How the
+/// cost of a keyframe grows with the map is read from it (bench/pipeline/scale_bench.py).
+void writeKeyframeLog(const std::filesystem::path& path, const MapDatasetResult& result);
+
 }  // namespace lintel::pipeline

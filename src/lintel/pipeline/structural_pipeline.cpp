@@ -53,6 +53,8 @@ void StructuralPipeline::addKeyframe(const Frame& frame, const Pose& T_world_cam
     t.passages = passages_.addKeyframe(kf, keyframe, T_world_cam, mapper_.map());
     // The back end's slot (issues 13-14): keyframe-level optimisation of poses and structure.
   }
+  t.map_walls = mapper_.map().walls().size();
+  t.map_doors = mapper_.map().doors().size();
   if (segmenter_ && on_segmented_) on_segmented_(segmented);
 }
 

@@ -41,6 +41,8 @@ struct PipelineTiming {
   double door_cues = 0;  ///< the geometric path's door cues (0 on the semantic path)
   passages::PassageTiming passages;
   double total = 0;
+  std::size_t map_walls = 0;  ///< walls in the map after this keyframe (cost against map size)
+  std::size_t map_doors = 0;
 };
 
 class StructuralPipeline {

@@ -1,6 +1,7 @@
 #include "lintel/sim/presets.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "lintel/core/angles.hpp"
@@ -384,6 +385,202 @@ FloorPlan apartment(std::uint64_t seed) {
   return b.plan;
 }
 
+// An office storey the size of a real one (about 50 x 37 m, issue 17's scale walk): three
+// corridors running east to west, each with a row of offices on both sides, rows back to back
+// between corridors, and two short links from each corridor to the next (the room graph has
+// cycles). About 90 offices, each opening onto its corridor (mostly doors, some doorways and
+// archways), with a door between some neighbours: about 100 rooms and 100 doors.
+class StoreyBuilder {
+ public:
+  explicit StoreyBuilder(std::uint64_t seed) : b_(seed), rng_(b_.rng) {
+    b_.plan.name = "storey (seed " + std::to_string(seed) + ")";
+    length_ = rng_.uniform(48.0, 52.0);
+    const double width = rng_.uniform(36.0, 38.0);
+    corridor_ = rng_.uniform(1.9, 2.3);
+    depth_ = (width - kCorridors * corridor_) / (2 * kCorridors);
+  }
+
+  FloorPlan build() {
+    const double width = kCorridors * (corridor_ + 2 * depth_);
+    south_ = b_.wall({0, 0}, {length_, 0}, kExterior);
+    north_ = b_.wall({0, width}, {length_, width}, kExterior);
+    west_ = b_.wall({0, 0}, {0, width}, kExterior);
+    east_ = b_.wall({length_, 0}, {length_, width}, kExterior);
+    for (int c = 0; c < kCorridors; ++c) corridorWalls(c);
+    for (int c = 0; c + 1 < kCorridors; ++c) links(c);
+    for (int c = 0; c < kCorridors; ++c) {
+      rowOfOffices(c, -1);
+      rowOfOffices(c, +1);
+    }
+    return std::move(b_.plan);
+  }
+
+ private:
+  static constexpr int kCorridors = 3;
+  static constexpr double kRoomWidth = 3.3;  // the usual office cell
+
+  struct Span {
+    double x0, x1;
+  };
+  struct Link {
+    Span span;
+    std::size_t west_wall, east_wall;
+  };
+  struct BackWall {
+    std::size_t wall;
+    Span span;
+  };
+
+  double corridorSouth(int c) const { return depth_ + c * (corridor_ + 2 * depth_); }
+  double corridorNorth(int c) const { return corridorSouth(c) + corridor_; }
+
+  void corridorWalls(int c) {
+    const auto ci = static_cast<std::size_t>(c);
+    corridor_walls_[ci][0] = b_.wall({0, corridorSouth(c)}, {length_, corridorSouth(c)}, kInterior);
+    corridor_walls_[ci][1] = b_.wall({0, corridorNorth(c)}, {length_, corridorNorth(c)}, kInterior);
+    b_.room("corridor " + std::to_string(c + 1), 0, corridorSouth(c), length_, corridorNorth(c));
+    // A window at each end of the corridor, in the exterior walls.
+    const double middle = (corridorSouth(c) + corridorNorth(c)) / 2;
+    b_.window(west_, middle, corridor_ - 0.6);
+    b_.window(east_, middle, corridor_ - 0.6);
+  }
+
+  // Two links from corridor c to corridor c + 1, through the two rows of offices between them,
+  // and the wall those rows share, cut where the links pass.
+  void links(int c) {
+    const double y0 = corridorNorth(c), y1 = corridorSouth(c + 1), ym = (y0 + y1) / 2;
+    const double width = corridor_;
+    std::vector<Span> spans;
+    for (const auto& [lo, hi] : {std::pair{0.2, 0.35}, std::pair{0.65, 0.8}}) {
+      const double x = length_ * rng_.uniform(lo, hi);
+      spans.push_back({x - width / 2, x + width / 2});
+    }
+    auto& links = links_[static_cast<std::size_t>(c)];
+    for (const Span& s : spans) {
+      const std::size_t west = b_.wall({s.x0, y0}, {s.x0, y1}, kInterior);
+      const std::size_t east = b_.wall({s.x1, y0}, {s.x1, y1}, kInterior);
+      b_.room(
+          "link " + std::to_string(c + 1) + std::string(1, static_cast<char>('a' + links.size())),
+          s.x0, y0, s.x1, y1);
+      const double centre = (s.x0 + s.x1) / 2;
+      for (const std::size_t host : {corridor_walls_[static_cast<std::size_t>(c)][1],
+                                     corridor_walls_[static_cast<std::size_t>(c + 1)][0]}) {
+        const auto kind = rng_.chance(0.5) ? OpeningKind::kArchway : OpeningKind::kDoorway;
+        b_.passage(host, centre, kind, false,
+                   host == corridor_walls_[static_cast<std::size_t>(c)][1] ? +1 : -1);
+      }
+      links.push_back({s, west, east});
+    }
+    // The shared wall of the two rows, between the links.
+    double x = 0;
+    auto& shared = shared_walls_[static_cast<std::size_t>(c)];
+    for (const Span& s : spans) {
+      shared.push_back({b_.wall({x, ym}, {s.x0, ym}, kInterior), {x, s.x0}});
+      x = s.x1;
+    }
+    shared.push_back({b_.wall({x, ym}, {length_, ym}, kInterior), {x, length_}});
+  }
+
+  // The row of offices on side `side` (-1 south, +1 north) of corridor c.
+  void rowOfOffices(int c, int side) {
+    const auto ci = static_cast<std::size_t>(c);
+    const std::size_t host = corridor_walls_[ci][side < 0 ? 0 : 1];
+    const double y_in = side < 0 ? corridorSouth(c) : corridorNorth(c);
+    const double y_out = y_in + side * depth_;
+    // The links this row is cut by, and the wall at its back (shared or exterior).
+    const std::vector<Link>* cut = nullptr;
+    const std::vector<BackWall>* back = nullptr;
+    if (side > 0 && c + 1 < kCorridors) cut = &links_[ci], back = &shared_walls_[ci];
+    if (side < 0 && c > 0) cut = &links_[ci - 1], back = &shared_walls_[ci - 1];
+    std::vector<std::pair<Span, std::pair<std::size_t, std::size_t>>> segments;  // span, end walls
+    if (!cut) {
+      segments.push_back({{0, length_}, {west_, east_}});
+    } else {
+      double x = 0;
+      std::size_t west = west_;
+      for (const Link& l : *cut) {
+        segments.push_back({{x, l.span.x0}, {west, l.west_wall}});
+        x = l.span.x1, west = l.east_wall;
+      }
+      segments.push_back({{x, length_}, {west, east_}});
+    }
+    for (const auto& [span, ends] : segments) {
+      const std::size_t back_wall =
+          back ? backWallAt(*back, (span.x0 + span.x1) / 2) : (side < 0 ? south_ : north_);
+      offices(host, side, y_in, y_out, span, ends, back_wall, !back);
+    }
+  }
+
+  static std::size_t backWallAt(const std::vector<BackWall>& walls, double x) {
+    for (const auto& w : walls)
+      if (x > w.span.x0 && x < w.span.x1) return w.wall;
+    return walls.back().wall;
+  }
+
+  // The offices of one stretch of a row, between the end walls `ends` (west, east).
+  void offices(std::size_t host, int side, double y_in, double y_out, Span span,
+               std::pair<std::size_t, std::size_t> ends, std::size_t back_wall, bool exterior) {
+    const int n = std::max(1, static_cast<int>(std::lround((span.x1 - span.x0) / kRoomWidth)));
+    const auto widths = splitWidths(rng_, span.x1 - span.x0, n);
+    double x = span.x0;
+    for (int i = 0; i < n; ++i) {
+      const double x0 = x, x1 = x + widths[static_cast<std::size_t>(i)];
+      x = x1;
+      const bool last = i + 1 == n;
+      const std::size_t east = last ? ends.second : b_.wall({x1, y_in}, {x1, y_out}, kInterior);
+      b_.room("office " + std::to_string(++offices_), x0, std::min(y_in, y_out), x1,
+              std::max(y_in, y_out));
+      entrance(host, side, x0, x1);
+      furnish(back_wall, exterior, side, x0, x1);
+      // Now and then a door to the next office, halfway back from the corridor (clear of both
+      // offices' entrance leaves and of the cabinets at their backs). Partitions run from the
+      // corridor wall, so its offset is its distance from the corridor.
+      if (!last && rng_.chance(0.35)) {
+        b_.passage(east, rng_.uniform(1.9, depth_ - 2.0), OpeningKind::kDoor, rng_.chance(0.7),
+                   rng_.chance(0.5) ? 1 : -1);
+      }
+    }
+  }
+
+  // The office's opening onto its corridor (mostly a door, open a little more often than
+  // closed, else a doorway or an archway), and a poster or whiteboard beside it.
+  void entrance(std::size_t host, int side, double x0, double x1) {
+    const double r = rng_.uniform();
+    const OpeningKind kind = r < 0.75  ? OpeningKind::kDoor
+                             : r < 0.9 ? OpeningKind::kDoorway
+                                       : OpeningKind::kArchway;
+    const double slack = std::max(0.0, (x1 - x0) / 2 - 1.2);
+    b_.passage(host, (x0 + x1) / 2 + rng_.uniform(-slack, slack), kind, rng_.chance(0.55), side);
+    const Opening o = b_.plan.openings.back();  // a copy: more openings follow
+    const double lo = o.offset - o.width / 2 - 0.2, hi = o.offset + o.width / 2 + 0.2;
+    if (lo - x0 > x1 - hi)
+      b_.distractorDecal(host, side, x0 + 0.1, lo);
+    else
+      b_.distractorDecal(host, side, hi, x1 - 0.1);
+  }
+
+  // A cabinet against the office's back wall near a corner, and a window in that wall when it is
+  // exterior. Back walls run west to east, so offsets along them are x from their start.
+  void furnish(std::size_t back_wall, bool exterior, int side, double x0, double x1) {
+    const double start = b_.plan.walls[back_wall].start.x();
+    const int inside = -side;  // the office lies on the corridor's side of its back wall
+    if (exterior) b_.window(back_wall, (x0 + x1) / 2 - start, x1 - x0 - 1.0);
+    const double cab_w = rng_.uniform(0.8, 1.1);
+    const double cab_x = rng_.chance(0.5) ? x0 + 0.2 + cab_w / 2 : x1 - 0.2 - cab_w / 2;
+    b_.againstWall(back_wall, inside, cab_x - start, ObjectClass::kCabinet, cab_w,
+                   rng_.uniform(0.4, 0.55), rng_.uniform(1.8, 2.0));
+  }
+
+  Builder b_;
+  Rng& rng_;
+  double length_ = 0, corridor_ = 0, depth_ = 0;
+  std::size_t south_ = 0, north_ = 0, west_ = 0, east_ = 0;
+  std::array<std::array<std::size_t, 2>, kCorridors> corridor_walls_{};
+  std::array<std::vector<Link>, kCorridors> links_;
+  std::array<std::vector<BackWall>, kCorridors> shared_walls_;
+  int offices_ = 0;
+};
+
 FloorPlan singleRoom(std::uint64_t seed) {
   Builder b(seed);
   b.plan.name = "single room (seed " + std::to_string(seed) + ")";
@@ -410,7 +607,7 @@ FloorPlan singleRoom(std::uint64_t seed) {
 }  // namespace
 
 const std::vector<std::string>& presetNames() {
-  static const std::vector<std::string> kNames = {"office", "apartment", "single-room"};
+  static const std::vector<std::string> kNames = {"office", "apartment", "single-room", "storey"};
   return kNames;
 }
 
@@ -422,8 +619,11 @@ FloorPlan makePreset(const std::string& name, std::uint64_t seed) {
     plan = apartment(seed);
   else if (name == "single-room")
     plan = singleRoom(seed);
+  else if (name == "storey")
+    plan = StoreyBuilder(seed).build();
   else
-    throw ConfigError("--preset: unknown preset '" + name + "' (office, apartment, single-room)");
+    throw ConfigError("--preset: unknown preset '" + name +
+                      "' (office, apartment, single-room, storey)");
   validateFloorPlan(plan);
   return plan;
 }
