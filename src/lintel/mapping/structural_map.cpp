@@ -462,10 +462,19 @@ void StructuralMap::recordRaysPastWalls(const std::vector<perception::PlaneSegme
   // cabinet's own top; a real wall is crossed only at its openings (and its top is the ceiling
   // or out of view). Nearer ends are the wall itself, or noise on it.
   constexpr double kBeyond = 0.15;  // m past the plane along the ray
+  // A crossing lies on a ray, so within the longest ray of the keyframe from the camera, and
+  // within the wall's extent along u: walls farther than that (other rooms') are not looked at,
+  // and the cost grows with the walls near the camera, not with the map.
+  double longest = 0;
+  for (const auto& s : segments)
+    for (const auto& pf : s.points) longest = std::max(longest, (pf.cast<double>() - camera).norm());
   for (MapWall& w : walls_) {
     const Extent2d e = w.seenExtent();
     if (e.empty) continue;
     const double side = w.plane.signedDistance(camera);
+    const double u_camera = w.u(camera);
+    const double du = std::max({0.0, e.u_min - u_camera, u_camera - e.u_max});
+    if (std::abs(side) > longest || du > longest) continue;  // |x - camera| >= both
     for (const auto& s : segments) {
       for (const auto& pf : s.points) {
         const Eigen::Vector3d p = pf.cast<double>();
@@ -537,14 +546,33 @@ double seenThrough(const MapWall& w, const Extent2d& e, double lo, double hi) {
 
 }  // namespace
 
+bool StructuralMap::CandidateInputs::operator==(const CandidateInputs& o) const {
+  return grid == o.grid && see_through == o.see_through && plane == o.plane &&
+         axis_u == o.axis_u && up == o.up && map_up == o.map_up &&
+         extent_fraction == o.extent_fraction && extent_min_sum == o.extent_min_sum &&
+         floor == o.floor && geometric == o.geometric;
+}
+
 WallCandidate StructuralMap::wallCandidate(const MapWall& w,
                                            const std::vector<const MapGround*>& floors) const {
+  const Extent2d e = w.extent();
+  const CandidateInputs inputs{w.grid.version(),
+                               w.see_through.version(),
+                               Eigen::Vector4d(w.plane.n.x(), w.plane.n.y(), w.plane.n.z(), w.plane.d),
+                               w.axis_u,
+                               w.up,
+                               up_,
+                               w.extent_fraction,
+                               w.extent_min_sum,
+                               highestFloorBelow(floors, e.v_min),
+                               w.geometric};
+  auto cached = candidates_.find(w.id);
+  if (cached != candidates_.end() && cached->second.first == inputs) return cached->second.second;
   // A pair, not a structured binding: clang 14 (the fuzz build) cannot capture those.
   const auto axes = groundAxes(up_);
   const auto plan = [&](const Eigen::Vector3d& p) {
     return Eigen::Vector2d(axes.first.dot(p), axes.second.dot(p));
   };
-  const Extent2d e = w.extent();
   WallCandidate c;
   c.normal = plan(w.plane.n).normalized();
   c.a = plan(w.at(e.u_min, e.v_min));
@@ -561,6 +589,7 @@ WallCandidate StructuralMap::wallCandidate(const MapWall& w,
   c.see_through_above = seenThrough(w, e, e.v_max, e.v_max + options_.wall_top_band);
   c.see_through_below =
       seenThrough(w, e, std::max(c.floor, e.v_min - options_.wall_top_band), e.v_min);
+  candidates_[w.id] = {inputs, c};
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <utility>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -190,6 +191,20 @@ class StructuralMap {
   std::vector<std::pair<int, int>> wall_merges_;
   Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ();               ///< the up of the last integrate()
   std::vector<std::size_t> reported_walls_, reported_grounds_;  ///< indices, by decideReported()
+  /// Each wall's last WallCandidate with what it was computed from: decideReported runs every
+  /// keyframe over every wall, and a candidate costs a pass over the wall's cells, so only the
+  /// walls whose support, plane, up or floor changed are computed again (the cost of a keyframe
+  /// grows with the walls it sees, not with the map).
+  struct CandidateInputs {
+    std::uint64_t grid = 0, see_through = 0;
+    Eigen::Vector4d plane = Eigen::Vector4d::Zero();
+    Eigen::Vector3d axis_u = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::Zero(),
+                    map_up = Eigen::Vector3d::Zero();
+    double extent_fraction = 0, extent_min_sum = 0, floor = 0;
+    bool geometric = false;
+    bool operator==(const CandidateInputs& o) const;
+  };
+  mutable std::unordered_map<int, std::pair<CandidateInputs, WallCandidate>> candidates_;
   int next_wall_id_ = 0, next_ground_id_ = 0, next_door_id_ = 0;
 };
 

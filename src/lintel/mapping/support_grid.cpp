@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lintel/core/content_version.hpp"
+
 namespace lintel::mapping {
 
 void SupportGrid::add(double u, double v, std::uint32_t count) {
@@ -11,6 +13,7 @@ void SupportGrid::add(double u, double v, std::uint32_t count) {
   const auto iv = static_cast<std::int32_t>(std::floor(v / cell_));
   cells_[key(iu, iv)] += count;
   robust_valid_ = false;
+  version_ = nextContentVersion();
 }
 
 std::uint32_t SupportGrid::countAt(double u, double v) const {

@@ -32,6 +32,9 @@ class SupportGrid {
   std::uint32_t countAt(double u, double v) const;
   std::size_t cellCount() const { return cells_.size(); }
   double cell() const { return cell_; }
+  /// Changes with every add (core/content_version.hpp): what was computed from the cells at
+  /// one version holds until the next.
+  std::uint64_t version() const { return version_; }
 
   /// Calls f(u_centre, v_centre, count) for every cell.
   template <typename F>
@@ -50,6 +53,7 @@ class SupportGrid {
   }
   double cell_;
   std::unordered_map<std::uint64_t, std::uint32_t> cells_;
+  std::uint64_t version_ = 0;
   // robustExtent is asked for far more often than cells change: it is cached.
   mutable bool robust_valid_ = false;
   mutable double robust_fraction_ = 0, robust_min_sum_ = 0;

@@ -181,8 +181,14 @@ void PassageDetector::update(std::size_t kf, const Frame& frame, const Pose& T_w
     if (w.plane.signedDistance(camera) == 0 ||
         std::abs(w.plane.signedDistance(camera)) > options_.ray_max_range)
       continue;
-    openings_[id] =
-        findOpenings(evidence_.at(id), evidenceExtent(w), groundHeight(map, w), options_);
+    // Only walls whose evidence, extent or ground changed are judged again (the walls this
+    // keyframe saw): the others would give the openings they have.
+    const WallEvidence& evidence = evidence_.at(id);
+    const JudgedFrom inputs{evidence.version(), evidenceExtent(w), groundHeight(map, w)};
+    const auto judged = judged_from_.find(id);
+    if (judged != judged_from_.end() && judged->second == inputs && openings_.count(id)) continue;
+    openings_[id] = findOpenings(evidence, inputs.extent, inputs.ground, options_);
+    judged_from_[id] = inputs;
   }
 }
 

@@ -102,6 +102,20 @@ class PassageDetector {
   TraversalTracker traversals_;
   std::map<int, WallEvidence> evidence_;
   std::map<int, std::vector<Opening>> openings_;
+  /// What each wall's openings were last judged from: findOpenings is a function of these, so
+  /// a wall whose evidence, extent and ground are unchanged keeps its openings unjudged.
+  struct JudgedFrom {
+    std::uint64_t evidence_version = 0;
+    mapping::Extent2d extent;
+    double ground = 0;
+    bool operator==(const JudgedFrom& o) const {
+      return evidence_version == o.evidence_version && extent.empty == o.extent.empty &&
+             extent.u_min == o.extent.u_min && extent.u_max == o.extent.u_max &&
+             extent.v_min == o.extent.v_min && extent.v_max == o.extent.v_max &&
+             ground == o.ground;
+    }
+  };
+  std::map<int, JudgedFrom> judged_from_;
   std::size_t merges_seen_ = 0;
 };
 

@@ -55,6 +55,7 @@ Eigen::Vector3d WallEvidence::at(double u_grid, double v_grid) const {
 
 void WallEvidence::add(double u_grid, double v_grid, RayOutcome outcome, std::uint16_t count) {
   cells_[key(index(u_grid), index(v_grid))].add(outcome, count);
+  version_ = nextContentVersion();
 }
 
 void WallEvidence::absorb(const WallEvidence& other) {
@@ -62,6 +63,7 @@ void WallEvidence::absorb(const WallEvidence& other) {
     const Eigen::Vector3d p = other.at((iu + 0.5) * other.cell_, (iv + 0.5) * other.cell_);
     cells_[key(index(u(p)), index(v(p)))].merge(e);
   });
+  version_ = nextContentVersion();
 }
 
 bool WallEvidence::setUp(const Eigen::Vector3d& up) {
@@ -89,12 +91,23 @@ std::size_t castRays(const cv::Mat& depth, const CameraIntrinsics& camera, const
     Eigen::Vector3d n;
     double s_cam, side;
   };
+  // A ray is recorded where it meets a plane at depth t <= ray_max_range, so at most
+  // ray_max_range * |ray| from the camera (|ray| is largest at the image's corners). A wall whose
+  // window lies farther along it than that (a wall of another room in line with the camera) is not
+  // cast against: the cost of a keyframe grows with the walls near it, not with the map.
+  const double corner_x = std::max(camera.cx, depth.cols - camera.cx) / camera.fx;
+  const double corner_y = std::max(camera.cy, depth.rows - camera.cy) / camera.fy;
+  const double reach = options.ray_max_range * std::sqrt(1 + corner_x * corner_x + corner_y * corner_y);
   std::vector<Prepared> prepared;
   for (auto& t : targets) {
     const Plane& p = t.evidence->plane();
     const double s_cam = p.signedDistance(c);
     if (std::abs(s_cam) < t.half_thickness + 0.05 || std::abs(s_cam) > options.ray_max_range)
       continue;
+    const double u_cam = t.evidence->u(c);
+    const double du = std::max({0.0, t.window.u_min - u_cam, u_cam - t.window.u_max});
+    // |hit - c| >= |s_cam| and >= du (axis_u is a unit vector): either beyond reach, no hit.
+    if (du > reach) continue;
     prepared.push_back({&t, p.n, s_cam, s_cam > 0 ? 1.0 : -1.0});
   }
   if (prepared.empty()) return 0;

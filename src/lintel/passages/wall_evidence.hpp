@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "lintel/core/camera.hpp"
+#include "lintel/core/content_version.hpp"
 #include "lintel/core/plane.hpp"
 #include "lintel/core/pose.hpp"
 #include "lintel/mapping/support_grid.hpp"
@@ -41,7 +42,11 @@ class WallEvidence {
   double v(const Eigen::Vector3d& p) const { return up_.dot(p); }
   /// The world point on the plane with grid coordinates (u, v).
   Eigen::Vector3d at(double u, double v) const;
-  void setPlane(const Plane& plane) { plane_ = plane; }
+  void setPlane(const Plane& plane) {
+    if (plane.n == plane_.n && plane.d == plane_.d) return;
+    plane_ = plane;
+    version_ = nextContentVersion();
+  }
   /// Follows the wall to a new up (more than half a degree from this grid's; call before
   /// setPlane with the wall's new plane): every cell moves to where its point lies under the new
   /// up. Returns true when the cells moved.
@@ -55,6 +60,9 @@ class WallEvidence {
   const CellEvidence* find(int iu, int iv) const;
   int index(double x) const { return static_cast<int>(std::floor(x / cell_)); }
   std::size_t cellCount() const { return cells_.size(); }
+  /// Changes with every change of the grid or its plane (core/content_version.hpp): what was
+  /// judged from the evidence at one version holds until the next.
+  std::uint64_t version() const { return version_; }
   template <typename F>
   void forEachCell(F&& f) const {
     for (const auto& [key, e] : cells_)
@@ -70,6 +78,7 @@ class WallEvidence {
   Eigen::Vector3d axis_u_ = Eigen::Vector3d::UnitX(), up_ = Eigen::Vector3d::UnitZ();
   double cell_ = 0.05;
   std::unordered_map<std::uint64_t, CellEvidence> cells_;
+  std::uint64_t version_ = 0;
 };
 
 /// What a keyframe's rays are compared against: one wall, its half thickness and the part of
