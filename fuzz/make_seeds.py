@@ -34,6 +34,15 @@ put("fuzz_tum_trajectory", "office_head.txt",
     "".join(read("tests", "data", "view", "office", "trajectory.txt").splitlines(True)[:12]))
 put("fuzz_tum_lists", "one_frame.txt", "# color images\n# timestamp filename\n1.000000 rgb/1.png\n")
 put("fuzz_tum_lists", "slambook2_rgb.txt", read("tests", "data", "slambook2", "rgb.txt"))
+put("fuzz_associations", "two_frames.txt",
+    "# t_rgb rgb t_depth depth\n1.000000 rgb/1.png 1.001000 depth/1.png\n"
+    "1.033333 rgb/1.png 1.034000 depth/1.png\n")
+put("fuzz_matrix_files", "intrinsics.txt", "525.0 0.0 319.5\n0.0 525.0 239.5\n0.0 0.0 1.0\n")
+put("fuzz_matrix_files", "pose.txt",
+    "0.0 -1.0 0.0 1.5\n1.0 0.0 0.0 -0.25\n0.0 0.0 1.0 1.4\n0.0 0.0 0.0 1.0\n")
+put("fuzz_alignment_json", "alignment.json",
+    json.dumps({"T_model_map": [[0, -1, 0, 2.5], [1, 0, 0, -1], [0, 0, 1, 0], [0, 0, 0, 1]]}))
+put("fuzz_ifc", "two_rooms_mm.ifc", read("tests", "data", "bim", "two_rooms_mm.ifc"))
 put("fuzz_camera_yaml", "slambook2.yaml", read("tests", "data", "slambook2", "camera.yaml"))
 put("fuzz_class_map", "class_map.yaml",
     "# label value: class\n0: other\n1: wall\n2: floor\n3: ceiling\n12: door\n13: window\n")
