@@ -415,6 +415,11 @@ int StructuralMap::mergeWalls() {
     for (std::size_t j = i + 1; j < walls_.size();) {
       MapWall& a = walls_[i];
       const MapWall& b = walls_[j];
+      // Most pairs are not parallel: that test first, before the extents.
+      if (angleBetween(a.plane, b.plane) >= degToRad(options_.wall_angle_deg)) {
+        ++j;
+        continue;
+      }
       const Extent2d ea = a.seenExtent(), eb = b.seenExtent();
       const Eigen::Vector3d cb = b.extentCentre();
       // (Not std::minmax: it returns references, here to temporaries.)
@@ -579,11 +584,8 @@ WallCandidate StructuralMap::wallCandidate(const MapWall& w,
   c.b = plan(w.at(e.u_max, e.v_min));
   c.bottom = e.v_min;
   c.top = e.v_max;
-  std::size_t inside = 0;
-  w.grid.forEachCell([&](double u, double v, std::uint32_t) {
-    inside += u >= e.u_min && u <= e.u_max && v >= e.v_min && v <= e.v_max;
-  });
-  c.support_area = static_cast<double>(inside) * w.grid.cell() * w.grid.cell();
+  const auto inside = static_cast<double>(w.grid.cellsWithin(e));
+  c.support_area = inside * w.grid.cell() * w.grid.cell();
   c.geometric = w.geometric;
   c.floor = highestFloorBelow(floors, c.bottom);
   c.see_through_above = seenThrough(w, e, e.v_max, e.v_max + options_.wall_top_band);

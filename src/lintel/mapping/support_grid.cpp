@@ -11,7 +11,14 @@ namespace lintel::mapping {
 void SupportGrid::add(double u, double v, std::uint32_t count) {
   const auto iu = static_cast<std::int32_t>(std::floor(u / cell_));
   const auto iv = static_cast<std::int32_t>(std::floor(v / cell_));
-  cells_[key(iu, iv)] += count;
+  const auto [cell, created] = cells_.try_emplace(key(iu, iv), 0);
+  cell->second += count;
+  column_sums_[iu] += count;
+  row_sums_[iv] += count;
+  if (created) {
+    std::vector<std::int32_t>& rows = column_rows_[iu];
+    rows.insert(std::upper_bound(rows.begin(), rows.end(), iv), iv);
+  }
   robust_valid_ = false;
   version_ = nextContentVersion();
 }
@@ -37,13 +44,25 @@ Extent2d SupportGrid::extent(std::uint32_t min_count) const {
   return e;
 }
 
+std::size_t SupportGrid::cellsWithin(const Extent2d& e) const {
+  // The same arithmetic as forEachCell's centres, so the same cells count.
+  std::size_t n = 0;
+  for (const auto& [iu, rows] : column_rows_) {
+    const double u = (iu + 0.5) * cell_;
+    if (!(u >= e.u_min && u <= e.u_max)) continue;
+    const auto lo = std::partition_point(rows.begin(), rows.end(),
+                                         [&](std::int32_t iv) { return (iv + 0.5) * cell_ < e.v_min; });
+    const auto hi = std::partition_point(lo, rows.end(),
+                                         [&](std::int32_t iv) { return (iv + 0.5) * cell_ <= e.v_max; });
+    n += static_cast<std::size_t>(hi - lo);
+  }
+  return n;
+}
+
 Extent2d SupportGrid::robustExtent(double fraction, double min_sum) const {
   if (robust_valid_ && robust_fraction_ == fraction && robust_min_sum_ == min_sum) return robust_;
-  std::unordered_map<std::int32_t, std::uint64_t> columns, rows;
-  for (const auto& [k, count] : cells_) {
-    columns[static_cast<std::int32_t>(k >> 32)] += count;
-    rows[static_cast<std::int32_t>(k & 0xFFFFFFFFu)] += count;
-  }
+  const auto& columns = column_sums_;
+  const auto& rows = row_sums_;
   Extent2d e;
   if (cells_.empty()) return e;
   // False when no column (row) reaches min_sum: then nothing is supported well enough.

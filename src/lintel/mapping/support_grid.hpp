@@ -4,6 +4,8 @@
 // the entity's area, never with the number of observations.
 #include <cstdint>
 #include <unordered_map>
+#include <vector>
+#include <map>
 
 #include <Eigen/Core>
 
@@ -30,6 +32,9 @@ class SupportGrid {
   /// depth-noise tails.
   Extent2d robustExtent(double fraction, double min_sum = 0) const;
   std::uint32_t countAt(double u, double v) const;
+  /// The number of cells whose centre lies in `e` (edges included): a pass over the columns,
+  /// not over the cells (a 50 m wall has tens of thousands of cells, a thousand columns).
+  std::size_t cellsWithin(const Extent2d& e) const;
   std::size_t cellCount() const { return cells_.size(); }
   double cell() const { return cell_; }
   /// Changes with every add (core/content_version.hpp): what was computed from the cells at
@@ -53,6 +58,10 @@ class SupportGrid {
   }
   double cell_;
   std::unordered_map<std::uint64_t, std::uint32_t> cells_;
+  // Kept as cells are added, so that robustExtent and cellsWithin need no pass over the cells:
+  // each column's and row's summed count, and each column's rows in increasing order.
+  std::unordered_map<std::int32_t, std::uint64_t> column_sums_, row_sums_;
+  std::map<std::int32_t, std::vector<std::int32_t>> column_rows_;
   std::uint64_t version_ = 0;
   // robustExtent is asked for far more often than cells change: it is cached.
   mutable bool robust_valid_ = false;
