@@ -40,7 +40,7 @@ fuzz_one() {
   local name=$1 corpus=$build/fuzz-corpus/$1 crashes=$build/fuzz-crashes/$1
   local log=$build/fuzz-crashes/$1.log
   mkdir -p "$corpus" "$crashes"
-  rm -f "$crashes.failed"
+  rm -f "$crashes.failed" "$crashes.row"
   cp -n fuzz/seeds/"$name"/* "$corpus"/ 2>/dev/null || true
   # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: 2 GiB is a memory bug here.
   "$build/fuzz/$name" -max_total_time="$seconds" -dict="$(dictionary "$name")" -timeout=10 \
@@ -62,6 +62,7 @@ fuzz_one() {
 
 # As many harnesses at a time as there are cores (FUZZ_JOBS to change it): each is one process.
 jobs_max=${FUZZ_JOBS:-$(nproc)}
+[ "$jobs_max" -ge 1 ] 2>/dev/null || jobs_max=1
 for name in "${harnesses[@]}"; do
   fuzz_one "$name" &
   while [ "$(jobs -rp | wc -l)" -ge "$jobs_max" ]; do wait -n || true; done
@@ -71,7 +72,8 @@ wait
 found=0
 printf '| harness | seconds | executions | coverage | corpus | crashes |\n|---|---|---|---|---|---|\n'
 for name in "${harnesses[@]}"; do
-  cat "$build/fuzz-crashes/$name.row"
+  # No row: the harness's run died before it could say how it went.
+  cat "$build/fuzz-crashes/$name.row" 2>/dev/null || { echo "| $name | did not report |"; found=1; }
   [ ! -e "$build/fuzz-crashes/$name.failed" ] || found=1
 done
 [ "$found" -eq 0 ] || { echo "fuzz: crashes in $build/fuzz-crashes (the logs beside them say where)" >&2; exit 1; }

@@ -25,13 +25,13 @@ def mount_tmpfs(path, size):
 
 
 def expect_one_line_failure(what, done, names, problems):
-    """`done` must have failed with exit 1 and one stderr line mentioning one of `names`."""
+    """`done` must have failed with exit 1 and one stderr line mentioning every one of `names`."""
     lines = [l for l in done.stderr.splitlines() if l.strip()]
     if done.returncode != 1:
         problems.append(f"{what}: exit {done.returncode}, expected 1; stderr: {done.stderr[-300:]}")
     elif len(lines) != 1:
         problems.append(f"{what}: {len(lines)} error lines, expected 1: {lines[:4]}")
-    elif not any(n in lines[0] for n in names):
+    elif not all(n in lines[0] for n in names):
         problems.append(f"{what}: the error does not name {names}: {lines[0]}")
     else:
         print(f"  {what}: {lines[0]}")
@@ -43,11 +43,11 @@ def leftovers(folder, keep):
 
 def fill(folder):
     """Fills the file system of `folder` up (a filler file that grows until ENOSPC)."""
-    with open(os.path.join(folder, "filler"), "wb") as f:
+    # Unbuffered: a buffered file's close() would raise on the bytes left when the disk filled.
+    with open(os.path.join(folder, "filler"), "wb", buffering=0) as f:
         try:
             while True:
                 f.write(b"\0" * 65536)
-                f.flush()
         except OSError:
             pass
 
@@ -68,7 +68,7 @@ def check(lintel, tmp):
         expect_one_line_failure("simulate, disk full",
                                 run([lintel, "simulate", "--preset", "office", "--seed", "1",
                                      "--duration", "3", "--out", os.path.join(small, "seq"), "-q"]),
-                                ["No space left", os.path.join(small, "seq")], problems)
+                                ["No space left", os.path.join(small, "seq") + "/"], problems)
         if leftovers(small, []):
             problems.append(f"simulate, disk full: left {leftovers(small, [])} on the full disk")
 
@@ -129,6 +129,10 @@ def main():
     lintel = os.path.abspath(sys.argv[1])
     if os.geteuid() != 0 and os.environ.get("DISK_FAULTS_INNER") != "1":
         # Root inside a user and mount namespace of our own, where tmpfs can be mounted.
+        if not shutil.which("unshare") or subprocess.run(
+                ["unshare", "-rm", "true"], stderr=subprocess.DEVNULL).returncode != 0:
+            print("disk_faults: skipped: not root and no user namespaces (unshare -rm)")
+            return 77
         env = dict(os.environ, DISK_FAULTS_INNER="1")
         done = subprocess.run(["unshare", "-rm", sys.executable, os.path.abspath(__file__), lintel],
                               env=env)

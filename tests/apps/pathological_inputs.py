@@ -80,14 +80,27 @@ def main():
                         "1", "--out", walk, "-q"], check=True, stdout=subprocess.DEVNULL)
         gt = [l for l in open(os.path.join(walk, "groundtruth.txt")) if not l.startswith("#")]
 
-        # A 20,000 x 20,000 depth frame in place of the walk's first.
-        big = os.path.join(tmp, "big")
-        shutil.copytree(walk, big)
-        first_depth = sorted(os.listdir(os.path.join(big, "depth")))[0]
-        huge = os.path.join(big, "depth", first_depth)
-        png(huge, 20000, 20000, 0, 16)
-        case("20000 x 20000 PNG", [lintel, "map", big, "--out", os.path.join(tmp, "m1"), "-q",
-                                   "--strict"], 300, must_fail_naming=[huge, "20000 x 20000"])
+        # A 20,000 x 20,000 depth frame: as the first frame (read when the dataset is opened,
+        # for its size), then as a later one (skipped like any unreadable frame, or the end of
+        # a --strict run).
+        for position, name in ((0, "first"), (2, "third")):
+            big = os.path.join(tmp, f"big-{name}")
+            shutil.copytree(walk, big)
+            depth = sorted(os.listdir(os.path.join(big, "depth")))[position]
+            huge = os.path.join(big, "depth", depth)
+            png(huge, 20000, 20000, 0, 16)
+            case(f"20000 x 20000 PNG, {name} frame, --strict",
+                 [lintel, "map", big, "--out", os.path.join(tmp, f"m1-{name}"), "-q", "--strict"],
+                 300, must_fail_naming=[huge, "20000 x 20000"])
+            if position:
+                out = os.path.join(tmp, "m1-skipped")
+                case(f"20000 x 20000 PNG, {name} frame", [lintel, "map", big, "--out", out, "-q"],
+                     300, must_work=True)
+                report = json.load(open(os.path.join(out, "report.json")))
+                skipped = report["skipped_frames"]["unreadable"]
+                if len(skipped) != 1 or huge not in skipped[0]:
+                    problems.append(f"the oversized {name} frame is not the one listed as "
+                                    f"unreadable in report.json: {skipped}")
 
         # A million poses: the walk's own, then the same poses again at later timestamps.
         n_poses = int(1_000_000 * args.scale)
@@ -109,9 +122,9 @@ def main():
         graph = os.path.join(tmp, "walls.json")
         write_many_walls(g, n_walls, graph)
         case(f"{n_walls:,}-wall scene graph (view)",
-             [lintel, "view", graph, "-o", os.path.join(tmp, "walls.html")], 2000)
+             [lintel, "view", graph, "-o", os.path.join(tmp, "walls.html")], 2000, must_work=True)
         case(f"{n_walls:,}-wall scene graph (route)",
-             [lintel, "route", graph, "--from", "r0", "--to", "r0"], 1000)
+             [lintel, "route", graph, "--from", "r0", "--to", "r0"], 1000, must_work=True)
 
         # 50,000 frames of 64 x 48 (a small camera: the count is what is tested, not decoding),
         # one wall 2 m ahead, standing still.

@@ -100,7 +100,7 @@ cv::Mat decodeFile(const fs::path& file, int flags) {
   // A few kB of PNG can hold an image of gigabytes: the size is checked before decoding.
   const auto [width, height] = pngDimensions(bytes);
   if (static_cast<std::uint64_t>(width) * height > kMaxImagePixels) {
-    throw DataError(where(file) + ": the image is " + std::to_string(width) + " x " +
+    throw ParseError(where(file) + ": the image is " + std::to_string(width) + " x " +
                     std::to_string(height) + " pixels; Lintel reads frames of at most " +
                     std::to_string(kMaxImagePixels / 1000000) + " megapixels");
   }

@@ -23,7 +23,8 @@ const char* toString(DepthEncoding encoding);
 
 /// The largest PNG frame read, in pixels: 40 megapixels is beyond any depth sensor and above an
 /// 8K colour frame. A bigger one (a 20,000 x 20,000 PNG is a few kB of zeros and 1.2 GB
-/// decoded) is a DataError naming the file and its size, before anything is decoded. Other
+/// decoded) is a ParseError naming the file and its size, before anything is decoded (so
+/// `lintel map` skips such a frame like any unreadable one, or stops there with --strict). Other
 /// formats keep OpenCV's own limit (2^30 pixels).
 inline constexpr std::uint64_t kMaxImagePixels = 40'000'000;
 
