@@ -56,7 +56,8 @@ find_package(IfcPlusPlus REQUIRED)
 # Warnings for our own targets only.
 function(lintel_warnings target)
   # -Wrestrict is off: GCC 12 reports false positives inside std::string's operator+ (GCC PR 105329).
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 endfunction()
 
 add_subdirectory(src)
