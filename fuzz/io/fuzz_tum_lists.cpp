@@ -2,21 +2,14 @@
 // depth.txt the same text with rgb/ turned into depth/, in a dataset folder that holds one real
 // colour and one real depth image, so that lines naming them reach the association of colour to
 // depth by timestamp.
-#include <opencv2/core.hpp>
-
 #include "../fuzz_input.hpp"
+#include "dataset_images.hpp"
 #include "lintel/io/frame_source.hpp"
-#include "lintel/io/image_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto rgb_list = lintel::fuzz::inputFile(data, size, "tum/rgb.txt");
   const auto root = rgb_list.parent_path();
-  static const bool images = [&] {
-    lintel::io::writePng(root / "rgb" / "1.png", cv::Mat(3, 4, CV_8UC3, cv::Scalar(10, 20, 30)));
-    lintel::io::writePng(root / "depth" / "1.png", cv::Mat(3, 4, CV_16UC1, cv::Scalar(5000)));
-    return true;
-  }();
-  (void)images;
+  lintel::fuzz::writeFrameImagesOnce(root);
   std::string depth(reinterpret_cast<const char*>(data), size);
   for (std::size_t at = depth.find("rgb/"); at != std::string::npos; at = depth.find("rgb/", at + 6))
     depth.replace(at, 4, "depth/");
