@@ -117,8 +117,10 @@ lintel_layer(tracking
     lintel/tracking/features.cpp
     lintel/tracking/frame_checks.cpp
     lintel/tracking/local_ba.cpp
+    lintel/tracking/loop_closure.cpp
     lintel/tracking/map.cpp
     lintel/tracking/matching.cpp
+    lintel/tracking/pose_graph.cpp
     lintel/tracking/pose_refinement.cpp
     lintel/tracking/rgbd_tracker.cpp
     lintel/tracking/structure_factors.cpp

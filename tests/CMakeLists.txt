@@ -40,6 +40,7 @@ add_executable(lintel_tests
   sim/test_walk.cpp
   topology/test_topology.cpp
   tracking/test_local_ba.cpp
+  tracking/test_loop_closure.cpp
   tracking/test_structure_factors.cpp
   tracking/test_pose_refinement.cpp
   tracking/test_tracker.cpp

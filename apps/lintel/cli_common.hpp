@@ -79,6 +79,8 @@ struct MapRunArgs {
   bool keyframe_log = false;  ///< --keyframe-log: keyframes.csv beside the map
   /// --structure-factors / --no-structure-factors (over tracking.structure_factors)
   std::optional<bool> structure_factors;
+  /// --loop-closure / --no-loop-closure (over tracking.loop_closure)
+  std::optional<bool> loop_closure;
   std::string segmenter;    ///< --segmenter FILE.yaml
   std::string save_labels;  ///< --save-labels DIR
   std::string bim;          ///< --bim FILE.ifc: the model as a prior on the passages

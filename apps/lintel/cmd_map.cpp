@@ -82,6 +82,7 @@ SceneGraph runMap(const DatasetArgs& dataset, const std::string& out_dir,
   ProgressReporter progress("map", run.quiet);
   pipeline::Config used = config;
   if (run.structure_factors) used.tracking.structure_factors = *run.structure_factors;
+  if (run.loop_closure) used.tracking.loop_closure = *run.loop_closure;
   // The model (and its alignment file) is read before the mapping, so a bad one fails first.
   std::optional<bim::BuildingModel> model;
   std::optional<bim::PlanAlignment> given_alignment;
@@ -117,6 +118,9 @@ void addMapCommand(CLI::App& app) {
   cmd->add_flag("--structure-factors,!--no-structure-factors", run.structure_factors,
                 "On the tracker: walls, grounds and doors in the back end's adjustment, or not "
                 "(the ablation; over tracking.structure_factors, on by default)");
+  cmd->add_flag("--loop-closure,!--no-loop-closure", run.loop_closure,
+                "On the tracker: close loops (a pose graph when an old keyframe is seen again), or "
+                "not (the ablation; over tracking.loop_closure, on by default)");
   cmd->add_flag("--force", run.force,
                 "Replace --out even when it is a non-empty folder that holds no earlier map");
   cmd->add_flag("--keyframe-log", run.keyframe_log,

@@ -1,26 +1,19 @@
 #pragma once
 // Helpers of the back-end tests: a pose as Ceres parameter blocks (Eigen quaternion storage
 // x, y, z, w and a translation), and random poses around the identity.
-#include <array>
 #include <random>
 
 #include <Eigen/Geometry>
 
 #include "lintel/core/pose.hpp"
+#include "lintel/tracking/factors.hpp"
 #include "lintel/tracking/se3.hpp"
 
 namespace lintel::test {
 
-struct PoseBlocks {
-  std::array<double, 4> q;
-  std::array<double, 3> t;
-};
+using tracking::PoseBlocks;
 
-inline PoseBlocks blocksOf(const Pose& T) {
-  const Eigen::Quaterniond q(T.linear());
-  return {{q.x(), q.y(), q.z(), q.w()},
-          {T.translation().x(), T.translation().y(), T.translation().z()}};
-}
+inline PoseBlocks blocksOf(const Pose& T) { return tracking::toBlocks(T); }
 
 /// The identity moved by a normal increment: `translation` m and `angle` rad per axis (sigma).
 inline Pose randomPose(std::mt19937& rng, double translation, double angle) {

@@ -156,7 +156,11 @@ io::TrackingSummary trackingSummary(const tracking::RgbdTracker& tracker,
                 {"skipped", s.skipped_frames},
                 {"dense_only_frames", s.dense_only_frames},
                 {"feature_only_frames", s.feature_only_frames},
-                {"bundle_adjustments", s.bundle_adjustments}};
+                {"bundle_adjustments", s.bundle_adjustments},
+                {"loop_candidates", s.loop_candidates},
+                {"loops_closed", s.loops_closed},
+                {"global_optimisations", s.global_optimisations},
+                {"global_keyframes_max", s.global_keyframes_max}};
   const tracking::BaFactorCounts& f = s.factors;
   auto count = [](int n) { return static_cast<std::size_t>(n); };
   out.factors = {{"reprojection", count(f.reprojection)},
@@ -178,7 +182,12 @@ io::TrackingSummary trackingSummary(const tracking::RgbdTracker& tracker,
             {"ba_solve_total", t.ba_solve_ms_total},
             {"ba_solve_max", t.ba_solve_ms_max},
             {"ba_wait_total", t.ba_wait_ms_total},
-            {"ba_wait_max", t.ba_wait_ms_max}};
+            {"ba_wait_max", t.ba_wait_ms_max},
+            {"loop_search_total", t.loop_search_ms_total},
+            {"loop_search_max", t.loop_search_ms_max},
+            {"global_solve_total", t.global_solve_ms_total},
+            {"global_solve_max", t.global_solve_ms_max},
+            {"global_wait_max", t.global_wait_ms_max}};
   return out;
 }
 
@@ -259,6 +268,8 @@ io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config
         }
       },
       options.progress, options.strict);
+  // What the back end still solves (an adjustment, a loop found at the end of the walk) lands.
+  tracker.finish();
   // Nothing to follow when no adjustment moved a pose.
   if (config.tracking.remap_refined && tracker.stats().bundle_adjustments > 0) {
     remapAtRefinedPoses(seq, config, options, tracker, keyframes, result);

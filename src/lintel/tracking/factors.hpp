@@ -4,6 +4,8 @@
 // and t_world_cam (3). Residuals are whitened (divided by their sigma) so that one robust loss
 // threshold fits all of them. Issue 14 adds structural factors (walls, grounds, doors) beside
 // these in the same problem.
+#include <array>
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -13,6 +15,23 @@
 #include "lintel/tracking/se3.hpp"
 
 namespace lintel::tracking {
+
+/// A keyframe pose as the two parameter blocks of a problem.
+struct PoseBlocks {
+  std::array<double, 4> q;  ///< x, y, z, w (Eigen's storage order)
+  std::array<double, 3> t;
+};
+
+inline PoseBlocks toBlocks(const Pose& T) {
+  const Eigen::Quaterniond q(T.linear());
+  return {{q.x(), q.y(), q.z(), q.w()},
+          {T.translation().x(), T.translation().y(), T.translation().z()}};
+}
+
+inline Pose fromBlocks(const PoseBlocks& b) {
+  return poseFromTranslationQuaternion({b.t[0], b.t[1], b.t[2]},
+                                       Eigen::Quaterniond(b.q[3], b.q[0], b.q[1], b.q[2]));
+}
 
 /// S with S^T S = information, for a positive semi-definite information matrix (a degenerate
 /// direction gets no weight rather than failing a Cholesky factorisation).

@@ -15,22 +15,6 @@ namespace {
 
 constexpr double kChi2ThreeDof = 7.815;  // 95 % gate of reprojection (2) + depth (1)
 
-struct PoseBlocks {
-  std::array<double, 4> q;  // x, y, z, w (Eigen's storage order)
-  std::array<double, 3> t;
-};
-
-PoseBlocks toBlocks(const Pose& T) {
-  const Eigen::Quaterniond q(T.linear());
-  return {{q.x(), q.y(), q.z(), q.w()},
-          {T.translation().x(), T.translation().y(), T.translation().z()}};
-}
-
-Pose fromBlocks(const PoseBlocks& b) {
-  return poseFromTranslationQuaternion({b.t[0], b.t[1], b.t[2]},
-                                       Eigen::Quaterniond(b.q[3], b.q[0], b.q[1], b.q[2]));
-}
-
 // The structural factors of the problem on its pose and plane blocks (structure_factors.hpp).
 void addStructureFactors(const BaProblem& in, std::vector<PoseBlocks>& poses,
                          std::vector<Eigen::Vector4d>& planes, ceres::LossFunction* loss,

@@ -19,8 +19,10 @@
 #include "lintel/tracking/features.hpp"
 #include "lintel/tracking/frame_checks.hpp"
 #include "lintel/tracking/local_ba.hpp"
+#include "lintel/tracking/loop_closure.hpp"
 #include "lintel/tracking/map.hpp"
 #include "lintel/tracking/matching.hpp"
+#include "lintel/tracking/pose_graph.hpp"
 #include "lintel/tracking/pose_refinement.hpp"
 #include "lintel/tracking/structure_factors.hpp"
 
@@ -83,6 +85,13 @@ using LandmarkKey = std::pair<BaPlaneKind, int>;
 struct PendingAdjustment {
   BaProblem problem;
   std::shared_future<BaResult> result;
+};
+
+// A pose graph being solved, and the keyframe at which its solution lands.
+struct PendingPoseGraph {
+  SegmentPoseGraph graph;
+  std::shared_future<PoseGraphResult> result;
+  int apply_at = 0;  ///< keyframe id
 };
 
 std::string frameName(const Frame& f) {
@@ -153,6 +162,7 @@ struct RgbdTracker::Impl {
 
   ~Impl() {
     if (pending) pending->result.wait();
+    if (pending_graph) pending_graph->result.wait();
   }
 
   TrackResult track(const Frame& frame);
@@ -178,6 +188,8 @@ struct RgbdTracker::Impl {
   int countInliers(const FrameFeatures& features, const std::vector<Match>& matches,
                    const Pose& T) const;
   std::optional<Estimate> relocalise(const PreparedFrame& in) const;
+  std::optional<Estimate> localiseAgainst(const FrameFeatures& features, const TrackerKeyframe& kf,
+                                          int min_inliers) const;
   void accept(PreparedFrame& in, const Estimate& e, TrackResult& r);
   TrackResult lost(TrackResult r);
 
@@ -186,6 +198,10 @@ struct RgbdTracker::Impl {
   int createKeyframe(PreparedFrame& in, Pose& T_world_cam, const std::vector<Match>& matches,
                      const Matrix6d* dense_information, int parent);
   Pose applyPendingAdjustment();
+  void searchLoop(int newest);
+  void startPoseGraph(int newest);
+  std::vector<Pose> applyPendingPoseGraph(bool now);
+  void finish();
   void startAdjustment(int newest);
   std::vector<int> keyframeChain(int newest, int count) const;
   BaProblem windowProblem(int newest) const;
@@ -215,6 +231,10 @@ struct RgbdTracker::Impl {
   int lost_count = 0;
   int segments = 0;
   std::optional<PendingAdjustment> pending;
+  std::vector<LoopEdge> loops;              // every verified loop, in the order found
+  std::optional<PendingPoseGraph> pending_graph;
+  std::size_t loops_in_graphs = 0;          // loops a started pose graph holds
+  int last_loop_keyframe = -1;
   std::vector<FrameRecord> records;
   std::array<int, kEventKinds> warnings{};
   std::map<LandmarkKey, Landmark> landmarks;
@@ -565,37 +585,46 @@ std::optional<Estimate> RgbdTracker::Impl::relocalise(const PreparedFrame& in) c
       std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(options.reloc_candidates));
   std::partial_sort(ranked.begin(), ranked.begin() + static_cast<long>(n), ranked.end());
   for (std::size_t c = 0; c < n; ++c) {
-    const TrackerKeyframe& kf = map.keyframes[ranked[c].second];
-    const std::vector<Match> matches = matchToKeyframe(in.features, kf, map, options);
-    if (static_cast<int>(matches.size()) < options.reloc_min_inliers) continue;
-    const PnpResult pnp = solvePnp(in.features, matches, map, camera, options);
-    if (!pnp.ok || static_cast<int>(pnp.inliers.size()) < options.reloc_min_inliers) continue;
-    // Refine on the points around that keyframe, guided by the PnP pose.
-    Estimate e;
-    e.reference = kf.id;
-    e.T_world_cam = pnp.T_world_cam;
-    const std::vector<int> points = map.localPoints(kf.id, options.local_map_keyframes);
-    const std::vector<Match> guided = searchByProjection(in.features, points, map, pnp.T_world_cam,
-                                                         camera, options.match_window_px, options);
-    std::vector<FeatureObservation> observations;
-    for (const Match& m : guided) {
-      const Feature& f = in.features.features[m.feature];
-      observations.push_back({map.points[m.point].p_world, f.uv, featureSigma(f.level)});
-    }
-    RefinementInputs inputs;
-    inputs.features = &observations;
-    e.refinement = refinePose(pnp.T_world_cam, camera, inputs, options);
-    if (e.refinement.feature_inliers < options.reloc_min_inliers) continue;
-    e.T_world_cam = e.refinement.T_world_cam;
-    for (std::size_t i = 0; i < guided.size(); ++i) {
-      if (e.refinement.feature_inlier[i]) e.matches.push_back(guided[i]);
-    }
-    e.features_ok = true;
-    e.refinement.dense_information.setZero();
-    e.refinement.odometry_information.setZero();
-    return e;
+    if (auto e = localiseAgainst(in.features, map.keyframes[ranked[c].second],
+                                 options.reloc_min_inliers))
+      return e;
   }
   return std::nullopt;
+}
+
+// Descriptors of `features` against the keyframe's points, PnP, then a refinement on the points
+// around the keyframe guided by the PnP pose; each step needs `min_inliers`. Relocalisation and
+// loop verification.
+std::optional<Estimate> RgbdTracker::Impl::localiseAgainst(const FrameFeatures& features,
+                                                           const TrackerKeyframe& kf,
+                                                           int min_inliers) const {
+  const std::vector<Match> matches = matchToKeyframe(features, kf, map, options);
+  if (static_cast<int>(matches.size()) < min_inliers) return std::nullopt;
+  const PnpResult pnp = solvePnp(features, matches, map, camera, options);
+  if (!pnp.ok || static_cast<int>(pnp.inliers.size()) < min_inliers) return std::nullopt;
+  Estimate e;
+  e.reference = kf.id;
+  e.T_world_cam = pnp.T_world_cam;
+  const std::vector<int> points = map.localPoints(kf.id, options.local_map_keyframes);
+  const std::vector<Match> guided = searchByProjection(features, points, map, pnp.T_world_cam,
+                                                       camera, options.match_window_px, options);
+  std::vector<FeatureObservation> observations;
+  for (const Match& m : guided) {
+    const Feature& f = features.features[m.feature];
+    observations.push_back({map.points[m.point].p_world, f.uv, featureSigma(f.level)});
+  }
+  RefinementInputs inputs;
+  inputs.features = &observations;
+  e.refinement = refinePose(pnp.T_world_cam, camera, inputs, options);
+  if (e.refinement.feature_inliers < min_inliers) return std::nullopt;
+  e.T_world_cam = e.refinement.T_world_cam;
+  for (std::size_t i = 0; i < guided.size(); ++i) {
+    if (e.refinement.feature_inlier[i]) e.matches.push_back(guided[i]);
+  }
+  e.features_ok = true;
+  e.refinement.dense_information.setZero();
+  e.refinement.odometry_information.setZero();
+  return e;
 }
 
 void RgbdTracker::Impl::accept(PreparedFrame& in, const Estimate& e, TrackResult& r) {
@@ -657,10 +686,15 @@ bool RgbdTracker::Impl::wantsKeyframe(const PreparedFrame& in, const Estimate& e
 int RgbdTracker::Impl::createKeyframe(PreparedFrame& in, Pose& T_world_cam,
                                       const std::vector<Match>& matches,
                                       const Matrix6d* dense_information, int parent) {
-  // The previous keyframe's adjustment lands now, whatever the timing: determinism.
+  // The previous keyframe's adjustment lands now, whatever the timing: determinism. So does a
+  // pose graph due at this keyframe, which moves the frame with the keyframe it was tracked on.
   const Pose correction = applyPendingAdjustment();
   if (parent >= 0 && parent == reference) {
     T_world_cam = orthonormalised(correction * T_world_cam);
+  }
+  const std::vector<Pose> loop_corrections = applyPendingPoseGraph(false);
+  if (parent >= 0 && !loop_corrections.empty()) {
+    T_world_cam = orthonormalised(loop_corrections[parent] * T_world_cam);
   }
   TrackerKeyframe kf;
   kf.id = static_cast<int>(map.keyframes.size());
@@ -699,7 +733,96 @@ int RgbdTracker::Impl::createKeyframe(PreparedFrame& in, Pose& T_world_cam,
   local_points = map.localPoints(id, options.local_map_keyframes);
   ++stats.keyframes;
   startAdjustment(id);
+  if (options.loop_closure) {
+    searchLoop(id);
+    if (!pending_graph && loops.size() > loops_in_graphs) startPoseGraph(id);
+  }
   return id;
+}
+
+// Does the new keyframe see an old one again? The nearest old keyframes (as tracked) are tried
+// with the relocaliser's verification; the first that passes, and moves the new keyframe by no
+// more than drift could, is a loop.
+void RgbdTracker::Impl::searchLoop(int newest) {
+  if (last_loop_keyframe >= 0 && newest - last_loop_keyframe < options.loop_cooldown_keyframes)
+    return;
+  const auto start = std::chrono::steady_clock::now();
+  const TrackerKeyframe& now = map.keyframes[newest];
+  for (int old : loopCandidates(map, newest, options)) {
+    ++stats.loop_candidates;
+    const auto e = localiseAgainst(now.features, map.keyframes[old], options.loop_min_inliers);
+    if (!e) continue;
+    if (translationDistance(e->T_world_cam, now.T_world_cam) > options.loop_max_correction ||
+        rotationAngle(e->T_world_cam, now.T_world_cam) > degToRad(options.loop_max_correction_deg))
+      continue;
+    loops.push_back({old, newest, map.keyframes[old].T_world_cam.inverse() * e->T_world_cam,
+                     e->refinement.feature_inliers});
+    ++stats.loops_closed;
+    last_loop_keyframe = newest;
+    break;
+  }
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  timings.loop_search_ms_total += ms;
+  timings.loop_search_ms_max = std::max(timings.loop_search_ms_max, ms);
+}
+
+// The segment's pose graph with every loop so far, solved in a worker thread (or deferred: the
+// same solution either way) and applied loop_apply_after_keyframes keyframes later.
+void RgbdTracker::Impl::startPoseGraph(int newest) {
+  SegmentPoseGraph graph = segmentPoseGraph(map, newest, loops, options);
+  loops_in_graphs = loops.size();
+  if (graph.loops == 0) return;  // the loops were in another segment
+  stats.global_keyframes_max = std::max(stats.global_keyframes_max, graph.keyframe_ids.size());
+  pending_graph.emplace();
+  pending_graph->graph = std::move(graph);
+  pending_graph->apply_at = newest + options.loop_apply_after_keyframes;
+  const PoseGraph& stored = pending_graph->graph.graph;
+  const auto policy = options.ba_async ? std::launch::async : std::launch::deferred;
+  pending_graph->result =
+      std::async(policy, [&stored] { return solvePoseGraph(stored); }).share();
+}
+
+// At the keyframe a pending pose graph is due (or `now`): its corrections applied to keyframes,
+// points and the structural landmarks (each with the first keyframe that saw it); returned per
+// keyframe, or empty when nothing was applied.
+std::vector<Pose> RgbdTracker::Impl::applyPendingPoseGraph(bool now) {
+  if (!pending_graph) return {};
+  if (!now && static_cast<int>(map.keyframes.size()) < pending_graph->apply_at) return {};
+  const auto wait_start = std::chrono::steady_clock::now();
+  const PoseGraphResult& result = pending_graph->result.get();
+  const double waited =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wait_start)
+          .count();
+  if (options.ba_async) timings.global_wait_ms_max = std::max(timings.global_wait_ms_max, waited);
+  timings.global_solve_ms_total += result.solve_ms;
+  timings.global_solve_ms_max = std::max(timings.global_solve_ms_max, result.solve_ms);
+  std::vector<Pose> corrections;
+  if (result.solved) {
+    corrections = loopCorrections(map, pending_graph->graph, result);
+    applyCorrections(map, corrections);
+    for (auto& [key, lm] : landmarks) {
+      if (!lm.keyframes.empty()) lm.plane = lm.plane.transformed(corrections[lm.keyframes.front()]);
+    }
+    ++stats.global_optimisations;
+  }
+  pending_graph.reset();
+  return corrections;
+}
+
+// The last tracked pose moves with its reference keyframe, so that tracking can go on.
+void RgbdTracker::Impl::finish() {
+  if (reference < 0) return;
+  T_world_last = orthonormalised(applyPendingAdjustment() * T_world_last);
+  auto landPoseGraph = [&] {
+    const std::vector<Pose> corrections = applyPendingPoseGraph(true);
+    if (!corrections.empty()) T_world_last = orthonormalised(corrections[reference] * T_world_last);
+  };
+  landPoseGraph();
+  if (options.loop_closure && loops.size() > loops_in_graphs) {
+    startPoseGraph(static_cast<int>(map.keyframes.size()) - 1);
+    landPoseGraph();
+  }
 }
 
 std::vector<int> RgbdTracker::Impl::keyframeChain(int newest, int count) const {
@@ -966,6 +1089,8 @@ TrackResult RgbdTracker::track(const Frame& frame) {
   impl_->last_frame_tracked = r.tracked();
   return r;
 }
+
+void RgbdTracker::finish() { impl_->finish(); }
 
 void RgbdTracker::observeStructure(const std::vector<StructureObservation>& observations,
                                    const std::vector<StructureDoorInWall>& closed_doors) {

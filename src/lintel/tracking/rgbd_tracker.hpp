@@ -64,6 +64,10 @@ struct TrackingStats {
   std::size_t dense_only_frames = 0;    ///< tracked with too few feature inliers: ICP carried them
   std::size_t feature_only_frames = 0;  ///< tracked without the dense term (no usable depth)
   std::size_t bundle_adjustments = 0;
+  std::size_t loop_candidates = 0;       ///< old keyframes a loop search tried
+  std::size_t loops_closed = 0;          ///< verified loops (edges of the pose graph)
+  std::size_t global_optimisations = 0;  ///< pose graphs solved and applied
+  std::size_t global_keyframes_max = 0;  ///< keyframes of the largest pose graph
   /// Factors of each kind over all adjustments (reprojection and odometry included).
   BaFactorCounts factors;
   // One counter per bad-input event kind.
@@ -84,6 +88,11 @@ struct TrackingTimings {
   double ba_solve_ms_max = 0.0;
   double ba_wait_ms_total = 0.0;  ///< time track() waited for an adjustment to finish
   double ba_wait_ms_max = 0.0;    ///< the longest such wait (0 when the worker always kept up)
+  double loop_search_ms_total = 0.0;  ///< time track() spent looking for and verifying loops
+  double loop_search_ms_max = 0.0;
+  double global_solve_ms_total = 0.0;  ///< time the worker spent in pose graphs
+  double global_solve_ms_max = 0.0;
+  double global_wait_ms_max = 0.0;  ///< the longest wait of track() for a pose graph
 };
 
 /// A keyframe after the back end's refinement.
@@ -148,6 +157,11 @@ class RgbdTracker {
   /// tracked.
   void observeStructure(const std::vector<StructureObservation>& observations,
                         const std::vector<StructureDoorInWall>& closed_doors = {});
+  /// The end of the walk: waits for the back end, applies what it is still solving and, when a
+  /// loop closed that no pose graph has used yet, solves one more. keyframePoses() and
+  /// framePoses() then hold the final poses. Tracking after it goes on as before.
+  void finish();
+
   /// The structural landmarks so far (waits for a running adjustment).
   std::vector<StructureLandmark> structureLandmarks() const;
 

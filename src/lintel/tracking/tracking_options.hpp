@@ -60,6 +60,21 @@ struct TrackingOptions {
   double door_angle_sigma_deg = 10.0;
   double door_offset_sigma = 0.10;
   bool remap_refined = true;
+  // Loop closure (issue 14): a return to an old keyframe, verified, then a pose graph.
+  bool loop_closure = true;
+  int loop_min_keyframe_gap = 40;
+  double loop_search_radius = 1.5;
+  double loop_search_angle_deg = 40.0;
+  int loop_candidates = 3;
+  int loop_min_inliers = 40;
+  double loop_max_correction = 0.5;
+  double loop_max_correction_deg = 10.0;
+  int loop_cooldown_keyframes = 10;
+  int loop_apply_after_keyframes = 5;
+  double loop_chain_translation_sigma = 0.01;
+  double loop_chain_rotation_sigma_deg = 0.3;
+  double loop_translation_sigma = 0.01;
+  double loop_rotation_sigma_deg = 0.3;
   // Loss, relocalisation and bad input.
   double max_speed = 3.0;
   double max_angular_speed_deg = 360.0;
@@ -133,6 +148,19 @@ struct TrackingOptions {
     positive("door_offset_sigma", door_offset_sigma);
     positive("max_speed", max_speed);
     positive("max_angular_speed_deg", max_angular_speed_deg);
+    atLeast("loop_min_keyframe_gap", loop_min_keyframe_gap, 1);
+    positive("loop_search_radius", loop_search_radius);
+    positive("loop_search_angle_deg", loop_search_angle_deg);
+    atLeast("loop_candidates", loop_candidates, 1);
+    atLeast("loop_min_inliers", loop_min_inliers, 6);
+    positive("loop_max_correction", loop_max_correction);
+    positive("loop_max_correction_deg", loop_max_correction_deg);
+    atLeast("loop_cooldown_keyframes", loop_cooldown_keyframes, 0);
+    atLeast("loop_apply_after_keyframes", loop_apply_after_keyframes, 1);
+    positive("loop_chain_translation_sigma", loop_chain_translation_sigma);
+    positive("loop_chain_rotation_sigma_deg", loop_chain_rotation_sigma_deg);
+    positive("loop_translation_sigma", loop_translation_sigma);
+    positive("loop_rotation_sigma_deg", loop_rotation_sigma_deg);
     atLeast("reloc_candidates", reloc_candidates, 1);
     atLeast("reloc_min_inliers", reloc_min_inliers, 6);
     atLeast("reinit_after_lost", reinit_after_lost, 1);
@@ -238,6 +266,33 @@ struct TrackingOptions {
     v("remap_refined", remap_refined,
       "lintel map on the tracker maps its keyframes again at the back end's refined poses when "
       "the walk ends, and writes the refined trajectory (the map follows the optimised poses)");
+    v("loop_closure", loop_closure,
+      "close loops: a keyframe that sees an old one again (near it, its ORB features matched "
+      "and verified by PnP) joins it in a pose graph of the whole segment, solved in a worker "
+      "thread (lintel map --no-loop-closure for the ablation)");
+    v("loop_min_keyframe_gap", loop_min_keyframe_gap,
+      "keyframes between an old keyframe and a new one before they can close a loop");
+    v("loop_search_radius", loop_search_radius,
+      "m; old keyframes within this distance of the new one (as tracked) are loop candidates ...");
+    v("loop_search_angle_deg", loop_search_angle_deg,
+      "deg; ... when their viewing directions are within this angle");
+    v("loop_candidates", loop_candidates, "candidates (nearest first) a keyframe tries");
+    v("loop_min_inliers", loop_min_inliers,
+      "matched ORB features, PnP inliers and refined inliers a loop needs");
+    v("loop_max_correction", loop_max_correction,
+      "m; a loop that would move the new keyframe farther than this is rejected (aliasing) ...");
+    v("loop_max_correction_deg", loop_max_correction_deg, "deg; ... or turn it more than this");
+    v("loop_cooldown_keyframes", loop_cooldown_keyframes,
+      "keyframes after a closed loop before the next is searched for");
+    v("loop_apply_after_keyframes", loop_apply_after_keyframes,
+      "the pose graph's solution lands this many keyframes after it started (the same keyframe "
+      "whatever the timing: determinism; tracking waits only if it is not done by then)");
+    v("loop_chain_translation_sigma", loop_chain_translation_sigma,
+      "m; sigma of each consecutive keyframe pair's relative pose in the pose graph ...");
+    v("loop_chain_rotation_sigma_deg", loop_chain_rotation_sigma_deg, "deg; ... and rotation");
+    v("loop_translation_sigma", loop_translation_sigma,
+      "m; sigma of a verified loop's relative pose ...");
+    v("loop_rotation_sigma_deg", loop_rotation_sigma_deg, "deg; ... and rotation");
     v("max_speed", max_speed, "m/s; faster apparent motion is implausible (a jump)");
     v("max_angular_speed_deg", max_angular_speed_deg, "deg/s; ... or faster rotation");
     v("reloc_candidates", reloc_candidates,
