@@ -115,12 +115,18 @@ void addMapCommand(CLI::App& app) {
   cmd->add_flag("--track", run.track,
                 "Track with Lintel's own RGB-D tracker even when the dataset has poses (it does "
                 "when it has none)");
-  cmd->add_flag("--structure-factors,!--no-structure-factors", run.structure_factors,
-                "On the tracker: walls, grounds and doors in the back end's adjustment, or not "
-                "(the ablation; over tracking.structure_factors, on by default)");
-  cmd->add_flag("--loop-closure,!--no-loop-closure", run.loop_closure,
-                "On the tracker: close loops (a pose graph when an old keyframe is seen again), or "
-                "not (the ablation; over tracking.loop_closure, on by default)");
+  // Callbacks, not add_flag on the optional: CLI11 (2.1) sets an optional<bool> flag to false
+  // when neither spelling is given, which silently turned these defaults off.
+  cmd->add_flag_callback("--structure-factors", [&run] { run.structure_factors = true; },
+                         "On the tracker: walls, grounds and doors in the back end's adjustment "
+                         "(over tracking.structure_factors, on by default)");
+  cmd->add_flag_callback("--no-structure-factors", [&run] { run.structure_factors = false; },
+                         "... or not (the ablation)");
+  cmd->add_flag_callback("--loop-closure", [&run] { run.loop_closure = true; },
+                         "On the tracker: close loops (a pose graph when an old keyframe is seen "
+                         "again; over tracking.loop_closure, on by default)");
+  cmd->add_flag_callback("--no-loop-closure", [&run] { run.loop_closure = false; },
+                         "... or not (the ablation)");
   cmd->add_flag("--force", run.force,
                 "Replace --out even when it is a non-empty folder that holds no earlier map");
   cmd->add_flag("--keyframe-log", run.keyframe_log,

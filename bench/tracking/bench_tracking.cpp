@@ -2,7 +2,9 @@
 // consecutive frames of the walk (5 s, through the first room and a doorway), rendered once in
 // the setup. Each benchmark iteration tracks the whole sequence with a fresh tracker; the
 // counters give milliseconds per frame of track() (mean, 95th percentile, worst) and the
-// worst frame that follows a keyframe (where a late bundle adjustment would show).
+// worst frame that follows a keyframe (where a late bundle adjustment would show). The walk
+// that comes back (the frames again in reverse) closes loops, with the pose graph in the
+// worker; BM_PoseGraph times a global optimisation over 1,000 keyframes.
 //   build/bench/lintel_bench_tracking --benchmark_repetitions=3
 //   --benchmark_report_aggregates_only=true
 #include <algorithm>
@@ -14,7 +16,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "../common/sim_world.hpp"
+#include "lintel/core/angles.hpp"
 #include "lintel/tracking/features.hpp"
+#include "lintel/tracking/pose_graph.hpp"
 #include "lintel/tracking/rgbd_tracker.hpp"
 
 namespace {
@@ -36,13 +40,29 @@ const std::vector<Frame>& sequence() {
   return frames;
 }
 
+// The sequence, then its frames again in reverse order (later timestamps): out and back.
+const std::vector<Frame>& outAndBack() {
+  static const std::vector<Frame> frames = [] {
+    std::vector<Frame> out = sequence();
+    const std::size_t n = out.size();
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      Frame f = out[n - 2 - i];
+      f.index = n + i;
+      f.timestamp = out[n - 1].timestamp + static_cast<double>(i + 1) / 30.0;
+      out.push_back(std::move(f));
+    }
+    return out;
+  }();
+  return frames;
+}
+
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
 }
 
-void trackSequence(benchmark::State& state, const tracking::TrackingOptions& options) {
-  const auto& frames = sequence();
+void trackSequence(benchmark::State& state, const tracking::TrackingOptions& options,
+                   const std::vector<Frame>& frames = sequence()) {
   const Pose T_first = bench::officeWorld().walk.poses[kFirstFrame];
   std::vector<double> ms, after_keyframe;
   std::size_t keyframes = 0;
@@ -62,6 +82,10 @@ void trackSequence(benchmark::State& state, const tracking::TrackingOptions& opt
     keyframes = tracker.stats().keyframes;
     state.counters["ba_solve_ms_max"] = tracker.timings().ba_solve_ms_max;
     state.counters["ba_wait_ms_max"] = tracker.timings().ba_wait_ms_max;
+    state.counters["loops_closed"] = static_cast<double>(tracker.stats().loops_closed);
+    state.counters["loop_search_ms_max"] = tracker.timings().loop_search_ms_max;
+    state.counters["global_solve_ms_max"] = tracker.timings().global_solve_ms_max;
+    state.counters["global_wait_ms_max"] = tracker.timings().global_wait_ms_max;
   }
   double sum = 0;
   for (double x : ms) sum += x;
@@ -89,6 +113,51 @@ void BM_TrackSequenceInlineBackEnd(benchmark::State& state) {
   trackSequence(state, o);
 }
 
+// Out and back, so that the return closes loops: the loop search and the pose graph on top of
+// the bundle adjustment (the search in the tracking thread, the graph in the worker).
+void BM_TrackSequenceComingBack(benchmark::State& state) {
+  tracking::TrackingOptions o;
+  o.loop_min_keyframe_gap = 10;  // 10 s of walk: fewer keyframes than a real loop's gap
+  trackSequence(state, o, outAndBack());
+}
+
+// The pose graph of a loop closure over 1,000 keyframes: a ring of 20 m radius drifted by 0.02
+// degrees of yaw per keyframe, its last keyframe tied by 20 loops to keyframes along it.
+void BM_PoseGraph(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  tracking::PoseGraph graph;
+  std::vector<Pose> truth;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    Pose T = Pose::Identity();
+    T.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).matrix();
+    T.translation() = Eigen::Vector3d(20 * std::cos(a), 20 * std::sin(a), 1.4);
+    truth.push_back(T);
+  }
+  const tracking::Matrix6d information = tracking::relativePoseInformation(0.01, degToRad(0.3));
+  graph.poses.push_back(truth[0]);
+  for (int i = 1; i < n; ++i) {
+    Pose step = truth[i - 1].inverse() * truth[i];
+    step.linear() = step.linear() * Eigen::AngleAxisd(degToRad(0.02), Eigen::Vector3d::UnitZ()).matrix();
+    graph.poses.push_back(graph.poses.back() * step);
+    graph.edges.push_back({i - 1, i, step, information, false});
+  }
+  for (int k = 0; k < 20; ++k) {
+    const int from = k * n / 20;
+    graph.edges.push_back({from, n - 1, truth[from].inverse() * truth[n - 1], information, true});
+  }
+  graph.fixed.assign(n, 0);
+  graph.fixed[0] = 1;
+  double solve_ms = 0;
+  for (auto _ : state) {
+    const tracking::PoseGraphResult r = tracking::solvePoseGraph(graph);
+    benchmark::DoNotOptimize(r.poses.data());
+    solve_ms = r.solve_ms;
+    state.counters["final_error_m"] = translationDistance(r.poses.back(), truth.back());
+  }
+  state.counters["solve_ms"] = solve_ms;
+}
+
 // ORB extraction alone, per frame.
 void BM_FeatureExtraction(benchmark::State& state) {
   const auto& frames = sequence();
@@ -108,5 +177,7 @@ void BM_FeatureExtraction(benchmark::State& state) {
 BENCHMARK(BM_TrackSequence)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_TrackSequenceWithoutBackEnd)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_TrackSequenceInlineBackEnd)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_TrackSequenceComingBack)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_PoseGraph)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FeatureExtraction)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
-"""The tracker's back end with and without the structural factors (issue 14), in one run.
+"""The tracker's back end with and without the structural factors and loop closure (issue 14),
+in one run.
 
   bench/tracking/structure_bench.py --work /tmp/sf --walks office:341 apartment:341 \
       [--duration 60] [--lintel build/lintel] [--jobs 2] [--real DIR ...]
 
-Per walk (simulated with noise on; reused when already under --work) three maps: on the true
-poses (`gt`), on Lintel's tracker with its point and odometry back end only (`track-plain`,
-`--track --no-structure-factors`) and with walls, grounds and doors in the adjustment (`track-sf`,
-`--track --structure-factors`). Prints ATE RMSE and RPE (1 s) of each tracked trajectory (trajectory.txt: the back
+Per walk (simulated with noise on; reused when already under --work; --duration 0 is the whole
+tour, which ends where it started) four maps: on the true poses (`gt`), on Lintel's tracker with
+its point and odometry back end only (`track-plain`, `--track --no-structure-factors
+--no-loop-closure`), with walls, grounds and doors in the adjustment (`track-sf`,
+`--structure-factors --no-loop-closure`) and with loop closure as well (`track-loop`). Besides
+ATE and RPE it prints the final position error (the last tracked frame against the truth, not
+aligned: the tracker starts at the true first pose) and the loops closed. Prints ATE RMSE and RPE (1 s) of each tracked trajectory (trajectory.txt: the back
 end's refined poses, at which the keyframes were mapped again; tracking.remap_refined), the structural factors used, the tracker's median ms per
 frame, and the door / passage / room F1 and exact room graph of each map against the ground
 truth; then the ATE ratio track-sf / track-plain per walk and its median. --real runs the two
@@ -26,9 +30,11 @@ import lintel_runs  # noqa: E402
 
 VARIANTS = {
     "gt": [],
-    "track-plain": ["--track", "--no-structure-factors"],
-    "track-sf": ["--track", "--structure-factors"],
+    "track-plain": ["--track", "--no-structure-factors", "--no-loop-closure"],
+    "track-sf": ["--track", "--structure-factors", "--no-loop-closure"],
+    "track-loop": ["--track", "--structure-factors", "--loop-closure"],
 }
+TRACKED = [v for v in VARIANTS if v != "gt"]
 
 
 WHO = "structure_bench"
@@ -51,6 +57,29 @@ def map_and_eval(lintel, seq, variant):
             run([lintel, "eval", os.path.join(out, "scene_graph.json"), gt,
                  "--out", os.path.join(out, "metrics.json")])
     return out
+
+
+def read_tum(path):
+    """timestamp -> (x, y, z) of a TUM trajectory file."""
+    out = {}
+    for line in open(path):
+        f = line.split()
+        if len(f) == 8 and not line.startswith("#"):
+            out[round(float(f[0]), 4)] = tuple(map(float, f[1:4]))
+    return out
+
+
+def final_error(seq, out):
+    """Distance of the last tracked position from the true one at the same timestamp."""
+    est, truth = os.path.join(out, "trajectory.txt"), os.path.join(seq, "groundtruth.txt")
+    if not (os.path.exists(est) and os.path.exists(truth)):
+        return None
+    e, t = read_tum(est), read_tum(truth)
+    common = sorted(set(e) & set(t))
+    if not common:
+        return None
+    a, b = e[common[-1]], t[common[-1]]
+    return sum((x - y) ** 2 for x, y in zip(a, b)) ** 0.5
 
 
 def load(path):
@@ -85,13 +114,13 @@ def main():
         if not os.path.exists(link):
             os.symlink(os.path.realpath(r), link)
         seqs.append(link)
-        jobs += [(link, v) for v in ("track-plain", "track-sf")]
+        jobs += [(link, v) for v in TRACKED]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         list(pool.map(lambda j: map_and_eval(lintel, *j), jobs))
 
-    print(f"{'sequence':22} {'variant':11} {'ATE m':>7} {'RPE m':>7} {'RPE deg':>7} "
-          f"{'wall/ground/door f.':>20} {'track ms':>8} {'doors':>6} {'pass.':>6} {'rooms':>6} {'exact':>5}")
-    ratios = []
+    print(f"{'sequence':22} {'variant':11} {'ATE m':>7} {'RPE m':>7} {'RPE deg':>7} {'final m':>7} "
+          f"{'wall/ground/door f.':>20} {'loops':>5} {'track ms':>8} {'walls':>6} {'doors':>6} {'pass.':>6} {'rooms':>6} {'exact':>5}")
+    ratios, loop_ratios = [], []
     for s in seqs:
         ate = {}
         for v in VARIANTS:
@@ -105,16 +134,21 @@ def main():
             ate[v] = t.get("ate_rmse_m")
             cell = lambda x, w=7, d=4: f"{x:{w}.{d}f}" if isinstance(x, (int, float)) else f"{'n/a':>{w}}"
             factors = f"{fac.get('wall', 0)}/{fac.get('ground', 0)}/{fac.get('door', 0)}" if k else "-"
+            loops = k.get("loops_closed", "-") if k else "-"
             print(f"{os.path.basename(s):22} {v:11} {cell(t.get('ate_rmse_m'))} {cell(t.get('rpe_trans_m'))} "
-                  f"{cell(t.get('rpe_rot_deg'), 7, 3)} {factors:>20} "
+                  f"{cell(t.get('rpe_rot_deg'), 7, 3)} {cell(final_error(s, out) if k else None)} {factors:>20} {loops!s:>5} "
                   f"{cell((k.get('ms') or {}).get('per_frame_median'), 8, 1)} "
-                  f"{f1(m, 'doors'):>6} {f1(m, 'passages'):>6} {f1(m, 'rooms'):>6} {exact(m):>5}")
+                  f"{f1(m, 'walls'):>6} {f1(m, 'doors'):>6} {f1(m, 'passages'):>6} {f1(m, 'rooms'):>6} {exact(m):>5}")
         if ate.get("track-plain") and ate.get("track-sf") is not None:
             ratios.append((os.path.basename(s), ate["track-sf"] / ate["track-plain"]))
-    if ratios:
+        if ate.get("track-plain") and ate.get("track-loop") is not None:
+            loop_ratios.append((os.path.basename(s), ate["track-loop"] / ate["track-plain"]))
+    for name, rs in (("track-sf", ratios), ("track-loop", loop_ratios)):
+        if not rs:
+            continue
         print()
-        print("ATE track-sf / track-plain: " + "  ".join(f"{n} {x:.3f}" for n, x in ratios))
-        print(f"median {statistics.median(x for _, x in ratios):.3f}, worst {max(x for _, x in ratios):.3f}")
+        print(f"ATE {name} / track-plain: " + "  ".join(f"{n} {x:.3f}" for n, x in rs))
+        print(f"median {statistics.median(x for _, x in rs):.3f}, worst {max(x for _, x in rs):.3f}")
 
 
 if __name__ == "__main__":

@@ -124,6 +124,12 @@ expect_output map-track "poses from Lintel's tracker: " -- map "$tmp/office" --t
 grep -qF '"frames_lost": ' "$tmp/tmap/report.json" || fail "map --track: report.json lacks tracking.frames_lost"
 grep -qF '"tracking"' "$tmp/map/report.json" && fail "a map on the dataset's poses has a tracking block"
 expect_output eval-tracked " frames lost" -- eval "$tmp/tmap/scene_graph.json" "$tmp/office/ground_truth.json"
+# The structural factors are on unless --no-structure-factors says otherwise (CLI11 once turned
+# them off whenever neither flag was given).
+walls_factors() { python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["tracking"]["factors"]["wall"])' "$1"; }
+[ "$(walls_factors "$tmp/tmap/report.json")" -gt 0 ] || fail "map --track: no wall factors by default"
+expect_output map-track-ablation "poses from Lintel's tracker: " -- map "$tmp/office" --track --no-structure-factors --no-loop-closure --out "$tmp/tmap-plain" -q --force
+[ "$(walls_factors "$tmp/tmap-plain/report.json")" -eq 0 ] || fail "map --track --no-structure-factors: wall factors"
 mkdir -p "$tmp/noposes"
 for entry in rgb depth semantic rgb.txt depth.txt camera.yaml; do ln -s "$tmp/office/$entry" "$tmp/noposes/$entry"; done
 expect_output map-no-poses "poses from Lintel's tracker" -- map "$tmp/noposes" --out "$tmp/npmap" -q

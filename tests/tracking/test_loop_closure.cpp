@@ -185,40 +185,67 @@ TEST(LoopClosure, ASolvedGraphMovesKeyframesAndTheirPoints) {
 }
 
 // The office clip out and back the way it came (its frames again in reverse, later in time):
-// the return sees the first keyframes again. A loop closes, a pose graph lands, and the end
-// of the walk is where it started, within 2 cm. The clip without its return closes none.
-TEST(RgbdTracker, AWalkThatComesBackClosesALoop) {
+// the return sees the first keyframes again. Loops close and pose graphs land while the walk
+// goes on, the poses move (they differ from the run without loop closure) and end where the
+// walk started, within 2 cm and no worse than without; the worker thread changes no byte. The
+// clip without its return closes none.
+struct LoopRun {
+  TrackingStats before_finish, after_finish;
+  std::vector<Pose> poses;  // framePoses() after finish()
+};
+
+LoopRun walkOutAndBack(bool back, bool loop_closure, bool async) {
   const auto& clip = test::officeClip();
   TrackingOptions o;
   o.loop_min_keyframe_gap = 10;  // the clip is 3 s: few keyframes
   o.loop_apply_after_keyframes = 2;
-  auto walk = [&](bool back, bool loop_closure) {
-    TrackingOptions options = o;
-    options.loop_closure = loop_closure;
-    RgbdTracker tracker = test::makeTracker(options);
-    const std::size_t n = clip.frames.size();
-    for (std::size_t i = 0; i < n; ++i) tracker.track(clip.frames[i]);
-    for (std::size_t i = 0; back && i + 1 < n; ++i) {
-      Frame f = clip.frames[n - 2 - i];
-      f.index = n + i;
-      f.timestamp = clip.frames.back().timestamp + (static_cast<double>(i) + 1) / 30.0;
-      tracker.track(f);
-    }
-    tracker.finish();
-    return std::make_pair(tracker.stats(), tracker.framePoses());
-  };
-  const auto [there, there_poses] = walk(false, true);
-  EXPECT_EQ(there.loops_closed, 0u);
-  EXPECT_EQ(there.global_optimisations, 0u);
-  const auto [back, back_poses] = walk(true, true);
-  EXPECT_GE(back.loops_closed, 1u);
-  EXPECT_GE(back.global_optimisations, 1u);
-  EXPECT_GE(back.loop_candidates, back.loops_closed);
-  EXPECT_EQ(back.lost_frames, 0u);
-  ASSERT_EQ(back_poses.size(), 2 * clip.frames.size() - 1);
-  EXPECT_LT(translationDistance(back_poses.back().T_world_cam, clip.truth.front()), 0.02);
-  const auto [plain, plain_poses] = walk(true, false);
-  EXPECT_EQ(plain.loops_closed, 0u);
+  o.loop_closure = loop_closure;
+  o.ba_async = async;
+  RgbdTracker tracker = test::makeTracker(o);
+  const std::size_t n = clip.frames.size();
+  for (std::size_t i = 0; i < n; ++i) tracker.track(clip.frames[i]);
+  for (std::size_t i = 0; back && i + 1 < n; ++i) {
+    Frame f = clip.frames[n - 2 - i];
+    f.index = n + i;
+    f.timestamp = clip.frames.back().timestamp + (static_cast<double>(i) + 1) / 30.0;
+    tracker.track(f);
+  }
+  LoopRun run;
+  run.before_finish = tracker.stats();
+  tracker.finish();
+  run.after_finish = tracker.stats();
+  for (const FramePose& f : tracker.framePoses()) run.poses.push_back(f.T_world_cam);
+  return run;
+}
+
+TEST(RgbdTracker, AWalkThatComesBackClosesALoop) {
+  const auto& clip = test::officeClip();
+  const LoopRun there = walkOutAndBack(false, true, true);
+  EXPECT_EQ(there.after_finish.loops_closed, 0u);
+  EXPECT_EQ(there.after_finish.global_optimisations, 0u);
+
+  const LoopRun back = walkOutAndBack(true, true, true);
+  EXPECT_GE(back.before_finish.loops_closed, 1u);
+  EXPECT_GE(back.before_finish.global_optimisations, 1u);  // landed during the walk
+  EXPECT_GE(back.after_finish.loop_candidates, back.after_finish.loops_closed);
+  EXPECT_EQ(back.after_finish.lost_frames, 0u);
+  ASSERT_EQ(back.poses.size(), 2 * clip.frames.size() - 1);
+  const double end_error = translationDistance(back.poses.back(), clip.truth.front());
+  EXPECT_LT(end_error, 0.02);
+
+  const LoopRun plain = walkOutAndBack(true, false, true);
+  EXPECT_EQ(plain.after_finish.loops_closed, 0u);
+  ASSERT_EQ(plain.poses.size(), back.poses.size());
+  EXPECT_GT(worstError(plain.poses, back.poses), 1e-4);  // the corrections were applied
+  EXPECT_LE(end_error, translationDistance(plain.poses.back(), clip.truth.front()) + 0.001);
+
+  const LoopRun inline_back = walkOutAndBack(true, true, false);
+  ASSERT_EQ(inline_back.poses.size(), back.poses.size());
+  for (std::size_t i = 0; i < back.poses.size(); ++i) {
+    EXPECT_EQ(std::memcmp(back.poses[i].data(), inline_back.poses[i].data(), sizeof(double) * 16),
+              0)
+        << i;
+  }
 }
 
 }  // namespace

@@ -270,8 +270,10 @@ io::TrackingSummary mapTracked(const io::FileSequence& seq, const Config& config
       options.progress, options.strict);
   // What the back end still solves (an adjustment, a loop found at the end of the walk) lands.
   tracker.finish();
-  // Nothing to follow when no adjustment moved a pose.
-  if (config.tracking.remap_refined && tracker.stats().bundle_adjustments > 0) {
+  // Nothing to follow when no adjustment and no pose graph moved a pose.
+  const tracking::TrackingStats& back_end = tracker.stats();
+  if (config.tracking.remap_refined &&
+      (back_end.bundle_adjustments > 0 || back_end.global_optimisations > 0)) {
     remapAtRefinedPoses(seq, config, options, tracker, keyframes, result);
   }
   const io::TrackingSummary summary = trackingSummary(tracker, track_ms, tracked);

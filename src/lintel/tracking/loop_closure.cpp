@@ -79,10 +79,13 @@ std::vector<Pose> loopCorrections(const TrackerMap& map, const SegmentPoseGraph&
     corrections[solved_graph.keyframe_ids[s]] =
         result.poses[s] * solved_graph.graph.poses[s].inverse();
   }
+  // Keyframes added since move with their parent (parents are older: one forward pass), which
+  // is the graph's newest for a walk that went on, and an old keyframe after a relocalisation.
   const int newest = solved_graph.keyframe_ids.back();
   const int segment = map.keyframes[newest].segment;
   for (std::size_t id = static_cast<std::size_t>(newest) + 1; id < map.keyframes.size(); ++id) {
-    if (map.keyframes[id].segment == segment) corrections[id] = corrections[newest];
+    const TrackerKeyframe& kf = map.keyframes[id];
+    if (kf.segment == segment && kf.parent >= 0) corrections[id] = corrections[kf.parent];
   }
   return corrections;
 }

@@ -42,7 +42,8 @@ SegmentPoseGraph segmentPoseGraph(const TrackerMap& map, int newest,
 /// Per keyframe of the map, the world motion C that the solved graph gives it (C T_world_cam is
 /// its new pose): a slot's solved pose against the pose it was solved from, applied on top of
 /// whatever local adjustments did since; keyframes of the segment added after the graph was
-/// built move with its newest; other segments do not move.
+/// built move with their parent (the graph's newest, or an old keyframe they relocalised
+/// against); other segments do not move.
 std::vector<Pose> loopCorrections(const TrackerMap& map, const SegmentPoseGraph& solved_graph,
                                   const PoseGraphResult& result);
 

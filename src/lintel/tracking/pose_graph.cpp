@@ -58,6 +58,7 @@ PoseGraphResult solvePoseGraph(const PoseGraph& graph) {
   ceres::Solver::Options options;
   // A chain with a few loops: very sparse normal equations.
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   options.max_num_iterations = graph.iterations;
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;

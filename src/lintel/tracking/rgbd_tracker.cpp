@@ -94,6 +94,11 @@ struct PendingPoseGraph {
   int apply_at = 0;  ///< keyframe id
 };
 
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
 std::string frameName(const Frame& f) {
   return "frame " + std::to_string(f.index) + (f.name.empty() ? "" : " (" + f.name + ")");
 }
@@ -162,7 +167,7 @@ struct RgbdTracker::Impl {
 
   ~Impl() {
     if (pending) pending->result.wait();
-    if (pending_graph) pending_graph->result.wait();
+    if (pending_graph && options.ba_async) pending_graph->result.wait();  // deferred: never run
   }
 
   TrackResult track(const Frame& frame);
@@ -200,7 +205,9 @@ struct RgbdTracker::Impl {
   Pose applyPendingAdjustment();
   void searchLoop(int newest);
   void startPoseGraph(int newest);
-  std::vector<Pose> applyPendingPoseGraph(bool now);
+  bool poseGraphDue() const;
+  std::vector<Pose> applyPendingPoseGraph();
+  void landBackEnd(int parent, Pose& T_world_cam);
   void finish();
   void startAdjustment(int newest);
   std::vector<int> keyframeChain(int newest, int count) const;
@@ -686,16 +693,7 @@ bool RgbdTracker::Impl::wantsKeyframe(const PreparedFrame& in, const Estimate& e
 int RgbdTracker::Impl::createKeyframe(PreparedFrame& in, Pose& T_world_cam,
                                       const std::vector<Match>& matches,
                                       const Matrix6d* dense_information, int parent) {
-  // The previous keyframe's adjustment lands now, whatever the timing: determinism. So does a
-  // pose graph due at this keyframe, which moves the frame with the keyframe it was tracked on.
-  const Pose correction = applyPendingAdjustment();
-  if (parent >= 0 && parent == reference) {
-    T_world_cam = orthonormalised(correction * T_world_cam);
-  }
-  const std::vector<Pose> loop_corrections = applyPendingPoseGraph(false);
-  if (parent >= 0 && !loop_corrections.empty()) {
-    T_world_cam = orthonormalised(loop_corrections[parent] * T_world_cam);
-  }
+  landBackEnd(parent, T_world_cam);
   TrackerKeyframe kf;
   kf.id = static_cast<int>(map.keyframes.size());
   kf.frame_index = in.frame->index;
@@ -761,18 +759,20 @@ void RgbdTracker::Impl::searchLoop(int newest) {
     last_loop_keyframe = newest;
     break;
   }
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms = msSince(start);
   timings.loop_search_ms_total += ms;
   timings.loop_search_ms_max = std::max(timings.loop_search_ms_max, ms);
 }
 
-// The segment's pose graph with every loop so far, solved in a worker thread (or deferred: the
-// same solution either way) and applied loop_apply_after_keyframes keyframes later.
+// The pose graph of the latest loop's segment, with every loop of it, solved in a worker thread
+// (or deferred: the same solution either way) and applied loop_apply_after_keyframes keyframes
+// after `newest`.
 void RgbdTracker::Impl::startPoseGraph(int newest) {
-  SegmentPoseGraph graph = segmentPoseGraph(map, newest, loops, options);
+  const int segment = map.keyframes[loops.back().new_keyframe].segment;
+  int last = newest;
+  while (map.keyframes[last].segment != segment) --last;  // the loop's segment ended earlier
+  SegmentPoseGraph graph = segmentPoseGraph(map, last, loops, options);
   loops_in_graphs = loops.size();
-  if (graph.loops == 0) return;  // the loops were in another segment
   stats.global_keyframes_max = std::max(stats.global_keyframes_max, graph.keyframe_ids.size());
   pending_graph.emplace();
   pending_graph->graph = std::move(graph);
@@ -783,18 +783,19 @@ void RgbdTracker::Impl::startPoseGraph(int newest) {
       std::async(policy, [&stored] { return solvePoseGraph(stored); }).share();
 }
 
-// At the keyframe a pending pose graph is due (or `now`): its corrections applied to keyframes,
-// points and the structural landmarks (each with the first keyframe that saw it); returned per
-// keyframe, or empty when nothing was applied.
-std::vector<Pose> RgbdTracker::Impl::applyPendingPoseGraph(bool now) {
+bool RgbdTracker::Impl::poseGraphDue() const {
+  return pending_graph && static_cast<int>(map.keyframes.size()) >= pending_graph->apply_at;
+}
+
+// The pending pose graph's corrections applied to keyframes, points and the structural landmarks
+// (each with the first keyframe that saw it, and from then on the back end's estimate, not the
+// mapper's); returned per keyframe, or empty when the solve failed.
+std::vector<Pose> RgbdTracker::Impl::applyPendingPoseGraph() {
   if (!pending_graph) return {};
-  if (!now && static_cast<int>(map.keyframes.size()) < pending_graph->apply_at) return {};
   const auto wait_start = std::chrono::steady_clock::now();
   const PoseGraphResult& result = pending_graph->result.get();
-  const double waited =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wait_start)
-          .count();
-  if (options.ba_async) timings.global_wait_ms_max = std::max(timings.global_wait_ms_max, waited);
+  if (options.ba_async)
+    timings.global_wait_ms_max = std::max(timings.global_wait_ms_max, msSince(wait_start));
   timings.global_solve_ms_total += result.solve_ms;
   timings.global_solve_ms_max = std::max(timings.global_solve_ms_max, result.solve_ms);
   std::vector<Pose> corrections;
@@ -802,7 +803,9 @@ std::vector<Pose> RgbdTracker::Impl::applyPendingPoseGraph(bool now) {
     corrections = loopCorrections(map, pending_graph->graph, result);
     applyCorrections(map, corrections);
     for (auto& [key, lm] : landmarks) {
-      if (!lm.keyframes.empty()) lm.plane = lm.plane.transformed(corrections[lm.keyframes.front()]);
+      if (lm.keyframes.empty()) continue;
+      lm.plane = lm.plane.transformed(corrections[lm.keyframes.front()]);
+      lm.refined = true;
     }
     ++stats.global_optimisations;
   }
@@ -810,12 +813,29 @@ std::vector<Pose> RgbdTracker::Impl::applyPendingPoseGraph(bool now) {
   return corrections;
 }
 
-// The last tracked pose moves with its reference keyframe, so that tracking can go on.
+// What the back end has for this keyframe lands now, whatever the timing (determinism): the
+// previous keyframe's adjustment, and a pose graph that is due. The frame being made a keyframe
+// moves with the keyframe it was tracked on (a re-initialisation's with the last reference).
+void RgbdTracker::Impl::landBackEnd(int parent, Pose& T_world_cam) {
+  const Pose correction = applyPendingAdjustment();
+  if (parent >= 0 && parent == reference) {
+    T_world_cam = orthonormalised(correction * T_world_cam);
+  }
+  if (!poseGraphDue()) return;
+  const std::vector<Pose> corrections = applyPendingPoseGraph();
+  const int anchor = parent >= 0 ? parent : reference;
+  if (!corrections.empty() && anchor >= 0) {
+    T_world_cam = orthonormalised(corrections[anchor] * T_world_cam);
+  }
+}
+
+// The end of the walk: everything pending lands, and a loop no graph has used yet gets one. The
+// last tracked pose moves with its reference keyframe, so that tracking can go on.
 void RgbdTracker::Impl::finish() {
   if (reference < 0) return;
   T_world_last = orthonormalised(applyPendingAdjustment() * T_world_last);
   auto landPoseGraph = [&] {
-    const std::vector<Pose> corrections = applyPendingPoseGraph(true);
+    const std::vector<Pose> corrections = applyPendingPoseGraph();
     if (!corrections.empty()) T_world_last = orthonormalised(corrections[reference] * T_world_last);
   };
   landPoseGraph();
@@ -1003,9 +1023,7 @@ Pose RgbdTracker::Impl::applyPendingAdjustment() {
   if (!pending) return Pose::Identity();
   const auto wait_start = std::chrono::steady_clock::now();
   const BaResult& result = pending->result.get();
-  const double waited =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wait_start)
-          .count();
+  const double waited = msSince(wait_start);
   // Inline (deferred) adjustments run inside get(): that is solve time, not waiting.
   if (options.ba_async) {
     timings.ba_wait_ms_total += waited;
