@@ -9,6 +9,7 @@
 #include "lintel/core/angles.hpp"
 #include "lintel/tracking/loop_closure.hpp"
 #include "lintel/tracking/pose_graph.hpp"
+#include "lintel/tracking/pose_refinement.hpp"
 #include "lintel/tracking/rgbd_tracker.hpp"
 #include "tracking_fixtures.hpp"
 
@@ -149,6 +150,43 @@ TEST(LoopClosure, CandidatesAreOldNearbyKeyframesLookingTheSameWay) {
   EXPECT_EQ(loopCandidates(map, 7, o), (std::vector<int>{1, 0}));
 }
 
+// A loop's information: the features' reprojection information with the old points' position
+// noise added to each pixel's: exactly J^T J / sigma_px^2 without depth noise, less with it, and
+// less again for the same view from twice as far.
+TEST(LoopClosure, ALoopMeasuredFromFartherAwayWeighsLess) {
+  const CameraIntrinsics camera{640, 480, 525.0, 525.0, 319.5, 239.5, 5000.0};
+  auto view = [&](double z) {
+    std::vector<FeatureObservation> points;
+    for (int i = -2; i <= 2; ++i) {
+      for (int j = -2; j <= 2; ++j) {
+        const Eigen::Vector3d p(0.3 * i * z, 0.2 * j * z, z);
+        points.push_back({p, {525.0 * p.x() / p.z() + 319.5, 525.0 * p.y() / p.z() + 239.5}, 1.0});
+      }
+    }
+    return points;
+  };
+  TrackingOptions exact;
+  exact.depth_sigma_a = 0.0;
+  exact.depth_sigma_b = 0.0;
+  const Matrix6d pixels_only = loopInformation(camera, Pose::Identity(), view(2.0), exact);
+  Matrix6d expected = Matrix6d::Zero();
+  for (const FeatureObservation& f : view(2.0)) {
+    Eigen::Vector2d r;
+    Eigen::Matrix<double, 2, 6> J;
+    ASSERT_TRUE(reprojectionResidual(camera, Pose::Identity(), f.p_world, f.uv, r, &J));
+    EXPECT_LT(r.norm(), 1e-9);
+    expected += J.transpose() * J;
+  }
+  EXPECT_LT((pixels_only - expected).norm(), 1e-9 * expected.norm());
+  const TrackingOptions noisy;  // the Kinect-like depth noise
+  const Matrix6d near = loopInformation(camera, Pose::Identity(), view(2.0), noisy);
+  const Matrix6d far = loopInformation(camera, Pose::Identity(), view(4.0), noisy);
+  EXPECT_LT(near.trace(), 0.9 * pixels_only.trace());
+  EXPECT_LT(far.trace(), 0.5 * near.trace());
+  // Translation sigma along the view (z) from the information's inverse: far is worse.
+  EXPECT_GT(far.inverse()(2, 2), 2.0 * near.inverse()(2, 2));
+}
+
 // The graph of a segment: a chain edge per keyframe with a parent, the loops of the segment,
 // the segment's first keyframe fixed; a solution moves keyframes by their slot's correction,
 // later keyframes with the newest, points with their first keyframe, and nothing elsewhere.
@@ -156,7 +194,7 @@ TEST(LoopClosure, ASolvedGraphMovesKeyframesAndTheirPoints) {
   const std::vector<Pose> poses = {cameraAt(9, 9, 0), cameraAt(0, 0, 0), cameraAt(1, 0, 0),
                                    cameraAt(2, 0, 0), cameraAt(3, 0, 0)};
   TrackerMap map = toyMap(poses, {0, 1, 1, 1, 1});
-  const LoopEdge loop{1, 3, poses[1].inverse() * cameraAt(1.9, 0, 0), 50};
+  const LoopEdge loop{1, 3, poses[1].inverse() * cameraAt(1.9, 0, 0), Matrix6d::Identity(), 50};
   const SegmentPoseGraph g = segmentPoseGraph(map, 3, {loop}, TrackingOptions{});
   EXPECT_EQ(g.keyframe_ids, (std::vector<int>{1, 2, 3}));
   ASSERT_EQ(g.graph.edges.size(), 3u);

@@ -37,6 +37,22 @@ std::vector<int> loopCandidates(const TrackerMap& map, int newest, const Trackin
   return out;
 }
 
+Matrix6d loopInformation(const CameraIntrinsics& camera, const Pose& T_world_cam,
+                         const std::vector<FeatureObservation>& inliers,
+                         const TrackingOptions& options) {
+  Matrix6d information = Matrix6d::Zero();
+  const Pose T_cam_world = T_world_cam.inverse();
+  for (const FeatureObservation& f : inliers) {
+    Eigen::Vector2d r;
+    Eigen::Matrix<double, 2, 6> J;
+    if (!reprojectionResidual(camera, T_world_cam, f.p_world, f.uv, r, &J)) continue;
+    const double z = (T_cam_world * f.p_world).z();
+    const double point_px = camera.fx * depthSigma(z, options) / z;
+    information += J.transpose() * J / (f.sigma_px * f.sigma_px + point_px * point_px);
+  }
+  return information;
+}
+
 SegmentPoseGraph segmentPoseGraph(const TrackerMap& map, int newest,
                                   const std::vector<LoopEdge>& loops,
                                   const TrackingOptions& options) {
@@ -59,13 +75,11 @@ SegmentPoseGraph segmentPoseGraph(const TrackerMap& map, int newest,
     const Pose T_parent_kf = map.keyframes[kf.parent].T_world_cam.inverse() * kf.T_world_cam;
     out.graph.edges.push_back({slot_of[kf.parent], slot_of[id], T_parent_kf, chain, false});
   }
-  const Matrix6d loop = relativePoseInformation(options.loop_translation_sigma,
-                                                degToRad(options.loop_rotation_sigma_deg));
   for (const LoopEdge& e : loops) {
     if (e.new_keyframe > newest || slot_of[e.old_keyframe] < 0 || slot_of[e.new_keyframe] < 0)
       continue;
     out.graph.edges.push_back(
-        {slot_of[e.old_keyframe], slot_of[e.new_keyframe], e.T_old_new, loop, true});
+        {slot_of[e.old_keyframe], slot_of[e.new_keyframe], e.T_old_new, e.information, true});
     ++out.loops;
   }
   return out;

@@ -8,6 +8,7 @@
 #include "lintel/core/pose.hpp"
 #include "lintel/tracking/map.hpp"
 #include "lintel/tracking/pose_graph.hpp"
+#include "lintel/tracking/pose_refinement.hpp"
 #include "lintel/tracking/tracking_options.hpp"
 
 namespace lintel::tracking {
@@ -16,8 +17,19 @@ namespace lintel::tracking {
 struct LoopEdge {
   int old_keyframe = -1, new_keyframe = -1;
   Pose T_old_new = Pose::Identity();
+  Matrix6d information = Matrix6d::Zero();  ///< loopInformation of the measurement
   int inliers = 0;
 };
+
+/// The information of a pose measured from map points (increment of T_world_cam on the right:
+/// translation, rotation in its camera frame): the reprojection Jacobians of the inlier features
+/// at that pose, each weighted by its pixel noise plus the noise of the old point's position seen
+/// from here (f depthSigma(z) / z, the point being the old keyframe's depth measurement); without
+/// the second term a loop measured from 1 m away would claim millimetres where it errs by
+/// centimetres.
+Matrix6d loopInformation(const CameraIntrinsics& camera, const Pose& T_world_cam,
+                         const std::vector<FeatureObservation>& inliers,
+                         const TrackingOptions& options);
 
 /// Old keyframes of `newest`'s segment that it may see again: at least loop_min_keyframe_gap
 /// keyframes older, sharing no map point with it (else tracking has kept them together all

@@ -753,7 +753,13 @@ void RgbdTracker::Impl::searchLoop(int newest) {
     if (translationDistance(e->T_world_cam, now.T_world_cam) > options.loop_max_correction ||
         rotationAngle(e->T_world_cam, now.T_world_cam) > degToRad(options.loop_max_correction_deg))
       continue;
+    std::vector<FeatureObservation> inliers;
+    for (const Match& m : e->matches) {
+      const Feature& f = now.features.features[m.feature];
+      inliers.push_back({map.points[m.point].p_world, f.uv, featureSigma(f.level)});
+    }
     loops.push_back({old, newest, map.keyframes[old].T_world_cam.inverse() * e->T_world_cam,
+                     loopInformation(camera, e->T_world_cam, inliers, options),
                      e->refinement.feature_inliers});
     ++stats.loops_closed;
     last_loop_keyframe = newest;

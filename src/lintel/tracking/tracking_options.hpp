@@ -71,10 +71,8 @@ struct TrackingOptions {
   double loop_max_correction_deg = 10.0;
   int loop_cooldown_keyframes = 10;
   int loop_apply_after_keyframes = 5;
-  double loop_chain_translation_sigma = 0.01;
-  double loop_chain_rotation_sigma_deg = 0.3;
-  double loop_translation_sigma = 0.01;
-  double loop_rotation_sigma_deg = 0.3;
+  double loop_chain_translation_sigma = 0.002;
+  double loop_chain_rotation_sigma_deg = 0.05;
   // Loss, relocalisation and bad input.
   double max_speed = 3.0;
   double max_angular_speed_deg = 360.0;
@@ -159,8 +157,6 @@ struct TrackingOptions {
     atLeast("loop_apply_after_keyframes", loop_apply_after_keyframes, 1);
     positive("loop_chain_translation_sigma", loop_chain_translation_sigma);
     positive("loop_chain_rotation_sigma_deg", loop_chain_rotation_sigma_deg);
-    positive("loop_translation_sigma", loop_translation_sigma);
-    positive("loop_rotation_sigma_deg", loop_rotation_sigma_deg);
     atLeast("reloc_candidates", reloc_candidates, 1);
     atLeast("reloc_min_inliers", reloc_min_inliers, 6);
     atLeast("reinit_after_lost", reinit_after_lost, 1);
@@ -288,11 +284,9 @@ struct TrackingOptions {
       "the pose graph's solution lands this many keyframes after it started (the same keyframe "
       "whatever the timing: determinism; tracking waits only if it is not done by then)");
     v("loop_chain_translation_sigma", loop_chain_translation_sigma,
-      "m; sigma of each consecutive keyframe pair's relative pose in the pose graph ...");
+      "m; sigma of each consecutive keyframe pair's relative pose in the pose graph (the "
+      "tracker's drift per keyframe) ...");
     v("loop_chain_rotation_sigma_deg", loop_chain_rotation_sigma_deg, "deg; ... and rotation");
-    v("loop_translation_sigma", loop_translation_sigma,
-      "m; sigma of a verified loop's relative pose ...");
-    v("loop_rotation_sigma_deg", loop_rotation_sigma_deg, "deg; ... and rotation");
     v("max_speed", max_speed, "m/s; faster apparent motion is implausible (a jump)");
     v("max_angular_speed_deg", max_angular_speed_deg, "deg/s; ... or faster rotation");
     v("reloc_candidates", reloc_candidates,
