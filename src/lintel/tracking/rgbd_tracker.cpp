@@ -194,7 +194,7 @@ struct RgbdTracker::Impl {
                    const Pose& T) const;
   std::optional<Estimate> relocalise(const PreparedFrame& in) const;
   std::optional<Estimate> localiseAgainst(const FrameFeatures& features, const TrackerKeyframe& kf,
-                                          int min_inliers) const;
+                                          int min_inliers, const Pose* guess = nullptr) const;
   void accept(PreparedFrame& in, const Estimate& e, TrackResult& r);
   TrackResult lost(TrackResult r);
 
@@ -599,20 +599,25 @@ std::optional<Estimate> RgbdTracker::Impl::relocalise(const PreparedFrame& in) c
   return std::nullopt;
 }
 
-// Descriptors of `features` against the keyframe's points, PnP, then a refinement on the points
-// around the keyframe guided by the PnP pose; each step needs `min_inliers`. Relocalisation and
-// loop verification.
+// Descriptors of `features` against the keyframe's points (or, given a `guess` of the pose, the
+// points around the keyframe projected with it, searched in the tracker's wide window), PnP,
+// then a refinement on the points around the keyframe guided by the PnP pose; each step needs
+// `min_inliers`. Relocalisation and loop verification.
 std::optional<Estimate> RgbdTracker::Impl::localiseAgainst(const FrameFeatures& features,
                                                            const TrackerKeyframe& kf,
-                                                           int min_inliers) const {
-  const std::vector<Match> matches = matchToKeyframe(features, kf, map, options);
+                                                           int min_inliers,
+                                                           const Pose* guess) const {
+  const std::vector<int> points = map.localPoints(kf.id, options.local_map_keyframes);
+  const std::vector<Match> matches =
+      guess ? searchByProjection(features, points, map, *guess, camera,
+                                 3.0 * options.match_window_px, options)
+            : matchToKeyframe(features, kf, map, options);
   if (static_cast<int>(matches.size()) < min_inliers) return std::nullopt;
   const PnpResult pnp = solvePnp(features, matches, map, camera, options);
   if (!pnp.ok || static_cast<int>(pnp.inliers.size()) < min_inliers) return std::nullopt;
   Estimate e;
   e.reference = kf.id;
   e.T_world_cam = pnp.T_world_cam;
-  const std::vector<int> points = map.localPoints(kf.id, options.local_map_keyframes);
   const std::vector<Match> guided = searchByProjection(features, points, map, pnp.T_world_cam,
                                                        camera, options.match_window_px, options);
   std::vector<FeatureObservation> observations;
@@ -748,7 +753,11 @@ void RgbdTracker::Impl::searchLoop(int newest) {
   const TrackerKeyframe& now = map.keyframes[newest];
   for (int old : loopCandidates(map, newest, options)) {
     ++stats.loop_candidates;
-    const auto e = localiseAgainst(now.features, map.keyframes[old], options.loop_min_inliers);
+    // The tracked pose guides the matching (drift is small next to the window), which finds
+    // the points where descriptors alone, against repeated texture, do not; then descriptors.
+    auto e = localiseAgainst(now.features, map.keyframes[old], options.loop_min_inliers,
+                             &now.T_world_cam);
+    if (!e) e = localiseAgainst(now.features, map.keyframes[old], options.loop_min_inliers);
     if (!e) continue;
     if (translationDistance(e->T_world_cam, now.T_world_cam) > options.loop_max_correction ||
         rotationAngle(e->T_world_cam, now.T_world_cam) > degToRad(options.loop_max_correction_deg))
