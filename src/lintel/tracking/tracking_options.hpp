@@ -263,9 +263,10 @@ struct TrackingOptions {
       "lintel map on the tracker maps its keyframes again at the back end's refined poses when "
       "the walk ends, and writes the refined trajectory (the map follows the optimised poses)");
     v("loop_closure", loop_closure,
-      "close loops: a keyframe that sees an old one again (near it, its ORB features matched "
-      "and verified by PnP) joins it in a pose graph of the whole segment, solved in a worker "
-      "thread (lintel map --no-loop-closure for the ablation)");
+      "close loops: a keyframe that sees an old one again (near it; its ORB features matched to "
+      "the old keyframe's points, guided by the tracked pose, and verified by PnP) joins it in a "
+      "pose graph of the whole segment, solved in a worker thread (lintel map --no-loop-closure "
+      "for the ablation)");
     v("loop_min_keyframe_gap", loop_min_keyframe_gap,
       "keyframes between an old keyframe and a new one before they can close a loop");
     v("loop_search_radius", loop_search_radius,
