@@ -6,6 +6,7 @@
 
 #include <ceres/ceres.h>
 
+#include "lintel/tracking/ceres_setup.hpp"
 #include "lintel/tracking/factors.hpp"
 #include "lintel/tracking/structure_factors.hpp"
 
@@ -106,21 +107,9 @@ BaResult solveBundleAdjustment(const BaProblem& in) {
     problem.SetManifold(planes[i].data(), &plane_manifold);
     if (in.planes[i].fixed) problem.SetParameterBlockConstant(planes[i].data());
   }
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    if (!problem.HasParameterBlock(poses[k].q.data())) continue;
-    problem.SetManifold(poses[k].q.data(), &quaternion_manifold);
-    if (in.fixed[k]) {
-      problem.SetParameterBlockConstant(poses[k].q.data());
-      problem.SetParameterBlockConstant(poses[k].t.data());
-    }
-  }
+  setUpPoseBlocks(problem, poses, in.fixed, &quaternion_manifold);
 
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_SCHUR;
-  options.max_num_iterations = in.iterations;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
+  const ceres::Solver::Options options = quietSolverOptions(ceres::DENSE_SCHUR, in.iterations);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 

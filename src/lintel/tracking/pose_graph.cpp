@@ -4,6 +4,7 @@
 
 #include <ceres/ceres.h>
 
+#include "lintel/tracking/ceres_setup.hpp"
 #include "lintel/tracking/factors.hpp"
 
 namespace lintel::tracking {
@@ -46,23 +47,12 @@ PoseGraphResult solvePoseGraph(const PoseGraph& graph) {
     problem.AddResidualBlock(cost, e.loop ? &loop_loss : nullptr, poses[e.from].q.data(),
                              poses[e.from].t.data(), poses[e.to].q.data(), poses[e.to].t.data());
   }
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    if (!problem.HasParameterBlock(poses[k].q.data())) continue;
-    problem.SetManifold(poses[k].q.data(), &quaternion_manifold);
-    if (graph.fixed[k]) {
-      problem.SetParameterBlockConstant(poses[k].q.data());
-      problem.SetParameterBlockConstant(poses[k].t.data());
-    }
-  }
+  setUpPoseBlocks(problem, poses, graph.fixed, &quaternion_manifold);
 
-  ceres::Solver::Options options;
   // A chain with a few loops: very sparse normal equations.
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  ceres::Solver::Options options =
+      quietSolverOptions(ceres::SPARSE_NORMAL_CHOLESKY, graph.iterations);
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-  options.max_num_iterations = graph.iterations;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 
