@@ -43,7 +43,8 @@ fuzz_one() {
   rm -f "$crashes.failed" "$crashes.row"
   cp -n fuzz/seeds/"$name"/* "$corpus"/ 2>/dev/null || true
   # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: 2 GiB is a memory bug here.
-  "$build/fuzz/$name" -max_total_time="$seconds" -dict="$(dictionary "$name")" -timeout=10 \
+  # fuzz/lsan.supp: leaks inside third-party libraries (IfcPlusPlus), each documented there.
+  LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}" "$build/fuzz/$name" -max_total_time="$seconds" -dict="$(dictionary "$name")" -timeout=10 \
     -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" >"$log" 2>&1 || true
   local executions coverage corpus_size n
   executions=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
