@@ -218,6 +218,8 @@ struct RgbdTracker::Impl {
   void record(const Frame& frame, TrackStatus status, const Pose& T_world_cam);
   std::vector<Pose> refinedKeyframePoses() const;
   double featureSigma(int level) const;
+  std::vector<FeatureObservation> observationsOf(const FrameFeatures& features,
+                                                 const std::vector<Match>& matches) const;
 
   CameraIntrinsics camera;
   TrackingOptions options;
@@ -477,12 +479,7 @@ Estimate RgbdTracker::Impl::estimate(const PreparedFrame& in, const Pose& T_pred
     // a direction the geometry leaves free.
     matches.clear();
   }
-  std::vector<FeatureObservation> observations;
-  observations.reserve(matches.size());
-  for (const Match& m : matches) {
-    const Feature& f = in.features.features[m.feature];
-    observations.push_back({map.points[m.point].p_world, f.uv, featureSigma(f.level)});
-  }
+  const std::vector<FeatureObservation> observations = observationsOf(in.features, matches);
   const TrackerKeyframe& ref = map.keyframes[reference_kf];
   DenseReference dense{ref.cloud.get(), ref.T_world_cam, ref.photometric.get()};
   RefinementInputs inputs;
@@ -620,11 +617,7 @@ std::optional<Estimate> RgbdTracker::Impl::localiseAgainst(const FrameFeatures& 
   e.T_world_cam = pnp.T_world_cam;
   const std::vector<Match> guided = searchByProjection(features, points, map, pnp.T_world_cam,
                                                        camera, options.match_window_px, options);
-  std::vector<FeatureObservation> observations;
-  for (const Match& m : guided) {
-    const Feature& f = features.features[m.feature];
-    observations.push_back({map.points[m.point].p_world, f.uv, featureSigma(f.level)});
-  }
+  const std::vector<FeatureObservation> observations = observationsOf(features, guided);
   RefinementInputs inputs;
   inputs.features = &observations;
   e.refinement = refinePose(pnp.T_world_cam, camera, inputs, options);
@@ -762,13 +755,9 @@ void RgbdTracker::Impl::searchLoop(int newest) {
     if (translationDistance(e->T_world_cam, now.T_world_cam) > options.loop_max_correction ||
         rotationAngle(e->T_world_cam, now.T_world_cam) > degToRad(options.loop_max_correction_deg))
       continue;
-    std::vector<FeatureObservation> inliers;
-    for (const Match& m : e->matches) {
-      const Feature& f = now.features.features[m.feature];
-      inliers.push_back({map.points[m.point].p_world, f.uv, featureSigma(f.level)});
-    }
     loops.push_back({old, newest, map.keyframes[old].T_world_cam.inverse() * e->T_world_cam,
-                     loopInformation(camera, e->T_world_cam, inliers, options),
+                     loopInformation(camera, e->T_world_cam,
+                                     observationsOf(now.features, e->matches), options),
                      e->refinement.feature_inliers});
     ++stats.loops_closed;
     last_loop_keyframe = newest;
@@ -1095,6 +1084,18 @@ std::vector<Pose> RgbdTracker::Impl::refinedKeyframePoses() const {
     }
   }
   return poses;
+}
+
+// Each matched feature as the pose refinement takes it: its map point, its pixel, its noise.
+std::vector<FeatureObservation> RgbdTracker::Impl::observationsOf(
+    const FrameFeatures& features, const std::vector<Match>& matches) const {
+  std::vector<FeatureObservation> observations;
+  observations.reserve(matches.size());
+  for (const Match& m : matches) {
+    const Feature& f = features.features[m.feature];
+    observations.push_back({map.points[m.point].p_world, f.uv, featureSigma(f.level)});
+  }
+  return observations;
 }
 
 double RgbdTracker::Impl::featureSigma(int level) const {
