@@ -81,10 +81,7 @@ BaResult solveBundleAdjustment(const BaProblem& in) {
   planes.reserve(in.planes.size());
   for (const BaPlane& p : in.planes) planes.push_back(planeBlock(p.plane));
 
-  ceres::Problem::Options problem_options;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
+  ceres::Problem problem(nonOwningProblemOptions());
   ceres::EigenQuaternionManifold quaternion_manifold;
   ceres::HuberLoss huber(std::sqrt(kChi2ThreeDof));
   PlaneManifold plane_manifold;
@@ -113,12 +110,7 @@ BaResult solveBundleAdjustment(const BaProblem& in) {
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 
-  out.solved = summary.IsSolutionUsable();
-  out.initial_cost = summary.initial_cost;
-  out.final_cost = summary.final_cost;
-  out.iterations = static_cast<int>(summary.iterations.size());
-  out.solve_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  recordSolve(summary, start, out);
   if (!out.solved) return out;
   for (std::size_t k = 0; k < poses.size(); ++k) out.poses[k] = fromBlocks(poses[k]);
   for (std::size_t i = 0; i < points.size(); ++i)

@@ -35,10 +35,7 @@ PoseGraphResult solvePoseGraph(const PoseGraph& graph) {
   poses.reserve(graph.poses.size());
   for (const Pose& T : graph.poses) poses.push_back(toBlocks(T));
 
-  ceres::Problem::Options problem_options;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
+  ceres::Problem problem(nonOwningProblemOptions());
   ceres::EigenQuaternionManifold quaternion_manifold;
   ceres::HuberLoss loop_loss(kLoopLossScale);
   for (const PoseGraphEdge& e : graph.edges) {
@@ -56,12 +53,7 @@ PoseGraphResult solvePoseGraph(const PoseGraph& graph) {
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 
-  out.solved = summary.IsSolutionUsable();
-  out.initial_cost = summary.initial_cost;
-  out.final_cost = summary.final_cost;
-  out.iterations = static_cast<int>(summary.iterations.size());
-  out.solve_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  recordSolve(summary, start, out);
   if (!out.solved) return out;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (!graph.fixed[k]) out.poses[k] = orthonormalised(fromBlocks(poses[k]));
